@@ -1,0 +1,30 @@
+# fxrt_add_module(NAME SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
+# One static library per folder of src/fxrt; DEPS are the fxrt modules and libraries
+# its headers expose, PRIVATE_DEPS what only its .cpp files use. Keeping glslang and
+# SPIRV-Cross PRIVATE to `compile` is what stops the GL layer from including them.
+function(fxrt_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(target fxrt_${name})
+  add_library(${target} STATIC ${ARG_SOURCES})
+  add_library(fxrt::${name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY FXRT_MODULES ${target})
+endfunction()
+
+# fxrt_add_test(NAME SOURCES ... [DEPS ...] [LABELS ...])
+# A GoogleTest executable; each TEST becomes one CTest test carrying LABELS
+# (unit = no GL context, gl = needs a headless context).
+function(fxrt_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FXRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FXRT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()

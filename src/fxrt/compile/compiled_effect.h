@@ -1,0 +1,90 @@
+// fxrt compile: the result of compiling an effect, as plain data.
+//
+// A CompiledEffect is a pure value (no GL, no glslang types): per pass and stage the
+// SPIR-V and the GLSL 4.50 that GL links, plus the reflection the runtime binds by:
+// the parameter block layout(s), a texture unit per sampler, vertex inputs by semantic.
+// It can be tested without a GL context and printed by `fxrt reflect`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fxrt/model/effect_desc.h"
+
+namespace fxrt {
+
+// One member of a uniform block, with the layout the GLSL declares (std140).
+struct BlockMember {
+    std::string name;
+    uint32_t parameter = kNoIndex;  // index into EffectDesc::parameters
+    ValueType type;
+    uint32_t offset = 0;       // bytes from the start of the block
+    uint32_t size = 0;         // bytes occupied, including array/matrix padding
+    uint32_t arrayStride = 0;  // 0 when not an array
+    uint32_t matrixStride = 0; // 0 when not a matrix
+    bool rowMajor = false;     // matrix storage: HLSL's default packing becomes row_major
+};
+
+// A uniform block: D3D9's implicit $Global, or a D3D10 cbuffer. Every stage of every
+// pass declares the same layout, so one buffer per block serves the whole effect.
+struct ParameterBlockLayout {
+    std::string name;       // "$Global" or the cbuffer's name
+    std::string glslName;   // the block name in the generated GLSL ("_Global")
+    uint32_t binding = 0;   // GL uniform-buffer binding point
+    uint32_t size = 0;      // bytes
+    std::vector<BlockMember> members;
+};
+
+// A sampler the GLSL declares, with the texture unit it is bound to.
+struct SamplerBinding {
+    uint32_t sampler = kNoIndex;  // index into EffectDesc::samplers (its states)
+    // Index into EffectDesc::textures: a D3D9 sampler's `Texture = <T>`, or for D3D10 code
+    // (`T.Sample(S, uv)`) the texture the shader pairs with the sampler state.
+    uint32_t texture = kNoIndex;
+    uint32_t textureUnit = 0;
+    TextureKind kind = TextureKind::Texture2D;  // what the shader samples: 2D, cube, 3D
+    std::string glslName;
+};
+
+// A vertex attribute the pass reads, matched to mesh data by semantic.
+struct VertexInput {
+    std::string semantic;  // normalised: upper case with index ("POSITION0", "TEXCOORD1")
+    std::string name;      // the HLSL name
+    ValueType type;
+    uint32_t location = 0;
+};
+
+struct CompiledShader {
+    ShaderStage stage = ShaderStage::Vertex;
+    std::string entryPoint;
+    std::string profile;
+    std::vector<uint32_t> spirv;
+    std::string glsl;  // GLSL 4.50 core, ready for glShaderSource
+};
+
+struct CompiledPass {
+    std::string name;
+    // Index into CompiledEffect::shaders per stage present (shared shaders compile once).
+    std::vector<uint32_t> shaders;
+    std::vector<VertexInput> vertexInputs;
+    std::vector<SamplerBinding> samplers;  // those this pass samples
+    std::vector<bool> parameterUsed;       // per EffectDesc::parameters entry
+    bool runnable = true;
+    std::vector<Unsupported> notRunnable;  // why not, when !runnable
+};
+
+struct CompiledTechnique {
+    std::string name;
+    std::vector<CompiledPass> passes;
+    bool runnable = true;  // every pass runnable
+};
+
+struct CompiledEffect {
+    EffectDesc desc;  // the model it was compiled from (states, targets, annotations)
+    std::vector<ParameterBlockLayout> blocks;
+    std::vector<CompiledShader> shaders;
+    std::vector<CompiledTechnique> techniques;  // parallel to desc.techniques
+};
+
+}  // namespace fxrt

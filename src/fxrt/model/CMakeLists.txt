@@ -1,0 +1,3 @@
+fxrt_add_module(model
+  SOURCES enums.cpp effect_desc.cpp
+  DEPS fxrt::core)

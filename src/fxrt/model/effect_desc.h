@@ -1,0 +1,226 @@
+// fxrt model: the one plain-data description of an effect.
+//
+// Both front ends (.fx parser and JSON loader) produce an EffectDesc; the compiler,
+// the JSON writer, reflection and the GL runtime consume it. It holds no GL, glslang or
+// JSON types and no behaviour beyond small helpers. Cross references are typed indices
+// (resolved once by the front end), never names looked up later. Every field that the
+// user can misspell is an enum here: strings stop at the parser.
+//
+// Render and sampler states are std::optional: "not set in the file". The runtime
+// resolves an unset state to the Direct3D 9 default (see model/render_state.h), so a
+// pass never inherits state from the pass drawn before it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fxrt/core/diagnostic.h"
+#include "fxrt/model/enums.h"
+
+namespace fxrt {
+
+inline constexpr uint32_t kNoIndex = UINT32_MAX;
+
+// The type of a parameter, annotation or value: float4x4 is {Float, rows 4, columns 4},
+// float3 is {Float, 1, 3}, a texture is {Texture, textureKind}.
+struct ValueType {
+    BaseType base = BaseType::Float;
+    uint8_t rows = 1;     // > 1 only for matrices
+    uint8_t columns = 1;  // vector size, or matrix column count
+    uint32_t arraySize = 0;  // 0: not an array
+    TextureKind textureKind = TextureKind::Unspecified;  // for BaseType::Texture/Sampler
+
+    bool isNumeric() const;
+    bool isMatrix() const { return rows > 1; }
+    uint32_t componentCount() const;  // rows * columns * max(arraySize, 1)
+    friend bool operator==(const ValueType&, const ValueType&) = default;
+};
+
+// A typed constant: a default value or an annotation value. Numbers are stored row-major
+// as doubles (exact for every int and float an effect can hold); `text` holds strings.
+struct Value {
+    ValueType type;
+    std::vector<double> numbers;
+    std::string text;
+    friend bool operator==(const Value&, const Value&) = default;
+};
+
+struct Annotation {
+    std::string name;
+    Value value;
+    SourceLocation location;
+};
+
+// A uniform parameter of the effect (a global the host can set).
+struct ParameterDesc {
+    std::string name;
+    ValueType type;
+    std::string semantic;  // as written ("WorldViewProjection"); matched case-insensitively
+    std::vector<Annotation> annotations;
+    std::optional<Value> defaultValue;
+    bool shared = false;  // D3D `shared` keyword (effect pools)
+    std::string constantBuffer;  // D3D10 `cbuffer` it was declared in ("" = the global block)
+    SourceLocation location;
+};
+
+// What a texture's storage is when the effect declares it as a render target
+// (FX Composer convention: semantic RENDERCOLORTARGET / RENDERDEPTHSTENCILTARGET).
+struct RenderTargetDesc {
+    RenderTargetKind kind = RenderTargetKind::Color;
+    PixelFormat format = PixelFormat::RGBA8;
+    // Either a fixed size or a ratio of the viewport (FX Composer's ViewportRatio).
+    uint32_t width = 0, height = 0;
+    float viewportRatio[2] = {1.0f, 1.0f};
+    bool sizeFromViewport = false;
+    uint32_t layers = 1;  // 6 for a cube target, > 1 for a 2D array
+    uint32_t mipLevels = 1;
+};
+
+struct TextureDesc {
+    std::string name;
+    TextureKind kind = TextureKind::Unspecified;
+    std::string semantic;
+    std::vector<Annotation> annotations;
+    // File to load, relative to the effect file (ResourceName annotation or JSON "file").
+    std::string resourceFile;
+    std::optional<RenderTargetDesc> renderTarget;
+    SourceLocation location;
+};
+
+struct SamplerDesc {
+    std::string name;
+    TextureKind kind = TextureKind::Unspecified;  // sampler2D, samplerCUBE, ... or from use
+    bool d3d10SamplerState = false;               // `SamplerState S {...}`: texture set in code
+    uint32_t texture = kNoIndex;                  // index into EffectDesc::textures
+    std::optional<Filter> minFilter, magFilter, mipFilter;
+    std::optional<AddressMode> addressU, addressV, addressW;
+    std::optional<std::array<float, 4>> borderColor;
+    std::optional<uint32_t> maxAnisotropy;
+    std::optional<float> mipLodBias;
+    std::optional<uint32_t> maxMipLevel;
+    std::optional<CompareFunc> comparisonFunc;  // D3D10 comparison samplers
+    std::vector<Annotation> annotations;
+    SourceLocation location;
+};
+
+// Every render state of D3D9 (and the D3D10/11 state blocks folded onto them) that has a
+// GL meaning. Unset = D3D9 default, applied by the runtime.
+struct StencilFace {
+    std::optional<CompareFunc> func;
+    std::optional<StencilOp> fail, depthFail, pass;
+};
+
+struct RenderState {
+    std::optional<CullMode> cullMode;
+    std::optional<FillMode> fillMode;
+    std::optional<bool> zEnable, zWriteEnable;
+    std::optional<CompareFunc> zFunc;
+    std::optional<float> depthBias, slopeScaleDepthBias;
+    std::optional<bool> depthClipEnable;  // D3D10 DepthClipEnable
+    std::optional<bool> scissorTestEnable;
+
+    std::optional<bool> alphaBlendEnable, separateAlphaBlendEnable;
+    std::optional<Blend> srcBlend, destBlend, srcBlendAlpha, destBlendAlpha;
+    std::optional<BlendOp> blendOp, blendOpAlpha;
+    std::optional<std::array<float, 4>> blendFactor;
+    std::optional<uint8_t> colorWriteMask;  // bit 0 red, 1 green, 2 blue, 3 alpha
+    std::optional<bool> alphaToCoverageEnable;
+
+    std::optional<bool> alphaTestEnable;
+    std::optional<CompareFunc> alphaFunc;
+    std::optional<float> alphaRef;  // 0..1 (D3D9's 0..255 is divided by 255 by the parser)
+
+    std::optional<bool> stencilEnable, twoSidedStencilMode;
+    std::optional<uint32_t> stencilRef, stencilMask, stencilWriteMask;
+    StencilFace stencilFront;  // D3D9 Stencil*; D3D10 FrontFace*
+    StencilFace stencilBack;   // D3D9 Ccw*;     D3D10 BackFace*
+
+    std::optional<bool> srgbWriteEnable;
+};
+
+// One shader of a pass: `VertexShader = compile vs_2_0 VS(1, true);` or
+// `SetPixelShader(CompileShader(ps_4_0, PS()))`.
+struct ShaderDesc {
+    ShaderStage stage = ShaderStage::Vertex;
+    ShaderSourceKind kind = ShaderSourceKind::Hlsl;  // Hlsl, Asm, Null
+    std::string entryPoint;
+    std::string profile;  // "vs_2_0", "ps_4_0", ...
+    // Uniform arguments of the entry point as HLSL expressions ("1", "true", "NumLights").
+    std::vector<std::string> uniformArguments;
+    SourceLocation location;
+};
+
+// Where a pass draws. Empty colorTargets + no depthTarget = the host's framebuffer.
+struct TargetBinding {
+    uint32_t texture = kNoIndex;  // index into EffectDesc::textures (a render target)
+    int32_t layer = -1;           // -1: the whole texture (layered rendering); else face/layer
+};
+
+struct PassTargets {
+    std::vector<TargetBinding> colorTargets;
+    std::optional<TargetBinding> depthTarget;
+    std::optional<std::array<float, 4>> clearColor;  // clear colour targets before drawing
+    std::optional<float> clearDepth;                 // clear depth before drawing
+    std::optional<uint32_t> clearStencil;
+};
+
+// A reason a pass cannot run on OpenGL (fixed-function pass, asm shader, state with no
+// GL meaning, ...). The technique is then reported not runnable, the effect still loads.
+struct Unsupported {
+    SourceLocation location;
+    std::string reason;
+};
+
+struct PassDesc {
+    std::string name;
+    std::vector<Annotation> annotations;
+    std::vector<ShaderDesc> shaders;  // at most one per stage
+    RenderState renderState;
+    std::optional<PassTargets> targets;
+    std::vector<Unsupported> unsupported;
+    SourceLocation location;
+
+    const ShaderDesc* shader(ShaderStage stage) const;
+};
+
+struct TechniqueDesc {
+    std::string name;
+    TechniqueSyntax syntax = TechniqueSyntax::D3D9;  // technique / technique10 / technique11
+    std::vector<Annotation> annotations;
+    std::vector<PassDesc> passes;
+    SourceLocation location;
+};
+
+// The HLSL translation unit of the effect as glslang must see it: preprocessed, effect-only
+// syntax (techniques, annotations, state blocks, D3D9 texture/sampler declarations) removed,
+// positions kept: `#line N "file"` directives plus original columns, so a glslang message at
+// (line, col) of this text is a position in the user's file.
+struct HlslSource {
+    std::string text;
+    // Every file that went into the text (the effect file first, then includes), for the
+    // compile cache key and the hot-reload watcher.
+    std::vector<std::string> files;
+};
+
+struct EffectDesc {
+    std::string path;  // the file it came from ("" when built in memory)
+    std::vector<ParameterDesc> parameters;
+    std::vector<TextureDesc> textures;
+    std::vector<SamplerDesc> samplers;
+    std::vector<TechniqueDesc> techniques;
+    std::vector<Annotation> annotations;  // effect-level (e.g. STANDARDSGLOBAL's)
+    HlslSource hlsl;
+    std::vector<std::string> defines;  // "NAME" or "NAME=VALUE" passed to the preprocessor
+
+    uint32_t findParameter(std::string_view name) const;  // kNoIndex when absent
+    uint32_t findTexture(std::string_view name) const;
+    uint32_t findSampler(std::string_view name) const;
+    uint32_t findTechnique(std::string_view name) const;
+};
+
+const Annotation* findAnnotation(const std::vector<Annotation>& annotations, std::string_view name);
+
+}  // namespace fxrt

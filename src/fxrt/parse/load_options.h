@@ -1,0 +1,49 @@
+// fxrt parse: what a front end may read, and the limits it enforces.
+//
+// Effect files are untrusted input (they are shared and downloaded): includes and texture
+// paths resolve only inside the effect's own folder and the configured folders unless
+// allowPathsOutside is set, and every size that could exhaust memory has a limit that
+// produces a diagnostic instead.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fxrt/core/diagnostic.h"
+#include "fxrt/core/file_system.h"
+#include "fxrt/model/effect_desc.h"
+
+namespace fxrt {
+
+struct LoadLimits {
+    uint64_t maxFileBytes = 16u << 20;     // one source file
+    uint32_t maxIncludeDepth = 32;
+    uint32_t maxNestingDepth = 256;        // braces/parentheses in effect syntax
+    uint32_t maxTechniques = 1024;
+    uint32_t maxPassesPerTechnique = 256;
+    uint32_t maxParameters = 65536;
+    uint32_t maxArraySize = 65536;
+    uint32_t maxAnnotationsPerItem = 1024;
+    uint32_t maxStringBytes = 1u << 20;     // one string literal / annotation
+    uint32_t maxTextureDimension = 16384;   // render targets
+    uint64_t maxRenderTargetBytes = 1ull << 30;  // all render targets together
+    uint64_t maxMacroExpansionTokens = 4u << 20;
+};
+
+struct LoadOptions {
+    std::vector<std::string> includeDirs;  // searched after the including file's folder
+    std::vector<std::string> assetDirs;    // where texture files may live, besides the effect's folder
+    std::vector<std::string> defines;      // "NAME" or "NAME=VALUE"
+    bool allowPathsOutside = false;        // permit absolute paths and `..` escapes
+    LoadLimits limits;
+    FileSystem* fileSystem = nullptr;      // nullptr: the disk
+};
+
+struct LoadResult {
+    std::optional<EffectDesc> effect;  // present when no error stopped loading
+    Diagnostics diagnostics;
+};
+
+}  // namespace fxrt
