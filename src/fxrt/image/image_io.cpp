@@ -1,0 +1,145 @@
+#include "fxrt/image/image_io.h"
+
+#include <fmt/format.h>
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <random>
+
+#include <unistd.h>
+
+namespace fxrt {
+
+namespace {
+
+SourceLocation fileLocation(const std::string& path) { return SourceLocation{path, 0, 0}; }
+
+}  // namespace
+
+ImageReadResult readImageFromMemory(std::string_view bytes, const std::string& name,
+                                    const ImageReadOptions& options) {
+    ImageReadResult result;
+    if (bytes.empty()) {
+        result.diagnostics.error(fileLocation(name), "image file is empty");
+        return result;
+    }
+    if (bytes.size() > size_t(INT32_MAX)) {
+        result.diagnostics.error(fileLocation(name), "image file is larger than 2 GiB");
+        return result;
+    }
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int length = static_cast<int>(bytes.size());
+    int w = 0, h = 0, channels = 0;
+    // Check the header first so a hostile size never reaches the decoder's allocation.
+    if (!stbi_info_from_memory(data, length, &w, &h, &channels)) {
+        result.diagnostics.error(fileLocation(name),
+                                 fmt::format("cannot decode image: {} (PNG, JPEG, HDR, BMP, TGA are read)",
+                                             stbi_failure_reason() ? stbi_failure_reason() : "unknown format"));
+        return result;
+    }
+    if (w <= 0 || h <= 0 || uint32_t(w) > options.maxDimension || uint32_t(h) > options.maxDimension) {
+        result.diagnostics.error(fileLocation(name),
+                                 fmt::format("image is {}x{}; the limit is {} pixels a side", w, h,
+                                             options.maxDimension));
+        return result;
+    }
+    if (stbi_is_hdr_from_memory(data, length)) {
+        std::unique_ptr<float, void (*)(void*)> pixels(stbi_loadf_from_memory(data, length, &w, &h, &channels, 4),
+                                                       stbi_image_free);
+        if (!pixels) {
+            result.diagnostics.error(fileLocation(name), fmt::format("cannot decode HDR image: {}",
+                                                                     stbi_failure_reason()));
+            return result;
+        }
+        Image image(uint32_t(w), uint32_t(h), ImageFormat::RGBA32F);
+        std::memcpy(image.floats().data(), pixels.get(), image.floats().size() * sizeof(float));
+        result.image = std::move(image);
+        return result;
+    }
+    std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(data, length, &w, &h, &channels, 4),
+                                                     stbi_image_free);
+    if (!pixels) {
+        result.diagnostics.error(fileLocation(name), fmt::format("cannot decode image: {}", stbi_failure_reason()));
+        return result;
+    }
+    Image image(uint32_t(w), uint32_t(h), ImageFormat::RGBA8);
+    std::memcpy(image.bytes().data(), pixels.get(), image.bytes().size());
+    result.image = std::move(image);
+    return result;
+}
+
+ImageReadResult readImageFile(const std::string& path, const ImageReadOptions& options) {
+    DiskFileSystem disk;
+    FileSystem& fs = options.fileSystem ? *options.fileSystem : disk;
+    std::optional<std::string> bytes = fs.readFile(path);
+    if (!bytes) {
+        ImageReadResult result;
+        result.diagnostics.error(fileLocation(path), "cannot read image file (missing or unreadable)");
+        return result;
+    }
+    return readImageFromMemory(*bytes, path, options);
+}
+
+std::string encodePng(const Image& image) {
+    if (image.empty()) return {};
+    const Image rgba8 = image.toRgba8();
+    std::string out;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+    };
+    const int ok = stbi_write_png_to_func(append, &out, int(rgba8.width()), int(rgba8.height()), 4,
+                                          rgba8.bytes().data(), int(rgba8.width() * 4));
+    if (!ok) return {};
+    return out;
+}
+
+bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostics& diagnostics) {
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    // A unique name beside the target: rename() is atomic only within one filesystem.
+    std::random_device rd;
+    const fs::path temp = dir / fmt::format(".{}.{}-{:08x}.tmp", target.filename().string(), getpid(), rd());
+    FILE* f = std::fopen(temp.c_str(), "wb");
+    if (!f) {
+        diagnostics.error(fileLocation(path), fmt::format("cannot create file: {}", std::strerror(errno)));
+        return false;
+    }
+    const bool written = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
+    const int writeErrno = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (!written || !closed) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        diagnostics.error(fileLocation(path), fmt::format("cannot write file: {}", std::strerror(writeErrno)));
+        return false;
+    }
+    if (std::rename(temp.c_str(), target.c_str()) != 0) {
+        const int renameErrno = errno;
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        diagnostics.error(fileLocation(path), fmt::format("cannot replace file: {}", std::strerror(renameErrno)));
+        return false;
+    }
+    return true;
+}
+
+bool writePngFile(const Image& image, const std::string& path, Diagnostics& diagnostics) {
+    if (image.empty()) {
+        diagnostics.error(fileLocation(path), "refusing to write an empty (0x0) image");
+        return false;
+    }
+    const std::string png = encodePng(image);
+    if (png.empty()) {
+        diagnostics.error(fileLocation(path), "PNG encoding failed");
+        return false;
+    }
+    return writeFileAtomically(path, png, diagnostics);
+}
+
+}  // namespace fxrt
