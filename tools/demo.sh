@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# fxrt's main job in one command: installs what is missing (tools/deps.sh), configures and
+# builds build/, then runs the showcase headless and prints where the results are and
+# what was measured.
+#
+#   tools/demo.sh            the showcase, headless, results under out/demo/
+#   tools/demo.sh --browser  the interactive sample browser (GLFW window; needs a display)
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+mode=headless
+case "${1:-}" in
+  "") ;;
+  --browser) mode=browser ;;
+  -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  *) echo "tools/demo.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+esac
+
+"$root/tools/deps.sh"
+
+build_dir="$root/build"
+generator=()
+if [ ! -f "$build_dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+jobs="$(nproc 2>/dev/null || echo 2)"
+echo "== configure ($build_dir)"
+cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+echo "== build (-j$jobs)"
+cmake --build "$build_dir" -j"$jobs"
+
+fxrt="$build_dir/bin/fxrt"
+if [ ! -x "$fxrt" ]; then
+  echo "tools/demo.sh: the fxrt CLI was not built (this checkout lacks the parse/compile modules)" >&2
+  exit 1
+fi
+
+if [ "$mode" = browser ]; then
+  browser=""
+  for candidate in "$build_dir/bin/fxrt-browser" "$build_dir/samples/fxrt-browser" "$build_dir/bin/fxrt_browser"; do
+    [ -x "$candidate" ] && { browser="$candidate"; break; }
+  done
+  [ -n "$browser" ] || { echo "tools/demo.sh: the sample browser is not part of this build" >&2; exit 1; }
+  if [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+    echo "tools/demo.sh: no display; running the browser under xvfb-run (nothing visible)" >&2
+    exec xvfb-run -a "$browser"
+  fi
+  exec "$browser"
+fi
+
+out="$root/out/demo"
+mkdir -p "$out"
+
+# Compile and reflect every shipped effect: proves the front end and the cross-compiler
+# on the showcase's own files, and leaves the generated GLSL to look at.
+echo "== compile shipped effects"
+status=0
+for fx in "$root"/effects/*.fx "$root"/effects/*.json; do
+  [ -e "$fx" ] || continue
+  name="$(basename "$fx")"; name="${name%.*}"
+  start=$(date +%s%N)
+  if "$fxrt" compile "$fx" --out "$out/$name" >/dev/null && "$fxrt" reflect --json "$fx" >"$out/$name/reflection.json"; then
+    ms=$(( ($(date +%s%N) - start) / 1000000 ))
+    echo "  $fx -> $out/$name/ (check+compile+reflect: ${ms} ms wall, CLI process included)"
+  else
+    echo "  $fx: FAILED (diagnostics above)"; status=1
+  fi
+done
+exit "$status"

@@ -1,0 +1,9 @@
+# The `fxrt` command line tool. Target fxrt_cli, installed as `fxrt` (the name fxrt::fxrt
+# belongs to the library interface target).
+add_executable(fxrt_cli
+  main.cpp arguments.cpp commands.cpp diagnostics_output.cpp pipeline.cpp reflection_json.cpp
+  cmd_check.cpp cmd_reflect.cpp cmd_compile.cpp cmd_convert.cpp)
+set_target_properties(fxrt_cli PROPERTIES OUTPUT_NAME fxrt RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+target_compile_definitions(fxrt_cli PRIVATE FXRT_VERSION="${PROJECT_VERSION}")
+target_compile_options(fxrt_cli PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(fxrt_cli PRIVATE fxrt::parse fxrt::compile fxrt::image fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,0 +1,49 @@
+// `fxrt check`: does each effect load and compile? Diagnostics to stderr, one line per file to stdout.
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "commands.h"
+#include "pipeline.h"
+
+namespace fxrt::cli {
+
+int runCheck(const ParsedArgs& args) {
+    if (args.positionals.empty()) return usageError("check", "no effect file given");
+    DiagnosticsFormat format = DiagnosticsFormat::Gcc;
+    if (auto f = args.value("diagnostics-format")) {
+        if (*f == "gcc")
+            format = DiagnosticsFormat::Gcc;
+        else if (*f == "json")
+            format = DiagnosticsFormat::Json;
+        else
+            return usageError("check", fmt::format("--diagnostics-format must be gcc or json, not '{}'", *f));
+    }
+    const LoadOptions options = loadOptionsFrom(args);
+    const bool strict = args.has("strict");
+    DiagnosticReporter reporter(format);
+    size_t failed = 0;
+    for (const std::string& path : args.positionals) {
+        const size_t errorsBefore = reporter.errorCount();
+        const size_t warningsBefore = reporter.warningCount();
+        PipelineResult r = loadAndCompile(path, options, strict, reporter);
+        const size_t errors = reporter.errorCount() - errorsBefore;
+        const size_t warnings = reporter.warningCount() - warningsBefore;
+        if (r.hasErrors) {
+            ++failed;
+            std::printf("FAIL %s (%zu error%s, %zu warning%s)\n", path.c_str(), errors, errors == 1 ? "" : "s",
+                        warnings, warnings == 1 ? "" : "s");
+            continue;
+        }
+        size_t runnable = 0;
+        for (const auto& t : r.effect->techniques) runnable += t.runnable ? 1 : 0;
+        std::printf("OK   %s (%zu technique%s, %zu runnable, %zu warning%s)\n", path.c_str(),
+                    r.effect->techniques.size(), r.effect->techniques.size() == 1 ? "" : "s", runnable, warnings,
+                    warnings == 1 ? "" : "s");
+    }
+    std::fflush(stdout);
+    reporter.finish();
+    return failed == 0 ? kExitOk : kExitError;
+}
+
+}  // namespace fxrt::cli

@@ -1,0 +1,357 @@
+#include "reflection_json.h"
+
+#include <fmt/format.h>
+
+namespace fxrt::cli {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+std::string textureSuffix(TextureKind kind) {
+    switch (kind) {
+    case TextureKind::Unspecified: return "";
+    case TextureKind::Texture1D: return "1D";
+    case TextureKind::Texture2D: return "2D";
+    case TextureKind::Texture3D: return "3D";
+    case TextureKind::TextureCube: return "CUBE";
+    case TextureKind::Texture2DArray: return "2DArray";
+    }
+    return "";
+}
+
+Json locationToJson(const SourceLocation& l) {
+    return Json{{"file", l.file}, {"line", l.line}, {"column", l.column}};
+}
+
+Json annotationsToJson(const std::vector<Annotation>& annotations) {
+    Json out = Json::array();
+    for (const auto& a : annotations)
+        out.push_back(Json{{"name", a.name}, {"type", typeName(a.value.type)}, {"value", valueToJson(a.value)}});
+    return out;
+}
+
+template <class T> Json optionalToJson(const std::optional<T>& v) {
+    if (!v) return nullptr;
+    if constexpr (std::is_enum_v<T>)
+        return std::string(toString(*v));
+    else
+        return *v;
+}
+
+Json floats4(const std::optional<std::array<float, 4>>& v) {
+    if (!v) return nullptr;
+    return Json::array({(*v)[0], (*v)[1], (*v)[2], (*v)[3]});
+}
+
+// Only states the file set: the runtime resolves the rest to D3D9 defaults.
+Json renderStateToJson(const RenderState& s) {
+    Json j = Json::object();
+    auto put = [&](const char* name, Json value) {
+        if (!value.is_null()) j[name] = std::move(value);
+    };
+    put("cullMode", optionalToJson(s.cullMode));
+    put("fillMode", optionalToJson(s.fillMode));
+    put("zEnable", optionalToJson(s.zEnable));
+    put("zWriteEnable", optionalToJson(s.zWriteEnable));
+    put("zFunc", optionalToJson(s.zFunc));
+    put("depthBias", optionalToJson(s.depthBias));
+    put("slopeScaleDepthBias", optionalToJson(s.slopeScaleDepthBias));
+    put("depthClipEnable", optionalToJson(s.depthClipEnable));
+    put("scissorTestEnable", optionalToJson(s.scissorTestEnable));
+    put("alphaBlendEnable", optionalToJson(s.alphaBlendEnable));
+    put("separateAlphaBlendEnable", optionalToJson(s.separateAlphaBlendEnable));
+    put("srcBlend", optionalToJson(s.srcBlend));
+    put("destBlend", optionalToJson(s.destBlend));
+    put("srcBlendAlpha", optionalToJson(s.srcBlendAlpha));
+    put("destBlendAlpha", optionalToJson(s.destBlendAlpha));
+    put("blendOp", optionalToJson(s.blendOp));
+    put("blendOpAlpha", optionalToJson(s.blendOpAlpha));
+    put("blendFactor", floats4(s.blendFactor));
+    if (s.colorWriteMask) j["colorWriteMask"] = unsigned(*s.colorWriteMask);
+    put("alphaToCoverageEnable", optionalToJson(s.alphaToCoverageEnable));
+    put("alphaTestEnable", optionalToJson(s.alphaTestEnable));
+    put("alphaFunc", optionalToJson(s.alphaFunc));
+    put("alphaRef", optionalToJson(s.alphaRef));
+    put("stencilEnable", optionalToJson(s.stencilEnable));
+    put("twoSidedStencilMode", optionalToJson(s.twoSidedStencilMode));
+    put("stencilRef", optionalToJson(s.stencilRef));
+    put("stencilMask", optionalToJson(s.stencilMask));
+    put("stencilWriteMask", optionalToJson(s.stencilWriteMask));
+    auto face = [&](const char* name, const StencilFace& f) {
+        Json fj = Json::object();
+        if (f.func) fj["func"] = std::string(toString(*f.func));
+        if (f.fail) fj["fail"] = std::string(toString(*f.fail));
+        if (f.depthFail) fj["depthFail"] = std::string(toString(*f.depthFail));
+        if (f.pass) fj["pass"] = std::string(toString(*f.pass));
+        if (!fj.empty()) j[name] = fj;
+    };
+    face("stencilFront", s.stencilFront);
+    face("stencilBack", s.stencilBack);
+    put("srgbWriteEnable", optionalToJson(s.srgbWriteEnable));
+    return j;
+}
+
+Json indexName(const EffectDesc& desc, uint32_t texture) {
+    if (texture == kNoIndex || texture >= desc.textures.size()) return nullptr;
+    return desc.textures[texture].name;
+}
+
+Json targetToJson(const EffectDesc& desc, const TargetBinding& t) {
+    Json j{{"texture", indexName(desc, t.texture)}};
+    j["layer"] = t.layer < 0 ? Json(nullptr) : Json(t.layer);
+    return j;
+}
+
+Json reasonsToJson(const std::vector<Unsupported>& reasons) {
+    Json out = Json::array();
+    for (const auto& r : reasons) {
+        Json j = locationToJson(r.location);
+        j["reason"] = r.reason;
+        out.push_back(std::move(j));
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string typeName(const ValueType& type) {
+    std::string name;
+    switch (type.base) {
+    case BaseType::Texture: name = "texture" + textureSuffix(type.textureKind); break;
+    case BaseType::Sampler: name = "sampler" + textureSuffix(type.textureKind); break;
+    case BaseType::Struct: name = "struct"; break;
+    case BaseType::String: name = "string"; break;
+    default: {
+        std::string_view base = toString(type.base);
+        name.assign(base.begin(), base.end());
+        for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (type.rows > 1)
+            name += fmt::format("{}x{}", type.rows, type.columns);
+        else if (type.columns > 1)
+            name += std::to_string(type.columns);
+    }
+    }
+    if (type.arraySize > 0) name += fmt::format("[{}]", type.arraySize);
+    return name;
+}
+
+Json valueToJson(const Value& value) {
+    if (value.type.base == BaseType::String) return value.text;
+    auto number = [&](double d) -> Json {
+        if (value.type.base == BaseType::Bool) return d != 0.0;
+        if (value.type.base == BaseType::Int) return int64_t(d);
+        if (value.type.base == BaseType::UInt) return uint64_t(d);
+        return d;
+    };
+    const bool scalar = value.type.rows <= 1 && value.type.columns <= 1 && value.type.arraySize == 0;
+    if (scalar && value.numbers.size() == 1) return number(value.numbers[0]);
+    Json out = Json::array();
+    for (double d : value.numbers) out.push_back(number(d));
+    return out;
+}
+
+Json reflectionToJson(const CompiledEffect& effect) {
+    const EffectDesc& desc = effect.desc;
+    Json root;
+    root["file"] = desc.path;
+    root["annotations"] = annotationsToJson(desc.annotations);
+
+    // Which passes use each parameter, computed once for both views.
+    std::vector<std::vector<std::string>> usedBy(desc.parameters.size());
+    for (const auto& t : effect.techniques)
+        for (const auto& p : t.passes)
+            for (size_t i = 0; i < p.parameterUsed.size() && i < usedBy.size(); ++i)
+                if (p.parameterUsed[i]) usedBy[i].push_back(t.name + "/" + p.name);
+
+    Json parameters = Json::array();
+    for (size_t i = 0; i < desc.parameters.size(); ++i) {
+        const ParameterDesc& p = desc.parameters[i];
+        Json j;
+        j["name"] = p.name;
+        j["type"] = typeName(p.type);
+        j["semantic"] = p.semantic;
+        j["annotations"] = annotationsToJson(p.annotations);
+        j["default"] = p.defaultValue ? valueToJson(*p.defaultValue) : Json(nullptr);
+        j["constantBuffer"] = p.constantBuffer;
+        j["shared"] = p.shared;
+        j["usedBy"] = usedBy[i];
+        j["location"] = locationToJson(p.location);
+        parameters.push_back(std::move(j));
+    }
+    root["parameters"] = std::move(parameters);
+
+    Json textures = Json::array();
+    for (const auto& t : desc.textures) {
+        Json j;
+        j["name"] = t.name;
+        j["kind"] = std::string(toString(t.kind));
+        j["semantic"] = t.semantic;
+        j["file"] = t.resourceFile;
+        if (t.renderTarget) {
+            const RenderTargetDesc& rt = *t.renderTarget;
+            Json r;
+            r["kind"] = std::string(toString(rt.kind));
+            r["format"] = std::string(toString(rt.format));
+            if (rt.sizeFromViewport)
+                r["viewportRatio"] = Json::array({rt.viewportRatio[0], rt.viewportRatio[1]});
+            else
+                r["size"] = Json::array({rt.width, rt.height});
+            r["layers"] = rt.layers;
+            r["mipLevels"] = rt.mipLevels;
+            j["renderTarget"] = std::move(r);
+        } else {
+            j["renderTarget"] = nullptr;
+        }
+        j["annotations"] = annotationsToJson(t.annotations);
+        j["location"] = locationToJson(t.location);
+        textures.push_back(std::move(j));
+    }
+    root["textures"] = std::move(textures);
+
+    Json samplers = Json::array();
+    for (const auto& s : desc.samplers) {
+        Json j;
+        j["name"] = s.name;
+        j["kind"] = std::string(toString(s.kind));
+        j["d3d10SamplerState"] = s.d3d10SamplerState;
+        j["texture"] = indexName(desc, s.texture);
+        j["minFilter"] = optionalToJson(s.minFilter);
+        j["magFilter"] = optionalToJson(s.magFilter);
+        j["mipFilter"] = optionalToJson(s.mipFilter);
+        j["addressU"] = optionalToJson(s.addressU);
+        j["addressV"] = optionalToJson(s.addressV);
+        j["addressW"] = optionalToJson(s.addressW);
+        j["borderColor"] = floats4(s.borderColor);
+        j["maxAnisotropy"] = optionalToJson(s.maxAnisotropy);
+        j["mipLodBias"] = optionalToJson(s.mipLodBias);
+        j["maxMipLevel"] = optionalToJson(s.maxMipLevel);
+        j["comparisonFunc"] = optionalToJson(s.comparisonFunc);
+        j["annotations"] = annotationsToJson(s.annotations);
+        j["location"] = locationToJson(s.location);
+        samplers.push_back(std::move(j));
+    }
+    root["samplers"] = std::move(samplers);
+
+    Json techniques = Json::array();
+    for (size_t ti = 0; ti < desc.techniques.size(); ++ti) {
+        const TechniqueDesc& t = desc.techniques[ti];
+        const CompiledTechnique* ct = ti < effect.techniques.size() ? &effect.techniques[ti] : nullptr;
+        Json tj;
+        tj["name"] = t.name;
+        tj["syntax"] = std::string(toString(t.syntax));
+        tj["runnable"] = ct ? ct->runnable : false;
+        tj["annotations"] = annotationsToJson(t.annotations);
+        Json passes = Json::array();
+        for (size_t pi = 0; pi < t.passes.size(); ++pi) {
+            const PassDesc& p = t.passes[pi];
+            const CompiledPass* cp = ct && pi < ct->passes.size() ? &ct->passes[pi] : nullptr;
+            Json pj;
+            pj["name"] = p.name;
+            pj["runnable"] = cp ? cp->runnable : false;
+            std::vector<Unsupported> reasons = p.unsupported;
+            if (cp)
+                for (const auto& r : cp->notRunnable) reasons.push_back(r);
+            pj["reasons"] = reasonsToJson(reasons);
+            pj["annotations"] = annotationsToJson(p.annotations);
+
+            Json shaders = Json::array();
+            for (const auto& s : p.shaders) {
+                Json sj;
+                sj["stage"] = std::string(toString(s.stage));
+                sj["kind"] = std::string(toString(s.kind));
+                sj["entry"] = s.entryPoint;
+                sj["profile"] = s.profile;
+                sj["uniformArguments"] = s.uniformArguments;
+                sj["location"] = locationToJson(s.location);
+                shaders.push_back(std::move(sj));
+            }
+            pj["shaders"] = std::move(shaders);
+            pj["renderState"] = renderStateToJson(p.renderState);
+            if (p.targets) {
+                const PassTargets& tg = *p.targets;
+                Json targets;
+                Json colors = Json::array();
+                for (const auto& c : tg.colorTargets) colors.push_back(targetToJson(desc, c));
+                targets["colorTargets"] = std::move(colors);
+                targets["depthTarget"] = tg.depthTarget ? targetToJson(desc, *tg.depthTarget) : Json(nullptr);
+                targets["clearColor"] = floats4(tg.clearColor);
+                targets["clearDepth"] = optionalToJson(tg.clearDepth);
+                targets["clearStencil"] = optionalToJson(tg.clearStencil);
+                pj["targets"] = std::move(targets);
+            } else {
+                pj["targets"] = nullptr;  // the host's framebuffer
+            }
+
+            Json inputs = Json::array();
+            Json passSamplers = Json::array();
+            Json used = Json::object();
+            if (cp) {
+                for (const auto& v : cp->vertexInputs)
+                    inputs.push_back(Json{{"semantic", v.semantic},
+                                          {"name", v.name},
+                                          {"type", typeName(v.type)},
+                                          {"location", v.location}});
+                for (const auto& b : cp->samplers) {
+                    Json bj;
+                    bj["sampler"] = b.sampler < desc.samplers.size() ? Json(desc.samplers[b.sampler].name) : Json(nullptr);
+                    bj["texture"] = indexName(desc, b.texture);
+                    bj["textureUnit"] = b.textureUnit;
+                    bj["kind"] = std::string(toString(b.kind));
+                    bj["glslName"] = b.glslName;
+                    passSamplers.push_back(std::move(bj));
+                }
+                for (size_t i = 0; i < desc.parameters.size(); ++i)
+                    used[desc.parameters[i].name] = i < cp->parameterUsed.size() && cp->parameterUsed[i];
+                Json stages = Json::array();
+                for (uint32_t index : cp->shaders) {
+                    if (index >= effect.shaders.size()) continue;
+                    const CompiledShader& cs = effect.shaders[index];
+                    stages.push_back(Json{{"shader", index},
+                                          {"stage", std::string(toString(cs.stage))},
+                                          {"entry", cs.entryPoint},
+                                          {"profile", cs.profile},
+                                          {"spirvWords", cs.spirv.size()},
+                                          {"glslBytes", cs.glsl.size()}});
+                }
+                pj["compiledShaders"] = std::move(stages);
+            }
+            pj["vertexInputs"] = std::move(inputs);
+            pj["samplers"] = std::move(passSamplers);
+            pj["parameterUsed"] = std::move(used);
+            pj["location"] = locationToJson(p.location);
+            passes.push_back(std::move(pj));
+        }
+        tj["passes"] = std::move(passes);
+        techniques.push_back(std::move(tj));
+    }
+    root["techniques"] = std::move(techniques);
+
+    Json blocks = Json::array();
+    for (const auto& b : effect.blocks) {
+        Json bj;
+        bj["name"] = b.name;
+        bj["glslName"] = b.glslName;
+        bj["binding"] = b.binding;
+        bj["size"] = b.size;
+        Json members = Json::array();
+        for (const auto& m : b.members) {
+            Json mj;
+            mj["name"] = m.name;
+            mj["parameter"] = m.parameter < desc.parameters.size() ? Json(desc.parameters[m.parameter].name) : Json(nullptr);
+            mj["type"] = typeName(m.type);
+            mj["offset"] = m.offset;
+            mj["size"] = m.size;
+            mj["arrayStride"] = m.arrayStride;
+            mj["matrixStride"] = m.matrixStride;
+            mj["rowMajor"] = m.rowMajor;
+            members.push_back(std::move(mj));
+        }
+        bj["members"] = std::move(members);
+        blocks.push_back(std::move(bj));
+    }
+    root["blocks"] = std::move(blocks);
+    return root;
+}
+
+}  // namespace fxrt::cli
