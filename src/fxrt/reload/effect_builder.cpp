@@ -1,0 +1,57 @@
+#include "fxrt/reload/effect_builder.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "fxrt/parse/load_effect.h"
+
+namespace fxrt {
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions& options) {
+    BuildOutput out;
+    DiskFileSystem disk;
+    RecordingFileSystem recorder(options.load.fileSystem ? *options.load.fileSystem : disk);
+    LoadOptions load = options.load;
+    load.fileSystem = &recorder;
+
+    auto start = std::chrono::steady_clock::now();
+    LoadResult loaded = loadEffectFile(effectPath, load);
+    out.loadMilliseconds = millisecondsSince(start);
+    out.diagnostics.append(loaded.diagnostics);
+    out.dependencies = recorder.dependencies();
+
+    if (loaded.effect) {
+        // Textures are read by the GL runtime, not the loader; watch them too.
+        std::filesystem::path base = std::filesystem::path(effectPath).parent_path();
+        for (const TextureDesc& texture : loaded.effect->textures) {
+            if (texture.resourceFile.empty()) continue;
+            std::filesystem::path file = texture.resourceFile;
+            if (file.is_relative()) file = base / file;
+            std::error_code ec;
+            out.dependencies.push_back({file.string(), std::nullopt, std::filesystem::exists(file, ec)});
+        }
+    }
+    if (!loaded.effect || loaded.diagnostics.hasErrors()) return out;
+
+    start = std::chrono::steady_clock::now();
+    CompileResult compiled = compileEffect(*loaded.effect, options.compile);
+    out.compileMilliseconds = millisecondsSince(start);
+    out.diagnostics.append(compiled.diagnostics);
+    if (compiled.effect && !compiled.diagnostics.hasErrors())
+        out.effect = std::make_shared<const CompiledEffect>(std::move(*compiled.effect));
+    return out;
+}
+
+BuildFunction makeEffectBuilder(EffectBuildOptions options) {
+    return [options = std::move(options)](const std::string& path) { return buildEffect(path, options); };
+}
+
+}  // namespace fxrt
