@@ -1,0 +1,43 @@
+// `fxrt check` over every .fx of the shared corpus of real-world effect files: it must never
+// crash, must explain every failure with a positioned diagnostic, and must pass >= 80%.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include "run_process.h"
+
+namespace fs = std::filesystem;
+
+TEST(CliCorpus, CheckPassesMostRealEffectsAndExplainsTheRest) {
+    const fs::path corpus = fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
+    if (!fs::is_directory(corpus)) GTEST_SKIP() << "corpus not present at " << corpus;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::recursive_directory_iterator(corpus))
+        if (e.is_regular_file() && e.path().extension() == ".fx") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    ASSERT_FALSE(files.empty());
+
+    const std::regex positioned(R"((^|\n)[^\n:]+:[0-9]+:[0-9]+: error: )");
+    size_t passed = 0;
+    for (const auto& f : files) {
+        ProcessResult r = runFxrt({"check", f.string()});
+        const std::string name = fs::relative(f, corpus).string();
+        ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1)
+            << name << ": exit " << r.exitCode << " signal " << r.signal << " (a crash)\n" << r.err;
+        if (r.exitCode == 0) {
+            ++passed;
+            std::printf("  pass %s\n", name.c_str());
+        } else {
+            EXPECT_TRUE(std::regex_search(r.err, positioned)) << name << ": failed without a positioned error\n" << r.err;
+            const std::string first = r.err.substr(0, r.err.find('\n'));
+            std::printf("  FAIL %s: %s\n", name.c_str(), first.c_str());
+        }
+    }
+    const double rate = 100.0 * double(passed) / double(files.size());
+    std::printf("corpus: %zu of %zu effects pass fxrt check (%.1f%%)\n", passed, files.size(), rate);
+    RecordProperty("passRate", std::to_string(rate));
+    EXPECT_GE(rate, 80.0) << passed << " of " << files.size() << " corpus effects pass";
+}
