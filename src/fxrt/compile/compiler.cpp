@@ -1,0 +1,509 @@
+// compileEffect: plan (bindings, wrappers) -> per pass, stage by stage: cache or glslang +
+// SPIRV-Cross -> assemble passes and effect-wide blocks.
+#include "fxrt/compile/compiler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "fxrt/compile/hlsl_frontend.h"
+#include "fxrt/compile/hlsl_scan.h"
+#include "fxrt/compile/shader_cache.h"
+#include "fxrt/compile/source_lines.h"
+#include "fxrt/compile/spirv_backend.h"
+#include "fxrt/core/file_system.h"
+
+#ifndef FXRT_VERSION
+#define FXRT_VERSION "0"
+#endif
+
+namespace fxrt {
+namespace {
+
+using detail::InterfaceVariable;
+using detail::ShaderArtifact;
+
+struct Profile {
+    ShaderStage stage = ShaderStage::Vertex;
+    int major = 0;
+    bool dx9 = false;
+};
+
+const std::vector<std::string_view>& knownProfiles() {
+    static const std::vector<std::string_view> names = {
+        "vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_4_0", "vs_4_1", "vs_5_0",
+        "ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0",
+        "ps_4_0", "ps_4_1", "ps_5_0", "gs_4_0", "gs_4_1", "gs_5_0", "hs_5_0", "ds_5_0",
+        "cs_4_0", "cs_4_1", "cs_5_0", "vs_4_0_level_9_1", "vs_4_0_level_9_3", "ps_4_0_level_9_1",
+        "ps_4_0_level_9_3"};
+    return names;
+}
+
+std::optional<Profile> parseProfile(std::string_view name) {
+    std::string lower(name);
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::find(knownProfiles().begin(), knownProfiles().end(), lower) == knownProfiles().end()) return std::nullopt;
+    Profile p;
+    std::string_view prefix = std::string_view(lower).substr(0, 2);
+    if (prefix == "vs") p.stage = ShaderStage::Vertex;
+    else if (prefix == "ps") p.stage = ShaderStage::Pixel;
+    else if (prefix == "gs") p.stage = ShaderStage::Geometry;
+    else if (prefix == "hs") p.stage = ShaderStage::Hull;
+    else if (prefix == "ds") p.stage = ShaderStage::Domain;
+    else p.stage = ShaderStage::Compute;
+    p.major = lower[3] - '0';
+    p.dx9 = p.major <= 3;
+    return p;
+}
+
+std::string_view stageNoun(ShaderStage s) {
+    switch (s) {
+        case ShaderStage::Vertex: return "vertex";
+        case ShaderStage::Pixel: return "pixel";
+        case ShaderStage::Geometry: return "geometry";
+        case ShaderStage::Hull: return "hull";
+        case ShaderStage::Domain: return "domain";
+        case ShaderStage::Compute: return "compute";
+    }
+    return "?";
+}
+
+std::string_view declaration(TextureKind kind) {
+    switch (kind) {
+        case TextureKind::Texture1D: return "sampler1D";
+        case TextureKind::Texture3D: return "sampler3D";
+        case TextureKind::TextureCube: return "samplerCUBE";
+        default: return "sampler2D";
+    }
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += x + ",";
+    return s;
+}
+
+// A shader of a pass after validation: what glslang compiles.
+struct StageJob {
+    const ShaderDesc* desc = nullptr;
+    Profile profile;
+    std::string glslangEntry;  // the function itself or its generated wrapper
+};
+
+struct PassPlan {
+    bool runnable = true;
+    std::vector<Unsupported> notRunnable;
+    std::vector<StageJob> stages;  // pipeline order
+};
+
+constexpr ShaderStage kPipelineOrder[] = {ShaderStage::Vertex, ShaderStage::Hull, ShaderStage::Domain,
+                                          ShaderStage::Geometry, ShaderStage::Pixel};
+
+class EffectCompiler {
+public:
+    EffectCompiler(const EffectDesc& desc, const CompileOptions& options, CompileResult& result)
+        : m_desc(desc), m_options(options), m_result(result), m_cache(options.cacheDir) {}
+
+    void run();
+
+private:
+    void planBindings();
+    void planPasses();
+    std::string buildUnit();
+    std::string wrapperFor(const ShaderDesc& shader, const detail::HlslFunction& fn);
+    void notRunnable(PassPlan& plan, const TechniqueDesc& t, SourceLocation where, std::string reason);
+    std::optional<uint32_t> compileStage(const PassDesc& pass, const PassPlan& plan, size_t stageIndex,
+                                         std::string& identity, const ShaderArtifact*& artifact);
+    void assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& artifacts);
+    const detail::FrontendResult& frontend(const StageJob& job);
+
+    const EffectDesc& m_desc;
+    const CompileOptions& m_options;
+    CompileResult& m_result;
+    detail::ShaderCache m_cache;
+    Diagnostics& diags() { return m_result.diagnostics; }
+
+    detail::HlslScan m_scan;
+    detail::BindingPlan m_plan;
+    std::string m_mainFile;
+    std::string m_wrappers;
+    std::map<std::string, std::string> m_wrapperNames;  // entry + args -> wrapper function
+    std::vector<std::vector<PassPlan>> m_passPlans;     // [technique][pass]
+    std::string m_unit;
+    std::unique_ptr<detail::SourceLines> m_lines;
+    std::string m_effectKey;
+
+    std::map<std::string, std::unique_ptr<detail::FrontendResult>> m_front;  // glslang once per entry
+    std::map<std::string, uint32_t> m_shaderByIdentity;                       // final shader dedupe
+    std::deque<ShaderArtifact> m_artifacts;  // parallel to effect.shaders; deque: producers are referenced while growing
+    std::set<std::string> m_failedIdentities;
+};
+
+void EffectCompiler::planBindings() {
+    m_plan.blockBindings["$Global"] = 0;
+    uint32_t binding = 1;
+    auto addBlock = [&](const std::string& name) {
+        if (!name.empty() && m_plan.blockBindings.emplace(name, binding).second) ++binding;
+    };
+    for (const auto& cb : m_scan.cbuffers) addBlock(cb);
+    for (const auto& p : m_desc.parameters) addBlock(p.constantBuffer);
+    m_plan.nextFreeBinding = binding;
+
+    uint32_t unit = 0;
+    for (const auto& s : m_desc.samplers)
+        if (!s.d3d10SamplerState) m_plan.samplerUnits.emplace(s.name, unit++);
+    for (const auto& pair : m_scan.samplePairs)
+        if (!m_plan.samplerUnits.count(pair.first) && m_plan.pairUnits.emplace(pair, unit).second) ++unit;
+    m_plan.nextFreeUnit = unit;
+}
+
+std::string EffectCompiler::wrapperFor(const ShaderDesc& shader, const detail::HlslFunction& fn) {
+    std::string key = fn.name + "(" + joined(shader.uniformArguments) + ")";
+    if (auto it = m_wrapperNames.find(key); it != m_wrapperNames.end()) return it->second;
+    std::string name = "fxrtEntry_" + fn.name + "_" + std::to_string(m_wrapperNames.size());
+    std::string params, args;
+    size_t uniformIndex = 0;
+    for (const auto& p : fn.parameters) {
+        if (!args.empty()) args += ", ";
+        if (p.isUniform) {
+            if (uniformIndex < shader.uniformArguments.size()) args += shader.uniformArguments[uniformIndex];
+            else args += p.defaultValue;
+            ++uniformIndex;
+        } else {
+            if (!params.empty()) params += ", ";
+            params += p.text;
+            args += p.name;
+        }
+    }
+    // The wrapper's own lines map to the pass that asked for it.
+    m_wrappers += "#line " + std::to_string(shader.location.line ? shader.location.line : 1) + " \"" +
+                  (shader.location.file.empty() ? m_mainFile : shader.location.file) + "\"\n";
+    m_wrappers += fn.attributes + (fn.attributes.empty() ? "" : " ") + fn.returnType + " " + name + "(" + params + ")" +
+                  (fn.semantic.empty() ? "" : " : " + fn.semantic) + " { " +
+                  (fn.returnType == "void" ? "" : "return ") + fn.name + "(" + args + "); }\n";
+    m_wrapperNames.emplace(key, name);
+    return name;
+}
+
+void EffectCompiler::notRunnable(PassPlan& plan, const TechniqueDesc& t, SourceLocation where, std::string reason) {
+    std::string message = "technique '" + t.name + "' cannot run on OpenGL: " + reason;
+    if (m_options.strict) diags().error(where, message);
+    else diags().warning(where, message);
+    plan.runnable = false;
+    plan.notRunnable.push_back({std::move(where), std::move(reason)});
+}
+
+void EffectCompiler::planPasses() {
+    std::vector<std::string> functionNames;
+    for (const auto& f : m_scan.functions) functionNames.push_back(f.name);
+    std::vector<std::string_view> functionViews(functionNames.begin(), functionNames.end());
+
+    for (const auto& t : m_desc.techniques) {
+        auto& plans = m_passPlans.emplace_back();
+        for (const auto& pass : t.passes) {
+            PassPlan& plan = plans.emplace_back();
+            for (const auto& u : pass.unsupported) notRunnable(plan, t, u.location, u.reason);
+            bool shaderError = false;
+            for (ShaderStage stage : kPipelineOrder) {
+                const ShaderDesc* s = pass.shader(stage);
+                if (!s || s->kind == ShaderSourceKind::Null) continue;
+                if (s->kind == ShaderSourceKind::Asm) {
+                    notRunnable(plan, t, s->location, std::string("pass '") + pass.name + "' uses an assembly " +
+                                                          std::string(stageNoun(stage)) + " shader");
+                    continue;
+                }
+                std::optional<Profile> profile = parseProfile(s->profile);
+                if (!profile) {
+                    std::string hint = closestMatch(s->profile, knownProfiles());
+                    diags().error(s->location, "unknown shader profile '" + s->profile + "'" +
+                                                   (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+                    shaderError = true;
+                    continue;
+                }
+                if (profile->stage != stage) {
+                    diags().error(s->location, "profile '" + s->profile + "' is not a " + std::string(stageNoun(stage)) +
+                                                   " shader profile");
+                    shaderError = true;
+                    continue;
+                }
+                const detail::HlslFunction* fn = m_scan.findFunction(s->entryPoint);
+                if (!fn) {
+                    std::string hint = closestMatch(s->entryPoint, functionViews);
+                    diags().error(s->location, "entry point '" + s->entryPoint + "' is not a function of the effect" +
+                                                   (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+                    shaderError = true;
+                    continue;
+                }
+                size_t uniforms = std::count_if(fn->parameters.begin(), fn->parameters.end(), [](const auto& p) { return p.isUniform; });
+                size_t withoutDefault = std::count_if(fn->parameters.begin(), fn->parameters.end(),
+                                                      [](const auto& p) { return p.isUniform && p.defaultValue.empty(); });
+                if (s->uniformArguments.size() > uniforms || s->uniformArguments.size() < withoutDefault) {
+                    diags().error(s->location, "'" + s->entryPoint + "' has " + std::to_string(uniforms) +
+                                                   " uniform parameter(s) but the pass passes " +
+                                                   std::to_string(s->uniformArguments.size()));
+                    shaderError = true;
+                    continue;
+                }
+                StageJob job;
+                job.desc = s;
+                job.profile = *profile;
+                job.glslangEntry = uniforms > 0 ? wrapperFor(*s, *fn) : fn->name;
+                plan.stages.push_back(job);
+            }
+            if (shaderError) {
+                plan.runnable = false;
+                plan.notRunnable.push_back({pass.location, "a shader of pass '" + pass.name + "' is invalid"});
+                continue;
+            }
+            if (const ShaderDesc* cs = pass.shader(ShaderStage::Compute); cs && cs->kind != ShaderSourceKind::Null)
+                notRunnable(plan, t, cs->location, "pass '" + pass.name + "' sets a compute shader");
+            auto has = [&](ShaderStage st) {
+                const ShaderDesc* s = pass.shader(st);
+                return s && s->kind == ShaderSourceKind::Hlsl;
+            };
+            if (!pass.shader(ShaderStage::Vertex) || pass.shader(ShaderStage::Vertex)->kind == ShaderSourceKind::Null)
+                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex shader (fixed-function)");
+            if (!pass.shader(ShaderStage::Pixel) || pass.shader(ShaderStage::Pixel)->kind == ShaderSourceKind::Null)
+                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no pixel shader (fixed-function)");
+            if (has(ShaderStage::Hull) != has(ShaderStage::Domain))
+                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' needs both a hull and a domain shader");
+        }
+    }
+}
+
+std::string EffectCompiler::buildUnit() {
+    std::string unit = "// fxrt: D3D9 sampler declarations (the effect declares them with sampler_state)\n";
+    for (const auto& s : m_desc.samplers) {
+        if (s.d3d10SamplerState) continue;
+        TextureKind kind = s.kind;
+        if (kind == TextureKind::Unspecified && s.texture < m_desc.textures.size()) kind = m_desc.textures[s.texture].kind;
+        if (kind == TextureKind::Unspecified) kind = m_scan.usedKind(s.name);
+        unit += std::string(declaration(kind)) + " " + s.name + ";\n";
+    }
+    unit += "#line 1 \"" + m_mainFile + "\"\n";
+    unit += m_desc.hlsl.text;
+    unit += "\n";
+    unit += m_wrappers;
+    return unit;
+}
+
+const detail::FrontendResult& EffectCompiler::frontend(const StageJob& job) {
+    std::string key = std::string(toString(job.desc->stage)) + "|" + job.glslangEntry + "|" + (job.profile.dx9 ? "dx9" : "d3d10");
+    auto& slot = m_front[key];
+    if (!slot) {
+        detail::FrontendRequest request;
+        request.source = m_unit;
+        request.stage = job.desc->stage;
+        request.entryPoint = job.glslangEntry;
+        request.dx9Compatible = job.profile.dx9;
+        slot = std::make_unique<detail::FrontendResult>(detail::glslangFrontend().compile(request, *m_lines, job.desc->location));
+    }
+    return *slot;
+}
+
+std::optional<uint32_t> EffectCompiler::compileStage(const PassDesc& pass, const PassPlan& plan, size_t index,
+                                                     std::string& identity, const ShaderArtifact*& producer) {
+    const StageJob& job = plan.stages[index];
+    const ShaderDesc& s = *job.desc;
+    ShaderStage stage = s.stage;
+    bool feedsRasterizer = true;
+    for (size_t k = index + 1; k < plan.stages.size(); ++k)
+        if (plan.stages[k].desc->stage != ShaderStage::Pixel) feedsRasterizer = false;
+    if (stage == ShaderStage::Pixel || stage == ShaderStage::Hull) feedsRasterizer = false;
+
+    std::optional<detail::AlphaTest> alpha;
+    if (stage == ShaderStage::Pixel && pass.renderState.alphaTestEnable.value_or(false)) {
+        alpha = detail::AlphaTest{pass.renderState.alphaFunc.value_or(CompareFunc::Always), pass.renderState.alphaRef.value_or(0.0f)};
+        if (alpha->func == CompareFunc::Always) alpha.reset();
+    }
+    // Identity: what makes this shader's output differ. A consumer's locations come from its
+    // producer, so the producer's identity is part of it; the alpha test is baked into GLSL.
+    std::string id = std::string(toString(stage)) + "|" + s.entryPoint + "|" + s.profile + "|" + joined(s.uniformArguments) +
+                     "|raster=" + (feedsRasterizer ? "1" : "0");
+    if (stage != ShaderStage::Vertex) id += "|from{" + identity + "}";
+    if (alpha) id += "|alpha=" + std::string(toString(alpha->func)) + ":" + std::to_string(alpha->ref);
+    identity = id;
+
+    if (auto it = m_shaderByIdentity.find(id); it != m_shaderByIdentity.end()) {
+        producer = &m_artifacts[it->second];
+        return it->second;
+    }
+    if (m_failedIdentities.count(id)) return std::nullopt;
+
+    std::string cacheKey;
+    std::optional<ShaderArtifact> artifact;
+    if (m_cache.enabled()) {
+        cacheKey = detail::ContentHash().add(m_effectKey).add(id).hex();
+        artifact = m_cache.load(cacheKey);
+        // The cached entry must describe this very shader; anything else is a collision or corruption.
+        if (artifact && (artifact->shader.stage != stage || artifact->shader.entryPoint != s.entryPoint)) artifact.reset();
+        if (artifact) ++m_result.stats.shadersFromCache;
+    }
+    if (!artifact) {
+        const detail::FrontendResult& front = frontend(job);
+        if (!front.ok) {
+            diags().append(front.diagnostics);
+            m_failedIdentities.insert(id);
+            return std::nullopt;
+        }
+        ShaderArtifact a;
+        for (const auto& d : front.diagnostics.items()) a.diagnostics.push_back(d);
+        detail::BackendRequest request;
+        request.stage = stage;
+        request.spirv = &front.spirv;
+        request.feedsRasterizer = feedsRasterizer;
+        request.producerOutputs = producer ? &producer->outputs : nullptr;
+        request.plan = &m_plan;
+        request.alphaTest = alpha;
+        Diagnostics backendDiags;
+        bool ok = detail::runSpirvBackend(request, a, backendDiags, s.location);
+        for (const auto& d : backendDiags.items()) a.diagnostics.push_back(d);
+        if (!ok) {
+            diags().append(backendDiags);
+            m_failedIdentities.insert(id);
+            return std::nullopt;
+        }
+        a.shader.entryPoint = s.entryPoint;
+        a.shader.profile = s.profile;
+        ++m_result.stats.shadersCompiled;
+        if (m_cache.enabled()) m_cache.store(cacheKey, a);
+        artifact = std::move(a);
+    }
+    for (const auto& d : artifact->diagnostics) diags().add(d);
+    if (!artifact->missingInputs.empty()) {
+        const ShaderDesc* from = index > 0 ? plan.stages[index - 1].desc : nullptr;
+        for (const auto& sem : artifact->missingInputs)
+            diags().error(pass.location, std::string(stageNoun(stage)) + " shader input '" + sem + "' of '" + s.entryPoint +
+                                             "' is not written by the " +
+                                             (from ? std::string(stageNoun(from->stage)) + " shader '" + from->entryPoint + "'"
+                                                   : std::string("previous stage")));
+        m_failedIdentities.insert(id);
+        return std::nullopt;
+    }
+    uint32_t shaderIndex = static_cast<uint32_t>(m_artifacts.size());
+    m_artifacts.push_back(std::move(*artifact));
+    m_shaderByIdentity.emplace(id, shaderIndex);
+    producer = &m_artifacts.back();
+    return shaderIndex;
+}
+
+void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& shaders) {
+    out.shaders = shaders;
+    out.parameterUsed.assign(m_desc.parameters.size(), false);
+    std::set<uint32_t> units;
+    for (uint32_t index : shaders) {
+        const ShaderArtifact& a = m_artifacts[index];
+        if (a.shader.stage == ShaderStage::Vertex) {
+            for (const auto& in : a.inputs) out.vertexInputs.push_back({in.semantic, in.name, in.type, in.location});
+        }
+        for (const auto& member : a.usedMembers) {
+            uint32_t p = m_desc.findParameter(member);
+            if (p != kNoIndex) out.parameterUsed[p] = true;
+        }
+        for (size_t k = 0; k < a.samplers.size(); ++k) {
+            SamplerBinding b = a.samplers[k];
+            if (!units.insert(b.textureUnit).second) continue;
+            b.sampler = m_desc.findSampler(a.samplerNames[k]);
+            if (!a.textureNames[k].empty()) b.texture = m_desc.findTexture(a.textureNames[k]);
+            else if (b.sampler != kNoIndex) b.texture = m_desc.samplers[b.sampler].texture;
+            out.samplers.push_back(b);
+        }
+    }
+    std::sort(out.samplers.begin(), out.samplers.end(), [](const auto& a, const auto& b) { return a.textureUnit < b.textureUnit; });
+}
+
+void EffectCompiler::run() {
+    m_mainFile = !m_desc.hlsl.files.empty() ? m_desc.hlsl.files.front() : (!m_desc.path.empty() ? m_desc.path : "<effect>");
+    m_scan = detail::scanHlsl(m_desc.hlsl.text);
+    planBindings();
+    planPasses();
+    m_unit = buildUnit();
+    m_lines = std::make_unique<detail::SourceLines>(m_unit);
+
+    if (m_cache.enabled()) {
+        // Everything the output depends on besides the shader identity.
+        detail::ContentHash key;
+        key.add(compilerVersionString()).add("\n").add(m_unit).add("\n");
+        DiskFileSystem disk;
+        for (const auto& file : m_desc.hlsl.files) {
+            key.add(file).add("\n");
+            std::optional<std::string> contents = disk.readFile(file);
+            key.add(contents ? *contents : std::string("<unreadable>")).add("\n");
+        }
+        for (const auto& d : m_desc.defines) key.add(d).add("\n");
+        key.add(m_options.strict ? "strict" : "lenient");
+        m_effectKey = key.hex();
+    }
+
+    CompiledEffect effect;
+    effect.desc = m_desc;
+    for (size_t t = 0; t < m_desc.techniques.size(); ++t) {
+        const TechniqueDesc& technique = m_desc.techniques[t];
+        CompiledTechnique& ct = effect.techniques.emplace_back();
+        ct.name = technique.name;
+        for (size_t p = 0; p < technique.passes.size(); ++p) {
+            const PassDesc& pass = technique.passes[p];
+            const PassPlan& plan = m_passPlans[t][p];
+            CompiledPass& cp = ct.passes.emplace_back();
+            cp.name = pass.name;
+            cp.runnable = plan.runnable;
+            cp.notRunnable = plan.notRunnable;
+            if (!plan.runnable) {
+                cp.parameterUsed.assign(m_desc.parameters.size(), false);
+                continue;
+            }
+            std::vector<uint32_t> shaders;
+            std::string identity;
+            const ShaderArtifact* producer = nullptr;
+            for (size_t k = 0; k < plan.stages.size(); ++k) {
+                std::optional<uint32_t> index = compileStage(pass, plan, k, identity, producer);
+                if (!index) {
+                    cp.runnable = false;
+                    cp.notRunnable.push_back({plan.stages[k].desc->location,
+                                              std::string(stageNoun(plan.stages[k].desc->stage)) + " shader '" +
+                                                  plan.stages[k].desc->entryPoint + "' failed to compile"});
+                    break;
+                }
+                shaders.push_back(*index);
+            }
+            if (!cp.runnable) {
+                cp.parameterUsed.assign(m_desc.parameters.size(), false);
+                continue;
+            }
+            assemble(cp, pass, shaders);
+        }
+        ct.runnable = std::all_of(ct.passes.begin(), ct.passes.end(), [](const auto& p) { return p.runnable; });
+    }
+
+    // Effect-wide blocks: every stage declares the same layout; keep the first of each name.
+    for (const auto& a : m_artifacts) {
+        effect.shaders.push_back(a.shader);
+        for (const auto& b : a.blocks) {
+            auto same = [&](const ParameterBlockLayout& x) { return x.name == b.name; };
+            if (std::none_of(effect.blocks.begin(), effect.blocks.end(), same)) effect.blocks.push_back(b);
+        }
+    }
+    for (auto& b : effect.blocks)
+        for (auto& m : b.members) m.parameter = m_desc.findParameter(m.name);
+    std::sort(effect.blocks.begin(), effect.blocks.end(), [](const auto& a, const auto& b) { return a.binding < b.binding; });
+    m_result.effect = std::move(effect);
+}
+
+}  // namespace
+
+CompileResult compileEffect(const EffectDesc& effect, const CompileOptions& options) {
+    auto start = std::chrono::steady_clock::now();
+    CompileResult result;
+    EffectCompiler(effect, options, result).run();
+    result.stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+std::string compilerVersionString() {
+    return detail::glslangVersionString() + "; " + detail::spirvCrossVersionString() + "; fxrt " + FXRT_VERSION;
+}
+
+}  // namespace fxrt

@@ -1,0 +1,209 @@
+#include "fxrt/compile/hlsl_scan.h"
+
+#include <cctype>
+
+namespace fxrt::detail {
+namespace {
+
+enum class TokKind : uint8_t { Ident, Number, Punct, String };
+
+struct Token {
+    TokKind kind;
+    std::string_view text;
+    size_t offset;
+    uint32_t line;
+};
+
+bool isIdentStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+std::vector<Token> tokenize(std::string_view s) {
+    std::vector<Token> out;
+    uint32_t line = 1;
+    bool lineStart = true;
+    size_t i = 0;
+    while (i < s.size()) {
+        char c = s[i];
+        if (c == '\n') { ++line; lineStart = true; ++i; continue; }
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') { ++i; continue; }
+        if (c == '#' && lineStart) {  // preprocessor line (#line, #pragma): skip, with continuations
+            while (i < s.size() && s[i] != '\n') {
+                if (s[i] == '\\' && i + 1 < s.size() && s[i + 1] == '\n') { ++line; ++i; }
+                ++i;
+            }
+            continue;
+        }
+        lineStart = false;
+        if (c == '/' && i + 1 < s.size() && s[i + 1] == '/') {
+            while (i < s.size() && s[i] != '\n') ++i;
+            continue;
+        }
+        if (c == '/' && i + 1 < s.size() && s[i + 1] == '*') {
+            i += 2;
+            while (i + 1 < s.size() && !(s[i] == '*' && s[i + 1] == '/')) { if (s[i] == '\n') ++line; ++i; }
+            i = std::min(s.size(), i + 2);
+            continue;
+        }
+        size_t start = i;
+        if (isIdentStart(c)) {
+            while (i < s.size() && isIdentChar(s[i])) ++i;
+            out.push_back({TokKind::Ident, s.substr(start, i - start), start, line});
+        } else if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1])))) {
+            while (i < s.size() && (isIdentChar(s[i]) || s[i] == '.')) ++i;
+            out.push_back({TokKind::Number, s.substr(start, i - start), start, line});
+        } else if (c == '"') {
+            ++i;
+            while (i < s.size() && s[i] != '"' && s[i] != '\n') { if (s[i] == '\\') ++i; ++i; }
+            if (i < s.size() && s[i] == '"') ++i;
+            out.push_back({TokKind::String, s.substr(start, i - start), start, line});
+        } else {
+            ++i;
+            out.push_back({TokKind::Punct, s.substr(start, 1), start, line});
+        }
+    }
+    return out;
+}
+
+bool isPunct(const Token& t, char c) { return t.kind == TokKind::Punct && t.text[0] == c; }
+
+// Index of the token closing the bracket opened at `open` (or tokens.size()).
+size_t matchClose(const std::vector<Token>& toks, size_t open, char o, char c) {
+    int depth = 0;
+    for (size_t i = open; i < toks.size(); ++i) {
+        if (isPunct(toks[i], o)) ++depth;
+        else if (isPunct(toks[i], c) && --depth == 0) return i;
+    }
+    return toks.size();
+}
+
+std::string trim(std::string_view s) {
+    size_t b = 0, e = s.size();
+    while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+    while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+    return std::string(s.substr(b, e - b));
+}
+
+// One parameter's tokens [b, e): the name is the last identifier before ':', '=' or '['.
+HlslParameter makeParameter(std::string_view text, const std::vector<Token>& toks, size_t b, size_t e) {
+    HlslParameter p;
+    size_t declEnd = e;
+    for (size_t i = b; i < e; ++i) {
+        if (isPunct(toks[i], '=')) {
+            declEnd = i;
+            size_t valueEnd = toks[e - 1].offset + toks[e - 1].text.size();
+            p.defaultValue = trim(text.substr(toks[i].offset + 1, valueEnd - toks[i].offset - 1));
+            break;
+        }
+    }
+    for (size_t i = b; i < declEnd; ++i) {
+        if (toks[i].kind == TokKind::Ident) {
+            if (toks[i].text == "uniform") p.isUniform = true;
+            p.name = std::string(toks[i].text);
+        }
+        if (isPunct(toks[i], ':') || isPunct(toks[i], '[')) break;
+    }
+    if (declEnd > b) {
+        size_t end = toks[declEnd - 1].offset + toks[declEnd - 1].text.size();
+        p.text = trim(text.substr(toks[b].offset, end - toks[b].offset));
+    }
+    return p;
+}
+
+TextureKind intrinsicKind(std::string_view name) {
+    // tex2Dlod, tex2Dproj, tex2Dbias, tex2Dgrad, texCUBElod, ...: the prefix decides.
+    auto starts = [&](std::string_view p) { return name.substr(0, p.size()) == p; };
+    if (starts("texCUBE")) return TextureKind::TextureCube;
+    if (starts("tex1D")) return TextureKind::Texture1D;
+    if (starts("tex2D")) return TextureKind::Texture2D;
+    if (starts("tex3D")) return TextureKind::Texture3D;
+    return TextureKind::Unspecified;
+}
+
+}  // namespace
+
+const HlslFunction* HlslScan::findFunction(std::string_view name) const {
+    for (const auto& f : functions)
+        if (f.name == name) return &f;
+    return nullptr;
+}
+
+TextureKind HlslScan::usedKind(std::string_view sampler) const {
+    for (const auto& [name, kind] : samplerUses)
+        if (name == sampler) return kind;
+    return TextureKind::Unspecified;
+}
+
+HlslScan scanHlsl(std::string_view text) {
+    HlslScan scan;
+    std::vector<Token> toks = tokenize(text);
+    int depth = 0;          // brace depth
+    size_t declStart = 0;   // first token of the current top-level declaration
+    for (size_t i = 0; i < toks.size(); ++i) {
+        const Token& t = toks[i];
+        if (isPunct(t, '{')) { ++depth; continue; }
+        if (isPunct(t, '}')) { if (depth > 0) --depth; if (depth == 0) declStart = i + 1; continue; }
+        if (depth == 0 && isPunct(t, ';')) { declStart = i + 1; continue; }
+
+        if (t.kind == TokKind::Ident && (t.text == "cbuffer" || t.text == "tbuffer") && i + 1 < toks.size() &&
+            toks[i + 1].kind == TokKind::Ident) {
+            scan.cbuffers.emplace_back(toks[i + 1].text);
+        }
+        // Sampling calls anywhere: tex2D(S, ...), Obj.Sample(S, ...).
+        if (t.kind == TokKind::Ident && i + 2 < toks.size() && isPunct(toks[i + 1], '(') &&
+            toks[i + 2].kind == TokKind::Ident) {
+            TextureKind k = intrinsicKind(t.text);
+            if (k != TextureKind::Unspecified && scan.usedKind(toks[i + 2].text) == TextureKind::Unspecified)
+                scan.samplerUses.emplace_back(std::string(toks[i + 2].text), k);
+            if (i >= 2 && isPunct(toks[i - 1], '.') && toks[i - 2].kind == TokKind::Ident &&
+                (t.text.substr(0, 6) == "Sample" || t.text.substr(0, 6) == "Gather")) {
+                std::pair<std::string, std::string> pair{std::string(toks[i - 2].text), std::string(toks[i + 2].text)};
+                bool seen = false;
+                for (const auto& p : scan.samplePairs) seen = seen || p == pair;
+                if (!seen) scan.samplePairs.push_back(std::move(pair));
+            }
+        }
+        // A function definition at top level: Name ( ... ) [: SEM] {
+        if (depth == 0 && t.kind == TokKind::Ident && i > declStart && i + 1 < toks.size() && isPunct(toks[i + 1], '(')) {
+            size_t close = matchClose(toks, i + 1, '(', ')');
+            if (close >= toks.size()) continue;
+            size_t after = close + 1;
+            std::string semantic;
+            if (after + 1 < toks.size() && isPunct(toks[after], ':') && toks[after + 1].kind == TokKind::Ident) {
+                semantic = std::string(toks[after + 1].text);
+                after += 2;
+            }
+            if (after >= toks.size() || !isPunct(toks[after], '{')) continue;
+            HlslFunction f;
+            f.name = std::string(t.text);
+            f.semantic = semantic;
+            f.line = t.line;
+            // Leading [attribute(...)] groups, then the return type (with modifiers).
+            size_t b = declStart;
+            size_t attrBegin = b;
+            while (b < i && isPunct(toks[b], '[')) b = matchClose(toks, b, '[', ']') + 1;
+            if (b > attrBegin && b <= i) {
+                size_t end = toks[b - 1].offset + 1;
+                f.attributes = trim(text.substr(toks[attrBegin].offset, end - toks[attrBegin].offset));
+            }
+            if (b < i) f.returnType = trim(text.substr(toks[b].offset, t.offset - toks[b].offset));
+            // Parameters split at top-level commas.
+            size_t pb = i + 2;
+            int nest = 0;
+            for (size_t k = i + 2; k <= close; ++k) {
+                const Token& pk = toks[k];
+                if (isPunct(pk, '(') || isPunct(pk, '<') || isPunct(pk, '[') || isPunct(pk, '{')) ++nest;
+                else if ((isPunct(pk, ')') || isPunct(pk, '>') || isPunct(pk, ']') || isPunct(pk, '}')) && k != close) --nest;
+                if ((k == close || (nest == 0 && isPunct(pk, ','))) && k > pb) {
+                    HlslParameter p = makeParameter(text, toks, pb, k);
+                    if (p.text != "void") f.parameters.push_back(p);  // F(void)
+                    pb = k + 1;
+                }
+            }
+            scan.functions.push_back(std::move(f));
+            i = after - 1;  // the body is scanned for sampling calls like any other code
+        }
+    }
+    return scan;
+}
+
+}  // namespace fxrt::detail

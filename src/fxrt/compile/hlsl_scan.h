@@ -1,0 +1,50 @@
+// fxrt compile (internal): a light lexical scan of the cleaned HLSL unit.
+//
+// The compiler needs a few facts before glslang runs: which functions exist (entry points,
+// did-you-mean, uniform-parameter wrappers), how each D3D9 sampler is used (tex2D vs texCUBE
+// picks its declaration) and which D3D10 texture/SamplerState pairs the code samples (texture
+// units are fixed per effect before any stage compiles, so every stage of a pass agrees).
+// It is a tokenizer, not a parser: comments, strings and preprocessor lines are skipped,
+// braces are counted. Anything it misses is caught later by glslang or SPIRV-Cross.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fxrt/model/enums.h"
+
+namespace fxrt::detail {
+
+struct HlslParameter {
+    std::string text;  // as declared, without a default value ("in float4 p : POSITION")
+    std::string name;
+    std::string defaultValue;  // "" when none
+    bool isUniform = false;
+};
+
+struct HlslFunction {
+    std::string name;
+    std::string attributes;  // "[maxvertexcount(3)]" etc. written before the return type
+    std::string returnType;  // "float4", "VSOut", "void"
+    std::string semantic;    // return semantic without ':' ("" when none)
+    std::vector<HlslParameter> parameters;
+    uint32_t line = 0;       // line of the name in the unit (1-based, raw unit numbering)
+};
+
+struct HlslScan {
+    std::vector<HlslFunction> functions;             // definitions only, in order
+    std::vector<std::string> cbuffers;               // cbuffer/tbuffer names in order
+    // (object, sampler) names of `obj.Sample*(s, ...)`/`obj.Gather*(s, ...)`, first use order.
+    std::vector<std::pair<std::string, std::string>> samplePairs;
+    // How D3D9 intrinsics use each sampler name: tex1D/tex2D/tex3D/texCUBE(name, ...).
+    std::vector<std::pair<std::string, TextureKind>> samplerUses;
+
+    const HlslFunction* findFunction(std::string_view name) const;
+    TextureKind usedKind(std::string_view sampler) const;  // Unspecified when unused
+};
+
+HlslScan scanHlsl(std::string_view text);
+
+}  // namespace fxrt::detail

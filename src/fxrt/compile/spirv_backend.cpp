@@ -1,0 +1,323 @@
+// SPIRV-Cross driver: the only file that includes SPIRV-Cross headers.
+#include "fxrt/compile/spirv_backend.h"
+
+#include <spirv_cross/spirv_glsl.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <unordered_map>
+
+#ifndef FXRT_SPIRV_CROSS_VERSION
+#define FXRT_SPIRV_CROSS_VERSION "unknown"
+#endif
+
+namespace fxrt::detail {
+namespace {
+
+using spirv_cross::CompilerGLSL;
+using spirv_cross::SPIRType;
+
+struct DecorationEdit {
+    std::optional<uint32_t> location, binding, builtIn;
+};
+
+// Writes the location/binding/builtin changes made through SPIRV-Cross into the binary, so the
+// SPIR-V a GL_ARB_gl_spirv path would load agrees with the GLSL.
+void patchSpirv(std::vector<uint32_t>& words, const std::unordered_map<uint32_t, DecorationEdit>& edits) {
+    constexpr uint32_t kOpDecorate = 71;
+    for (size_t i = 5; i < words.size();) {
+        uint32_t count = words[i] >> 16, op = words[i] & 0xffffu;
+        if (count == 0) break;
+        if (op == kOpDecorate && count >= 4) {
+            auto it = edits.find(words[i + 1]);
+            if (it != edits.end()) {
+                uint32_t decoration = words[i + 2];
+                if (decoration == spv::DecorationLocation) {
+                    if (it->second.builtIn) { words[i + 2] = spv::DecorationBuiltIn; words[i + 3] = *it->second.builtIn; }
+                    else if (it->second.location) words[i + 3] = *it->second.location;
+                } else if (decoration == spv::DecorationBinding && it->second.binding) {
+                    words[i + 3] = *it->second.binding;
+                }
+            }
+        }
+        i += count;
+    }
+}
+
+BaseType toBaseType(const SPIRType& t) {
+    switch (t.basetype) {
+        case SPIRType::Boolean: return BaseType::Bool;
+        case SPIRType::Int: return BaseType::Int;
+        case SPIRType::UInt: return BaseType::UInt;
+        case SPIRType::Half: return BaseType::Half;
+        case SPIRType::Double: return BaseType::Double;
+        case SPIRType::Struct: return BaseType::Struct;
+        case SPIRType::SampledImage: case SPIRType::Sampler: return BaseType::Sampler;
+        case SPIRType::Image: return BaseType::Texture;
+        default: return BaseType::Float;
+    }
+}
+
+// HLSL's view: a row_major floatRxC is a SPIR-V matrix of R vectors of C components.
+ValueType toValueType(const SPIRType& t, bool skipOuterArray = false) {
+    ValueType v;
+    v.base = toBaseType(t);
+    v.columns = static_cast<uint8_t>(t.vecsize);
+    v.rows = static_cast<uint8_t>(t.columns);
+    size_t dims = t.array.size();
+    if (skipOuterArray && dims > 0) --dims;
+    if (dims > 0) v.arraySize = t.array[0];  // innermost dimension first in SPIRV-Cross
+    return v;
+}
+
+uint32_t locationCount(const SPIRType& t, bool skipOuterArray) {
+    uint32_t n = t.columns > 1 ? t.columns : 1;
+    if (t.width == 64 && t.vecsize > 2) n *= 2;
+    size_t dims = t.array.size();
+    if (skipOuterArray && dims > 0) --dims;
+    for (size_t i = 0; i < dims; ++i) n *= std::max<uint32_t>(t.array[i], 1);
+    return n;
+}
+
+TextureKind toKind(const SPIRType& t) {
+    switch (t.image.dim) {
+        case spv::Dim1D: return TextureKind::Texture1D;
+        case spv::Dim3D: return TextureKind::Texture3D;
+        case spv::DimCube: return TextureKind::TextureCube;
+        default: return t.image.arrayed ? TextureKind::Texture2DArray : TextureKind::Texture2D;
+    }
+}
+
+uint32_t semanticIndex(const std::string& s, std::string& stem) {
+    size_t k = s.size();
+    while (k > 0 && std::isdigit(static_cast<unsigned char>(s[k - 1]))) --k;
+    stem = s.substr(0, k);
+    return k < s.size() ? static_cast<uint32_t>(std::stoul(s.substr(k))) : 0;
+}
+
+const char* compareOperator(CompareFunc f) {
+    switch (f) {
+        case CompareFunc::Less: return "<";
+        case CompareFunc::Equal: return "==";
+        case CompareFunc::LessEqual: return "<=";
+        case CompareFunc::Greater: return ">";
+        case CompareFunc::NotEqual: return "!=";
+        case CompareFunc::GreaterEqual: return ">=";
+        default: return nullptr;
+    }
+}
+
+// Stages whose inputs (and, for hull shaders, outputs) are arrays over control points.
+bool arrayedInputs(ShaderStage s) { return s == ShaderStage::Geometry || s == ShaderStage::Hull || s == ShaderStage::Domain; }
+
+}  // namespace
+
+std::string normaliseSemantic(std::string_view semantic) {
+    std::string s(semantic);
+    for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (s.empty() || !std::isdigit(static_cast<unsigned char>(s.back()))) s += '0';
+    return s;
+}
+
+std::string spirvCrossVersionString() { return std::string("SPIRV-Cross ") + FXRT_SPIRV_CROSS_VERSION; }
+
+bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnostics& diagnostics,
+                     const SourceLocation& where) {
+    std::vector<uint32_t> spirv = *request.spirv;
+    std::unordered_map<uint32_t, DecorationEdit> edits;
+    const ShaderStage stage = request.stage;
+    try {
+        CompilerGLSL compiler(spirv);
+        CompilerGLSL::Options options;
+        options.version = 450;
+        options.es = false;
+        options.vulkan_semantics = false;
+        compiler.set_common_options(options);
+
+        spirv_cross::ShaderResources res = compiler.get_shader_resources();
+        auto active = compiler.get_active_interface_variables();
+
+        auto semanticOf = [&](uint32_t id) {
+            return normaliseSemantic(compiler.get_decoration_string(id, spv::DecorationHlslSemanticGOOGLE));
+        };
+        auto byLocation = [&](spirv_cross::SmallVector<spirv_cross::Resource> list) {
+            std::vector<spirv_cross::Resource> v(list.begin(), list.end());
+            std::stable_sort(v.begin(), v.end(), [&](const auto& a, const auto& b) {
+                return compiler.get_decoration(a.id, spv::DecorationLocation) <
+                       compiler.get_decoration(b.id, spv::DecorationLocation);
+            });
+            return v;
+        };
+
+        // Outputs: fragment targets by index, POSITION -> gl_Position, other varyings packed in
+        // declaration order (the consumer takes its locations from this list).
+        uint32_t nextLocation = 0;
+        for (const auto& r : byLocation(res.stage_outputs)) {
+            std::string sem = semanticOf(r.id);
+            const SPIRType& type = compiler.get_type(r.type_id);
+            std::string stem;
+            uint32_t index = semanticIndex(sem, stem);
+            bool patch = compiler.has_decoration(r.id, spv::DecorationPatch);
+            bool arrayed = stage == ShaderStage::Hull && !patch;
+            if (stage == ShaderStage::Pixel) {
+                if (stem == "COLOR" || stem == "SV_TARGET") {
+                    compiler.set_decoration(r.id, spv::DecorationLocation, index);
+                    edits[r.id].location = index;
+                    compiler.set_name(r.id, "fxrt_Target" + std::to_string(index));
+                } else if (stem == "DEPTH") {
+                    compiler.unset_decoration(r.id, spv::DecorationLocation);
+                    compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInFragDepth);
+                    edits[r.id].builtIn = spv::BuiltInFragDepth;
+                    continue;
+                } else {
+                    diagnostics.error(where, "pixel shader output semantic '" + sem + "' is not a colour or depth output");
+                    return false;
+                }
+                out.outputs.push_back({sem, compiler.get_name(r.id), toValueType(type), index, 1, false});
+                continue;
+            }
+            if (request.feedsRasterizer && (sem == "POSITION0" || sem == "SV_POSITION0")) {
+                if (type.vecsize != 4 || type.columns != 1 || !type.array.empty()) {
+                    diagnostics.error(where, "output '" + sem + "' must be a float4 to become the clip-space position");
+                    return false;
+                }
+                compiler.unset_decoration(r.id, spv::DecorationLocation);
+                compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInPosition);
+                edits[r.id].builtIn = spv::BuiltInPosition;
+                continue;
+            }
+            uint32_t count = locationCount(type, arrayed);
+            compiler.set_decoration(r.id, spv::DecorationLocation, nextLocation);
+            edits[r.id].location = nextLocation;
+            out.outputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), nextLocation, count, patch});
+            nextLocation += count;
+        }
+
+        // Inputs: vertex attributes keep glslang's locations; later stages take the producer's.
+        for (const auto& r : byLocation(res.stage_inputs)) {
+            std::string sem = semanticOf(r.id);
+            const SPIRType& type = compiler.get_type(r.type_id);
+            bool patch = compiler.has_decoration(r.id, spv::DecorationPatch);
+            bool arrayed = arrayedInputs(stage) && !patch;
+            if (stage == ShaderStage::Vertex) {
+                uint32_t loc = compiler.get_decoration(r.id, spv::DecorationLocation);
+                out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type), loc, locationCount(type, false), false});
+                continue;
+            }
+            if (stage == ShaderStage::Pixel && (sem == "POSITION0" || sem == "VPOS0") && type.vecsize == 4 && type.array.empty()) {
+                compiler.unset_decoration(r.id, spv::DecorationLocation);
+                compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInFragCoord);
+                edits[r.id].builtIn = spv::BuiltInFragCoord;
+                continue;
+            }
+            const InterfaceVariable* source = nullptr;
+            if (request.producerOutputs)
+                for (const auto& o : *request.producerOutputs)
+                    if (o.semantic == sem) source = &o;
+            uint32_t loc = 0;
+            if (source) loc = source->location;
+            else out.missingInputs.push_back(sem);
+            compiler.set_decoration(r.id, spv::DecorationLocation, loc);
+            edits[r.id].location = loc;
+            out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), loc, locationCount(type, arrayed), patch});
+        }
+        if (!out.missingInputs.empty()) return true;  // the caller reports them at the pass
+
+        // Uniform blocks: one fixed binding per block name, the layout reflected member by member.
+        for (const auto& r : res.uniform_buffers) {
+            std::string name = compiler.get_name(r.id);
+            const std::string& blockName = compiler.get_name(r.base_type_id);
+            std::string hlslName = blockName.empty() ? name : blockName;
+            auto it = request.plan->blockBindings.find(hlslName);
+            uint32_t binding = it != request.plan->blockBindings.end() ? it->second : request.plan->nextFreeBinding;
+            compiler.set_decoration(r.id, spv::DecorationBinding, binding);
+            edits[r.id].binding = binding;
+            const SPIRType& type = compiler.get_type(r.base_type_id);
+            ParameterBlockLayout block;
+            block.name = hlslName;
+            block.glslName = hlslName == "$Global" ? "_Global" : hlslName;
+            block.binding = binding;
+            block.size = static_cast<uint32_t>(compiler.get_declared_struct_size(type));
+            for (uint32_t i = 0; i < type.member_types.size(); ++i) {
+                const SPIRType& mt = compiler.get_type(type.member_types[i]);
+                BlockMember m;
+                m.name = compiler.get_member_name(r.base_type_id, i);
+                m.type = toValueType(mt);
+                m.offset = compiler.type_struct_member_offset(type, i);
+                m.size = static_cast<uint32_t>(compiler.get_declared_struct_member_size(type, i));
+                if (!mt.array.empty()) m.arrayStride = compiler.type_struct_member_array_stride(type, i);
+                if (mt.columns > 1) m.matrixStride = compiler.type_struct_member_matrix_stride(type, i);
+                m.rowMajor = compiler.has_member_decoration(r.base_type_id, i, spv::DecorationRowMajor);
+                block.members.push_back(std::move(m));
+            }
+            if (active.count(r.id)) {
+                for (const auto& range : compiler.get_active_buffer_ranges(r.id))
+                    out.usedMembers.push_back(block.members[range.index].name);
+            }
+            out.blocks.push_back(std::move(block));
+        }
+
+        // D3D9 samplers: one unit per effect sampler.
+        for (const auto& r : res.sampled_images) {
+            std::string name = compiler.get_name(r.id);
+            auto it = request.plan->samplerUnits.find(name);
+            uint32_t unit = it != request.plan->samplerUnits.end() ? it->second : request.plan->nextFreeUnit;
+            compiler.set_decoration(r.id, spv::DecorationBinding, unit);
+            edits[r.id].binding = unit;
+            if (!active.count(r.id)) continue;
+            SamplerBinding b;
+            b.textureUnit = unit;
+            b.kind = toKind(compiler.get_type(r.type_id));
+            b.glslName = name;
+            out.samplers.push_back(b);
+            out.samplerNames.push_back(name);
+            out.textureNames.push_back("");
+        }
+        // D3D10 Texture + SamplerState: GL has only combined samplers; one unit per used pair.
+        if (!res.separate_images.empty()) {
+            compiler.build_combined_image_samplers();
+            uint32_t extra = request.plan->nextFreeUnit;
+            for (const auto& c : compiler.get_combined_image_samplers()) {
+                std::string tex = compiler.get_name(c.image_id), smp = compiler.get_name(c.sampler_id);
+                auto it = request.plan->pairUnits.find({tex, smp});
+                uint32_t unit = it != request.plan->pairUnits.end() ? it->second : extra++;
+                std::string glslName = "fxrt_" + tex + "_" + smp;
+                compiler.set_name(c.combined_id, glslName);
+                compiler.set_decoration(c.combined_id, spv::DecorationBinding, unit);
+                SamplerBinding b;
+                b.textureUnit = unit;
+                b.kind = toKind(compiler.get_type(compiler.get_type_from_variable(c.image_id).self));
+                b.glslName = glslName;
+                out.samplers.push_back(b);
+                out.samplerNames.push_back(smp);
+                out.textureNames.push_back(tex);
+            }
+        }
+
+        std::string glsl = compiler.compile();
+
+        if (request.alphaTest && stage == ShaderStage::Pixel) {
+            const char* op = compareOperator(request.alphaTest->func);
+            bool hasTarget0 = std::any_of(out.outputs.begin(), out.outputs.end(), [](const auto& o) { return o.location == 0; });
+            size_t close = glsl.rfind('}');  // SPIRV-Cross emits main() last
+            if (hasTarget0 && close != std::string::npos && request.alphaTest->func != CompareFunc::Always) {
+                char ref[64];
+                std::snprintf(ref, sizeof ref, "%.9g", static_cast<double>(request.alphaTest->ref));
+                std::string test = op ? std::string("    if (!(fxrt_Target0.a ") + op + " " + ref + ")) discard;\n"
+                                      : std::string("    discard;\n");  // AlphaFunc = Never
+                glsl.insert(close, "    // D3D9 alpha test (GL core has none)\n" + test);
+            }
+        }
+        out.shader.glsl = std::move(glsl);
+    } catch (const std::exception& e) {
+        diagnostics.error(where, std::string("SPIRV-Cross: ") + e.what());
+        return false;
+    }
+    patchSpirv(spirv, edits);
+    out.shader.stage = stage;
+    out.shader.spirv = std::move(spirv);
+    return true;
+}
+
+}  // namespace fxrt::detail
