@@ -61,4 +61,5 @@ configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/fxrtConfig.cmake.in"
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/fxrtConfigVersion.cmake"
   VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/fxrtConfig.cmake" "${PROJECT_BINARY_DIR}/fxrtConfigVersion.cmake"
+  "${PROJECT_SOURCE_DIR}/cmake/FxrtDependencies.cmake"
   DESTINATION "${FXRT_INSTALL_CMAKEDIR}")
