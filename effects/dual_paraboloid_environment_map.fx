@@ -2,13 +2,27 @@
 // Vertex Shader"): the fxrt showcase effect.
 //
 // Techniques
-//   GenerateParaboloidMaps  two passes: the host draws the environment (everything but
-//                           the reflector) once per pass; the vertex shader warps it into
-//                           the front (+z) and back (-z) paraboloid of ParaboloidBasis.
+//   GenerateParaboloidMaps  the article: two passes; the host draws the environment
+//                           (everything but the reflector) once per pass; the vertex
+//                           shader warps it into the front (+z) and back (-z) paraboloid
+//                           of ParaboloidBasis, pixels of the other hemisphere are clipped.
+//   GenerateParaboloidMapsSeamless   the same plus a guard band: each map is also drawn a
+//                           little past its rim, so bilinear taps at the rim read real
+//                           texels instead of the black border (the seam treatment).
+//   GenerateParaboloidMapsSubdivided the improved generation: a geometry shader splits
+//                           each triangle by its projected edge length in paraboloid space
+//                           (up to 8 x 8) before the warp, so edges follow the curved
+//                           image of the scene and the rim has no straight-edge holes.
+//   GenerateParaboloidAtlas one pass fills both maps: a geometry shader emits each
+//                           triangle into the left (front) and right (back) half of a 2N x N
+//                           atlas (layered rendering without an array texture).
 //   RenderScene             the environment drawn normally into the host's framebuffer.
 //   ParaboloidReflection    the reflector; its pixel shader is the article's code as
 //                           written (reflect, mul by ParaboloidBasis, front/back
 //                           coordinates, border-black samplers, max).
+//   ParaboloidReflectionSeamless / ParaboloidReflectionAtlas  the seam treatment's
+//                           lookup: pick the map by the sign of R.z, clamp addressing.
+//   Probe*                  measurements (include/environment_probe.fxh).
 //
 // Host contract: ParaboloidBasis is the world -> paraboloid-space view matrix of the
 // reflector (inverse of its rigid transform, a GLM matrix like every other); it rotates
@@ -18,12 +32,22 @@
 // paraboloid mirrors (it looks down +z with x right, y up), so it culls CCW; the back map
 // negates z and mirrors again, so it culls CW.
 //
-// Build-time knobs (LoadOptions::defines): PARABOLOID_SIZE (N, default 512) and
-// PARABOLOID_FLOAT (32-bit float maps, for the direction-encoding quality measurements).
+// Build-time knobs (LoadOptions::defines): PARABOLOID_SIZE (N, default 512),
+// PARABOLOID_ATLAS_WIDTH (2N, default 1024) and PARABOLOID_FLOAT (32-bit float maps, for
+// the direction-encoding quality measurements).
 #include "include/fxrt_common.fxh"
+#include "include/environment_probe.fxh"
 
 #ifndef PARABOLOID_SIZE
 #define PARABOLOID_SIZE 512
+#endif
+#ifndef PARABOLOID_ATLAS_WIDTH
+#define PARABOLOID_ATLAS_WIDTH 1024
+#endif
+#ifdef PARABOLOID_FLOAT
+#define PARABOLOID_FORMAT "A32B32G32R32F"
+#else
+#define PARABOLOID_FORMAT "A8R8G8B8"
 #endif
 
 float4x4 ParaboloidBasis : PARABOLOIDBASIS <
@@ -52,14 +76,27 @@ float4 FrameClearColor <
 > = {0.05, 0.05, 0.08, 1.0};
 float FrameClearDepth < string UIWidget = "None"; > = 1.0;
 
-#ifdef PARABOLOID_FLOAT
-texture FrontMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = "A32B32G32R32F"; >;
-texture BackMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = "A32B32G32R32F"; >;
-#else
-texture FrontMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = "A8R8G8B8"; >;
-texture BackMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = "A8R8G8B8"; >;
-#endif
+// Guard band of the seam treatment, in z on the unit sphere (0.02 is ~5 rim texels at
+// N = 512: more than the one texel a bilinear tap reaches past the rim).
+float ParaboloidGuardBand : PARABOLOIDGUARDBAND <
+    string UIName = "Seam guard band (z)";
+    string UIWidget = "Slider";
+    float UIMin = 0.0; float UIMax = 0.1; float UIStep = 0.001;
+> = 0.02;
+
+// The subdivided generation splits triangles until projected edges are at most this long.
+float SubdivisionEdgeTexels : SUBDIVISIONEDGETEXELS <
+    string UIName = "Subdivision edge length (texels)";
+    string UIWidget = "Slider";
+    float UIMin = 2.0; float UIMax = 256.0; float UIStep = 1.0;
+> = 12.0;
+
+texture FrontMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = PARABOLOID_FORMAT; >;
+texture BackMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = PARABOLOID_FORMAT; >;
 texture ParaboloidDepth : RENDERDEPTHSTENCILTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = "D24S8"; >;
+// Front map in the left half, back map in the right half.
+texture ParaboloidAtlas : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_ATLAS_WIDTH, PARABOLOID_SIZE}; string Format = PARABOLOID_FORMAT; >;
+texture ParaboloidAtlasDepth : RENDERDEPTHSTENCILTARGET < int2 Dimensions = {PARABOLOID_ATLAS_WIDTH, PARABOLOID_SIZE}; string Format = "D24S8"; >;
 
 sampler FrontSampler = sampler_state
 {
@@ -81,6 +118,38 @@ sampler BackSampler = sampler_state
     AddressU = Border;
     AddressV = Border;
     BorderColor = 0x00000000;
+};
+
+// The seam treatment reads with clamp addressing: the guard band holds real texels past
+// the rim, and the lookup picks the map by the sign of R.z instead of max().
+sampler FrontClampSampler = sampler_state
+{
+    Texture = <FrontMap>;
+    MinFilter = Linear;
+    MagFilter = Linear;
+    MipFilter = None;
+    AddressU = Clamp;
+    AddressV = Clamp;
+};
+
+sampler BackClampSampler = sampler_state
+{
+    Texture = <BackMap>;
+    MinFilter = Linear;
+    MagFilter = Linear;
+    MipFilter = None;
+    AddressU = Clamp;
+    AddressV = Clamp;
+};
+
+sampler AtlasSampler = sampler_state
+{
+    Texture = <ParaboloidAtlas>;
+    MinFilter = Linear;
+    MagFilter = Linear;
+    MipFilter = None;
+    AddressU = Clamp;
+    AddressV = Clamp;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -120,6 +189,169 @@ GENERATE_VS_OUTPUT GenerateParaboloidVS(FxrtVertex IN, uniform float direction)
 float4 GenerateParaboloidPS(GENERATE_VS_OUTPUT IN) : COLOR0
 {
     clip(IN.hemisphere);       // the other hemisphere belongs to the other map
+    return fxrtShade(IN.color, IN.normal);
+}
+
+// The guard-band variant: keeps pixels up to ParaboloidGuardBand past the rim.
+float4 GenerateParaboloidGuardPS(GENERATE_VS_OUTPUT IN) : COLOR0
+{
+    clip(IN.hemisphere + ParaboloidGuardBand);
+    return fxrtShade(IN.color, IN.normal);
+}
+
+// --- geometry-shader generations ------------------------------------------------------
+struct WORLD_VERTEX
+{
+    float4 worldPosition : TEXCOORD2;
+    float4 color         : COLOR0;
+    float3 normal        : TEXCOORD0;
+};
+
+WORLD_VERTEX WorldVertexVS(FxrtVertex IN)
+{
+    WORLD_VERTEX OUT;
+    OUT.worldPosition = mul(float4(IN.position, 1.0), World);
+    OUT.color = IN.color;
+    OUT.normal = fxrtWorldNormal(IN.normal);
+    return OUT;
+}
+
+// What the geometry-shader generations emit (one type for all of them: glslang 12 crashes
+// on a translation unit with TriangleStreams of two different vertex types).
+struct GS_OUTPUT
+{
+    float4 position   : POSITION;
+    float4 color      : COLOR0;
+    float3 normal     : TEXCOORD0;
+    float  hemisphere : TEXCOORD1;
+    float2 inSquare   : TEXCOORD3;  // position inside its own map's square, [-1, 1]
+};
+
+// The article's warp of one world-space point; the denominator is kept off zero so points
+// straight behind the map stay finite (they are clipped per pixel anyway).
+GS_OUTPUT paraboloidVertex(float3 worldPosition, float4 color, float3 normal, float direction)
+{
+    GS_OUTPUT OUT;
+    float4 P = mul(float4(worldPosition, 1.0), ParaboloidBasis);
+    P /= P.w;
+    P.z *= direction;
+    float L = length(P.xyz);
+    P.xyz /= L;
+    OUT.hemisphere = P.z;
+    P.z = max(P.z + 1.0, 1e-3);
+    P.x /= P.z;
+    P.y /= P.z;
+    P.z = L / ParaboloidFar;
+    P.w = 1.0;
+    OUT.position = P;
+    OUT.inSquare = P.xy;
+    OUT.color = color;
+    OUT.normal = normal;
+    return OUT;
+}
+
+// Splits the triangle into n x n (n <= 8) by its longest edge in paraboloid texels and warps
+// every new vertex: 80 vertices of 12 floats fit GL's 1024-component GS output minimum.
+void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<GS_OUTPUT> stream)
+{
+    GS_OUTPUT a = paraboloidVertex(IN[0].worldPosition.xyz, IN[0].color, IN[0].normal, direction);
+    GS_OUTPUT b = paraboloidVertex(IN[1].worldPosition.xyz, IN[1].color, IN[1].normal, direction);
+    GS_OUTPUT c = paraboloidVertex(IN[2].worldPosition.xyz, IN[2].color, IN[2].normal, direction);
+    float guard = -ParaboloidGuardBand;
+    if (a.hemisphere < guard && b.hemisphere < guard && c.hemisphere < guard)
+        return;  // wholly in the other map
+    float halfSize = 0.5 * PARABOLOID_SIZE;
+    float longest = max(length(a.position.xy - b.position.xy),
+                        max(length(b.position.xy - c.position.xy), length(c.position.xy - a.position.xy))) * halfSize;
+    int n = (int)clamp(ceil(longest / SubdivisionEdgeTexels), 1.0, 8.0);
+    float invN = 1.0 / n;
+
+    // Grid point (i, j), 0 <= j <= i <= n: A + i/n (C - A) + j/n (B - C). Row strips
+    // b0 t0 b1 t1 ... keep the input's winding (n = 1 emits C, A, B).
+    float3 pA = IN[0].worldPosition.xyz, pB = IN[1].worldPosition.xyz, pC = IN[2].worldPosition.xyz;
+    for (int i = 0; i < n; ++i)
+    {
+        for (int j = 0; j <= i + 1; ++j)
+        {
+            for (int k = 0; k < 2; ++k)
+            {
+                int row = i + 1 - k;     // bottom (i + 1) first, then top (i)
+                if (k == 1 && j > i)
+                    break;
+                float s = row * invN, t = j * invN;
+                float wA = 1.0 - s, wC = s - t, wB = t;
+                float3 p = wA * pA + wB * pB + wC * pC;
+                float4 col = wA * IN[0].color + wB * IN[1].color + wC * IN[2].color;
+                float3 nrm = wA * IN[0].normal + wB * IN[1].normal + wC * IN[2].normal;
+                stream.Append(paraboloidVertex(p, col, nrm, direction));
+            }
+        }
+        stream.RestartStrip();
+    }
+}
+
+[maxvertexcount(80)]
+void SubdivideFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
+{
+    subdivideTriangle(IN, 1.0, stream);
+}
+
+[maxvertexcount(80)]
+void SubdivideBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
+{
+    subdivideTriangle(IN, -1.0, stream);
+}
+
+// Atlas: one pass, each triangle to both halves (front left, back right). The back copy
+// is mirrored by z *= -1, so it is re-wound to keep one cull mode for the pass.
+GS_OUTPUT atlasVertex(GS_OUTPUT v, float direction)
+{
+    v.position.x = v.position.x * 0.5 - 0.5 * direction;
+    return v;
+}
+
+void emitAtlasCopy(WORLD_VERTEX IN[3], float direction, inout TriangleStream<GS_OUTPUT> stream)
+{
+    GS_OUTPUT v0 = paraboloidVertex(IN[0].worldPosition.xyz, IN[0].color, IN[0].normal, direction);
+    GS_OUTPUT v1 = paraboloidVertex(IN[1].worldPosition.xyz, IN[1].color, IN[1].normal, direction);
+    GS_OUTPUT v2 = paraboloidVertex(IN[2].worldPosition.xyz, IN[2].color, IN[2].normal, direction);
+    float guard = -ParaboloidGuardBand;
+    if (v0.hemisphere < guard && v1.hemisphere < guard && v2.hemisphere < guard)
+        return;  // wholly in the other map
+    GS_OUTPUT a0 = atlasVertex(v0, direction);
+    GS_OUTPUT a1 = atlasVertex(v1, direction);
+    GS_OUTPUT a2 = atlasVertex(v2, direction);
+    stream.Append(a0);
+    if (direction > 0.0)
+    {
+        stream.Append(a1);
+        stream.Append(a2);
+    }
+    else
+    {
+        stream.Append(a2);
+        stream.Append(a1);
+    }
+    stream.RestartStrip();
+}
+
+[maxvertexcount(6)]
+void AtlasGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
+{
+    emitAtlasCopy(IN, 1.0, stream);
+    emitAtlasCopy(IN, -1.0, stream);
+}
+
+float4 SubdividedPS(GS_OUTPUT IN) : COLOR0
+{
+    clip(IN.hemisphere + ParaboloidGuardBand);
+    return fxrtShade(IN.color, IN.normal);
+}
+
+float4 AtlasPS(GS_OUTPUT IN) : COLOR0
+{
+    clip(IN.hemisphere + ParaboloidGuardBand);
+    clip(1.0 - abs(IN.inSquare));  // stay inside this map's half of the atlas
     return fxrtShade(IN.color, IN.normal);
 }
 
@@ -196,6 +428,83 @@ PS_OUTPUT ParaboloidReflectionPS(ACCESS_VS_OUTPUT IN)
     return OUT;
 }
 
+// The seam treatment's lookup: the same coordinates, the map chosen by the hemisphere of
+// R (no black border tap is ever blended in), clamp addressing into the guard band.
+float4 lookupSeamless(float3 R)
+{
+    float2 front;
+    front.x = (R.x / (2*(1 + R.z))) + 0.5;
+    front.y = 1-((R.y / (2*(1 + R.z))) + 0.5);
+    float2 back;
+    back.x = (R.x / (2*(1 - R.z))) + 0.5;
+    back.y = 1-((R.y / (2*(1 - R.z))) + 0.5);
+    float4 forward = tex2D( FrontClampSampler, front );
+    float4 backward = tex2D( BackClampSampler, back );
+    return R.z >= 0 ? forward : backward;
+}
+
+// Atlas lookup: each half clamped to its own texels so filtering never crosses into the
+// other map.
+float4 lookupAtlas(float3 R)
+{
+    float2 front;
+    front.x = (R.x / (2*(1 + R.z))) + 0.5;
+    front.y = 1-((R.y / (2*(1 + R.z))) + 0.5);
+    float2 back;
+    back.x = (R.x / (2*(1 - R.z))) + 0.5;
+    back.y = 1-((R.y / (2*(1 - R.z))) + 0.5);
+    float edge = 0.5 / PARABOLOID_ATLAS_WIDTH;
+    float2 a = float2(clamp(front.x * 0.5, edge, 0.5 - edge), front.y);
+    float2 b = float2(clamp(0.5 + back.x * 0.5, 0.5 + edge, 1.0 - edge), back.y);
+    float4 forward = tex2D( AtlasSampler, a );
+    float4 backward = tex2D( AtlasSampler, b );
+    return R.z >= 0 ? forward : backward;
+}
+
+// The seed's lookup as a function, for the probes (the access shader above keeps the
+// article's text).
+float4 lookupSeed(float3 R)
+{
+    float2 front;
+    front.x = (R.x / (2*(1 + R.z))) + 0.5;
+    front.y = 1-((R.y / (2*(1 + R.z))) + 0.5);
+    float2 back;
+    back.x = (R.x / (2*(1 - R.z))) + 0.5;
+    back.y = 1-((R.y / (2*(1 - R.z))) + 0.5);
+    float4 forward = tex2D( FrontSampler, front );
+    float4 backward = tex2D( BackSampler, back );
+    return max(forward, backward);
+}
+
+float4 lookupParaboloid(float3 R, int lookup)
+{
+    if (lookup == 1) return lookupSeamless(R);
+    if (lookup == 2) return lookupAtlas(R);
+    return lookupSeed(R);
+}
+
+float3 reflectedDirection(ACCESS_VS_OUTPUT IN)
+{
+    float3 N = normalize( IN.normal );
+    float3 E = normalize( IN.eye );
+    return mul( reflect( E, N ), (float3x3)ParaboloidBasis );
+}
+
+float4 ParaboloidReflectionLookupPS(ACCESS_VS_OUTPUT IN, uniform int lookup) : COLOR0
+{
+    return lookupParaboloid(reflectedDirection(IN), lookup);
+}
+
+// lookup: 0 seed (border + max), 1 seamless, 2 atlas; output: 0 angular error, 1 luminance.
+float4 ParaboloidProbePS(PROBE_VS_OUTPUT IN, uniform int lookup, uniform int output) : COLOR0
+{
+    float3 d = probeDirection(IN.texcoord);
+    float3 world = mul((float3x3)ParaboloidBasis, d);   // basis -> world (transpose)
+    float3 R = mul(world, (float3x3)ParaboloidBasis);   // what the access shader computes
+    float4 looked = lookupParaboloid(R, lookup);
+    return output == 0 ? encodeProbeError(looked, world) : encodeProbeLuminance(looked);
+}
+
 // ---------------------------------------------------------------------------------------
 technique GenerateParaboloidMaps
 {
@@ -224,6 +533,88 @@ technique GenerateParaboloidMaps
         ZWriteEnable = true;
         ZFunc = LessEqual;
         CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique GenerateParaboloidMapsSeamless
+{
+    pass Front
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 GenerateParaboloidVS(1.0);
+        PixelShader = compile ps_3_0 GenerateParaboloidGuardPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+
+    pass Back
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 GenerateParaboloidVS(-1.0);
+        PixelShader = compile ps_3_0 GenerateParaboloidGuardPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique GenerateParaboloidMapsSubdivided
+{
+    pass Front
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideFrontGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+
+    pass Back
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideBackGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique GenerateParaboloidAtlas
+{
+    pass Both
+    <
+        string Script = "RenderColorTarget0=ParaboloidAtlas; RenderDepthStencilTarget=ParaboloidAtlasDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 AtlasGS();
+        PixelShader = compile ps_4_0 AtlasPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }
@@ -258,6 +649,136 @@ technique ParaboloidReflection
         ZWriteEnable = true;
         ZFunc = LessEqual;
         CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ParaboloidReflectionSeamless
+{
+    pass Reflector
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ParaboloidReflectionVS();
+        PixelShader = compile ps_3_0 ParaboloidReflectionLookupPS(1);
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ParaboloidReflectionAtlas
+{
+    pass Reflector
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ParaboloidReflectionVS();
+        PixelShader = compile ps_3_0 ParaboloidReflectionLookupPS(2);
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ProbeErrorSeed
+{
+    pass Probe
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ProbeVS();
+        PixelShader = compile ps_3_0 ParaboloidProbePS(0, 0);
+        ZEnable = false;
+        ZWriteEnable = false;
+        CullMode = None;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ProbeErrorSeamless
+{
+    pass Probe
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ProbeVS();
+        PixelShader = compile ps_3_0 ParaboloidProbePS(1, 0);
+        ZEnable = false;
+        ZWriteEnable = false;
+        CullMode = None;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ProbeErrorAtlas
+{
+    pass Probe
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ProbeVS();
+        PixelShader = compile ps_3_0 ParaboloidProbePS(2, 0);
+        ZEnable = false;
+        ZWriteEnable = false;
+        CullMode = None;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ProbeLuminanceSeed
+{
+    pass Probe
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ProbeVS();
+        PixelShader = compile ps_3_0 ParaboloidProbePS(0, 1);
+        ZEnable = false;
+        ZWriteEnable = false;
+        CullMode = None;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ProbeLuminanceSeamless
+{
+    pass Probe
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ProbeVS();
+        PixelShader = compile ps_3_0 ParaboloidProbePS(1, 1);
+        ZEnable = false;
+        ZWriteEnable = false;
+        CullMode = None;
+        AlphaBlendEnable = false;
+    }
+}
+
+technique ProbeLuminanceAtlas
+{
+    pass Probe
+    <
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 ProbeVS();
+        PixelShader = compile ps_3_0 ParaboloidProbePS(2, 1);
+        ZEnable = false;
+        ZWriteEnable = false;
+        CullMode = None;
         AlphaBlendEnable = false;
     }
 }
