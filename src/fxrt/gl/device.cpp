@@ -1,0 +1,184 @@
+#include "fxrt/gl/device.h"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <map>
+
+#include "fxrt/gl/host_target.h"
+
+namespace fxrt::gl {
+
+struct LayoutRegistry {
+    std::map<std::string, uint32_t> ids;
+};
+
+// KHR_debug messages land here (synchronous output: same thread, during the call).
+struct Device::DebugSink {
+    std::vector<std::string> messages;
+};
+
+namespace {
+
+void APIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                               const GLchar* message, const void* user) {
+    if (type != GL_DEBUG_TYPE_ERROR && type != GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR &&
+        severity != GL_DEBUG_SEVERITY_HIGH)
+        return;
+    auto* sink = static_cast<Device::DebugSink*>(const_cast<void*>(user));
+    if (sink->messages.size() < 64) sink->messages.emplace_back(message, length > 0 ? size_t(length) : std::strlen(message));
+}
+
+const char* errorName(GLenum e) {
+    switch (e) {
+        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+        case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+        case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+    }
+    return "GL error";
+}
+
+}  // namespace
+
+DeviceResult Device::create(const ProcLoader& loader) {
+    DeviceResult result;
+    std::unique_ptr<Device> device(new Device());
+    const auto missing = device->m_gl.load(loader);
+    if (!missing.empty()) {
+        std::string list;
+        for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+        result.diagnostics.error({}, "GL: the context lacks OpenGL 4.5 entry points: " + list);
+        return result;
+    }
+    const Functions& gl = device->m_gl;
+    GLint major = 0, minor = 0;
+    gl.GetIntegerv(GL_MAJOR_VERSION, &major);
+    gl.GetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major * 10 + minor < 45) {
+        result.diagnostics.error({}, fmt::format("GL: OpenGL 4.5 is required, the context is {}.{}", major, minor));
+        return result;
+    }
+    // D3D conventions, once for the context's life (see pipeline_state.h and frame_context.h).
+    gl.ClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
+    gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    GLint viewport[4] = {0, 0, 0, 0};
+    gl.GetIntegerv(GL_VIEWPORT, viewport);
+    device->m_defaultWidth = uint32_t(viewport[2]);
+    device->m_defaultHeight = uint32_t(viewport[3]);
+    device->m_debugSink = std::make_unique<DebugSink>();
+    device->m_layouts = std::make_unique<LayoutRegistry>();
+
+    // The error texture: 8x8 magenta/black checker of 4x4 texel squares, 2D and cube.
+    std::vector<uint8_t> checker(8 * 8 * 4);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            const bool magenta = ((x / 4) + (y / 4)) % 2 == 0;
+            uint8_t* p = &checker[(y * 8 + x) * 4];
+            p[0] = magenta ? 255 : 0; p[1] = 0; p[2] = magenta ? 255 : 0; p[3] = 255;
+        }
+    device->m_errorTexture2D = device->createTexture(GL_TEXTURE_2D);
+    gl.TextureStorage2D(device->m_errorTexture2D.name(), 1, GL_RGBA8, 8, 8);
+    gl.TextureSubImage2D(device->m_errorTexture2D.name(), 0, 0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
+    device->m_errorTextureCube = device->createTexture(GL_TEXTURE_CUBE_MAP);
+    gl.TextureStorage2D(device->m_errorTextureCube.name(), 1, GL_RGBA8, 8, 8);
+    for (int face = 0; face < 6; ++face)
+        gl.TextureSubImage3D(device->m_errorTextureCube.name(), 0, 0, 0, face, 8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
+    for (GLuint t : {device->m_errorTexture2D.name(), device->m_errorTextureCube.name()}) {
+        gl.TextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    if (GLenum e = gl.GetError(); e != GL_NO_ERROR) {
+        result.diagnostics.error({}, std::string("GL: device setup failed with ") + errorName(e));
+        return result;
+    }
+    result.device = std::move(device);
+    return result;
+}
+
+Device::Device() : m_state(m_gl) {}
+
+Device::~Device() {
+    if (m_debug) m_gl.DebugMessageCallback(nullptr, nullptr);
+    m_errorTexture2D.reset();
+    m_errorTextureCube.reset();
+}
+
+uint64_t Device::liveObjects() const {
+    uint64_t n = 0;
+    for (auto v : m_live) n += v;
+    return n;
+}
+
+void Device::setDebug(bool enabled) {
+    if (enabled == m_debug) return;
+    m_debug = enabled;
+    if (enabled) {
+        m_gl.Enable(GL_DEBUG_OUTPUT);
+        m_gl.Enable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+        m_gl.DebugMessageCallback(onDebugMessage, m_debugSink.get());
+    } else {
+        m_gl.DebugMessageCallback(nullptr, nullptr);
+        m_gl.Disable(GL_DEBUG_OUTPUT);
+    }
+}
+
+bool Device::checkErrors(const std::string& where, Diagnostics& out) {
+    bool ok = true;
+    for (GLenum e = m_gl.GetError(), n = 0; e != GL_NO_ERROR && n < 16; e = m_gl.GetError(), ++n) {
+        out.error({}, where + ": " + errorName(e));
+        ok = false;
+    }
+    for (const auto& m : m_debugSink->messages) {
+        out.error({}, where + ": GL debug: " + m);
+        ok = false;
+    }
+    m_debugSink->messages.clear();
+    return ok;
+}
+
+void Device::setDefaultFramebufferSize(uint32_t width, uint32_t height) {
+    m_defaultWidth = width;
+    m_defaultHeight = height;
+}
+
+void Device::presentToDefaultFramebuffer(const HostTarget& source, uint32_t width, uint32_t height) {
+    m_state.bindDrawFramebuffer(0);
+    m_state.prepareForClear();
+    const float black[4] = {0, 0, 0, 1};
+    m_gl.ClearNamedFramebufferfv(0, GL_COLOR, 0, black);
+    // One vertical flip: the runtime's row 0 is the top, a window's row 0 is the bottom.
+    m_gl.BlitNamedFramebuffer(source.framebuffer(), 0, 0, 0, GLint(source.width()), GLint(source.height()),
+                              0, GLint(height), GLint(width), 0, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+Object Device::createBuffer() { GLuint n = 0; m_gl.CreateBuffers(1, &n); return Object(*this, ObjectKind::Buffer, n); }
+Object Device::createTexture(GLenum target) { GLuint n = 0; m_gl.CreateTextures(target, 1, &n); return Object(*this, ObjectKind::Texture, n); }
+Object Device::createSampler() { GLuint n = 0; m_gl.CreateSamplers(1, &n); return Object(*this, ObjectKind::Sampler, n); }
+Object Device::createFramebuffer() { GLuint n = 0; m_gl.CreateFramebuffers(1, &n); return Object(*this, ObjectKind::Framebuffer, n); }
+Object Device::createVertexArray() { GLuint n = 0; m_gl.CreateVertexArrays(1, &n); return Object(*this, ObjectKind::VertexArray, n); }
+
+void Device::destroyObject(ObjectKind kind, uint32_t name) {
+    switch (kind) {
+        case ObjectKind::Buffer: m_state.forgetBuffer(name); m_gl.DeleteBuffers(1, &name); break;
+        case ObjectKind::Texture: m_state.forgetTexture(name); m_gl.DeleteTextures(1, &name); break;
+        case ObjectKind::Sampler: m_state.forgetSampler(name); m_gl.DeleteSamplers(1, &name); break;
+        case ObjectKind::Framebuffer: m_state.forgetFramebuffer(name); m_gl.DeleteFramebuffers(1, &name); break;
+        case ObjectKind::VertexArray: m_state.forgetVertexArray(name); m_gl.DeleteVertexArrays(1, &name); break;
+        case ObjectKind::Shader: m_gl.DeleteShader(name); break;
+        case ObjectKind::Program: m_state.forgetProgram(name); m_gl.DeleteProgram(name); break;
+    }
+    --m_live[size_t(kind)];
+}
+
+uint32_t Device::internLayout(const std::string& signature) {
+    auto [it, inserted] = m_layouts->ids.try_emplace(signature, uint32_t(m_layouts->ids.size() + 1));
+    return it->second;
+}
+
+}  // namespace fxrt::gl

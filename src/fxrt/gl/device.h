@@ -1,0 +1,94 @@
+// fxrt gl: the GL device, root of the runtime for one current GL 4.5 context.
+//
+// Owns the function table, the state cache (the only writer of GL state), live-object
+// counters per ObjectKind, the shared error texture (magenta/black checker) and the
+// debug-mode message sink. Effects, meshes and host targets refer to their Device and
+// must die before it. create() sets the D3D conventions once: glClipControl(GL_UPPER_LEFT,
+// GL_ZERO_TO_ONE), seamless cube maps, and glFrontFace per pipeline_state.h.
+// Failures (GL < 4.5, missing entry points) are returned as Diagnostics.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "fxrt/core/diagnostic.h"
+#include "fxrt/gl/gl_functions.h"
+#include "fxrt/gl/gl_object.h"
+#include "fxrt/gl/state_cache.h"
+
+namespace fxrt::gl {
+
+class HostTarget;
+
+struct DeviceResult {
+    std::unique_ptr<class Device> device;  // nullptr on failure
+    Diagnostics diagnostics;
+};
+
+class Device {
+public:
+    // The context must be current. Pass the context's getProcAddress.
+    static DeviceResult create(const ProcLoader& loader);
+    ~Device();
+    Device(const Device&) = delete;
+    Device& operator=(const Device&) = delete;
+
+    const Functions& functions() const { return m_gl; }
+    StateCache& state() { return m_state; }
+
+    // Live GL objects created through fxrt, per kind and in total (leak checks).
+    uint64_t liveObjects(ObjectKind kind) const { return m_live[size_t(kind)]; }
+    uint64_t liveObjects() const;
+
+    // Debug mode: after every Pass::apply / draw, GL errors (glGetError) and KHR_debug
+    // messages (errors, undefined behaviour) become Diagnostics naming the pass.
+    void setDebug(bool enabled);
+    bool debug() const { return m_debug; }
+    // Collects pending GL errors/debug messages as diagnostics prefixed by `where`.
+    // Returns false when there were errors.
+    bool checkErrors(const std::string& where, Diagnostics& out);
+
+    // The framebuffer a pass with no targets draws to when the FrameContext names no
+    // HostTarget: framebuffer 0 of the context (OSMesa, windows) of this size.
+    void setDefaultFramebufferSize(uint32_t width, uint32_t height);
+    uint32_t defaultFramebufferWidth() const { return m_defaultWidth; }
+    uint32_t defaultFramebufferHeight() const { return m_defaultHeight; }
+
+    // The shared 2D magenta/black checker used for textures that fail to load.
+    GLuint errorTexture2D() const { return m_errorTexture2D.name(); }
+    GLuint errorTextureCube() const { return m_errorTextureCube.name(); }
+
+    // Copies `source` to framebuffer 0 with one vertical flip (windows show bottom-up).
+    void presentToDefaultFramebuffer(const HostTarget& source, uint32_t width, uint32_t height);
+
+    // Object creation (used by the runtime's classes); counted, deleted by Object.
+    Object createBuffer();
+    Object createTexture(GLenum target);
+    Object createSampler();
+    Object createFramebuffer();
+    Object createVertexArray();
+
+    // Called by Object.
+    void objectCreated(ObjectKind kind) { ++m_live[size_t(kind)]; }
+    void destroyObject(ObjectKind kind, uint32_t name);
+
+    struct DebugSink;  // internal: KHR_debug message buffer
+
+    // Interned vertex-layout ids (VAO cache keys shared by meshes and passes).
+    uint32_t internLayout(const std::string& signature);
+
+private:
+    Device();
+    Functions m_gl;
+    StateCache m_state;
+    std::array<uint64_t, kObjectKindCount> m_live{};
+    bool m_debug = false;
+    uint32_t m_defaultWidth = 0, m_defaultHeight = 0;
+    Object m_errorTexture2D, m_errorTextureCube;
+    std::unique_ptr<DebugSink> m_debugSink;
+    std::unique_ptr<struct LayoutRegistry> m_layouts;
+};
+
+}  // namespace fxrt::gl

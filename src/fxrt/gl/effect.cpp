@@ -1,0 +1,578 @@
+#include "fxrt/gl/effect.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <map>
+
+#include "fxrt/gl/effect_impl.h"
+#include "fxrt/gl/host_target.h"
+#include "fxrt/gl/mesh.h"
+#include "fxrt/gl/texture_loader.h"
+
+namespace fxrt::gl {
+namespace fs = std::filesystem;
+
+void reportOnce(Diagnostics& diagnostics, Severity severity, const SourceLocation& location, std::string message) {
+    if (diagnostics.items().size() >= 256) return;
+    for (const auto& d : diagnostics.items())
+        if (d.message == message) return;
+    diagnostics.add({severity, location, std::move(message)});
+}
+
+namespace {
+
+GLenum shaderType(ShaderStage stage) {
+    switch (stage) {
+        case ShaderStage::Vertex: return GL_VERTEX_SHADER;
+        case ShaderStage::Pixel: return GL_FRAGMENT_SHADER;
+        case ShaderStage::Geometry: return GL_GEOMETRY_SHADER;
+        case ShaderStage::Hull: return GL_TESS_CONTROL_SHADER;
+        case ShaderStage::Domain: return GL_TESS_EVALUATION_SHADER;
+        case ShaderStage::Compute: return GL_COMPUTE_SHADER;
+    }
+    return GL_VERTEX_SHADER;
+}
+
+struct FormatInfo { GLenum internal; bool depth; };
+FormatInfo glFormat(PixelFormat f) {
+    switch (f) {
+        case PixelFormat::RGBA8: return {GL_RGBA8, false};
+        case PixelFormat::RGBA8_SRGB: return {GL_SRGB8_ALPHA8, false};
+        case PixelFormat::RGBA16F: return {GL_RGBA16F, false};
+        case PixelFormat::RGBA32F: return {GL_RGBA32F, false};
+        case PixelFormat::R32F: return {GL_R32F, false};
+        case PixelFormat::RG16F: return {GL_RG16F, false};
+        case PixelFormat::RG32F: return {GL_RG32F, false};
+        case PixelFormat::Depth16: return {GL_DEPTH_COMPONENT16, true};
+        case PixelFormat::Depth24Stencil8: return {GL_DEPTH24_STENCIL8, true};
+        case PixelFormat::Depth32F: return {GL_DEPTH_COMPONENT32F, true};
+    }
+    return {GL_RGBA8, false};
+}
+
+bool isInside(const fs::path& path, const fs::path& dir) {
+    auto [a, b] = std::mismatch(dir.begin(), dir.end(), path.begin(), path.end());
+    return a == dir.end() || (std::next(a) == dir.end() && a->empty());
+}
+
+std::string programLog(const Functions& gl, GLuint program) {
+    GLint length = 0;
+    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    gl.GetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+    log.resize(std::strlen(log.c_str()));
+    while (!log.empty() && (log.back() == '\n' || log.back() == ' ')) log.pop_back();
+    return log;
+}
+
+std::string shaderLog(const Functions& gl, GLuint shader) {
+    GLint length = 0;
+    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    gl.GetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+    log.resize(std::strlen(log.c_str()));
+    while (!log.empty() && (log.back() == '\n' || log.back() == ' ')) log.pop_back();
+    return log;
+}
+
+}  // namespace
+
+void Effect::Impl::createRenderTarget(Device& device, TextureSlot& slot) {
+    const Functions& gl = device.functions();
+    slot.own = device.createTexture(slot.target);
+    const GLsizei w = GLsizei(std::max(1u, slot.width)), h = GLsizei(std::max(1u, slot.height));
+    if (slot.target == GL_TEXTURE_2D_ARRAY)
+        gl.TextureStorage3D(slot.own.name(), GLsizei(slot.levels), slot.format, w, h, GLsizei(slot.layers));
+    else
+        gl.TextureStorage2D(slot.own.name(), GLsizei(slot.levels), slot.format, w, h);
+    // A render target is sampled by later passes through sampler objects, which override
+    // these; they only matter for a host that samples textureObject() itself.
+    gl.TextureParameteri(slot.own.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    passFramebuffers.clear();  // attachments changed
+}
+
+void Effect::Impl::sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport) {
+    if (viewport == renderTargetViewport) return;
+    renderTargetViewport = viewport;
+    for (size_t i = 0; i < desc.textures.size(); ++i) {
+        const auto& rt = desc.textures[i].renderTarget;
+        if (!rt || !rt->sizeFromViewport) continue;
+        TextureSlot& slot = textures[i];
+        const uint32_t w = std::max(1u, uint32_t(std::lround(viewport.x * rt->viewportRatio[0])));
+        const uint32_t h = std::max(1u, uint32_t(std::lround(viewport.y * rt->viewportRatio[1])));
+        if (slot.own && slot.width == w && slot.height == h) continue;
+        slot.width = w;
+        slot.height = h;
+        createRenderTarget(device, slot);
+    }
+}
+
+GLuint Effect::Impl::framebufferFor(Device& device, const EffectDesc& desc, uint32_t set, const PassTargets& targets,
+                                    Diagnostics& diagnostics, const std::string& where) {
+    if (set < passFramebuffers.size() && passFramebuffers[set]) return passFramebuffers[set].name();
+    if (passFramebuffers.size() <= set) passFramebuffers.resize(set + 1);
+    const Functions& gl = device.functions();
+    Object fbo = device.createFramebuffer();
+    auto attach = [&](GLenum attachment, const TargetBinding& b) {
+        const TextureSlot& slot = textures[b.texture];
+        const GLuint tex = slot.host ? slot.host : slot.own.name();
+        const bool layeredTexture = slot.target == GL_TEXTURE_CUBE_MAP || slot.target == GL_TEXTURE_2D_ARRAY;
+        if (b.layer >= 0 && layeredTexture)
+            gl.NamedFramebufferTextureLayer(fbo.name(), attachment, tex, 0, b.layer);
+        else
+            gl.NamedFramebufferTexture(fbo.name(), attachment, tex, 0);  // layered for cube/array
+    };
+    std::vector<GLenum> drawBuffers;
+    for (size_t i = 0; i < targets.colorTargets.size(); ++i) {
+        attach(GLenum(GL_COLOR_ATTACHMENT0 + i), targets.colorTargets[i]);
+        drawBuffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
+    }
+    if (targets.depthTarget) {
+        const TextureSlot& slot = textures[targets.depthTarget->texture];
+        attach(slot.format == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, *targets.depthTarget);
+    }
+    if (drawBuffers.empty()) gl.NamedFramebufferDrawBuffers(fbo.name(), 1, std::array<GLenum, 1>{GL_NONE}.data());
+    else gl.NamedFramebufferDrawBuffers(fbo.name(), GLsizei(drawBuffers.size()), drawBuffers.data());
+    const GLenum status = gl.CheckNamedFramebufferStatus(fbo.name(), GL_DRAW_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        reportOnce(diagnostics, Severity::Error, {},
+                   fmt::format("{}: render targets do not form a complete framebuffer (status 0x{:X}; sizes, formats "
+                               "or layered/non-layered attachments differ)", where, status));
+        return UINT32_MAX;
+    }
+    passFramebuffers[set] = std::move(fbo);
+    return passFramebuffers[set].name();
+}
+
+EffectResult Effect::create(Device& device, const CompiledEffect& compiled, const EffectOptions& options) {
+    EffectResult result;
+    std::unique_ptr<Effect> effect(new Effect(device, compiled));
+    effect->m_impl = std::make_unique<Impl>();
+    Impl& impl = *effect->m_impl;
+    const EffectDesc& desc = effect->m_compiled.desc;
+    const CompiledEffect& ce = effect->m_compiled;
+    const Functions& gl = device.functions();
+    Diagnostics& diags = result.diagnostics;
+
+    impl.store.init(device, ce);
+    for (uint32_t i = 0; i < desc.parameters.size(); ++i)
+        if (auto b = findSemanticBinding(desc.parameters[i])) impl.semantics.emplace_back(i, *b);
+
+    // Sampler objects: every sampler state, resolved to its D3D default when unset.
+    for (const SamplerDesc& s : desc.samplers) {
+        Object obj = device.createSampler();
+        const SamplerState st = resolveSamplerState(s);
+        const GLuint n = obj.name();
+        gl.SamplerParameteri(n, GL_TEXTURE_MIN_FILTER, GLint(st.minFilter));
+        gl.SamplerParameteri(n, GL_TEXTURE_MAG_FILTER, GLint(st.magFilter));
+        gl.SamplerParameteri(n, GL_TEXTURE_WRAP_S, GLint(st.wrapS));
+        gl.SamplerParameteri(n, GL_TEXTURE_WRAP_T, GLint(st.wrapT));
+        gl.SamplerParameteri(n, GL_TEXTURE_WRAP_R, GLint(st.wrapR));
+        gl.SamplerParameterfv(n, GL_TEXTURE_BORDER_COLOR, st.borderColor.data());
+        gl.SamplerParameterf(n, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, st.maxAnisotropy);
+        gl.SamplerParameterf(n, GL_TEXTURE_LOD_BIAS, st.lodBias);
+        gl.SamplerParameterf(n, GL_TEXTURE_MIN_LOD, st.minLod);
+        gl.SamplerParameteri(n, GL_TEXTURE_COMPARE_MODE, st.compare ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
+        gl.SamplerParameteri(n, GL_TEXTURE_COMPARE_FUNC, GLint(st.compareFunc));
+        impl.samplers.push_back(std::move(obj));
+    }
+
+    // Textures: the kind the shaders sample them as, when the declaration does not say.
+    std::vector<TextureKind> kinds(desc.textures.size(), TextureKind::Unspecified);
+    for (size_t i = 0; i < desc.textures.size(); ++i) kinds[i] = desc.textures[i].kind;
+    for (const auto& t : ce.techniques)
+        for (const auto& p : t.passes)
+            for (const auto& sb : p.samplers) {
+                uint32_t tex = sb.texture != kNoIndex ? sb.texture
+                               : sb.sampler < desc.samplers.size() ? desc.samplers[sb.sampler].texture : kNoIndex;
+                if (tex < kinds.size() && kinds[tex] == TextureKind::Unspecified) kinds[tex] = sb.kind;
+            }
+    for (size_t i = 0; i < desc.samplers.size(); ++i) {
+        const uint32_t tex = desc.samplers[i].texture;
+        if (tex < kinds.size() && kinds[tex] == TextureKind::Unspecified && desc.samplers[i].kind != TextureKind::Unspecified)
+            kinds[tex] = desc.samplers[i].kind;
+    }
+
+    const fs::path effectDir = desc.path.empty() ? fs::current_path() : fs::absolute(fs::path(desc.path)).parent_path();
+    std::vector<fs::path> allowedDirs{fs::weakly_canonical(effectDir)};
+    for (const auto& d : options.assetDirs) allowedDirs.push_back(fs::weakly_canonical(fs::absolute(d)));
+
+    impl.textures.resize(desc.textures.size());
+    for (size_t i = 0; i < desc.textures.size(); ++i) {
+        const TextureDesc& td = desc.textures[i];
+        TextureSlot& slot = impl.textures[i];
+        slot.kind = kinds[i] == TextureKind::Unspecified ? TextureKind::Texture2D : kinds[i];
+        if (td.renderTarget) {
+            const RenderTargetDesc& rt = *td.renderTarget;
+            slot.renderTarget = true;
+            const FormatInfo f = glFormat(rt.format);
+            slot.format = f.internal;
+            slot.depth = f.depth || rt.kind == RenderTargetKind::DepthStencil;
+            slot.layers = std::max(1u, rt.layers);
+            slot.levels = std::max(1u, rt.mipLevels);
+            const bool cube = td.kind == TextureKind::TextureCube || (slot.layers == 6 && slot.kind == TextureKind::TextureCube);
+            slot.target = cube ? GL_TEXTURE_CUBE_MAP : slot.layers > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
+            slot.kind = cube ? TextureKind::TextureCube : slot.layers > 1 ? TextureKind::Texture2DArray : TextureKind::Texture2D;
+            if (cube) slot.layers = 6;
+            if (!rt.sizeFromViewport) {
+                slot.width = rt.width;
+                slot.height = rt.height;
+                if (slot.width == 0 || slot.height == 0)
+                    diags.error(td.location, fmt::format("render target '{}' has no size (Dimensions or ViewportRatio)", td.name));
+                else
+                    impl.createRenderTarget(device, slot);
+            }
+            continue;
+        }
+        if (td.resourceFile.empty()) {
+            slot.error = true;  // until the host binds one
+            continue;
+        }
+        fs::path file(td.resourceFile);
+        fs::path resolved = file.is_absolute() ? file : effectDir / file;
+        if (!file.is_absolute() && !fs::exists(resolved))
+            for (const auto& d : options.assetDirs)
+                if (fs::exists(fs::path(d) / file)) { resolved = fs::path(d) / file; break; }
+        resolved = fs::weakly_canonical(fs::absolute(resolved));
+        bool allowed = options.allowPathsOutside;
+        for (const auto& d : allowedDirs) allowed = allowed || isInside(resolved, d);
+        if (!allowed) {
+            diags.error(td.location, fmt::format("texture '{}': '{}' is outside the effect's folder and the asset folders "
+                                                 "(allow it explicitly to load it); using the error texture",
+                                                 td.name, td.resourceFile));
+            slot.error = true;
+            continue;
+        }
+        if (!options.loadTextures) { slot.error = true; continue; }
+        LoadedTexture lt = loadTextureFile(device, resolved.string(), slot.kind);
+        if (!lt.texture) {
+            diags.warning(td.location, fmt::format("texture '{}': {}; using the error texture", td.name, lt.error));
+            slot.error = true;
+            continue;
+        }
+        slot.own = std::move(lt.texture);
+    }
+
+    // Programs: each shader compiles once, each pass links its own program.
+    std::map<uint32_t, Object> shaderObjects;
+    std::map<uint32_t, std::string> shaderErrors;
+    auto shaderObject = [&](uint32_t index) -> GLuint {
+        if (auto it = shaderObjects.find(index); it != shaderObjects.end()) return it->second.name();
+        if (shaderErrors.count(index)) return 0;
+        const CompiledShader& cs = ce.shaders[index];
+        Object sh(device, ObjectKind::Shader, gl.CreateShader(shaderType(cs.stage)));
+        const char* src = cs.glsl.c_str();
+        gl.ShaderSource(sh.name(), 1, &src, nullptr);
+        gl.CompileShader(sh.name());
+        GLint ok = 0;
+        gl.GetShaderiv(sh.name(), GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            shaderErrors[index] = shaderLog(gl, sh.name());
+            return 0;
+        }
+        return shaderObjects.emplace(index, std::move(sh)).first->second.name();
+    };
+
+    uint32_t targetSets = 0;
+    for (size_t t = 0; t < ce.techniques.size(); ++t) effect->m_techniques.push_back(Technique());
+    for (size_t t = 0; t < ce.techniques.size() && t < desc.techniques.size(); ++t) {
+        Technique& tech = effect->m_techniques[t];
+        tech.m_desc = &desc.techniques[t];
+        tech.m_compiledRunnable = ce.techniques[t].runnable;
+        const auto& cpasses = ce.techniques[t].passes;
+        for (size_t p = 0; p < cpasses.size(); ++p) tech.m_passes.push_back(Pass());
+        for (size_t p = 0; p < cpasses.size() && p < desc.techniques[t].passes.size(); ++p) {
+            Pass& pass = tech.m_passes[p];
+            const PassDesc& pd = desc.techniques[t].passes[p];
+            const CompiledPass& cp = cpasses[p];
+            pass.m_effect = effect.get();
+            pass.m_desc = &pd;
+            pass.m_compiled = &cp;
+            pass.m_techniqueName = tech.m_desc->name;
+            pass.m_pipeline = resolvePipelineState(pd.renderState);
+            if (pd.targets && (!pd.targets->colorTargets.empty() || pd.targets->depthTarget)) {
+                bool valid = true;
+                for (const auto& b : pd.targets->colorTargets)
+                    valid = valid && b.texture < desc.textures.size() && impl.textures[b.texture].renderTarget;
+                if (pd.targets->depthTarget)
+                    valid = valid && pd.targets->depthTarget->texture < desc.textures.size() &&
+                            impl.textures[pd.targets->depthTarget->texture].renderTarget;
+                if (valid) pass.m_targetSet = targetSets++;
+                else diags.error(pd.location, fmt::format("{}: a target of this pass is not a declared render target", pass.where()));
+            }
+            // Vertex layout key: location + semantic of each input.
+            std::string signature;
+            for (const auto& in : cp.vertexInputs) {
+                pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic)});
+                signature += fmt::format("{}={};", in.location, pass.m_inputs.back().semantic);
+            }
+            pass.m_layoutId = device.internLayout(signature);
+            for (const auto& sb : cp.samplers) {
+                uint32_t tex = sb.texture;
+                if (tex == kNoIndex && sb.sampler < desc.samplers.size()) tex = desc.samplers[sb.sampler].texture;
+                pass.m_samplerUnits.push_back({sb.textureUnit, sb.sampler, tex, sb.kind});
+            }
+            if (!cp.runnable || cp.shaders.empty()) continue;
+
+            Object program(device, ObjectKind::Program, gl.CreateProgram());
+            bool compiledAll = true;
+            for (uint32_t si : cp.shaders) {
+                if (si >= ce.shaders.size()) { compiledAll = false; continue; }
+                const GLuint sh = shaderObject(si);
+                if (!sh) {
+                    compiledAll = false;
+                    const ShaderDesc* sd = pd.shader(ce.shaders[si].stage);
+                    diags.error(sd ? sd->location : pd.location,
+                                fmt::format("{}: GL rejected the generated {} shader '{}': {}", pass.where(),
+                                            toString(ce.shaders[si].stage), ce.shaders[si].entryPoint, shaderErrors[si]));
+                    continue;
+                }
+                gl.AttachShader(program.name(), sh);
+            }
+            if (!compiledAll) continue;
+            gl.LinkProgram(program.name());
+            GLint linked = 0;
+            gl.GetProgramiv(program.name(), GL_LINK_STATUS, &linked);
+            for (uint32_t si : cp.shaders)
+                if (auto it = shaderObjects.find(si); it != shaderObjects.end()) gl.DetachShader(program.name(), it->second.name());
+            if (!linked) {
+                diags.error(pd.location, fmt::format("{}: GL link failed: {}", pass.where(), programLog(gl, program.name())));
+                continue;
+            }
+            // Bindings by name as well as by layout qualifier, so both GLSL styles work.
+            for (uint32_t b = 0; b < ce.blocks.size(); ++b) {
+                const GLuint index = gl.GetUniformBlockIndex(program.name(), ce.blocks[b].glslName.c_str());
+                if (index != GL_INVALID_INDEX) {
+                    gl.UniformBlockBinding(program.name(), index, ce.blocks[b].binding);
+                    pass.m_blocks.push_back(b);
+                }
+            }
+            for (const auto& sb : cp.samplers) {
+                const GLint loc = gl.GetUniformLocation(program.name(), sb.glslName.c_str());
+                if (loc >= 0) gl.ProgramUniform1i(program.name(), loc, GLint(sb.textureUnit));
+                if (sb.textureUnit >= StateCache::kTextureUnits)
+                    diags.error(pd.location, fmt::format("{}: sampler '{}' uses texture unit {} (max {})", pass.where(),
+                                                         sb.glslName, sb.textureUnit, StateCache::kTextureUnits - 1));
+            }
+            pass.m_program = std::move(program);
+        }
+    }
+    if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
+        diags.error({desc.path, 0, 0}, fmt::format("GL error 0x{:X} while creating the effect's GL objects", e));
+    result.effect = std::move(effect);
+    return result;
+}
+
+Effect::~Effect() = default;
+
+Technique* Effect::findTechnique(std::string_view name) {
+    for (auto& t : m_techniques)
+        if (t.name() == name) return &t;
+    return nullptr;
+}
+
+ParameterHandle Effect::parameter(std::string_view name) const {
+    const uint32_t i = desc().findParameter(name);
+    if (i == kNoIndex) return {};
+    return {i, desc().parameters[i].type};
+}
+
+ParameterHandle Effect::parameterBySemantic(std::string_view semantic) const {
+    const auto& params = desc().parameters;
+    for (uint32_t i = 0; i < params.size(); ++i)
+        if (!params[i].semantic.empty() && equalsIgnoreCase(params[i].semantic, semantic)) return {i, params[i].type};
+    return {};
+}
+
+const ParameterDesc& Effect::parameterDesc(ParameterHandle h) const { return desc().parameters[h.index]; }
+const std::vector<Annotation>& Effect::annotations(ParameterHandle h) const { return desc().parameters[h.index].annotations; }
+
+namespace {
+template <class T>
+std::span<const uint32_t> asWords(const T* data, size_t count) {
+    static_assert(sizeof(T) == 4);
+    return {reinterpret_cast<const uint32_t*>(data), count};
+}
+}  // namespace
+
+#define FXRT_CHECK_HANDLE(h)                                                                      \
+    if (!(h).valid() || (h).index >= desc().parameters.size()) {                                  \
+        reportOnce(m_diagnostics, Severity::Error, {}, "set: invalid parameter handle (name not found?)"); \
+        return false;                                                                             \
+    }
+
+static bool storeResult(Diagnostics& diags, const ParameterDesc& p, const std::string& error) {
+    if (error.empty()) return true;
+    reportOnce(diags, Severity::Error, p.location, error);
+    return false;
+}
+
+bool Effect::set(ParameterHandle h, std::span<const float> values) {
+    FXRT_CHECK_HANDLE(h);
+    return storeResult(m_diagnostics, desc().parameters[h.index],
+                       m_impl->store.set(h.index, ParameterStore::Source::Float, asWords(values.data(), values.size())));
+}
+bool Effect::set(ParameterHandle h, std::span<const int32_t> values) {
+    FXRT_CHECK_HANDLE(h);
+    return storeResult(m_diagnostics, desc().parameters[h.index],
+                       m_impl->store.set(h.index, ParameterStore::Source::Int, asWords(values.data(), values.size())));
+}
+bool Effect::set(ParameterHandle h, float v) { return set(h, std::span<const float>(&v, 1)); }
+bool Effect::set(ParameterHandle h, const glm::vec2& v) { return set(h, std::span<const float>(&v[0], 2)); }
+bool Effect::set(ParameterHandle h, const glm::vec3& v) { return set(h, std::span<const float>(&v[0], 3)); }
+bool Effect::set(ParameterHandle h, const glm::vec4& v) { return set(h, std::span<const float>(&v[0], 4)); }
+bool Effect::set(ParameterHandle h, const glm::mat4& m) {
+    FXRT_CHECK_HANDLE(h);
+    if (!(h.type.rows == 4 && h.type.columns == 4 && h.type.arraySize == 0))
+        return storeResult(m_diagnostics, desc().parameters[h.index],
+                           fmt::format("parameter '{}' is not a float4x4; a glm::mat4 does not fit", desc().parameters[h.index].name));
+    return set(h, std::span<const float>(&m[0][0], 16));
+}
+bool Effect::set(ParameterHandle h, const glm::mat3& m) {
+    FXRT_CHECK_HANDLE(h);
+    if (!(h.type.rows == 3 && h.type.columns == 3 && h.type.arraySize == 0))
+        return storeResult(m_diagnostics, desc().parameters[h.index],
+                           fmt::format("parameter '{}' is not a float3x3; a glm::mat3 does not fit", desc().parameters[h.index].name));
+    return set(h, std::span<const float>(&m[0][0], 9));
+}
+bool Effect::set(ParameterHandle h, int32_t v) { return set(h, std::span<const int32_t>(&v, 1)); }
+bool Effect::set(ParameterHandle h, bool v) {
+    FXRT_CHECK_HANDLE(h);
+    if (h.type.base != BaseType::Bool)
+        return storeResult(m_diagnostics, desc().parameters[h.index],
+                           fmt::format("parameter '{}' is not a bool", desc().parameters[h.index].name));
+    const int32_t i = v ? 1 : 0;
+    return set(h, std::span<const int32_t>(&i, 1));
+}
+
+std::optional<Value> Effect::get(ParameterHandle h) const {
+    if (!h.valid() || h.index >= desc().parameters.size()) return std::nullopt;
+    return m_impl->store.get(h.index);
+}
+
+void Effect::bindSemantics(const FrameContext& frame) {
+    glm::uvec2 viewport = frame.viewportSize;
+    if (viewport.x == 0 || viewport.y == 0)
+        viewport = frame.target ? glm::uvec2(frame.target->width(), frame.target->height())
+                                : glm::uvec2(m_device->defaultFramebufferWidth(), m_device->defaultFramebufferHeight());
+    m_impl->lastViewport = viewport;
+    for (const auto& [index, binding] : m_impl->semantics) {
+        const std::vector<float> v = semanticValue(binding, desc().parameters[index].type, frame, viewport);
+        m_impl->store.set(index, ParameterStore::Source::Float, asWords(v.data(), v.size()));
+    }
+}
+
+std::vector<std::string> Effect::boundSemanticParameters() const {
+    std::vector<std::string> names;
+    for (const auto& s : m_impl->semantics) names.push_back(desc().parameters[s.first].name);
+    return names;
+}
+
+uint32_t Effect::copyParameterValuesFrom(const Effect& previous) {
+    uint32_t copied = 0;
+    const auto& params = desc().parameters;
+    for (uint32_t i = 0; i < params.size(); ++i) {
+        const uint32_t j = previous.desc().findParameter(params[i].name);
+        if (j == kNoIndex || !(previous.desc().parameters[j].type == params[i].type) || !params[i].type.isNumeric()) continue;
+        const auto words = previous.m_impl->store.words(j);
+        const bool isFloat = params[i].type.base == BaseType::Float || params[i].type.base == BaseType::Half;
+        if (m_impl->store.set(i, isFloat ? ParameterStore::Source::Float : ParameterStore::Source::Int, words).empty()) ++copied;
+    }
+    for (size_t i = 0; i < previous.desc().textures.size(); ++i) {
+        const TextureSlot& old = previous.m_impl->textures[i];
+        const std::string& name = previous.desc().textures[i].name;
+        if (old.host) copied += setTexture(name, old.host) ? 1 : 0;
+        else if (!old.hostPath.empty()) copied += setTexture(name, old.hostPath) ? 1 : 0;
+    }
+    return copied;
+}
+
+static uint32_t textureIndexFor(const EffectDesc& desc, std::string_view name) {
+    uint32_t t = desc.findTexture(name);
+    if (t == kNoIndex) {
+        const uint32_t s = desc.findSampler(name);
+        if (s != kNoIndex) t = desc.samplers[s].texture;
+    }
+    return t;
+}
+
+bool Effect::setTexture(std::string_view name, const std::string& path) {
+    const uint32_t t = textureIndexFor(desc(), name);
+    if (t == kNoIndex) {
+        reportOnce(m_diagnostics, Severity::Error, {}, fmt::format("setTexture: the effect has no texture or sampler '{}'", name));
+        return false;
+    }
+    TextureSlot& slot = m_impl->textures[t];
+    fs::path p(path);
+    if (p.is_relative() && !desc().path.empty()) p = fs::absolute(fs::path(desc().path)).parent_path() / p;
+    LoadedTexture lt = loadTextureFile(*m_device, p.string(), slot.kind);
+    slot.hostPath = path;
+    slot.host = 0;
+    if (!lt.texture) {
+        reportOnce(m_diagnostics, Severity::Error, desc().textures[t].location,
+                   fmt::format("texture '{}': {}; using the error texture", desc().textures[t].name, lt.error));
+        slot.hostFile.reset();
+        slot.own.reset();
+        slot.error = true;
+        m_impl->passFramebuffers.clear();
+        return false;
+    }
+    slot.hostFile = std::move(lt.texture);
+    slot.error = false;
+    return true;
+}
+
+bool Effect::setTexture(std::string_view name, uint32_t glTexture) {
+    const uint32_t t = textureIndexFor(desc(), name);
+    if (t == kNoIndex) {
+        reportOnce(m_diagnostics, Severity::Error, {}, fmt::format("setTexture: the effect has no texture or sampler '{}'", name));
+        return false;
+    }
+    TextureSlot& slot = m_impl->textures[t];
+    slot.host = glTexture;
+    slot.hostPath.clear();
+    slot.hostFile.reset();
+    if (glTexture == 0) slot.error = !slot.own;
+    else slot.error = false;
+    if (slot.renderTarget) m_impl->passFramebuffers.clear();  // the host replaces a target
+    return true;
+}
+
+uint32_t Effect::textureObject(std::string_view name) const {
+    const uint32_t t = textureIndexFor(desc(), name);
+    if (t == kNoIndex) return 0;
+    return m_impl->textures[t].name(*m_device, m_impl->textures[t].kind);
+}
+
+bool Effect::usesErrorTexture(std::string_view name) const {
+    const uint32_t t = textureIndexFor(desc(), name);
+    if (t == kNoIndex) return false;
+    const TextureSlot& s = m_impl->textures[t];
+    return !s.host && !s.hostFile && !s.own;
+}
+
+std::vector<uint8_t> Effect::readRenderTarget(std::string_view name, uint32_t layer, uint32_t* width, uint32_t* height) {
+    const uint32_t t = desc().findTexture(name);
+    if (t == kNoIndex || !m_impl->textures[t].renderTarget || m_impl->textures[t].depth) return {};
+    TextureSlot& slot = m_impl->textures[t];
+    if (!slot.own && !slot.host) return {};
+    const GLuint tex = slot.host ? slot.host : slot.own.name();
+    const Functions& gl = m_device->functions();
+    Object fbo = m_device->createFramebuffer();
+    if (slot.target == GL_TEXTURE_2D) gl.NamedFramebufferTexture(fbo.name(), GL_COLOR_ATTACHMENT0, tex, 0);
+    else gl.NamedFramebufferTextureLayer(fbo.name(), GL_COLOR_ATTACHMENT0, tex, 0, GLint(layer));
+    if (width) *width = slot.width;
+    if (height) *height = slot.height;
+    return readFramebufferRgba8(*m_device, fbo.name(), slot.width, slot.height);
+}
+
+Diagnostics Effect::takeDiagnostics() {
+    Diagnostics d = std::move(m_diagnostics);
+    m_diagnostics = Diagnostics();
+    return d;
+}
+
+}  // namespace fxrt::gl

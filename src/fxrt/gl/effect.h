@@ -1,0 +1,128 @@
+// fxrt gl: an effect on the GPU, built from a CompiledEffect.
+//
+// create() links one program per pass (a link error is a Diagnostic naming technique and
+// pass; that technique is then not runnable, the rest still works), creates a sampler
+// object per sampler_state (all states, incl. Border + BorderColor), loads textures from
+// their ResourceName (relative to the effect file, sandboxed to its folder and the asset
+// dirs unless allowed; a missing or unloadable file = Diagnostic + the magenta/black error
+// texture), creates declared render targets, and one uniform buffer per parameter block
+// filled with the file's defaults (std140 offsets from reflection).
+//
+// Parameters are resolved once to a ParameterHandle; set() checks type and size (a
+// mismatch is a Diagnostic and returns false, nothing is written). Matrices follow the
+// rule in frame_context.h: pass GLM matrices; mul(v, M) in the effect computes M_glm * v.
+// Raw float spans are in HLSL order: row r of the HLSL matrix = column r of the GLM one,
+// i.e. exactly glm::value_ptr's memory. Runtime diagnostics (set errors, draw problems,
+// debug-mode GL errors) accumulate until takeDiagnostics().
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "fxrt/compile/compiled_effect.h"
+#include "fxrt/core/diagnostic.h"
+#include "fxrt/gl/frame_context.h"
+#include "fxrt/gl/parameter_handle.h"
+#include "fxrt/gl/technique.h"
+
+namespace fxrt::gl {
+
+class Device;
+
+struct EffectOptions {
+    // Folders besides the effect file's own where texture files may live.
+    std::vector<std::string> assetDirs;
+    bool allowPathsOutside = false;  // permit absolute paths and `..` escapes
+    bool loadTextures = true;        // false: every file texture is the error texture
+};
+
+struct EffectResult {
+    std::unique_ptr<class Effect> effect;  // nullptr only when nothing could be built
+    Diagnostics diagnostics;
+};
+
+class Effect {
+public:
+    static EffectResult create(Device& device, const CompiledEffect& compiled, const EffectOptions& options = {});
+    ~Effect();
+    Effect(const Effect&) = delete;
+    Effect& operator=(const Effect&) = delete;
+
+    Device& device() const { return *m_device; }
+    const EffectDesc& desc() const { return m_compiled.desc; }
+    const CompiledEffect& compiled() const { return m_compiled; }
+
+    uint32_t techniqueCount() const { return uint32_t(m_techniques.size()); }
+    Technique& technique(uint32_t index) { return m_techniques[index]; }
+    Technique* findTechnique(std::string_view name);
+
+    // --- parameters -------------------------------------------------------------
+    ParameterHandle parameter(std::string_view name) const;          // invalid when absent
+    ParameterHandle parameterBySemantic(std::string_view semantic) const;  // case-insensitive
+    const ParameterDesc& parameterDesc(ParameterHandle handle) const;
+    const std::vector<Annotation>& annotations(ParameterHandle handle) const;
+
+    bool set(ParameterHandle handle, float value);
+    bool set(ParameterHandle handle, const glm::vec2& value);
+    bool set(ParameterHandle handle, const glm::vec3& value);
+    bool set(ParameterHandle handle, const glm::vec4& value);
+    bool set(ParameterHandle handle, const glm::mat3& value);  // float3x3
+    bool set(ParameterHandle handle, const glm::mat4& value);  // float4x4
+    bool set(ParameterHandle handle, int32_t value);           // int/uint/bool
+    bool set(ParameterHandle handle, bool value);              // bool
+    // Exactly componentCount() values in HLSL order (see above) for float-like types...
+    bool set(ParameterHandle handle, std::span<const float> values);
+    // ...and for int/uint/bool types.
+    bool set(ParameterHandle handle, std::span<const int32_t> values);
+    // The current value (numbers in HLSL row-major order), nullopt for non-numeric.
+    std::optional<Value> get(ParameterHandle handle) const;
+
+    // Binds every parameter with a known semantic (or named ParaboloidBasis) from the frame.
+    void bindSemantics(const FrameContext& frame);
+    // Names of the semantic-bound parameters (for tools and tests).
+    std::vector<std::string> boundSemanticParameters() const;
+
+    // Copies values of parameters with the same name and type from an effect this one
+    // replaces (hot reload), and host texture bindings. Returns how many were copied.
+    uint32_t copyParameterValuesFrom(const Effect& previous);
+
+    // --- textures ---------------------------------------------------------------
+    // `name` is a texture (or a sampler, meaning its texture). From a file (absolute, or
+    // relative to the effect file; the host is trusted, no sandbox):
+    bool setTexture(std::string_view name, const std::string& path);
+    // A host-owned GL texture (not deleted by the effect); 0 restores the effect's own.
+    bool setTexture(std::string_view name, uint32_t glTexture);
+    // The GL texture a texture slot currently samples (file, render target, host, error).
+    uint32_t textureObject(std::string_view name) const;
+    // True when the slot fell back to the error texture.
+    bool usesErrorTexture(std::string_view name) const;
+
+    // --- render targets -----------------------------------------------------------
+    // RGBA8 readback of a colour render target (a layer of a cube/array; float formats are
+    // clamped to [0,1]); rows top first. Empty when `name` is not a colour target.
+    std::vector<uint8_t> readRenderTarget(std::string_view name, uint32_t layer, uint32_t* width, uint32_t* height);
+
+    // Diagnostics produced since the last call (set errors, draw problems, GL errors).
+    Diagnostics takeDiagnostics();
+    const Diagnostics& diagnostics() const { return m_diagnostics; }
+
+private:
+    friend class Pass;
+    Effect(Device& device, CompiledEffect compiled) : m_device(&device), m_compiled(std::move(compiled)) {}
+    struct Impl;
+
+    Device* m_device;
+    CompiledEffect m_compiled;
+    std::vector<Technique> m_techniques;
+    Diagnostics m_diagnostics;
+    std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace fxrt::gl

@@ -1,0 +1,57 @@
+// fxrt gl (internal): the GL resources an Effect owns, shared by Effect and Pass.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fxrt/gl/device.h"
+#include "fxrt/gl/effect.h"
+#include "fxrt/gl/parameter_store.h"
+#include "fxrt/gl/semantic_binding.h"
+
+namespace fxrt::gl {
+
+struct TextureSlot {
+    Object own;          // loaded file or render-target storage
+    Object hostFile;     // loaded by setTexture(name, path)
+    std::string hostPath;
+    uint32_t host = 0;   // host-owned GL texture
+    bool error = false;  // falls back to the error texture
+    TextureKind kind = TextureKind::Texture2D;
+    // Render targets.
+    bool renderTarget = false;
+    bool depth = false;
+    GLenum target = GL_TEXTURE_2D;
+    GLenum format = GL_RGBA8;
+    uint32_t width = 0, height = 0, layers = 1, levels = 1;
+
+    GLuint name(const Device& device, TextureKind samplerKind) const {
+        if (host) return host;
+        if (hostFile) return hostFile.name();
+        if (own) return own.name();
+        return samplerKind == TextureKind::TextureCube ? device.errorTextureCube() : device.errorTexture2D();
+    }
+};
+
+struct Effect::Impl {
+    ParameterStore store;
+    std::vector<Object> samplers;      // per EffectDesc::samplers
+    std::vector<TextureSlot> textures;  // per EffectDesc::textures
+    std::vector<std::pair<uint32_t, SemanticBinding>> semantics;
+    std::vector<Object> passFramebuffers;  // per pass with declared targets (Pass::m_targetSet)
+    glm::uvec2 renderTargetViewport{0, 0};
+    glm::uvec2 lastViewport{0, 0};
+    std::vector<std::vector<float>> semanticScratch;
+
+    // (Re)creates viewport-ratio targets for this viewport; drops stale FBOs.
+    void sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport);
+    void createRenderTarget(Device& device, TextureSlot& slot);
+    GLuint framebufferFor(Device& device, const EffectDesc& desc, uint32_t set, const PassTargets& targets,
+                          Diagnostics& diagnostics, const std::string& where);
+};
+
+// Capped so a per-draw problem cannot grow diagnostics without bound.
+void reportOnce(Diagnostics& diagnostics, Severity severity, const SourceLocation& location, std::string message);
+
+}  // namespace fxrt::gl

@@ -1,0 +1,37 @@
+// fxrt gl: what the host tells the runtime about the frame being drawn.
+//
+// Matrix rule (see /tmp/team.md): the host passes GLM matrices in GLM's column-vector
+// convention (clip = projection * view * world * p); they are uploaded as their memory
+// into the HLSL row_major matrices glslang declares, so effect code written the D3D way,
+// mul(pos, WorldViewProjection), computes projection * view * world * pos.
+// Semantic auto-binding (Effect::bindSemantics) derives every WORLD/VIEW/... variant from
+// these fields; see semantic_binding.h for the list.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <optional>
+
+namespace fxrt::gl {
+
+class HostTarget;
+
+struct FrameContext {
+    glm::mat4 world{1.0f};
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    // Unset: taken from inverse(view).
+    std::optional<glm::vec3> cameraPosition;
+    float time = 0.0f;  // seconds (TIME)
+    // The world transform of the paraboloid reflector (its "camera"); ParaboloidBasis
+    // (by name or semantic PARABOLOIDBASIS) is bound to inverse(reflectorTransform), the
+    // view transform of the generation phase the seed's access shader multiplies by.
+    glm::mat4 reflectorTransform{1.0f};
+    // Where passes without declared targets draw; nullptr = the Device's default
+    // framebuffer (framebuffer 0). Its size is the viewport of those passes.
+    const HostTarget* target = nullptr;
+    // VIEWPORTPIXELSIZE / ViewportRatio render targets; {0,0} = the host target's size.
+    glm::uvec2 viewportSize{0, 0};
+};
+
+}  // namespace fxrt::gl

@@ -1,0 +1,57 @@
+#include "fxrt/gl/mesh.h"
+
+#include <cctype>
+
+#include "fxrt/gl/device.h"
+
+namespace fxrt::gl {
+
+std::string normalizeSemantic(std::string_view semantic) {
+    std::string s;
+    for (char c : semantic) s += char(std::toupper(static_cast<unsigned char>(c)));
+    if (s.rfind("SV_", 0) == 0) s = s.substr(3);
+    if (s.empty() || !std::isdigit(static_cast<unsigned char>(s.back()))) s += '0';
+    return s;
+}
+
+Mesh Mesh::create(Device& device, const MeshData& data) {
+    const Functions& gl = device.functions();
+    Mesh m;
+    m.m_device = &device;
+    m.m_topology = data.topology;
+    m.m_vertexCount = data.vertexCount();
+    for (const auto& s : data.streams) {
+        Stream stream;
+        stream.semantic = normalizeSemantic(s.semantic);
+        stream.components = s.components;
+        stream.buffer = device.createBuffer();
+        gl.NamedBufferStorage(stream.buffer.name(), GLsizeiptr(s.data.size() * sizeof(float)),
+                              s.data.empty() ? nullptr : s.data.data(), 0);
+        m.m_streams.push_back(std::move(stream));
+    }
+    if (!data.indices.empty()) {
+        m.m_indices = device.createBuffer();
+        gl.NamedBufferStorage(m.m_indices.name(), GLsizeiptr(data.indices.size() * sizeof(uint32_t)), data.indices.data(), 0);
+        m.m_indexCount = uint32_t(data.indices.size());
+    }
+    return m;
+}
+
+bool Mesh::hasStream(const std::string& semantic) const {
+    const std::string n = normalizeSemantic(semantic);
+    for (const auto& s : m_streams)
+        if (s.semantic == n) return true;
+    return false;
+}
+
+uint32_t Mesh::cachedVertexArray(uint32_t layoutId) const {
+    for (const auto& v : m_vaos)
+        if (v.layout == layoutId) return v.vao.name();
+    return 0;
+}
+
+void Mesh::cacheVertexArray(uint32_t layoutId, Object vao) const {
+    m_vaos.push_back({layoutId, std::move(vao)});
+}
+
+}  // namespace fxrt::gl

@@ -1,0 +1,59 @@
+// fxrt gl: MeshData uploaded to GL buffers, drawn by passes that bind its streams by
+// semantic.
+//
+// One buffer per vertex stream plus an index buffer. The vertex array for a pass's input
+// layout is built on first draw and cached per layout (Device::internLayout), so a mesh
+// drawn by many passes binds in one call. Pass::draw reports a semantic the pass needs and
+// the mesh lacks as a Diagnostic naming it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fxrt/gl/gl_object.h"
+#include "fxrt/scene/mesh_data.h"
+
+namespace fxrt::gl {
+
+class Device;
+
+class Mesh {
+public:
+    static Mesh create(Device& device, const MeshData& data);
+    Mesh(Mesh&&) noexcept = default;
+    Mesh& operator=(Mesh&&) noexcept = default;
+
+    uint32_t vertexCount() const { return m_vertexCount; }
+    uint32_t indexCount() const { return m_indexCount; }
+    PrimitiveTopology topology() const { return m_topology; }
+    bool hasStream(const std::string& semantic) const;
+
+    struct Stream {
+        std::string semantic;
+        uint32_t components = 0;
+        Object buffer;
+    };
+    const std::vector<Stream>& streams() const { return m_streams; }
+    uint32_t indexBuffer() const { return m_indices.name(); }
+
+    // The VAO for an interned layout, or 0 when not built yet (the runtime builds it).
+    uint32_t cachedVertexArray(uint32_t layoutId) const;
+    void cacheVertexArray(uint32_t layoutId, Object vao) const;
+
+private:
+    Mesh() = default;
+    Device* m_device = nullptr;
+    std::vector<Stream> m_streams;
+    Object m_indices;
+    uint32_t m_vertexCount = 0, m_indexCount = 0;
+    PrimitiveTopology m_topology = PrimitiveTopology::Triangles;
+    struct CachedVao { uint32_t layout; Object vao; };
+    mutable std::vector<CachedVao> m_vaos;
+};
+
+// Normalised semantic: upper case, index appended ("texcoord" -> "TEXCOORD0",
+// "SV_Position" -> "POSITION0").
+std::string normalizeSemantic(std::string_view semantic);
+
+}  // namespace fxrt::gl

@@ -1,0 +1,152 @@
+#include "fxrt/gl/pass.h"
+
+#include <fmt/format.h>
+
+#include "fxrt/gl/effect_impl.h"
+#include "fxrt/gl/host_target.h"
+#include "fxrt/gl/mesh.h"
+
+namespace fxrt::gl {
+
+std::string Pass::where() const {
+    return fmt::format("technique '{}' pass '{}'", m_techniqueName, m_desc ? m_desc->name : std::string("?"));
+}
+
+bool Pass::apply(const FrameContext& frame) {
+    Effect& effect = *m_effect;
+    Effect::Impl& impl = *effect.m_impl;
+    Device& device = *effect.m_device;
+    StateCache& state = device.state();
+    const Functions& gl = device.functions();
+    if (!runnable()) {
+        reportOnce(effect.m_diagnostics, Severity::Error, m_desc->location,
+                   fmt::format("{} is not runnable (its shaders did not compile or link for GL)", where()));
+        return false;
+    }
+    const uint32_t hostWidth = frame.target ? frame.target->width() : device.defaultFramebufferWidth();
+    const uint32_t hostHeight = frame.target ? frame.target->height() : device.defaultFramebufferHeight();
+    const glm::uvec2 viewport = frame.viewportSize.x && frame.viewportSize.y ? frame.viewportSize : glm::uvec2(hostWidth, hostHeight);
+    impl.sizeRenderTargets(device, effect.desc(), viewport);
+
+    // Render target + viewport.
+    GLuint fbo = frame.target ? frame.target->framebuffer() : 0;
+    uint32_t width = hostWidth, height = hostHeight;
+    const PassTargets* targets = m_desc->targets ? &*m_desc->targets : nullptr;
+    if (m_targetSet != UINT32_MAX) {
+        fbo = impl.framebufferFor(device, effect.desc(), m_targetSet, *targets, effect.m_diagnostics, where());
+        if (fbo == UINT32_MAX) return false;
+        const TargetBinding& first = targets->colorTargets.empty() ? *targets->depthTarget : targets->colorTargets[0];
+        width = impl.textures[first.texture].width;
+        height = impl.textures[first.texture].height;
+    }
+    state.bindDrawFramebuffer(fbo);
+    state.setViewport(0, 0, GLsizei(width), GLsizei(height));
+
+    if (targets && (targets->clearColor || targets->clearDepth || targets->clearStencil)) {
+        state.prepareForClear();
+        if (targets->clearColor) {
+            const size_t n = std::max<size_t>(1, targets->colorTargets.size());
+            for (size_t i = 0; i < n; ++i) gl.ClearNamedFramebufferfv(fbo, GL_COLOR, GLint(i), targets->clearColor->data());
+        }
+        const float depth = targets->clearDepth.value_or(1.0f);
+        const GLint stencil = GLint(targets->clearStencil.value_or(0));
+        if (targets->clearDepth && targets->clearStencil) gl.ClearNamedFramebufferfi(fbo, GL_DEPTH_STENCIL, 0, depth, stencil);
+        else if (targets->clearDepth) gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &depth);
+        else if (targets->clearStencil) gl.ClearNamedFramebufferiv(fbo, GL_STENCIL, 0, &stencil);
+    }
+
+    state.setPipeline(m_pipeline);
+    state.useProgram(m_program.name());
+    for (const SamplerUnit& su : m_samplerUnits) {
+        if (su.unit >= StateCache::kTextureUnits) continue;
+        const GLuint tex = su.texture < impl.textures.size() ? impl.textures[su.texture].name(device, su.kind)
+                           : su.kind == TextureKind::TextureCube ? device.errorTextureCube() : device.errorTexture2D();
+        state.bindTexture(su.unit, tex);
+        state.bindSampler(su.unit, su.sampler < impl.samplers.size() ? impl.samplers[su.sampler].name() : 0);
+    }
+    effect.bindSemantics(frame);
+    for (uint32_t b : m_blocks) {
+        const ParameterStore& store = impl.store;
+        state.bindUniformBuffer(store.blockBinding(b), store.buffer(b), 0, store.blockSize(b));
+    }
+    if (device.debug()) return device.checkErrors(where() + " apply", effect.m_diagnostics);
+    return true;
+}
+
+void Pass::commit() { m_effect->m_impl->store.commit(); }
+
+bool Pass::bindVertexArray(const Mesh& mesh) {
+    Device& device = *m_effect->m_device;
+    GLuint vao = mesh.cachedVertexArray(m_layoutId);
+    if (!vao) {
+        const Functions& gl = device.functions();
+        for (const Input& in : m_inputs)
+            if (!mesh.hasStream(in.semantic)) {
+                reportOnce(m_effect->m_diagnostics, Severity::Error, m_desc->location,
+                           fmt::format("{} reads vertex input {} which the mesh does not have", where(), in.semantic));
+                return false;
+            }
+        Object obj = device.createVertexArray();
+        uint32_t binding = 0;
+        for (const Input& in : m_inputs) {
+            for (const auto& s : mesh.streams()) {
+                if (s.semantic != in.semantic) continue;
+                gl.VertexArrayVertexBuffer(obj.name(), binding, s.buffer.name(), 0, GLsizei(s.components * sizeof(float)));
+                gl.VertexArrayAttribFormat(obj.name(), in.location, GLint(s.components), GL_FLOAT, GL_FALSE, 0);
+                gl.VertexArrayAttribBinding(obj.name(), in.location, binding);
+                gl.EnableVertexArrayAttrib(obj.name(), in.location);
+                ++binding;
+                break;
+            }
+        }
+        if (mesh.indexBuffer()) gl.VertexArrayElementBuffer(obj.name(), mesh.indexBuffer());
+        vao = obj.name();
+        mesh.cacheVertexArray(m_layoutId, std::move(obj));
+    }
+    device.state().bindVertexArray(vao);
+    return true;
+}
+
+static GLenum glTopology(PrimitiveTopology t) {
+    switch (t) {
+        case PrimitiveTopology::Triangles: return GL_TRIANGLES;
+        case PrimitiveTopology::Lines: return GL_LINES;
+        case PrimitiveTopology::Points: return GL_POINTS;
+        case PrimitiveTopology::Patches3: return GL_PATCHES;
+    }
+    return GL_TRIANGLES;
+}
+
+bool Pass::draw(const Mesh& mesh) {
+    if (!runnable()) return false;
+    if (mesh.topology() == PrimitiveTopology::Patches3) {
+        reportOnce(m_effect->m_diagnostics, Severity::Error, m_desc->location,
+                   fmt::format("{}: patch meshes (tessellation) are not supported by the GL runtime yet", where()));
+        return false;
+    }
+    commit();
+    if (!bindVertexArray(mesh)) return false;
+    const Functions& gl = m_effect->m_device->functions();
+    if (mesh.indexCount()) gl.DrawElements(glTopology(mesh.topology()), GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
+    else gl.DrawArrays(glTopology(mesh.topology()), 0, GLsizei(mesh.vertexCount()));
+    return afterDraw("draw");
+}
+
+bool Pass::drawVertices(uint32_t vertexCount) {
+    if (!runnable()) return false;
+    commit();
+    Device& device = *m_effect->m_device;
+    // An attribute-less draw still needs a bound VAO in core GL.
+    if (!m_emptyVao) m_emptyVao = device.createVertexArray();
+    device.state().bindVertexArray(m_emptyVao.name());
+    device.functions().DrawArrays(GL_TRIANGLES, 0, GLsizei(vertexCount));
+    return afterDraw("drawVertices");
+}
+
+bool Pass::afterDraw(const char* what) {
+    Device& device = *m_effect->m_device;
+    if (!device.debug()) return true;
+    return device.checkErrors(where() + " " + what, m_effect->m_diagnostics);
+}
+
+}  // namespace fxrt::gl

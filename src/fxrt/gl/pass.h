@@ -1,0 +1,72 @@
+// fxrt gl: one pass of a technique: its linked program and its whole resolved state.
+//
+// apply(frame) sets EVERYTHING the pass depends on through the state cache: program, every
+// render state (unset = D3D9 default), sampler objects and textures per unit, parameter
+// block buffers, render target (the pass's PassTargets FBO, cleared as declared, layered
+// when layer = -1 on an array/cube target) or the host target, and the viewport; so nothing
+// leaks from a previous pass. It also binds semantic parameters from the frame.
+// draw(mesh) uploads changed parameters, binds the mesh's VAO for this pass's vertex
+// inputs and draws. Problems (not runnable, missing mesh semantic, GL errors in debug
+// mode) are returned as false and recorded in the Effect's diagnostics, naming the pass.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fxrt/compile/compiled_effect.h"
+#include "fxrt/gl/frame_context.h"
+#include "fxrt/gl/gl_object.h"
+#include "fxrt/gl/pipeline_state.h"
+
+namespace fxrt::gl {
+
+class Effect;
+class Mesh;
+
+class Pass {
+public:
+    const std::string& name() const { return m_desc->name; }
+    const PassDesc& desc() const { return *m_desc; }
+    const CompiledPass& compiled() const { return *m_compiled; }
+    bool runnable() const { return m_program.name() != 0; }
+    // The GL program (0 when the pass did not link).
+    uint32_t program() const { return m_program.name(); }
+    const PipelineState& pipelineState() const { return m_pipeline; }
+
+    bool apply(const FrameContext& frame);
+    // Uploads changed parameters (draw() does this itself; call it after setting
+    // parameters between apply() and foreign draws).
+    void commit();
+    bool draw(const Mesh& mesh);
+    // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
+    bool drawVertices(uint32_t vertexCount);
+
+    Pass(Pass&&) noexcept = default;
+    Pass& operator=(Pass&&) noexcept = default;
+
+private:
+    friend class Effect;
+    Pass() = default;
+    bool bindVertexArray(const Mesh& mesh);
+    bool afterDraw(const char* what);
+    std::string where() const;
+
+    Effect* m_effect = nullptr;
+    const PassDesc* m_desc = nullptr;
+    const CompiledPass* m_compiled = nullptr;
+    std::string m_techniqueName;
+    Object m_program;
+    Object m_emptyVao;
+    PipelineState m_pipeline;
+    uint32_t m_layoutId = 0;
+    struct Input { uint32_t location; std::string semantic; };
+    std::vector<Input> m_inputs;
+    struct SamplerUnit { uint32_t unit; uint32_t sampler; uint32_t texture; TextureKind kind; };
+    std::vector<SamplerUnit> m_samplerUnits;
+    std::vector<uint32_t> m_blocks;  // ParameterBlockLayout indices this program uses
+    uint32_t m_targetSet = UINT32_MAX;  // index into the effect's FBO sets, or none (host)
+};
+
+}  // namespace fxrt::gl
