@@ -4,15 +4,20 @@
 
 #include "fxrt/compile/compiler.h"
 
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
 namespace fxrt {
 namespace {
 
-ShaderDesc shader(ShaderStage stage, std::string entry, std::string profile, uint32_t line = 20) {
+ShaderDesc shader(ShaderStage stage, std::string entry, std::string profile, uint32_t line = 20, std::string file = "basic.fx") {
     ShaderDesc s;
     s.stage = stage;
     s.entryPoint = std::move(entry);
     s.profile = std::move(profile);
-    s.location = {"basic.fx", line, 9};
+    s.location = {file, line, 9};
     return s;
 }
 
@@ -134,6 +139,455 @@ TEST(Compile, BasicD3D9EffectReflection) {
     EXPECT_NE(vs.find("#version 450"), std::string::npos);
     const std::string& ps = e.shaders[pass.shaders[1]].glsl;
     EXPECT_NE(ps.find("layout(binding = 1) uniform samplerCube EnvSampler"), std::string::npos) << ps;
+}
+
+// A pass with a VS and a PS entry point over `text`.
+EffectDesc vsPsEffect(std::string text, std::string vs = "VS", std::string ps = "PS", std::string vsProfile = "vs_3_0",
+                      std::string psProfile = "ps_3_0") {
+    EffectDesc e;
+    e.path = "fx.fx";
+    e.hlsl.files = {"fx.fx"};
+    e.hlsl.text = std::move(text);
+    TechniqueDesc t;
+    t.name = "T";
+    t.location = {"fx.fx", 30, 1};
+    PassDesc p;
+    p.name = "P";
+    p.location = {"fx.fx", 31, 5};
+    p.shaders = {shader(ShaderStage::Vertex, vs, vsProfile, 32, "fx.fx"), shader(ShaderStage::Pixel, ps, psProfile, 33, "fx.fx")};
+    t.passes.push_back(p);
+    e.techniques.push_back(t);
+    return e;
+}
+
+const ShaderVarying* findVarying(const std::vector<ShaderVarying>& v, const std::string& semantic) {
+    for (const auto& x : v)
+        if (x.semantic == semantic) return &x;
+    return nullptr;
+}
+
+TEST(Compile, VaryingLocationsFollowSemanticsNotDeclarationOrder) {
+    EffectDesc e = vsPsEffect(
+        "struct VSOut { float4 pos : POSITION; float3 a : TEXCOORD1; float4 c : COLOR0; float2 b : TEXCOORD0; };\n"
+        "VSOut VS(float4 p : POSITION) { VSOut o; o.pos = p; o.a = p.xyz; o.c = p; o.b = p.xy; return o; }\n"
+        "float4 PS(float2 b : TEXCOORD0, float4 c : COLOR0, float3 a : TEXCOORD1) : COLOR { return c + float4(a, b.x); }\n");
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    const CompiledPass& pass = r.effect->techniques[0].passes[0];
+    const CompiledShader& vs = r.effect->shaders[pass.shaders[0]];
+    const CompiledShader& ps = r.effect->shaders[pass.shaders[1]];
+    // POSITION became gl_Position, not a varying.
+    EXPECT_EQ(findVarying(vs.outputs, "POSITION0"), nullptr);
+    EXPECT_NE(vs.glsl.find("gl_Position ="), std::string::npos) << vs.glsl;
+    for (const char* sem : {"TEXCOORD0", "TEXCOORD1", "COLOR0"}) {
+        const ShaderVarying* out = findVarying(vs.outputs, sem);
+        const ShaderVarying* in = findVarying(ps.inputs, sem);
+        ASSERT_TRUE(out && in) << sem;
+        EXPECT_EQ(out->location, in->location) << sem;
+        // And the GLSL says so on both sides.
+        std::regex outDecl("layout\\(location = " + std::to_string(out->location) + "\\) out \\w+ " + out->name + ";");
+        std::regex inDecl("layout\\(location = " + std::to_string(in->location) + "\\) in \\w+ " + in->name + ";");
+        EXPECT_TRUE(std::regex_search(vs.glsl, outDecl)) << sem << "\n" << vs.glsl;
+        EXPECT_TRUE(std::regex_search(ps.glsl, inDecl)) << sem << "\n" << ps.glsl;
+    }
+    // Distinct locations for distinct semantics.
+    EXPECT_NE(findVarying(vs.outputs, "TEXCOORD0")->location, findVarying(vs.outputs, "TEXCOORD1")->location);
+    EXPECT_NE(findVarying(vs.outputs, "COLOR0")->location, findVarying(vs.outputs, "TEXCOORD1")->location);
+    // The pixel shader's COLOR output is target 0.
+    ASSERT_EQ(ps.outputs.size(), 1u);
+    EXPECT_EQ(ps.outputs[0].semantic, "COLOR0");
+    EXPECT_EQ(ps.outputs[0].location, 0u);
+}
+
+TEST(Compile, PixelInputNotWrittenByVertexShaderIsAnErrorAtThePass) {
+    EffectDesc e = vsPsEffect(
+        "struct VSOut { float4 pos : POSITION; float2 uv : TEXCOORD0; };\n"
+        "VSOut VS(float4 p : POSITION) { VSOut o; o.pos = p; o.uv = p.xy; return o; }\n"
+        "float4 PS(float2 uv : TEXCOORD0, float3 n : NORMAL) : COLOR { return float4(n, uv.x); }\n");
+    CompileResult r = compileEffect(e);
+    ASSERT_TRUE(r.diagnostics.hasErrors());
+    bool found = false;
+    for (const auto& d : r.diagnostics.items()) {
+        if (d.severity == Severity::Error && d.message.find("'NORMAL0'") != std::string::npos) {
+            found = true;
+            EXPECT_EQ(d.location, (SourceLocation{"fx.fx", 31, 5})) << formatGcc(d);
+            EXPECT_NE(d.message.find("'VS'"), std::string::npos) << d.message;
+        }
+    }
+    EXPECT_TRUE(found) << dump(r.diagnostics);
+    EXPECT_FALSE(r.effect->techniques[0].runnable);
+}
+
+TEST(Compile, UniformArgumentsGetAGeneratedEntryPoint) {
+    EffectDesc e = vsPsEffect(
+        "float4 VS(float4 p : POSITION, uniform float scale, uniform bool flip) : POSITION {\n"
+        "    return flip ? -p * scale : p * scale;\n"
+        "}\n"
+        "float4 PS(uniform float4 color) : COLOR { return color; }\n");
+    e.techniques[0].passes[0].shaders[0].uniformArguments = {"2.5", "true"};
+    e.techniques[0].passes[0].shaders[1].uniformArguments = {"float4(1, 0, 0, 1)"};
+    // A second pass with other arguments gets its own shader.
+    PassDesc second = e.techniques[0].passes[0];
+    second.name = "P2";
+    second.shaders[0].uniformArguments = {"0.5", "false"};
+    e.techniques[0].passes.push_back(second);
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    const CompiledEffect& c = *r.effect;
+    EXPECT_TRUE(c.techniques[0].runnable);
+    EXPECT_EQ(c.shaders.size(), 3u);  // two VS variants, one PS
+    const std::string& vs = c.shaders[c.techniques[0].passes[0].shaders[0]].glsl;
+    EXPECT_NE(vs.find("2.5"), std::string::npos) << vs;
+    EXPECT_NE(vs.find("gl_Position"), std::string::npos) << vs;
+    const std::string& vs2 = c.shaders[c.techniques[0].passes[1].shaders[0]].glsl;
+    EXPECT_NE(vs2.find("0.5"), std::string::npos) << vs2;
+    EXPECT_EQ(c.techniques[0].passes[0].vertexInputs.size(), 1u);
+}
+
+TEST(Compile, WrongUniformArgumentCountIsAnError) {
+    EffectDesc e = vsPsEffect(
+        "float4 VS(float4 p : POSITION, uniform float scale) : POSITION { return p * scale; }\n"
+        "float4 PS() : COLOR { return 1; }\n");
+    CompileResult r = compileEffect(e);
+    ASSERT_TRUE(r.diagnostics.hasErrors());
+    EXPECT_EQ(r.diagnostics.items()[0].location, (SourceLocation{"fx.fx", 32, 9}));
+    EXPECT_NE(r.diagnostics.items()[0].message.find("uniform"), std::string::npos) << dump(r.diagnostics);
+}
+
+TEST(Compile, D3D10CBufferAndSeparateTextureSampler) {
+    EffectDesc e = vsPsEffect(
+        "cbuffer PerFrame { float4x4 ViewProj; float Time; };\n"
+        "float4 Tint;\n"
+        "Texture2D DiffuseTex;\n"
+        "TextureCube EnvTex;\n"
+        "SamplerState LinearS;\n"
+        "SamplerState PointS;\n"
+        "struct VSOut { float4 pos : SV_Position; float2 uv : TEXCOORD0; };\n"
+        "VSOut VS(float4 p : POSITION, float2 uv : TEXCOORD0) { VSOut o; o.pos = mul(p, ViewProj); o.uv = uv * Time; return o; }\n"
+        "float4 PS(VSOut i) : SV_Target {\n"
+        "    return DiffuseTex.Sample(LinearS, i.uv) * Tint + DiffuseTex.Sample(PointS, i.uv) + EnvTex.Sample(LinearS, i.uv.xyx);\n"
+        "}\n",
+        "VS", "PS", "vs_4_0", "ps_4_0");
+    e.techniques[0].syntax = TechniqueSyntax::D3D10;
+    e.parameters = {parameter("ViewProj", {BaseType::Float, 4, 4}), parameter("Time", {BaseType::Float, 1, 1}),
+                    parameter("Tint", {BaseType::Float, 1, 4})};
+    e.parameters[0].constantBuffer = e.parameters[1].constantBuffer = "PerFrame";
+    TextureDesc diffuse, env;
+    diffuse.name = "DiffuseTex";
+    diffuse.kind = TextureKind::Texture2D;
+    env.name = "EnvTex";
+    env.kind = TextureKind::TextureCube;
+    e.textures = {diffuse, env};
+    SamplerDesc linear, point;
+    linear.name = "LinearS";
+    linear.d3d10SamplerState = true;
+    point.name = "PointS";
+    point.d3d10SamplerState = true;
+    e.samplers = {linear, point};
+
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    const CompiledEffect& c = *r.effect;
+    ASSERT_EQ(c.blocks.size(), 2u);
+    EXPECT_EQ(c.blocks[0].name, "$Global");
+    EXPECT_EQ(c.blocks[0].binding, 0u);
+    ASSERT_EQ(c.blocks[0].members.size(), 1u);
+    EXPECT_EQ(c.blocks[0].members[0].parameter, 2u);
+    EXPECT_EQ(c.blocks[1].name, "PerFrame");
+    EXPECT_EQ(c.blocks[1].binding, 1u);
+    ASSERT_EQ(c.blocks[1].members.size(), 2u);
+    EXPECT_EQ(c.blocks[1].members[1].name, "Time");
+    EXPECT_EQ(c.blocks[1].members[1].offset, 64u);
+    EXPECT_EQ(c.blocks[1].members[1].parameter, 1u);
+
+    // Three texture+sampler pairs, each on its own unit, in first-use order.
+    const CompiledPass& pass = c.techniques[0].passes[0];
+    ASSERT_EQ(pass.samplers.size(), 3u);
+    EXPECT_EQ(pass.samplers[0].texture, 0u);
+    EXPECT_EQ(pass.samplers[0].sampler, 0u);
+    EXPECT_EQ(pass.samplers[0].textureUnit, 0u);
+    EXPECT_EQ(pass.samplers[0].kind, TextureKind::Texture2D);
+    EXPECT_EQ(pass.samplers[1].texture, 0u);
+    EXPECT_EQ(pass.samplers[1].sampler, 1u);
+    EXPECT_EQ(pass.samplers[1].textureUnit, 1u);
+    EXPECT_EQ(pass.samplers[2].texture, 1u);
+    EXPECT_EQ(pass.samplers[2].sampler, 0u);
+    EXPECT_EQ(pass.samplers[2].kind, TextureKind::TextureCube);
+    const std::string& ps = c.shaders[pass.shaders[1]].glsl;
+    EXPECT_NE(ps.find("layout(binding = 2) uniform samplerCube " + pass.samplers[2].glslName), std::string::npos) << ps;
+    EXPECT_NE(ps.find("layout(binding = 1, std140) uniform PerFrame"), std::string::npos) << ps;
+}
+
+// The unit as the parser hands it over: an #include expanded between #line directives.
+TEST(Compile, GlslangErrorsMapToFileLineColumnThroughIncludes) {
+    EffectDesc e = vsPsEffect(
+        "#line 1 \"dir/main.fx\"\n"
+        "float4 Tint;\n"
+        "#line 1 \"dir/common.fxh\"\n"
+        "float4 Helper(float4 v)\n"
+        "{\n"
+        "    return v * undeclaredScale;\n"  // common.fxh:3, column 16
+        "}\n"
+        "#line 3 \"dir/main.fx\"\n"
+        "float4 VS(float4 p : POSITION) : POSITION { return Helper(p); }\n"
+        "float4 PS() : COLOR { return Tint; }\n");
+    CompileResult r = compileEffect(e);
+    ASSERT_TRUE(r.diagnostics.hasErrors());
+    const Diagnostic& first = r.diagnostics.items()[0];
+    EXPECT_EQ(first.severity, Severity::Error);
+    EXPECT_EQ(first.location, (SourceLocation{"dir/common.fxh", 3, 16})) << dump(r.diagnostics);
+    EXPECT_EQ(first.message, "unknown variable 'undeclaredScale'");
+    for (const auto& d : r.diagnostics.items()) {
+        EXPECT_EQ(d.message.find("No code generated"), std::string::npos) << d.message;
+        EXPECT_EQ(d.message.find("compilation errors"), std::string::npos) << d.message;
+    }
+    EXPECT_FALSE(r.effect->techniques[0].runnable);
+}
+
+TEST(Compile, ParseFailureColumnComesFromGlslang) {
+    EffectDesc e = vsPsEffect(
+        "#line 7 \"x.fx\"\n"
+        "float4 VS(float4 p : POSITION) : POSITION { return p + ) 2; }\n"  // ')' at column 56
+        "float4 PS() : COLOR { return 1; }\n");
+    CompileResult r = compileEffect(e);
+    ASSERT_TRUE(r.diagnostics.hasErrors());
+    const Diagnostic& first = r.diagnostics.items()[0];
+    EXPECT_EQ(first.location.file, "x.fx") << dump(r.diagnostics);
+    EXPECT_EQ(first.location.line, 7u) << dump(r.diagnostics);
+    EXPECT_EQ(first.location.column, 56u) << dump(r.diagnostics);
+    EXPECT_EQ(first.message, "Expected 'expression'");
+}
+
+TEST(Compile, UnknownEntryPointSuggestsAFunction) {
+    EffectDesc e = vsPsEffect(
+        "float4 MainVS(float4 p : POSITION) : POSITION { return p; }\n"
+        "float4 MainPS() : COLOR { return 1; }\n",
+        "MainVs", "MainPS");
+    CompileResult r = compileEffect(e);
+    ASSERT_EQ(r.diagnostics.errorCount(), 1u) << dump(r.diagnostics);
+    const Diagnostic& d = r.diagnostics.items()[0];
+    EXPECT_EQ(d.location, (SourceLocation{"fx.fx", 32, 9}));
+    EXPECT_NE(d.message.find("'MainVs'"), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("did you mean 'MainVS'"), std::string::npos) << d.message;
+    EXPECT_FALSE(r.effect->techniques[0].runnable);
+}
+
+TEST(Compile, BadProfileIsAnError) {
+    EffectDesc e = vsPsEffect(
+        "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
+        "float4 PS() : COLOR { return 1; }\n",
+        "VS", "PS", "vs_2_0", "ps_9_9");
+    CompileResult r = compileEffect(e);
+    ASSERT_EQ(r.diagnostics.errorCount(), 1u) << dump(r.diagnostics);
+    EXPECT_EQ(r.diagnostics.items()[0].location.line, 33u);
+    EXPECT_NE(r.diagnostics.items()[0].message.find("'ps_9_9'"), std::string::npos);
+
+    EffectDesc swapped = vsPsEffect(
+        "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
+        "float4 PS() : COLOR { return 1; }\n",
+        "VS", "PS", "ps_2_0", "ps_2_0");
+    CompileResult r2 = compileEffect(swapped);
+    ASSERT_EQ(r2.diagnostics.errorCount(), 1u) << dump(r2.diagnostics);
+    EXPECT_NE(r2.diagnostics.items()[0].message.find("not a vertex shader profile"), std::string::npos);
+}
+
+EffectDesc twoTechniques() {
+    EffectDesc e = vsPsEffect(
+        "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
+        "float4 PS() : COLOR { return 1; }\n");
+    TechniqueDesc fixed;
+    fixed.name = "FixedFunction";
+    PassDesc p;
+    p.name = "P0";
+    p.location = {"fx.fx", 40, 5};
+    p.unsupported.push_back({{"fx.fx", 41, 9}, "the fixed-function state 'Lighting' has no GL core equivalent"});
+    fixed.passes.push_back(p);
+    e.techniques.push_back(fixed);
+    TechniqueDesc noPs;
+    noPs.name = "NoPixelShader";
+    PassDesc q;
+    q.name = "Q";
+    q.location = {"fx.fx", 50, 5};
+    q.shaders = {shader(ShaderStage::Vertex, "VS", "vs_2_0", 51, "fx.fx")};
+    noPs.passes.push_back(q);
+    e.techniques.push_back(noPs);
+    TechniqueDesc asmT;
+    asmT.name = "Asm";
+    PassDesc a = e.techniques[0].passes[0];
+    a.shaders[1].kind = ShaderSourceKind::Asm;
+    asmT.passes.push_back(a);
+    e.techniques.push_back(asmT);
+    return e;
+}
+
+TEST(Compile, NotRunnableTechniquesWarnAndTheRestCompiles) {
+    CompileResult r = compileEffect(twoTechniques());
+    EXPECT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_EQ(r.diagnostics.warningCount(), 3u) << dump(r.diagnostics);
+    const auto& w = r.diagnostics.items();
+    EXPECT_EQ(w[0].location, (SourceLocation{"fx.fx", 41, 9}));
+    EXPECT_EQ(w[0].message,
+              "technique 'FixedFunction' cannot run on OpenGL: the fixed-function state 'Lighting' has no GL core equivalent");
+    EXPECT_EQ(w[1].location, (SourceLocation{"fx.fx", 50, 5}));
+    EXPECT_NE(w[1].message.find("technique 'NoPixelShader' cannot run on OpenGL: "), std::string::npos) << w[1].message;
+    EXPECT_NE(w[2].message.find("technique 'Asm' cannot run on OpenGL: "), std::string::npos) << w[2].message;
+    EXPECT_NE(w[2].message.find("assembly"), std::string::npos) << w[2].message;
+    const CompiledEffect& c = *r.effect;
+    ASSERT_EQ(c.techniques.size(), 4u);
+    EXPECT_TRUE(c.techniques[0].runnable);
+    EXPECT_FALSE(c.techniques[1].runnable);
+    EXPECT_FALSE(c.techniques[2].runnable);
+    EXPECT_FALSE(c.techniques[3].runnable);
+    // One warning per pass, every reason in the reflection.
+    ASSERT_EQ(c.techniques[1].passes[0].notRunnable.size(), 2u);
+    EXPECT_NE(c.techniques[1].passes[0].notRunnable[1].reason.find("no vertex or pixel shader"), std::string::npos);
+    EXPECT_EQ(c.techniques[1].passes[0].notRunnable[0].location, (SourceLocation{"fx.fx", 41, 9}));
+    EXPECT_EQ(c.techniques[0].passes[0].shaders.size(), 2u);
+}
+
+TEST(Compile, StrictTurnsNotRunnableIntoErrors) {
+    CompileOptions options;
+    options.strict = true;
+    CompileResult r = compileEffect(twoTechniques(), options);
+    EXPECT_EQ(r.diagnostics.errorCount(), 3u) << dump(r.diagnostics);
+    EXPECT_EQ(r.diagnostics.warningCount(), 0u);
+    ASSERT_TRUE(r.effect);
+    EXPECT_TRUE(r.effect->techniques[0].runnable);
+}
+
+TEST(Compile, SharedShadersCompileOnce) {
+    EffectDesc e = vsPsEffect(
+        "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
+        "float4 PS() : COLOR { return float4(1, 0, 0, 0.25); }\n");
+    PassDesc p2 = e.techniques[0].passes[0];
+    p2.name = "P2";
+    e.techniques[0].passes.push_back(p2);
+    TechniqueDesc t2 = e.techniques[0];
+    t2.name = "T2";
+    e.techniques.push_back(t2);
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    EXPECT_EQ(r.stats.shadersCompiled, 2u);
+    EXPECT_EQ(r.effect->shaders.size(), 2u);
+    for (const auto& t : r.effect->techniques)
+        for (const auto& p : t.passes) EXPECT_EQ(p.shaders, (std::vector<uint32_t>{0, 1}));
+
+    // Alpha test state is part of a pixel shader's identity: a third pass with it gets its own.
+    PassDesc alpha = e.techniques[0].passes[0];
+    alpha.name = "Alpha";
+    alpha.renderState.alphaTestEnable = true;
+    alpha.renderState.alphaFunc = CompareFunc::GreaterEqual;
+    alpha.renderState.alphaRef = 0.5f;
+    e.techniques[0].passes.push_back(alpha);
+    CompileResult r2 = compileEffect(e);
+    ASSERT_FALSE(r2.diagnostics.hasErrors()) << dump(r2.diagnostics);
+    EXPECT_EQ(r2.stats.shadersCompiled, 3u);
+    const CompiledPass& ap = r2.effect->techniques[0].passes[2];
+    EXPECT_EQ(ap.shaders[0], 0u);  // the vertex shader is still shared
+    const std::string& glsl = r2.effect->shaders[ap.shaders[1]].glsl;
+    EXPECT_NE(glsl.find("if (!(fxrt_Target0.a >= 0.5)) discard;"), std::string::npos) << glsl;
+    EXPECT_EQ(r2.effect->shaders[0 + 1].glsl.find("discard"), std::string::npos);
+}
+
+struct TempDir {
+    std::filesystem::path path;
+    TempDir() {
+        path = std::filesystem::temp_directory_path() /
+               ("fxrt_compile_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::remove_all(path);
+        std::filesystem::create_directories(path);
+    }
+    ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+void writeFile(const std::filesystem::path& p, const std::string& s) {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out << s;
+}
+
+TEST(Compile, DiskCacheHitsOnSecondCompileAndMissesWhenAnIncludeChanges) {
+    TempDir dir;
+    std::filesystem::path include = dir.path / "common.fxh";
+    writeFile(include, "float4 Helper(float4 v) { return v; }\n");
+    EffectDesc e = basicEffect();
+    e.hlsl.files = {"basic.fx", include.string()};
+    CompileOptions options;
+    options.cacheDir = (dir.path / "cache").string();
+
+    CompileResult cold = compileEffect(e, options);
+    ASSERT_FALSE(cold.diagnostics.hasErrors()) << dump(cold.diagnostics);
+    EXPECT_EQ(cold.stats.shadersCompiled, 2u);
+    EXPECT_EQ(cold.stats.shadersFromCache, 0u);
+
+    CompileResult warm = compileEffect(e, options);
+    ASSERT_FALSE(warm.diagnostics.hasErrors()) << dump(warm.diagnostics);
+    EXPECT_EQ(warm.stats.shadersCompiled, 0u);
+    EXPECT_EQ(warm.stats.shadersFromCache, 2u);
+    // Same result either way.
+    ASSERT_EQ(warm.effect->shaders.size(), cold.effect->shaders.size());
+    for (size_t i = 0; i < warm.effect->shaders.size(); ++i) {
+        EXPECT_EQ(warm.effect->shaders[i].glsl, cold.effect->shaders[i].glsl);
+        EXPECT_EQ(warm.effect->shaders[i].spirv, cold.effect->shaders[i].spirv);
+    }
+    EXPECT_EQ(warm.effect->blocks[0].members.size(), cold.effect->blocks[0].members.size());
+    EXPECT_EQ(warm.effect->techniques[0].passes[0].parameterUsed, cold.effect->techniques[0].passes[0].parameterUsed);
+    EXPECT_EQ(warm.effect->techniques[0].passes[0].samplers.size(), 2u);
+
+    writeFile(include, "float4 Helper(float4 v) { return v * 2; }\n");
+    CompileResult changed = compileEffect(e, options);
+    EXPECT_EQ(changed.stats.shadersCompiled, 2u);
+    EXPECT_EQ(changed.stats.shadersFromCache, 0u);
+}
+
+TEST(Compile, CorruptCacheEntriesAreRecompiled) {
+    TempDir dir;
+    CompileOptions options;
+    options.cacheDir = (dir.path / "cache").string();
+    EffectDesc e = basicEffect();
+    CompileResult cold = compileEffect(e, options);
+    ASSERT_EQ(cold.stats.shadersCompiled, 2u);
+    // Flip one byte in the middle of every entry, truncate none: the checksum must catch it.
+    int corrupted = 0;
+    for (const auto& f : std::filesystem::directory_iterator(options.cacheDir)) {
+        std::string bytes;
+        {
+            std::ifstream in(f.path(), std::ios::binary);
+            bytes.assign(std::istreambuf_iterator<char>(in), {});
+        }
+        ASSERT_GT(bytes.size(), 100u);
+        bytes[bytes.size() / 2] ^= 0x5a;
+        writeFile(f.path(), bytes);
+        ++corrupted;
+    }
+    EXPECT_EQ(corrupted, 2);
+    CompileResult again = compileEffect(e, options);
+    ASSERT_FALSE(again.diagnostics.hasErrors()) << dump(again.diagnostics);
+    EXPECT_EQ(again.stats.shadersCompiled, 2u);
+    EXPECT_EQ(again.stats.shadersFromCache, 0u);
+    EXPECT_EQ(again.effect->shaders[0].glsl, cold.effect->shaders[0].glsl);
+    // The rewritten entries are good again.
+    CompileResult third = compileEffect(e, options);
+    EXPECT_EQ(third.stats.shadersFromCache, 2u);
+}
+
+TEST(Compile, RunsOnBackgroundThreads) {
+    EffectDesc e = basicEffect();
+    CompileResult a, b;
+    std::thread t1([&] { a = compileEffect(e); });
+    std::thread t2([&] { b = compileEffect(e); });
+    t1.join();
+    t2.join();
+    ASSERT_FALSE(a.diagnostics.hasErrors()) << dump(a.diagnostics);
+    ASSERT_FALSE(b.diagnostics.hasErrors()) << dump(b.diagnostics);
+    EXPECT_EQ(a.effect->shaders[1].glsl, b.effect->shaders[1].glsl);
+}
+
+TEST(Compile, VersionStringNamesTheTools) {
+    std::string v = compilerVersionString();
+    EXPECT_NE(v.find("glslang 12."), std::string::npos) << v;
+    EXPECT_NE(v.find("SPIRV-Cross"), std::string::npos) << v;
+    EXPECT_NE(v.find("fxrt"), std::string::npos) << v;
 }
 
 }  // namespace

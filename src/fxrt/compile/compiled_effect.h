@@ -55,12 +55,25 @@ struct VertexInput {
     uint32_t location = 0;
 };
 
+// A stage input or output that is not a builtin, located by its semantic (HLSL links stages by
+// semantic; fxrt gives a consumer the locations its producer's outputs got).
+struct ShaderVarying {
+    std::string semantic;  // normalised ("TEXCOORD0")
+    std::string name;      // the variable in the GLSL
+    ValueType type;
+    uint32_t location = 0;
+    uint32_t locationCount = 1;
+    bool patch = false;    // tessellation per-patch variable
+};
+
 struct CompiledShader {
     ShaderStage stage = ShaderStage::Vertex;
     std::string entryPoint;
     std::string profile;
     std::vector<uint32_t> spirv;
     std::string glsl;  // GLSL 4.50 core, ready for glShaderSource
+    std::vector<ShaderVarying> inputs;   // vertex attributes for a vertex shader
+    std::vector<ShaderVarying> outputs;  // fragment outputs by target index for a pixel shader
 };
 
 struct CompiledPass {

@@ -189,9 +189,12 @@ std::string EffectCompiler::wrapperFor(const ShaderDesc& shader, const detail::H
 }
 
 void EffectCompiler::notRunnable(PassPlan& plan, const TechniqueDesc& t, SourceLocation where, std::string reason) {
-    std::string message = "technique '" + t.name + "' cannot run on OpenGL: " + reason;
-    if (m_options.strict) diags().error(where, message);
-    else diags().warning(where, message);
+    // One diagnostic per pass (its first reason); every reason is kept in the reflection.
+    if (plan.notRunnable.empty()) {
+        std::string message = "technique '" + t.name + "' cannot run on OpenGL: " + reason;
+        if (m_options.strict) diags().error(where, message);
+        else diags().warning(where, message);
+    }
     plan.runnable = false;
     plan.notRunnable.push_back({std::move(where), std::move(reason)});
 }
@@ -264,10 +267,13 @@ void EffectCompiler::planPasses() {
                 const ShaderDesc* s = pass.shader(st);
                 return s && s->kind == ShaderSourceKind::Hlsl;
             };
-            if (!pass.shader(ShaderStage::Vertex) || pass.shader(ShaderStage::Vertex)->kind == ShaderSourceKind::Null)
-                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex shader (fixed-function)");
-            if (!pass.shader(ShaderStage::Pixel) || pass.shader(ShaderStage::Pixel)->kind == ShaderSourceKind::Null)
-                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no pixel shader (fixed-function)");
+            auto missing = [&](ShaderStage st) { return !pass.shader(st) || pass.shader(st)->kind == ShaderSourceKind::Null; };
+            if (missing(ShaderStage::Vertex) && missing(ShaderStage::Pixel))
+                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex or pixel shader (fixed-function pipeline)");
+            else if (missing(ShaderStage::Vertex))
+                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex shader (fixed-function vertex processing)");
+            else if (missing(ShaderStage::Pixel))
+                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no pixel shader (fixed-function texture stages)");
             if (has(ShaderStage::Hull) != has(ShaderStage::Domain))
                 notRunnable(plan, t, pass.location, "pass '" + pass.name + "' needs both a hull and a domain shader");
         }
@@ -320,10 +326,18 @@ std::optional<uint32_t> EffectCompiler::compileStage(const PassDesc& pass, const
         if (alpha->func == CompareFunc::Always) alpha.reset();
     }
     // Identity: what makes this shader's output differ. A consumer's locations come from its
-    // producer, so the producer's identity is part of it; the alpha test is baked into GLSL.
+    // producer, so the producer's output interface is part of it; the alpha test is baked into GLSL.
     std::string id = std::string(toString(stage)) + "|" + s.entryPoint + "|" + s.profile + "|" + joined(s.uniformArguments) +
                      "|raster=" + (feedsRasterizer ? "1" : "0");
-    if (stage != ShaderStage::Vertex) id += "|from{" + identity + "}";
+    // A consumer depends on its producer only through the producer's output interface.
+    if (stage != ShaderStage::Vertex) {
+        id += "|from{";
+        if (producer)
+            for (const auto& o : producer->outputs)
+                id += o.semantic + ":" + std::to_string(o.location) + ":" + std::to_string(o.locationCount) + ":" +
+                      std::string(toString(o.type.base)) + std::to_string(o.type.columns) + ",";
+        id += "}";
+    }
     if (alpha) id += "|alpha=" + std::string(toString(alpha->func)) + ":" + std::to_string(alpha->ref);
     identity = id;
 
@@ -480,7 +494,9 @@ void EffectCompiler::run() {
 
     // Effect-wide blocks: every stage declares the same layout; keep the first of each name.
     for (const auto& a : m_artifacts) {
-        effect.shaders.push_back(a.shader);
+        CompiledShader& shader = effect.shaders.emplace_back(a.shader);
+        shader.inputs = a.inputs;
+        shader.outputs = a.outputs;
         for (const auto& b : a.blocks) {
             auto same = [&](const ParameterBlockLayout& x) { return x.name == b.name; };
             if (std::none_of(effect.blocks.begin(), effect.blocks.end(), same)) effect.blocks.push_back(b);

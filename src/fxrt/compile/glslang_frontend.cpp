@@ -88,11 +88,15 @@ void parseLog(const std::string& log, const SourceLines& lines, const SourceLoca
             uint32_t lineNo = static_cast<uint32_t>(std::stoul(m[2].str()));
             message = m[3].str();
             std::string token;
+            bool syntax = false;
             if (message.size() > 1 && message[0] == '\'') {
                 size_t close = message.find("' : ");
                 if (close != std::string::npos) {
                     token = message.substr(1, close - 1);
                     std::string text = message.substr(close + 4);
+                    // "Expected ';'": the token is what is missing, so glslang's own column
+                    // (the "error at column" line that follows) is the position to show.
+                    syntax = text == "Expected";
                     message = token.empty() ? text : text + " '" + token + "'";
                 }
             }
@@ -100,7 +104,7 @@ void parseLog(const std::string& log, const SourceLines& lines, const SourceLoca
             // fallback (the pass's shader) is the best place to show them.
             if (const std::string* src = lines.find(file, lineNo); src && file != "" && file != "0") {
                 d.location = SourceLocation{file, lineNo, 0};
-                uint32_t col = findColumn(*src, token);
+                uint32_t col = syntax ? 0 : findColumn(*src, token);
                 fromToken = col != 0;
                 d.location.column = col != 0 ? col : firstNonBlank(*src);
             } else if (file != "0" && !file.empty()) {
@@ -135,7 +139,7 @@ public:
         shader.setEnvTargetHlslFunctionality1();
         shader.setAutoMapLocations(true);
         shader.setAutoMapBindings(true);
-        auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgReadHlsl | EShMsgHlslOffsets |
+        auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgReadHlsl | EShMsgHlslOffsets | EShMsgEnhanced |
                                                  (request.dx9Compatible ? int(EShMsgHlslDX9Compatible) : 0));
         bool ok = shader.parse(GetDefaultResources(), 100, false, messages);
         parseLog(shader.getInfoLog(), lines, fallback, result.diagnostics);

@@ -15,15 +15,7 @@
 
 namespace fxrt::detail {
 
-// A non-builtin stage input or output, keyed by its normalised semantic ("TEXCOORD0").
-struct InterfaceVariable {
-    std::string semantic;
-    std::string name;
-    ValueType type;
-    uint32_t location = 0;
-    uint32_t locationCount = 1;
-    bool patch = false;  // tessellation per-patch
-};
+using InterfaceVariable = ShaderVarying;
 
 struct ShaderArtifact {
     CompiledShader shader;

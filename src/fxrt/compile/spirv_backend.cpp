@@ -136,6 +136,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         compiler.set_common_options(options);
 
         spirv_cross::ShaderResources res = compiler.get_shader_resources();
+        std::vector<uint32_t> outputIds, inputIds;  // parallel to out.outputs / out.inputs
         auto active = compiler.get_active_interface_variables();
 
         auto semanticOf = [&](uint32_t id) {
@@ -175,6 +176,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                     return false;
                 }
                 out.outputs.push_back({sem, compiler.get_name(r.id), toValueType(type), index, 1, false});
+                outputIds.push_back(r.id);
                 continue;
             }
             if (request.feedsRasterizer && (sem == "POSITION0" || sem == "SV_POSITION0")) {
@@ -191,6 +193,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             compiler.set_decoration(r.id, spv::DecorationLocation, nextLocation);
             edits[r.id].location = nextLocation;
             out.outputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), nextLocation, count, patch});
+            outputIds.push_back(r.id);
             nextLocation += count;
         }
 
@@ -203,6 +206,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             if (stage == ShaderStage::Vertex) {
                 uint32_t loc = compiler.get_decoration(r.id, spv::DecorationLocation);
                 out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type), loc, locationCount(type, false), false});
+                inputIds.push_back(r.id);
                 continue;
             }
             if (stage == ShaderStage::Pixel && (sem == "POSITION0" || sem == "VPOS0") && type.vecsize == 4 && type.array.empty()) {
@@ -221,6 +225,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             compiler.set_decoration(r.id, spv::DecorationLocation, loc);
             edits[r.id].location = loc;
             out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), loc, locationCount(type, arrayed), patch});
+            inputIds.push_back(r.id);
         }
         if (!out.missingInputs.empty()) return true;  // the caller reports them at the pass
 
@@ -296,6 +301,9 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         }
 
         std::string glsl = compiler.compile();
+        // Report the names the GLSL really uses (SPIRV-Cross renames "@entryPointOutput.uv").
+        for (size_t i = 0; i < outputIds.size(); ++i) out.outputs[i].name = compiler.get_name(outputIds[i]);
+        for (size_t i = 0; i < inputIds.size(); ++i) out.inputs[i].name = compiler.get_name(inputIds[i]);
 
         if (request.alphaTest && stage == ShaderStage::Pixel) {
             const char* op = compareOperator(request.alphaTest->func);
