@@ -21,3 +21,15 @@ endif()
 if(FXRT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+# Boost.Wave (libboost-wave-dev): the C preprocessor of the .fx front end. Debian ships no
+# CMake config for boost_thread/chrono/atomic (which boost_wave-config requires), so the
+# libraries are found directly; Wave's headers reference boost::thread's once-flag code.
+find_package(Boost 1.74 REQUIRED)
+find_library(FXRT_BOOST_WAVE_LIBRARY NAMES boost_wave REQUIRED)
+find_library(FXRT_BOOST_FILESYSTEM_LIBRARY NAMES boost_filesystem REQUIRED)
+find_library(FXRT_BOOST_THREAD_LIBRARY NAMES boost_thread libboost_thread.so.1.74.0 REQUIRED)
+if(NOT TARGET fxrt_boost_wave)
+  add_library(fxrt_boost_wave INTERFACE IMPORTED)
+  target_link_libraries(fxrt_boost_wave INTERFACE Boost::headers ${FXRT_BOOST_WAVE_LIBRARY}
+    ${FXRT_BOOST_FILESYSTEM_LIBRARY} ${FXRT_BOOST_THREAD_LIBRARY} Threads::Threads)
+endif()

@@ -102,6 +102,8 @@ struct SamplerDesc {
     std::optional<float> mipLodBias;
     std::optional<uint32_t> maxMipLevel;
     std::optional<CompareFunc> comparisonFunc;  // D3D10 comparison samplers
+    std::optional<float> minLod, maxLod;        // D3D10 MinLOD / MaxLOD
+    std::optional<bool> srgbTexture;            // D3D9 SRGBTexture: decode sRGB when sampling
     std::vector<Annotation> annotations;
     SourceLocation location;
 };
@@ -139,6 +141,8 @@ struct RenderState {
     StencilFace stencilBack;   // D3D9 Ccw*;     D3D10 BackFace*
 
     std::optional<bool> srgbWriteEnable;
+    // D3D9 MultiSampleAntialias / D3D10 MultisampleEnable, and AntialiasedLineEnable.
+    std::optional<bool> multisampleEnable, antialiasedLineEnable;
 };
 
 // One shader of a pass: `VertexShader = compile vs_2_0 VS(1, true);` or

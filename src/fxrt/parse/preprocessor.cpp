@@ -1,0 +1,380 @@
+#include "fxrt/parse/preprocessor.h"
+
+#include <filesystem>
+#include <map>
+#include <unordered_map>
+
+#include <boost/wave.hpp>
+#include <boost/wave/cpplexer/cpp_lex_iterator.hpp>
+#include <boost/wave/cpplexer/cpp_lex_token.hpp>
+#include <fmt/format.h>
+
+#include "fxrt/parse/path_sandbox.h"
+
+namespace fxrt {
+namespace {
+
+namespace wave = boost::wave;
+
+struct Position {
+    uint32_t line = 0, column = 0;
+    bool operator<=(const Position& o) const { return line < o.line || (line == o.line && column <= o.column); }
+};
+
+// What the Wave hooks and the input policy share with the token loop. Wave copies its hook
+// object, so the hooks only hold a pointer to this.
+struct WaveState {
+    const LoadOptions* options = nullptr;
+    FileSystem* fileSystem = nullptr;
+    PathSandbox* sandbox = nullptr;
+    PreprocessedSource* source = nullptr;
+    std::map<std::string, std::string> contents;           // resolved path -> text, read once
+    std::unordered_map<std::string, uint32_t> waveNames;   // Wave's file name -> files index
+    struct Open {
+        uint32_t file;
+        Position cursor;  // last token read straight from this file
+    };
+    std::vector<Open> stack;       // the include stack, [0] the effect
+    uint32_t lastLocated = 0;      // file found by the last locate_include_file
+    std::string includeFailure;    // why the last include failed (message for the diagnostic)
+    bool haveCallSite = false;     // the outermost macro call being expanded
+    Token callSite;
+
+    uint32_t fileIndex(const std::string& path) {
+        auto& files = source->files;
+        for (size_t i = 0; i < files.size(); ++i)
+            if (files[i] == path) return uint32_t(i);
+        files.push_back(path);
+        return uint32_t(files.size() - 1);
+    }
+};
+
+struct InputPolicy {
+    template <typename IterContextT>
+    class inner {
+    public:
+        template <typename PositionT>
+        static void init_iterators(IterContextT& iterCtx, PositionT const& actPos, wave::language_support language) {
+            using iterator_type = typename IterContextT::iterator_type;
+            WaveState& state = *iterCtx.ctx.get_hooks().state;
+            auto it = state.contents.find(iterCtx.filename.c_str());
+            if (it == state.contents.end()) {
+                BOOST_WAVE_THROW_CTX(iterCtx.ctx, wave::preprocess_exception, bad_include_file,
+                                     iterCtx.filename.c_str(), actPos);
+                return;
+            }
+            iterCtx.instring.assign(it->second.begin(), it->second.end());
+            iterCtx.first = iterator_type(iterCtx.instring.begin(), iterCtx.instring.end(),
+                                          PositionT(iterCtx.filename), language);
+            iterCtx.last = iterator_type();
+        }
+
+    private:
+        std::string instring;
+    };
+};
+
+struct Hooks : wave::context_policies::default_preprocessing_hooks {
+    WaveState* state = nullptr;
+
+    template <typename ContextT>
+    bool locate_include_file(ContextT&, std::string& filePath, bool, char const*, std::string& dirPath,
+                             std::string& nativeName) {
+        WaveState& s = *state;
+        const LoadOptions& options = *s.options;
+        if (s.stack.size() > options.limits.maxIncludeDepth) {
+            // A cycle without include guards recurses until here; name it when it is one:
+            // the first file on the stack that comes back, up to its return.
+            std::string chain;
+            for (size_t i = 0; i < s.stack.size() && chain.empty(); ++i) {
+                for (size_t j = i + 1; j < s.stack.size(); ++j) {
+                    if (s.stack[j].file != s.stack[i].file) continue;
+                    for (size_t k = i; k <= j; ++k)
+                        chain += (k == i ? "" : " -> ") + s.source->files[s.stack[k].file];
+                    break;
+                }
+            }
+            if (!chain.empty())
+                s.includeFailure = fmt::format("include cycle: {} (add an include guard or #pragma once)", chain);
+            else
+                s.includeFailure = fmt::format("includes nested too deeply (limit {})", options.limits.maxIncludeDepth);
+            return false;
+        }
+        if (PathSandbox::isAbsolute(filePath) && !options.allowPathsOutside) {
+            s.includeFailure = fmt::format(
+                "include path \"{}\" is absolute; effects may only include files inside their folder and the "
+                "include folders (allowPathsOutside is off)", filePath);
+            return false;
+        }
+        std::vector<std::string> folders;
+        folders.push_back(PathSandbox::folderOf(s.source->files[s.stack.back().file]));
+        for (const auto& dir : options.includeDirs) folders.push_back(dir);
+        bool refused = false;
+        for (const auto& folder : folders) {
+            std::string candidate = PathSandbox::join(folder, filePath);
+            if (!s.contents.count(candidate)) {
+                if (!s.fileSystem->exists(candidate)) continue;
+                if (!s.sandbox->allows(candidate)) {
+                    refused = true;
+                    continue;
+                }
+                auto text = s.fileSystem->readFile(candidate);
+                if (!text) continue;
+                if (text->size() > options.limits.maxFileBytes) {
+                    s.includeFailure = fmt::format("include file \"{}\" is {} bytes, more than the limit of {}",
+                                                   filePath, text->size(), options.limits.maxFileBytes);
+                    return false;
+                }
+                s.contents.emplace(candidate, std::move(*text));
+            } else if (!s.sandbox->allows(candidate)) {
+                refused = true;
+                continue;
+            }
+            s.lastLocated = s.fileIndex(candidate);
+            s.waveNames[candidate] = s.lastLocated;
+            dirPath = candidate;
+            nativeName = candidate;
+            return true;
+        }
+        if (refused)
+            s.includeFailure = fmt::format(
+                "include file \"{}\" is outside the effect's folder and the include folders "
+                "(allowPathsOutside is off)", filePath);
+        else
+            s.includeFailure = fmt::format("cannot open include file \"{}\"", filePath);
+        return false;
+    }
+
+    template <typename ContextT>
+    void opened_include_file(ContextT const&, std::string const& relname, std::string const& absname, bool) {
+        state->waveNames[absname] = state->lastLocated;
+        state->waveNames[relname] = state->lastLocated;
+        state->stack.push_back({state->lastLocated, {}});
+    }
+
+    template <typename ContextT>
+    void returning_from_include_file(ContextT const&) {
+        if (state->stack.size() > 1) state->stack.pop_back();
+    }
+
+    template <typename ContextT, typename TokenT, typename ContainerT>
+    bool expanding_object_like_macro(ContextT const&, TokenT const&, ContainerT const&, TokenT const& call) {
+        noteCall(call);
+        return false;
+    }
+
+    template <typename ContextT, typename TokenT, typename ContainerT, typename IteratorT>
+    bool expanding_function_like_macro(ContextT const&, TokenT const&, std::vector<TokenT> const&,
+                                       ContainerT const&, TokenT const& call, std::vector<ContainerT> const&,
+                                       IteratorT const&, IteratorT const&) {
+        noteCall(call);
+        return false;
+    }
+
+    // Only a call written in the current file, after what was read, is the outermost one;
+    // calls inside macro bodies carry their definition's position.
+    template <typename TokenT>
+    void noteCall(TokenT const& call) {
+        auto& open = state->stack.back();
+        const auto& pos = call.get_position();
+        auto named = state->waveNames.find(pos.get_file().c_str());
+        if (named == state->waveNames.end() || named->second != open.file) return;
+        Position p{uint32_t(pos.get_line()), uint32_t(pos.get_column())};
+        if (!(open.cursor <= p)) return;
+        state->haveCallSite = true;
+        state->callSite.file = open.file;
+        state->callSite.line = p.line;
+        state->callSite.column = p.column;
+    }
+};
+
+using WaveToken = wave::cpplexer::lex_token<>;
+using LexIterator = wave::cpplexer::lex_iterator<WaveToken>;
+using Context = wave::context<std::string::iterator, LexIterator, InputPolicy, Hooks>;
+
+TokenKind kindOf(wave::token_id id) {
+    if (IS_CATEGORY(id, wave::IdentifierTokenType) || IS_CATEGORY(id, wave::KeywordTokenType) ||
+        IS_CATEGORY(id, wave::BoolLiteralTokenType))
+        return TokenKind::Identifier;
+    if (IS_CATEGORY(id, wave::IntegerLiteralTokenType) || IS_CATEGORY(id, wave::FloatingLiteralTokenType) ||
+        wave::token_id(BASE_TOKEN(id)) == wave::T_PP_NUMBER)
+        return TokenKind::Number;
+    if (IS_CATEGORY(id, wave::StringLiteralTokenType)) return TokenKind::String;
+    if (IS_CATEGORY(id, wave::CharacterLiteralTokenType)) return TokenKind::Char;
+    return TokenKind::Punct;
+}
+
+bool isSpace(wave::token_id id) {
+    return IS_CATEGORY(id, wave::WhiteSpaceTokenType) || IS_CATEGORY(id, wave::EOLTokenType) ||
+           IS_CATEGORY(id, wave::EOFTokenType) || BASE_TOKEN(id) == wave::T_PLACEHOLDER ||
+           BASE_TOKEN(id) == wave::T_PLACEMARKER;
+}
+
+// Wave places directive errors at column 0; the user wants the '#'.
+uint32_t directiveColumn(const SourceLocation& where, const WaveState& state, std::string_view mainText) {
+    std::string_view text = mainText;
+    if (where.file != state.source->files[0]) {
+        auto it = state.contents.find(where.file);
+        if (it == state.contents.end()) return where.column;
+        text = it->second;
+    }
+    size_t pos = 0;
+    for (uint32_t line = 1; line < where.line && pos != std::string_view::npos; ++line) {
+        pos = text.find('\n', pos);
+        if (pos != std::string_view::npos) ++pos;
+    }
+    if (pos == std::string_view::npos) return where.column;
+    size_t first = text.find_first_not_of(" \t", pos);
+    if (first == std::string_view::npos || text[first] != '#') return where.column;
+    return uint32_t(first - pos + 1);
+}
+
+}  // namespace
+
+PreprocessedSource preprocess(std::string_view text, const std::string& path, const LoadOptions& options,
+                              Diagnostics& diagnostics) {
+    PreprocessedSource source;
+    source.files.push_back(path);
+    DiskFileSystem disk;
+    std::vector<std::string> folders = options.includeDirs;
+    PathSandbox sandbox(path, folders, options.allowPathsOutside);
+
+    WaveState state;
+    state.options = &options;
+    state.fileSystem = options.fileSystem ? options.fileSystem : &disk;
+    state.sandbox = &sandbox;
+    state.source = &source;
+    state.stack.push_back({0, {}});
+    state.waveNames[path] = 0;
+
+    if (text.size() > options.limits.maxFileBytes) {
+        diagnostics.error({path, 0, 0}, fmt::format("file is {} bytes, more than the limit of {}", text.size(),
+                                                    options.limits.maxFileBytes));
+        return source;
+    }
+    // Wave wants the input to end with a newline.
+    std::string input(text);
+    if (input.empty() || input.back() != '\n') input += '\n';
+
+    auto locationOf = [&](const std::string& waveFile, size_t line, size_t column) -> SourceLocation {
+        auto named = state.waveNames.find(waveFile);
+        std::string file = named != state.waveNames.end() ? source.files[named->second] : waveFile;
+        if (named == state.waveNames.end() && state.stack.size() == 1) file = path;
+        return {file, uint32_t(line), uint32_t(column)};
+    };
+
+    Hooks hooks;
+    hooks.state = &state;
+    uint64_t tokenCount = 0;
+    try {
+        Context ctx(input.begin(), input.end(), path.c_str(), hooks);
+        ctx.set_language(wave::language_support(
+            // C99 rather than C++: HLSL headers shared with C++ test __cplusplus, which C++ mode
+            // predefines (and Wave will not #undef), and C++'s `and`/`or` tokens do not exist.
+            wave::support_c99 | wave::support_option_variadics | wave::support_option_long_long |
+            wave::support_option_emit_pragma_directives | wave::support_option_include_guard_detection |
+            wave::support_option_no_character_validation | wave::support_option_emit_contnewlines * 0));
+        ctx.set_max_include_nesting_depth(options.limits.maxIncludeDepth + 4);
+        for (const auto& define : options.defines) ctx.add_macro_definition(define);
+
+        auto it = ctx.begin();
+        auto end = ctx.end();
+        // After a recoverable error thrown by ++it, *it is still the token already taken:
+        // advance again rather than taking it twice.
+        bool consumed = false;
+        for (;;) {
+            try {
+                if (consumed) {
+                    ++it;
+                    consumed = false;
+                }
+                if (it == end) break;
+                const WaveToken& t = *it;
+                wave::token_id id = wave::token_id(t);
+                consumed = true;
+                if (isSpace(id)) continue;
+                const auto& pos = t.get_position();
+                if (++tokenCount > options.limits.maxMacroExpansionTokens) {
+                    diagnostics.error(locationOf(pos.get_file().c_str(), pos.get_line(), pos.get_column()),
+                                      fmt::format("preprocessed effect has more than {} tokens (limit)",
+                                                  options.limits.maxMacroExpansionTokens));
+                    break;
+                }
+                Token token;
+                token.kind = kindOf(id);
+                token.text = t.get_value().c_str();
+                auto& open = state.stack.back();
+                auto named = state.waveNames.find(pos.get_file().c_str());
+                if (named == state.waveNames.end() && state.stack.size() == 1) {
+                    // Wave names the effect by its absolute path.
+                    state.waveNames[pos.get_file().c_str()] = 0;
+                    named = state.waveNames.find(pos.get_file().c_str());
+                }
+                Position p{uint32_t(pos.get_line()), uint32_t(pos.get_column())};
+                if (named != state.waveNames.end() && named->second == open.file && open.cursor <= p) {
+                    token.file = open.file;
+                    token.line = p.line;
+                    token.column = p.column;
+                    open.cursor = p;
+                    state.haveCallSite = false;
+                } else {
+                    token.generated = true;
+                    if (state.haveCallSite) {
+                        token.file = state.callSite.file;
+                        token.line = state.callSite.line;
+                        token.column = state.callSite.column;
+                    } else {
+                        token.file = open.file;
+                        token.line = open.cursor.line;
+                        token.column = open.cursor.column;
+                    }
+                }
+                if (BASE_TOKEN(id) == wave::T_PP_PRAGMA) {
+                    // Keep the pragma line as one token; the HLSL writer gives it its own line.
+                    token.kind = TokenKind::Pragma;
+                    std::string line = "#pragma";
+                    for (++it; it != end; ++it) {
+                        wave::token_id inner = wave::token_id(*it);
+                        if (IS_CATEGORY(inner, wave::EOLTokenType) || IS_CATEGORY(inner, wave::EOFTokenType)) break;
+                        line += it->get_value().c_str();
+                    }
+                    token.text = line;
+                    source.tokens.push_back(std::move(token));
+                    if (it == end) break;
+                    continue;
+                }
+                source.tokens.push_back(std::move(token));
+            } catch (wave::preprocess_exception const& e) {
+                SourceLocation where = locationOf(e.file_name(), e.line_no(), e.column_no());
+                std::string message;
+                if (e.get_errorcode() == wave::preprocess_exception::bad_include_file && !state.includeFailure.empty()) {
+                    message = state.includeFailure;
+                    state.includeFailure.clear();
+                } else {
+                    message = e.description();
+                    // Wave's descriptions end with ": <the offending text>"; keep it.
+                }
+                if (e.get_errorcode() == wave::preprocess_exception::bad_include_file)
+                    where.column = directiveColumn(where, state, text);
+                if (where.column == 0 && where.line != 0) where.column = 1;
+                auto severity = e.get_severity();
+                if (severity == wave::util::severity_remark || severity == wave::util::severity_warning) {
+                    diagnostics.warning(where, message);
+                } else {
+                    diagnostics.error(where, message);
+                }
+                if (!e.is_recoverable() || e.get_errorcode() == wave::preprocess_exception::bad_include_file) break;
+            } catch (wave::cpplexer::lexing_exception const& e) {
+                diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), e.description());
+                break;
+            }
+        }
+    } catch (wave::cpp_exception const& e) {
+        diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), e.description());
+    } catch (std::exception const& e) {
+        diagnostics.error({path, 0, 0}, fmt::format("preprocessor failed: {}", e.what()));
+    }
+    return source;
+}
+
+}  // namespace fxrt

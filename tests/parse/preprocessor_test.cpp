@@ -1,0 +1,210 @@
+// The preprocessing pass: macros, includes through a FileSystem, guards, the sandbox,
+// and positions of every token.
+#include "fxrt/parse/preprocessor.h"
+
+#include "parse_test_util.h"
+
+namespace fxrt {
+namespace {
+
+struct Pre {
+    PreprocessedSource source;
+    Diagnostics diagnostics;
+    std::string words() const {  // all token texts joined by spaces
+        std::string out;
+        for (const auto& t : source.tokens) out += (out.empty() ? "" : " ") + t.text;
+        return out;
+    }
+};
+
+std::string fmt_name(int i) { return "fx/d" + std::to_string(i) + ".fxh"; }
+
+Pre run(const std::string& text, MemoryFileSystem* fs = nullptr, LoadOptions options = {}) {
+    static MemoryFileSystem empty;
+    options.fileSystem = fs ? fs : &empty;
+    Pre p;
+    p.source = preprocess(text, "fx/main.fx", options, p.diagnostics);
+    return p;
+}
+
+TEST(Preprocessor, ObjectAndFunctionMacrosExpand) {
+    Pre p = run("#define N 4\n#define MUL(a, b) ((a) * (b))\nfloat x[N] = MUL(2, N);\n");
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "float x [ 4 ] = ( ( 2 ) * ( 4 ) ) ;");
+}
+
+TEST(Preprocessor, TokenPastingAndStringizing) {
+    Pre p = run("#define DECL(n, i) float n##i; string n##Name = #n;\nDECL(Light, 0)\n");
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "float Light0 ; string LightName = \"Light\" ;");
+}
+
+TEST(Preprocessor, MultiLineDefine) {
+    Pre p = run("#define BODY(x) \\\n  float x; \\\n  float x##2;\nBODY(a)\nint after;\n");
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "float a ; float a2 ; int after ;");
+    // `after` is on line 5 of the file, right where it was written.
+    const Token& after = p.source.tokens[p.source.tokens.size() - 2];
+    EXPECT_EQ(after.text, "after");
+    EXPECT_EQ(after.line, 5u);
+    EXPECT_EQ(after.column, 5u);
+}
+
+TEST(Preprocessor, MacroTokensCarryTheCallSite) {
+    Pre p = run("#define ONE 1.0f\nfloat y =   ONE;\n");
+    ASSERT_EQ(p.source.tokens.size(), 5u);
+    const Token& one = p.source.tokens[3];
+    EXPECT_EQ(one.text, "1.0f");
+    EXPECT_TRUE(one.generated);
+    EXPECT_EQ(one.line, 2u);
+    EXPECT_EQ(one.column, 13u);  // the call `ONE`, not the #define on line 1
+    EXPECT_FALSE(p.source.tokens[4].generated);
+    EXPECT_EQ(p.source.tokens[4].column, 16u);
+}
+
+TEST(Preprocessor, ConditionalsAndOptionDefines) {
+    LoadOptions options;
+    options.defines = {"QUALITY=2", "USE_FOG"};
+    Pre p = run("#if QUALITY > 1\nint hi;\n#else\nint lo;\n#endif\n#ifdef USE_FOG\nint fog;\n#endif\n#ifdef __cplusplus\nint cpp;\n#endif\n",
+                nullptr, options);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "int hi ; int fog ;");
+}
+
+TEST(Preprocessor, IncludeRelativeToTheIncludingFileThenIncludeDirs) {
+    MemoryFileSystem fs;
+    fs.set("fx/sub/a.fxh", "#include \"b.fxh\"\nint a;\n");
+    fs.set("fx/sub/b.fxh", "int b;\n");
+    fs.set("shared/c.fxh", "int c;\n");
+    LoadOptions options;
+    options.includeDirs = {"shared"};
+    Pre p = run("#include \"sub/a.fxh\"\n#include \"c.fxh\"\nint main_;\n", &fs, options);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "int b ; int a ; int c ; int main_ ;");
+    std::vector<std::string> files = {"fx/main.fx", "fx/sub/a.fxh", "fx/sub/b.fxh", "shared/c.fxh"};
+    EXPECT_EQ(p.source.files, files);
+    // Tokens of an include point into the include.
+    EXPECT_EQ(p.source.files[p.source.tokens[0].file], "fx/sub/b.fxh");
+    EXPECT_EQ(p.source.tokens[0].line, 1u);
+    EXPECT_EQ(p.source.files[p.source.tokens.back().file], "fx/main.fx");
+    EXPECT_EQ(p.source.tokens.back().line, 3u);
+}
+
+TEST(Preprocessor, IncludeGuardsAndPragmaOnceIncludeOnce) {
+    MemoryFileSystem fs;
+    fs.set("fx/g.fxh", "#ifndef G_FXH\n#define G_FXH\nint g;\n#endif\n");
+    fs.set("fx/o.fxh", "#pragma once\nint o;\n");
+    Pre p = run("#include \"g.fxh\"\n#include \"g.fxh\"\n#include \"o.fxh\"\n#include \"o.fxh\"\n", &fs);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "int g ; int o ;");
+}
+
+TEST(Preprocessor, GuardedMutualIncludesAreNoCycle) {
+    MemoryFileSystem fs;
+    fs.set("fx/a.fxh", "#ifndef A\n#define A\n#include \"b.fxh\"\nint a;\n#endif\n");
+    fs.set("fx/b.fxh", "#ifndef B\n#define B\n#include \"a.fxh\"\nint b;\n#endif\n");
+    Pre p = run("#include \"a.fxh\"\n", &fs);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "int b ; int a ;");
+}
+
+TEST(Preprocessor, MissingIncludeIsAnErrorAtTheIncludeLine) {
+    Pre p = run("int a;\n  #include \"x.fxh\"\n");
+    ASSERT_TRUE(p.diagnostics.hasErrors());
+    EXPECT_EQ(formatGcc(p.diagnostics.items()[0]), "fx/main.fx:2:3: error: cannot open include file \"x.fxh\"");
+}
+
+TEST(Preprocessor, IncludeCycleIsNamed) {
+    MemoryFileSystem fs;
+    fs.set("fx/a.fxh", "#include \"b.fxh\"\n");
+    fs.set("fx/b.fxh", "#include \"a.fxh\"\n");
+    Pre p = run("#include \"a.fxh\"\n", &fs);
+    ASSERT_TRUE(p.diagnostics.hasErrors());
+    std::string message = p.diagnostics.items()[0].message;
+    EXPECT_NE(message.find("include cycle: fx/a.fxh -> fx/b.fxh -> fx/a.fxh"), std::string::npos) << message;
+    EXPECT_TRUE(p.diagnostics.items()[0].location.known());
+}
+
+TEST(Preprocessor, IncludeDepthLimit) {
+    MemoryFileSystem fs;
+    for (int i = 0; i < 6; ++i) fs.set(fmt_name(i), "#include \"" + fmt_name(i + 1).substr(3) + "\"\n");
+    fs.set(fmt_name(6), "int deep;\n");
+    LoadOptions options;
+    options.limits.maxIncludeDepth = 3;
+    Pre p = run("#include \"d0.fxh\"\n", &fs, options);
+    ASSERT_TRUE(p.diagnostics.hasErrors());
+    EXPECT_NE(p.diagnostics.items()[0].message.find("nested too deeply (limit 3)"), std::string::npos)
+        << test::describe(p.diagnostics);
+}
+
+TEST(Preprocessor, SandboxRefusesEscapesAndAbsolutePaths) {
+    MemoryFileSystem fs;
+    fs.set("secret.fxh", "int secret;\n");
+    fs.set("/etc/abs.fxh", "int abs;\n");
+    Pre escape = run("#include \"../secret.fxh\"\n", &fs);
+    ASSERT_TRUE(escape.diagnostics.hasErrors());
+    EXPECT_EQ(formatGcc(escape.diagnostics.items()[0]),
+              "fx/main.fx:1:1: error: include file \"../secret.fxh\" is outside the effect's folder and the include "
+              "folders (allowPathsOutside is off)");
+    Pre absolute = run("#include \"/etc/abs.fxh\"\n", &fs);
+    ASSERT_TRUE(absolute.diagnostics.hasErrors());
+    EXPECT_NE(absolute.diagnostics.items()[0].message.find("is absolute"), std::string::npos);
+
+    LoadOptions allow;
+    allow.allowPathsOutside = true;
+    Pre allowed = run("#include \"../secret.fxh\"\n#include \"/etc/abs.fxh\"\n", &fs, allow);
+    EXPECT_FALSE(allowed.diagnostics.hasErrors()) << test::describe(allowed.diagnostics);
+    EXPECT_EQ(allowed.words(), "int secret ; int abs ;");
+
+    // A configured include folder outside the effect's folder is allowed.
+    LoadOptions dirs;
+    dirs.includeDirs = {"."};
+    Pre viaDir = run("#include \"secret.fxh\"\n", &fs, dirs);
+    EXPECT_FALSE(viaDir.diagnostics.hasErrors()) << test::describe(viaDir.diagnostics);
+}
+
+TEST(Preprocessor, ErrorDirectiveIsPositioned) {
+    Pre p = run("int a;\n#if 1\n#error no way\n#endif\n");
+    ASSERT_TRUE(p.diagnostics.hasErrors());
+    const Diagnostic& d = p.diagnostics.items()[0];
+    EXPECT_EQ(d.location.file, "fx/main.fx");
+    EXPECT_EQ(d.location.line, 3u);
+    EXPECT_NE(d.message.find("no way"), std::string::npos) << d.message;
+}
+
+TEST(Preprocessor, WarningDirectiveKeepsEveryTokenOnce) {
+    Pre p = run("int a;\n#warning careful\nint b;\n");
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    ASSERT_EQ(p.diagnostics.warningCount(), 1u) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.diagnostics.items()[0].location.line, 2u);
+    EXPECT_EQ(p.words(), "int a ; int b ;");
+}
+
+TEST(Preprocessor, MissingFinalNewlineLosesAndRepeatsNothing) {
+    Pre p = run("float4 f() { return 0; }");
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "float4 f ( ) { return 0 ; }");
+    MemoryFileSystem fs;
+    fs.set("fx/n.fxh", "int n; }");
+    Pre inc = run("#include \"n.fxh\"\nint m;\n", &fs);
+    EXPECT_FALSE(inc.diagnostics.hasErrors()) << test::describe(inc.diagnostics);
+    EXPECT_EQ(inc.words(), "int n ; } int m ;");
+}
+
+TEST(Preprocessor, PragmasStayOneToken) {
+    Pre p = run("#pragma pack_matrix(row_major)\nfloat4x4 M;\n");
+    ASSERT_GE(p.source.tokens.size(), 1u);
+    EXPECT_EQ(p.source.tokens[0].kind, TokenKind::Pragma);
+    EXPECT_EQ(p.source.tokens[0].text, "#pragma pack_matrix(row_major)");
+}
+
+TEST(Preprocessor, FileSizeLimit) {
+    LoadOptions options;
+    options.limits.maxFileBytes = 8;
+    Pre p = run("float4 tooLong;\n", nullptr, options);
+    ASSERT_TRUE(p.diagnostics.hasErrors());
+    EXPECT_NE(p.diagnostics.items()[0].message.find("limit of 8"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fxrt

@@ -1,0 +1,1 @@
+#include "parse_test_util.h"
