@@ -67,6 +67,7 @@ public:
         FXRT_RS(blendFactor); FXRT_RS(alphaToCoverageEnable); FXRT_RS(alphaTestEnable); FXRT_RS(alphaFunc);
         FXRT_RS(alphaRef); FXRT_RS(stencilEnable); FXRT_RS(twoSidedStencilMode); FXRT_RS(stencilRef);
         FXRT_RS(stencilMask); FXRT_RS(stencilWriteMask); FXRT_RS(srgbWriteEnable);
+        FXRT_RS(multisampleEnable); FXRT_RS(antialiasedLineEnable);
 #undef FXRT_RS
         field(w + ".colorWriteMask", a.colorWriteMask ? std::optional<int>(*a.colorWriteMask) : std::nullopt,
               b.colorWriteMask ? std::optional<int>(*b.colorWriteMask) : std::nullopt);
@@ -167,6 +168,9 @@ public:
             field(w + ".mipLodBias", sa.mipLodBias, sb.mipLodBias);
             field(w + ".maxMipLevel", sa.maxMipLevel, sb.maxMipLevel);
             field(w + ".comparisonFunc", sa.comparisonFunc, sb.comparisonFunc);
+            field(w + ".minLod", sa.minLod, sb.minLod);
+            field(w + ".maxLod", sa.maxLod, sb.maxLod);
+            field(w + ".srgbTexture", sa.srgbTexture, sb.srgbTexture);
             annotations(w, sa.annotations, sb.annotations);
         }
         count("techniques", a.techniques.size(), b.techniques.size());

@@ -2,6 +2,9 @@
 // #line mapping of inline and file HLSL, the sandbox, and diagnostics at exact positions.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <fmt/format.h>
 
 #include "effect_compare.h"
@@ -23,58 +26,20 @@ std::string allDiagnostics(const LoadResult& r) {
     return s;
 }
 
-// A JSON effect written the way a person would: every section, the HLSL as lines.
-const char* kHandWritten = R"({
-  "$schema": "fxrt-effect.schema.json",
-  "parameters": [
-    {"name": "WorldViewProjection", "type": "float4x4", "semantic": "WorldViewProjection"},
-    {
-      "name": "Tint",
-      "type": "float4",
-      "annotations": [
-        {"name": "UIName", "type": "string", "value": "Tint colour"},
-        {"name": "UIMin", "type": "float", "value": 0}
-      ],
-      "default": [1, 0.5, 0.25, 1]
-    },
-    {"name": "Lights", "type": "int", "default": 3, "shared": true},
-    {"name": "Basis", "type": "float3x3", "default": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}
-  ],
-  "textures": [
-    {"name": "Diffuse", "kind": "Texture2D", "file": "textures/wood.png"},
-    {"name": "EnvCube", "kind": "TextureCube", "renderTarget": {"format": "RGBA16F", "size": [256, 256], "layers": 6}},
-    {"name": "Depth", "renderTarget": {"format": "Depth24Stencil8", "viewportRatio": [0.5, 0.5]}}
-  ],
-  "samplers": [
-    {"name": "DiffuseSampler", "kind": "Texture2D", "texture": "Diffuse", "minFilter": "Linear",
-     "addressU": "Border", "borderColor": [0, 0, 0, 0]}
-  ],
-  "techniques": [
-    {
-      "name": "Main",
-      "passes": [
-        {
-          "name": "Face3",
-          "shaders": {"Vertex": {"entry": "VS", "profile": "vs_3_0", "args": ["1", "true"]}, "Pixel": {"entry": "PS", "profile": "ps_3_0"}},
-          "renderState": {"cullMode": "CCW", "zEnable": true, "srcBlend": "SrcAlpha", "colorWriteMask": 7,
-                          "stencilFront": {"func": "Always", "pass": "Replace"}},
-          "targets": {"color": [{"texture": "EnvCube", "layer": 3}], "depth": "Depth", "clearColor": [0, 0, 0, 0], "clearDepth": 1}
-        },
-        {"name": "Screen", "shaders": {"Vertex": {"entry": "VS"}, "Pixel": null}, "targets": {}}
-      ]
-    }
-  ],
-  "hlsl": [
-    "float4x4 WorldViewProjection : WorldViewProjection;",
-    "float4 VS(float4 p : POSITION) : POSITION { return mul(p, WorldViewProjection); }"
-  ]
+// fixtures/hand_written.json: a JSON effect written the way a person would, every section,
+// the HLSL as lines.
+std::string readFixture(const std::string& name) {
+    std::ifstream in(std::string(FXRT_SOURCE_DIR) + "/tests/json/fixtures/" + name, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
 }
-)";
-
 }  // namespace
 
 TEST(JsonEffect, LoadsAHandWrittenEffect) {
-    auto r = parseJsonEffect(kHandWritten, "fx/hand.json");
+    std::string text = readFixture("hand_written.json");
+    ASSERT_FALSE(text.empty()) << "tests/json/fixtures/hand_written.json is missing";
+    auto r = parseJsonEffect(text, "fx/hand.json");
     ASSERT_TRUE(r.effect) << allDiagnostics(r);
     EXPECT_TRUE(r.diagnostics.empty()) << allDiagnostics(r);
     const EffectDesc& e = *r.effect;
@@ -420,6 +385,9 @@ EffectDesc everyField() {
     s.mipLodBias = -0.5f;
     s.maxMipLevel = 3;
     s.comparisonFunc = CompareFunc::LessEqual;
+    s.minLod = 0.5f;
+    s.maxLod = 7.25f;
+    s.srgbTexture = true;
     s.annotations.push_back(makeAnnotation("Note", makeValue({BaseType::String}, {}, "x")));
     e.samplers.push_back(s);
     SamplerDesc bare;
@@ -479,6 +447,8 @@ EffectDesc everyField() {
     rs.stencilFront = {CompareFunc::Always, StencilOp::Keep, StencilOp::Incr, StencilOp::Replace};
     rs.stencilBack = {CompareFunc::Never, StencilOp::Invert, StencilOp::DecrSat, StencilOp::Zero};
     rs.srgbWriteEnable = true;
+    rs.multisampleEnable = false;
+    rs.antialiasedLineEnable = true;
     PassTargets targets;
     targets.colorTargets = {{1, 3}, {1, -1}};
     targets.depthTarget = TargetBinding{2, -1};

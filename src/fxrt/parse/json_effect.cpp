@@ -647,7 +647,7 @@ private:
         checkKeys(item,
                   {"name", "kind", "d3d10SamplerState", "texture", "minFilter", "magFilter", "mipFilter", "addressU",
                    "addressV", "addressW", "borderColor", "maxAnisotropy", "mipLodBias", "maxMipLevel", "comparisonFunc",
-                   "annotations"},
+                   "minLod", "maxLod", "srgbTexture", "annotations"},
                   "a sampler");
         SamplerDesc s;
         s.location = at(item.position);
@@ -670,6 +670,9 @@ private:
         floatField(item, "mipLodBias", s.mipLodBias);
         uintField(item, "maxMipLevel", s.maxMipLevel, 32);
         enumField(item, "comparisonFunc", s.comparisonFunc);
+        floatField(item, "minLod", s.minLod);
+        floatField(item, "maxLod", s.maxLod);
+        boolField(item, "srgbTexture", s.srgbTexture);
         s.annotations = readAnnotations(item);
         if (!name) return;
         s.name = *name;
@@ -743,8 +746,8 @@ private:
                 for (const auto& a : args->items)
                     if (auto v = readString(a, "an entry point argument (an HLSL expression)"))
                         s.uniformArguments.push_back(*v);
-            if (s.kind == ShaderSourceKind::Hlsl && s.entryPoint.empty())
-                error(m.value.position, fmt::format("shader \"{}\" needs an \"entry\" function", m.key));
+            // An empty entry is legal: the .fx parser keeps `VertexShader = (vsArray[i]);` that
+            // way, with an "unsupported" reason on the pass.
             pass.shaders.push_back(std::move(s));
         }
     }
@@ -767,7 +770,7 @@ private:
                    "destBlend", "srcBlendAlpha", "destBlendAlpha", "blendOp", "blendOpAlpha", "blendFactor",
                    "colorWriteMask", "alphaToCoverageEnable", "alphaTestEnable", "alphaFunc", "alphaRef",
                    "stencilEnable", "twoSidedStencilMode", "stencilRef", "stencilMask", "stencilWriteMask",
-                   "stencilFront", "stencilBack", "srgbWriteEnable"},
+                   "stencilFront", "stencilBack", "srgbWriteEnable", "multisampleEnable", "antialiasedLineEnable"},
                   "a render state");
         enumField(node, "cullMode", rs.cullMode);
         enumField(node, "fillMode", rs.fillMode);
@@ -800,6 +803,8 @@ private:
         readStencilFace(node, "stencilFront", rs.stencilFront);
         readStencilFace(node, "stencilBack", rs.stencilBack);
         boolField(node, "srgbWriteEnable", rs.srgbWriteEnable);
+        boolField(node, "multisampleEnable", rs.multisampleEnable);
+        boolField(node, "antialiasedLineEnable", rs.antialiasedLineEnable);
     }
 
     std::optional<TargetBinding> readTargetBinding(const Node& node, const EffectDesc& effect, bool depth) {
@@ -983,21 +988,38 @@ private:
 // Writer: a tiny output tree so numbers keep their exact spelling (floats as floats,
 // doubles as doubles) and short arrays stay on one line.
 
+struct OutMember;
+
 struct Out {
     enum class K { Raw, Array, Object } k = K::Raw;
     std::string raw;  // a scalar's JSON text
     std::vector<Out> items;
-    std::vector<std::pair<std::string, Out>> members;
+    std::vector<OutMember> members;
     bool multiline = false;  // force one element per line (HLSL lines)
 
-    static Out object() { Out o; o.k = K::Object; return o; }
-    static Out array() { Out o; o.k = K::Array; return o; }
-    Out& add(std::string key, Out value) {
-        members.emplace_back(std::move(key), std::move(value));
-        return members.back().second;
-    }
-    void push(Out value) { items.push_back(std::move(value)); }
+    static Out object();
+    static Out array();
+    void add(std::string key, Out value);
+    void push(Out value);
 };
+
+struct OutMember {
+    std::string first;  // key
+    Out second;         // value
+};
+
+Out Out::object() {
+    Out o;
+    o.k = K::Object;
+    return o;
+}
+Out Out::array() {
+    Out o;
+    o.k = K::Array;
+    return o;
+}
+void Out::push(Out value) { items.push_back(std::move(value)); }
+void Out::add(std::string key, Out value) { members.push_back({std::move(key), std::move(value)}); }
 
 std::string quote(std::string_view s) {
     // Invalid UTF-8 (Latin-1 comments in old effects) becomes U+FFFD rather than failing.
@@ -1070,6 +1092,10 @@ std::optional<std::string> inlineForm(const Out& o, size_t budget) {
 constexpr size_t kLineWidth = 100;
 
 void print(const Out& o, size_t indent, size_t used, std::string& out) {
+    if (o.k == Out::K::Raw) {
+        out += o.raw;  // a scalar has no other form, however long
+        return;
+    }
     size_t budget = kLineWidth > indent + used ? kLineWidth - indent - used : 0;
     if (auto line = inlineForm(o, budget)) {
         out += *line;
@@ -1223,6 +1249,9 @@ Out writeSampler(const EffectDesc& effect, const SamplerDesc& s) {
     putFloat(o, "mipLodBias", s.mipLodBias);
     putUInt(o, "maxMipLevel", s.maxMipLevel);
     putEnum(o, "comparisonFunc", s.comparisonFunc);
+    putFloat(o, "minLod", s.minLod);
+    putFloat(o, "maxLod", s.maxLod);
+    putBool(o, "srgbTexture", s.srgbTexture);
     writeAnnotations(o, s.annotations);
     return o;
 }
@@ -1271,6 +1300,8 @@ Out writeRenderState(const RenderState& rs) {
     Out back = writeStencilFace(rs.stencilBack);
     if (!back.members.empty()) o.add("stencilBack", std::move(back));
     putBool(o, "srgbWriteEnable", rs.srgbWriteEnable);
+    putBool(o, "multisampleEnable", rs.multisampleEnable);
+    putBool(o, "antialiasedLineEnable", rs.antialiasedLineEnable);
     return o;
 }
 
