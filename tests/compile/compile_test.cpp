@@ -9,6 +9,8 @@
 #include <regex>
 #include <thread>
 
+#include <unistd.h>
+
 namespace fxrt {
 namespace {
 
@@ -27,6 +29,26 @@ ParameterDesc parameter(std::string name, ValueType type, std::string semantic =
     p.type = type;
     p.semantic = std::move(semantic);
     return p;
+}
+
+// The generated GLSL must be valid GLSL 4.50: checked with the reference compiler's CLI
+// (glslang-tools) so no GL context is needed. Returns its log on failure, "" when valid.
+std::string glslErrors(const CompiledShader& s) {
+    static const char* ext[] = {"vert", "frag", "geom", "tesc", "tese", "comp"};
+    std::string base = (std::filesystem::temp_directory_path() /
+                        ("fxrt_glsl_check_" + std::to_string(::getpid()) + "_" + std::to_string(std::rand()))).string();
+    std::string file = base + "." + ext[static_cast<int>(s.stage)];
+    {
+        std::ofstream out(file);
+        out << s.glsl;
+    }
+    std::string log = base + ".log";
+    int rc = std::system(("glslangValidator " + file + " > " + log + " 2>&1").c_str());
+    std::ifstream in(log);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::filesystem::remove(file);
+    std::filesystem::remove(log);
+    return rc == 0 ? std::string() : text + "\n" + s.glsl;
 }
 
 std::string dump(const Diagnostics& d) {
@@ -134,6 +156,7 @@ TEST(Compile, BasicD3D9EffectReflection) {
     EXPECT_FALSE(pass.parameterUsed[2]);
     EXPECT_TRUE(pass.parameterUsed[3]);
 
+    for (const auto& s : e.shaders) EXPECT_EQ(glslErrors(s), "");
     const std::string& vs = e.shaders[pass.shaders[0]].glsl;
     EXPECT_NE(vs.find("gl_Position"), std::string::npos) << vs;
     EXPECT_NE(vs.find("#version 450"), std::string::npos);
@@ -197,6 +220,27 @@ TEST(Compile, VaryingLocationsFollowSemanticsNotDeclarationOrder) {
     ASSERT_EQ(ps.outputs.size(), 1u);
     EXPECT_EQ(ps.outputs[0].semantic, "COLOR0");
     EXPECT_EQ(ps.outputs[0].location, 0u);
+}
+
+TEST(Compile, VaryingWidthsDifferingBetweenStagesStillLink) {
+    // D3D lets the PS read a prefix of what the VS wrote (and pads what it did not write).
+    EffectDesc e = vsPsEffect(
+        "struct VSOut { float4 pos : POSITION; float4 uv : TEXCOORD0; float2 c : COLOR0; };\n"
+        "VSOut VS(float4 p : POSITION) { VSOut o; o.pos = p; o.uv = p; o.c = p.xy; return o; }\n"
+        "float4 PS(float2 uv : TEXCOORD0, float4 c : COLOR0) : COLOR { return float4(uv, 0, 0) + c; }\n");
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    const CompiledPass& pass = r.effect->techniques[0].passes[0];
+    const CompiledShader& ps = r.effect->shaders[pass.shaders[1]];
+    const ShaderVarying* uv = findVarying(ps.inputs, "TEXCOORD0");
+    const ShaderVarying* c = findVarying(ps.inputs, "COLOR0");
+    ASSERT_TRUE(uv && c);
+    // Redeclared with the vertex shader's types, the old names read the right components.
+    EXPECT_NE(ps.glsl.find(") in vec4 " + uv->name + "_fxrtIn;"), std::string::npos) << ps.glsl;
+    EXPECT_NE(ps.glsl.find("#define " + uv->name + " (" + uv->name + "_fxrtIn.xy)"), std::string::npos) << ps.glsl;
+    EXPECT_NE(ps.glsl.find(") in vec2 " + c->name + "_fxrtIn;"), std::string::npos) << ps.glsl;
+    EXPECT_NE(ps.glsl.find("#define " + c->name + " (vec4(" + c->name + "_fxrtIn, 0, 1))"), std::string::npos) << ps.glsl;
+    EXPECT_EQ(glslErrors(ps), "");
 }
 
 TEST(Compile, PixelInputNotWrittenByVertexShaderIsAnErrorAtThePass) {
@@ -313,6 +357,7 @@ TEST(Compile, D3D10CBufferAndSeparateTextureSampler) {
     EXPECT_EQ(pass.samplers[2].texture, 1u);
     EXPECT_EQ(pass.samplers[2].sampler, 0u);
     EXPECT_EQ(pass.samplers[2].kind, TextureKind::TextureCube);
+    for (const auto& s : c.shaders) EXPECT_EQ(glslErrors(s), "");
     const std::string& ps = c.shaders[pass.shaders[1]].glsl;
     EXPECT_NE(ps.find("layout(binding = 2) uniform samplerCube " + pass.samplers[2].glslName), std::string::npos) << ps;
     EXPECT_NE(ps.find("layout(binding = 1, std140) uniform PerFrame"), std::string::npos) << ps;

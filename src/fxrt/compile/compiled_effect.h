@@ -72,6 +72,9 @@ struct CompiledShader {
     std::string profile;
     std::vector<uint32_t> spirv;
     std::string glsl;  // GLSL 4.50 core, ready for glShaderSource
+    // The function glslang compiled: entryPoint itself, or the generated wrapper that passes a
+    // pass's uniform arguments (`compile vs_2_0 VS(1, true)`). For `fxrt compile` dumps/tools.
+    std::string glslangEntryPoint;
     std::vector<ShaderVarying> inputs;   // vertex attributes for a vertex shader
     std::vector<ShaderVarying> outputs;  // fragment outputs by target index for a pixel shader
 };
@@ -98,6 +101,9 @@ struct CompiledEffect {
     std::vector<ParameterBlockLayout> blocks;
     std::vector<CompiledShader> shaders;
     std::vector<CompiledTechnique> techniques;  // parallel to desc.techniques
+    // The HLSL unit every stage was compiled from (sampler declarations + the effect's cleaned
+    // HLSL + generated entry points), for tools, debugging and the command-line-tool baseline.
+    std::string glslangSource;
 };
 
 }  // namespace fxrt

@@ -382,6 +382,7 @@ std::optional<uint32_t> EffectCompiler::compileStage(const PassDesc& pass, const
         }
         a.shader.entryPoint = s.entryPoint;
         a.shader.profile = s.profile;
+        a.shader.glslangEntryPoint = job.glslangEntry;
         ++m_result.stats.shadersCompiled;
         if (m_cache.enabled()) m_cache.store(cacheKey, a);
         artifact = std::move(a);
@@ -505,6 +506,7 @@ void EffectCompiler::run() {
     for (auto& b : effect.blocks)
         for (auto& m : b.members) m.parameter = m_desc.findParameter(m.name);
     std::sort(effect.blocks.begin(), effect.blocks.end(), [](const auto& a, const auto& b) { return a.binding < b.binding; });
+    effect.glslangSource = m_unit;
     m_result.effect = std::move(effect);
 }
 

@@ -13,7 +13,7 @@
 namespace fxrt::detail {
 namespace {
 
-constexpr std::string_view kMagic = "fxrt-shader-cache 1\n";
+constexpr std::string_view kMagic = "fxrt-shader-cache 2\n";
 
 uint64_t mix(uint64_t h) {
     h ^= h >> 33; h *= 0xff51afd7ed558ccdull; h ^= h >> 33; h *= 0xc4ceb9fe1a85ec53ull; h ^= h >> 33;
@@ -133,6 +133,7 @@ std::string serialiseArtifact(const ShaderArtifact& a) {
     w.u32(static_cast<uint32_t>(a.shader.stage));
     w.str(a.shader.entryPoint);
     w.str(a.shader.profile);
+    w.str(a.shader.glslangEntryPoint);
     w.u32(static_cast<uint32_t>(a.shader.spirv.size()));
     for (uint32_t word : a.shader.spirv) w.u32(word);
     w.str(a.shader.glsl);
@@ -176,6 +177,7 @@ std::optional<ShaderArtifact> deserialiseArtifact(std::string_view bytes) {
     a.shader.stage = static_cast<ShaderStage>(stage);
     a.shader.entryPoint = r.str();
     a.shader.profile = r.str();
+    a.shader.glslangEntryPoint = r.str();
     uint32_t words = r.count(4);
     a.shader.spirv.reserve(words);
     for (uint32_t i = 0; i < words && r.ok(); ++i) a.shader.spirv.push_back(r.u32());

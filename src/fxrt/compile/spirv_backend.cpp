@@ -111,6 +111,36 @@ const char* compareOperator(CompareFunc f) {
 // Stages whose inputs (and, for hull shaders, outputs) are arrays over control points.
 bool arrayedInputs(ShaderStage s) { return s == ShaderStage::Geometry || s == ShaderStage::Hull || s == ShaderStage::Domain; }
 
+std::string glslType(const ValueType& t) {
+    std::string_view scalar = t.base == BaseType::Int ? "int" : t.base == BaseType::UInt ? "uint" : t.base == BaseType::Bool ? "bool" : "float";
+    if (t.columns <= 1) return std::string(scalar);
+    std::string_view prefix = t.base == BaseType::Int ? "ivec" : t.base == BaseType::UInt ? "uvec" : t.base == BaseType::Bool ? "bvec" : "vec";
+    return std::string(prefix) + std::to_string(t.columns);
+}
+
+// GL links varyings only when both sides have the same type; D3D lets a stage read a prefix of
+// what the previous one wrote (float4 written, float2 read) or more (missing = 0, 0, 0, 1).
+// The input is redeclared with the producer's type and the old name becomes an expression.
+void fixInputWidth(std::string& glsl, const std::string& name, uint32_t location, const ValueType& mine,
+                   const ValueType& producer) {
+    std::string decl = "layout(location = " + std::to_string(location) + ") in " + glslType(mine) + " " + name + ";";
+    size_t at = glsl.find(decl);
+    if (at == std::string::npos) return;
+    std::string wide = name + "_fxrtIn";
+    std::string expr;
+    if (mine.columns < producer.columns) {
+        expr = wide + "." + std::string("xyzw").substr(0, mine.columns);
+    } else {
+        static const char* defaults[] = {"0", "0", "0", "1"};
+        expr = glslType(mine) + "(" + wide;
+        for (uint32_t c = producer.columns; c < mine.columns; ++c) expr += std::string(", ") + defaults[c];
+        expr += ")";
+    }
+    std::string replacement = "layout(location = " + std::to_string(location) + ") in " + glslType(producer) + " " + wide +
+                              ";\n#define " + name + " (" + expr + ")";
+    glsl.replace(at, decl.size(), replacement);
+}
+
 }  // namespace
 
 std::string normaliseSemantic(std::string_view semantic) {
@@ -137,6 +167,8 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
 
         spirv_cross::ShaderResources res = compiler.get_shader_resources();
         std::vector<uint32_t> outputIds, inputIds;  // parallel to out.outputs / out.inputs
+        struct WidthFix { uint32_t input; uint32_t location; ValueType mine, producer; };
+        std::vector<WidthFix> widths;  // D3D lets a stage read fewer/more components than written
         auto active = compiler.get_active_interface_variables();
 
         auto semanticOf = [&](uint32_t id) {
@@ -222,6 +254,10 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             uint32_t loc = 0;
             if (source) loc = source->location;
             else out.missingInputs.push_back(sem);
+            ValueType mine = toValueType(type, arrayed);
+            if (source && !arrayed && mine.arraySize == 0 && source->type.arraySize == 0 && !mine.isMatrix() &&
+                !source->type.isMatrix() && mine.base == source->type.base && mine.columns != source->type.columns)
+                widths.push_back({static_cast<uint32_t>(inputIds.size()), loc, mine, source->type});
             compiler.set_decoration(r.id, spv::DecorationLocation, loc);
             edits[r.id].location = loc;
             out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), loc, locationCount(type, arrayed), patch});
@@ -304,6 +340,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         // Report the names the GLSL really uses (SPIRV-Cross renames "@entryPointOutput.uv").
         for (size_t i = 0; i < outputIds.size(); ++i) out.outputs[i].name = compiler.get_name(outputIds[i]);
         for (size_t i = 0; i < inputIds.size(); ++i) out.inputs[i].name = compiler.get_name(inputIds[i]);
+        for (const auto& w : widths) fixInputWidth(glsl, out.inputs[w.input].name, w.location, w.mine, w.producer);
 
         if (request.alphaTest && stage == ShaderStage::Pixel) {
             const char* op = compareOperator(request.alphaTest->func);
