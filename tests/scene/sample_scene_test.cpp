@@ -68,3 +68,27 @@ TEST(SampleScene, HemisphereCullingSkipsOnlyObjectsWhollyBehindThePlane) {
 
 }  // namespace
 }  // namespace fxrt
+
+namespace fxrt {
+namespace {
+
+TEST(SampleScene, CubeFaceCullingKeepsEveryObjectInSomeFaceAndDropsMost) {
+    SampleScene s = SampleScene::build();
+    glm::mat4 b = paraboloidBasis(s.reflectorWorld(1.0f));
+    uint32_t drawn = 0;
+    for (const auto& o : s.environment) {
+        uint32_t faces = 0;
+        for (uint32_t f = 0; f < 6; ++f) faces += !sphereOutsideCubeFace(b, f, o.boundsCentre, o.boundsRadius);
+        EXPECT_GE(faces, 1u) << "an object must land in at least one face";
+        drawn += faces;
+    }
+    // Most small objects touch one or two faces; the sky touches all six.
+    EXPECT_LT(drawn, 201u * 3u);
+    EXPECT_TRUE(sphereOutsideCubeFace(glm::mat4(1.0f), 4, {0, 0, -5}, 1.0f)) << "behind +Z";
+    EXPECT_FALSE(sphereOutsideCubeFace(glm::mat4(1.0f), 4, {0, 0, 5}, 1.0f)) << "in front of +Z";
+    EXPECT_TRUE(sphereOutsideCubeFace(glm::mat4(1.0f), 4, {5, 0, 1}, 1.0f)) << "right of +Z's frustum";
+    EXPECT_FALSE(sphereOutsideCubeFace(glm::mat4(1.0f), 4, {5, 0, 4.5f}, 1.0f)) << "straddles +Z's right plane";
+}
+
+}  // namespace
+}  // namespace fxrt

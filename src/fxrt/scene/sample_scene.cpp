@@ -4,6 +4,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "fxrt/scene/environment_mapping.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
 
@@ -88,6 +89,17 @@ uint32_t SampleScene::environmentTriangles() const {
 bool sphereBehindHemisphere(const glm::mat4& basis, glm::vec3 centre, float radius, float direction) {
     float z = (basis * glm::vec4(centre, 1.0f)).z * direction;
     return z < -radius;
+}
+
+bool sphereOutsideCubeFace(const glm::mat4& basis, uint32_t face, glm::vec3 centre, float radius) {
+    glm::vec3 p(basis * glm::vec4(centre, 1.0f));
+    CubeFaceBasis b = cubeFaceBasis(face);
+    glm::vec3 f(glm::dot(p, b.right), glm::dot(p, b.up), glm::dot(p, b.forward));
+    const float k = 0.70710678f;  // the side planes x = +-z, y = +-z have normals (+-1, 0, -1) / sqrt 2
+    if (f.z < -radius) return true;
+    if ((f.x - f.z) * k > radius || (-f.x - f.z) * k > radius) return true;
+    if ((f.y - f.z) * k > radius || (-f.y - f.z) * k > radius) return true;
+    return false;
 }
 
 }  // namespace fxrt

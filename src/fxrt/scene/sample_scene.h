@@ -60,4 +60,9 @@ public:
 // every pixel away is wasted work. direction is +1 for the front map, -1 for the back.
 bool sphereBehindHemisphere(const glm::mat4& paraboloidBasis, glm::vec3 centre, float radius, float direction);
 
+// True when a sphere lies wholly outside the 90-degree frustum of cube face `face` (faces
+// in the environment basis, fxrt::cubeFaceBasis): the host-side culling of the six-pass
+// cube map, the counterpart of sphereBehindHemisphere.
+bool sphereOutsideCubeFace(const glm::mat4& environmentBasis, uint32_t face, glm::vec3 centre, float radius);
+
 }  // namespace fxrt
