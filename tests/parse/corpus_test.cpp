@@ -2,6 +2,7 @@
 // diagnostic (never a crash, never an error without file:line).
 #include <filesystem>
 
+#include "hlsl_text_util.h"
 #include "parse_test_util.h"
 
 namespace fxrt {
@@ -30,6 +31,27 @@ TEST(Corpus, EveryEffectParsesOrFailsWithAPosition) {
     }
     std::printf("[ corpus   ] %d of %d effects parsed\n", parsed, total);
     EXPECT_GT(total, 0);
+}
+
+}  // namespace
+}  // namespace fxrt
+
+namespace fxrt {
+namespace {
+
+TEST(Corpus, KeptTokensStayAtTheirPositionsInTheHlsl) {
+    namespace fs = std::filesystem;
+    fs::path root = fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
+    if (!fs::is_directory(root)) GTEST_SKIP() << "no corpus at " << root;
+    DiskFileSystem disk;
+    for (const auto& entry : fs::recursive_directory_iterator(root)) {
+        if (!entry.is_regular_file() || entry.path().extension() != ".fx") continue;
+        auto text = disk.readFile(entry.path().string());
+        ASSERT_TRUE(text);
+        test::Pipeline p = test::runPipeline(*text, entry.path().string(), {});
+        if (p.diagnostics.hasErrors()) continue;  // reported by the test above
+        EXPECT_EQ(test::checkTokenPlacement(p.source, p.hlsl), "") << entry.path();
+    }
 }
 
 }  // namespace

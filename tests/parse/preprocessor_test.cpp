@@ -177,6 +177,7 @@ TEST(Preprocessor, WarningDirectiveKeepsEveryTokenOnce) {
     EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
     ASSERT_EQ(p.diagnostics.warningCount(), 1u) << test::describe(p.diagnostics);
     EXPECT_EQ(p.diagnostics.items()[0].location.line, 2u);
+    EXPECT_EQ(p.diagnostics.items()[0].message, "#warning careful");
     EXPECT_EQ(p.words(), "int a ; int b ;");
 }
 

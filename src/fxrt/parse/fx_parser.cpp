@@ -254,16 +254,25 @@ private:
         return i;
     }
 
+    // The `;` ending a state value (`Name = value;`), as an index; fails when it is missing.
+    size_t valueEnd(const Token& stateToken) {
+        size_t e = scanTo({";"});
+        if (e >= m_tokens.size() || at(e).text != ";")
+            fail(at(e), fmt::format("expected ';' after the value of '{}', found {}", stateToken.text, describe(at(e))));
+        return e;
+    }
+
     // Tokens as HLSL text ("NumLights", "float3(1, 0, 0)") for uniform shader arguments.
     std::string textOf(size_t b, size_t e) const {
+        // Spaced as written: a space wherever the source had one (or a line break).
         std::string out;
         for (size_t i = b; i < e; ++i) {
             const Token& t = m_tokens[i];
-            bool word = t.kind != TokenKind::Punct;
-            if (!out.empty() && word && (i > b && m_tokens[i - 1].kind != TokenKind::Punct)) out += ' ';
-            if (!out.empty() && t.text == ",") {
-                out += ", ";
-                continue;
+            if (i > b) {
+                const Token& prev = m_tokens[i - 1];
+                bool adjacent = prev.file == t.file && prev.line == t.line && !t.generated &&
+                                prev.column + prev.text.size() == t.column;
+                if (!adjacent) out += ' ';
             }
             out += t.text;
         }
@@ -1333,8 +1342,7 @@ private:
                 expect("]", "after the state index");
             }
             expect("=", fmt::format("after sampler state '{}'", nameToken.text));
-            size_t b = m_pos, e = scanTo({";"});
-            if (e >= m_tokens.size()) fail(nameToken, fmt::format("expected ';' after sampler state '{}'", nameToken.text));
+            size_t b = m_pos, e = valueEnd(nameToken);
             m_pos = e + 1;
             const SamplerStateSpec* spec = findSamplerState(nameToken.text);
             if (!spec) {
@@ -1581,8 +1589,7 @@ private:
                 expect("]", "after the index");
             }
             expect("=", fmt::format("after state '{}'", stateToken.text));
-            size_t b = m_pos, e = scanTo({";"});
-            if (e >= m_tokens.size()) fail(stateToken, fmt::format("expected ';' after state '{}'", stateToken.text));
+            size_t b = m_pos, e = valueEnd(stateToken);
             m_pos = e + 1;
             const BlockStateSpec* spec = findBlockState(block.kind, stateToken.text);
             if (!spec) {
@@ -1835,8 +1842,7 @@ private:
             indexText = textOf(b, m_pos - 1);
         }
         expect("=", fmt::format("after pass state '{}'", nameToken.text));
-        size_t b = m_pos, e = scanTo({";"});
-        if (e >= m_tokens.size()) fail(nameToken, fmt::format("expected ';' after pass state '{}'", nameToken.text));
+        size_t b = m_pos, e = valueEnd(nameToken);
         m_pos = e + 1;
         std::string stateName = indexText.empty() ? nameToken.text : fmt::format("{}[{}]", nameToken.text, indexText);
         if (auto stage = shaderStageOf(nameToken.text)) {

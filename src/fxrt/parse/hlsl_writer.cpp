@@ -49,8 +49,10 @@ std::string writeHlsl(const PreprocessedSource& source) {
             column = 1;
             continue;
         }
-        if (t.generated && file != UINT32_MAX) {
-            // A macro's tokens follow the call, wherever its body was written.
+        bool callAhead = t.file == file && (t.line > line || (t.line == line && t.column >= column));
+        if (t.generated && file != UINT32_MAX && !callAhead) {
+            // A macro's tokens follow the call (the first one sits at the call), wherever its
+            // body was written.
             if (column != 1) {
                 out += ' ';
                 ++column;

@@ -185,6 +185,9 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
         state->callSite.file = open.file;
         state->callSite.line = p.line;
         state->callSite.column = p.column;
+        // The call's name was read from the file: what comes back from before it (the macro's
+        // body, even one #defined a line above) is expansion, not text of the file.
+        open.cursor = p;
     }
 };
 
@@ -208,6 +211,29 @@ bool isSpace(wave::token_id id) {
     return IS_CATEGORY(id, wave::WhiteSpaceTokenType) || IS_CATEGORY(id, wave::EOLTokenType) ||
            IS_CATEGORY(id, wave::EOFTokenType) || BASE_TOKEN(id) == wave::T_PLACEHOLDER ||
            BASE_TOKEN(id) == wave::T_PLACEMARKER;
+}
+
+// Wave's text is "<severity>: <what>: <argument>"; the diagnostic has its own severity.
+std::string waveMessage(std::string text, int code) {
+    for (std::string_view prefix : {"fatal error: ", "error: ", "warning: ", "remark: "}) {
+        if (text.rfind(prefix, 0) == 0) {
+            text.erase(0, prefix.size());
+            break;
+        }
+    }
+    auto argument = [&](std::string_view what) -> std::string {
+        size_t at = text.find(what);
+        return at == std::string::npos ? std::string() : text.substr(at + what.size());
+    };
+    if (code == wave::preprocess_exception::error_directive) {
+        std::string arg = argument("#pragma wave stop(): ");
+        if (!arg.empty() || text.find("#error") != std::string::npos) return "#error " + arg;
+    }
+    if (code == wave::preprocess_exception::warning_directive) {
+        std::string arg = argument("#warning directive: ");
+        return "#warning " + arg;
+    }
+    return text;
 }
 
 // Wave places directive errors at column 0; the user wants the '#'.
@@ -316,7 +342,6 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                     token.line = p.line;
                     token.column = p.column;
                     open.cursor = p;
-                    state.haveCallSite = false;
                 } else {
                     token.generated = true;
                     if (state.haveCallSite) {
@@ -343,6 +368,17 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                     if (it == end) break;
                     continue;
                 }
+                // Wave's C lexer splits HLSL's half literal `1.5h` into `1.5` and `h`.
+                if (token.kind == TokenKind::Identifier && (token.text == "h" || token.text == "H") &&
+                    !source.tokens.empty()) {
+                    Token& prev = source.tokens.back();
+                    if (prev.kind == TokenKind::Number && !prev.generated && !token.generated && prev.file == token.file &&
+                        prev.line == token.line && prev.column + prev.text.size() == token.column &&
+                        prev.text.find_first_of("xX") == std::string::npos) {
+                        prev.text += token.text;
+                        continue;
+                    }
+                }
                 source.tokens.push_back(std::move(token));
             } catch (wave::preprocess_exception const& e) {
                 SourceLocation where = locationOf(e.file_name(), e.line_no(), e.column_no());
@@ -351,8 +387,7 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                     message = state.includeFailure;
                     state.includeFailure.clear();
                 } else {
-                    message = e.description();
-                    // Wave's descriptions end with ": <the offending text>"; keep it.
+                    message = waveMessage(e.description(), e.get_errorcode());
                 }
                 if (e.get_errorcode() == wave::preprocess_exception::bad_include_file)
                     where.column = directiveColumn(where, state, text);
@@ -365,12 +400,12 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                 }
                 if (!e.is_recoverable() || e.get_errorcode() == wave::preprocess_exception::bad_include_file) break;
             } catch (wave::cpplexer::lexing_exception const& e) {
-                diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), e.description());
+                diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
                 break;
             }
         }
     } catch (wave::cpp_exception const& e) {
-        diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), e.description());
+        diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
     } catch (std::exception const& e) {
         diagnostics.error({path, 0, 0}, fmt::format("preprocessor failed: {}", e.what()));
     }
