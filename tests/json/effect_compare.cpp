@@ -222,7 +222,7 @@ std::string normalizeHlsl(std::string_view text) {
             if (space) {
                 if (!collapsed.empty() && collapsed.back() != ' ') collapsed += ' ';
             } else {
-                if ((c == ';' || c == ',') && !collapsed.empty() && collapsed.back() == ' ') collapsed.pop_back();
+                if ((c == ';' || c == ',' || c == ')' || c == ']') && !collapsed.empty() && collapsed.back() == ' ') collapsed.pop_back();
                 collapsed += c;
             }
         }

@@ -14,7 +14,7 @@
 namespace fxrt::test {
 
 // Drops #line lines and blank lines, trims each line, collapses whitespace runs to one
-// space and removes spaces before ';' and ','.
+// space and removes spaces before ';', ',', ')' and ']'.
 std::string normalizeHlsl(std::string_view text);
 
 // "" when equal, else e.g. "techniques[0].passes[1].renderState.cullMode: CW vs CCW".

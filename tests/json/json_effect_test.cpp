@@ -2,6 +2,8 @@
 // #line mapping of inline and file HLSL, the sandbox, and diagnostics at exact positions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -112,20 +114,101 @@ TEST(JsonEffect, LoadsAHandWrittenEffect) {
     EXPECT_EQ(e.hlsl.files, std::vector<std::string>{"fx/hand.json"});
 }
 
-TEST(JsonEffect, InlineHlslLinesMapToTheirJsonLines) {
+namespace {
+
+// What glslang would make of the text's positions: each non-blank line with the file and
+// line that #line directives give it.
+struct MappedLine {
+    std::string file;
+    uint32_t line;
+    std::string text;
+    friend bool operator==(const MappedLine&, const MappedLine&) = default;
+};
+
+std::vector<MappedLine> mappedLines(const std::string& text) {
+    std::vector<MappedLine> out;
+    std::istringstream in(text);
+    std::string line, file;
+    uint32_t number = 1;
+    while (std::getline(in, line)) {
+        unsigned n = 0;
+        char name[256] = {0};
+        if (std::sscanf(line.c_str(), "#line %u \"%255[^\"]\"", &n, name) >= 1) {
+            number = n;
+            if (name[0]) file = name;
+            continue;
+        }
+        if (line.find_first_not_of(' ') != std::string::npos) out.push_back({file, number, line});
+        ++number;
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(JsonEffect, InlineHlslLinesMapToTheirJsonLinesAndColumns) {
     // Elements on JSON lines 3, 4 and (after a gap) 6; the code starts at column 6.
     std::string text = "{\n  \"hlsl\": [\n    \"float a;\",\n    \"float b;\",\n\n    \"float c;\"\n  ]\n}\n";
     auto r = parseJsonEffect(text, "dir/e.json");
     ASSERT_TRUE(r.effect) << allDiagnostics(r);
     std::string pad(5, ' ');
-    EXPECT_EQ(r.effect->hlsl.text, "#line 3 \"dir/e.json\"\n" + pad + "float a;\n" + pad + "float b;\n" +
-                                       "#line 6 \"dir/e.json\"\n" + pad + "float c;\n");
+    EXPECT_EQ(mappedLines(r.effect->hlsl.text),
+              (std::vector<MappedLine>{{"dir/e.json", 3, pad + "float a;"},
+                                       {"dir/e.json", 4, pad + "float b;"},
+                                       {"dir/e.json", 6, pad + "float c;"}}))
+        << r.effect->hlsl.text;
 }
 
-TEST(JsonEffect, AnInlineStringMapsEveryLineToTheStringsLine) {
+TEST(JsonEffect, AnInlineStringMapsItsCodeToTheStringsLine) {
     auto r = parseJsonEffect("{\"hlsl\":\n \"float a;\\nfloat b;\"}", "e.json");
     ASSERT_TRUE(r.effect) << allDiagnostics(r);
-    EXPECT_EQ(r.effect->hlsl.text, "#line 2 \"e.json\"\n  float a;\n#line 2 \"e.json\"\n  float b;\n");
+    auto lines = mappedLines(r.effect->hlsl.text);
+    ASSERT_FALSE(lines.empty()) << r.effect->hlsl.text;
+    std::string code;
+    for (const auto& l : lines) {
+        EXPECT_EQ(l.file, "e.json");
+        EXPECT_EQ(l.line, 2u) << "every line of a one-string \"hlsl\" is on JSON line 2";
+        code += l.text + "\n";
+    }
+    EXPECT_EQ(test::normalizeHlsl(code), "float a; float b;\n");
+}
+
+TEST(JsonEffect, HlslIsPreprocessedLikeFxCode) {
+    MemoryFileSystem fs;
+    fs.set("fx/common.fxh", "#define SCALE 2.0\nfloat Scaled(float x) { return x * SCALE; }\n");
+    LoadOptions options;
+    options.fileSystem = &fs;
+    options.defines = {"QUALITY=3"};
+    auto r = parseJsonEffect(R"({"hlsl": [
+  "#include \"common.fxh\"",
+  "#if QUALITY > 2",
+  "float q = Scaled(QUALITY);",
+  "#else",
+  "float q = 0;",
+  "#endif"
+]})",
+                             "fx/p.json", options);
+    ASSERT_TRUE(r.effect) << allDiagnostics(r);
+    std::string code = test::normalizeHlsl(r.effect->hlsl.text);
+    EXPECT_NE(code.find("return x * 2.0;"), std::string::npos) << r.effect->hlsl.text;
+    EXPECT_NE(code.find("float q = Scaled(3);"), std::string::npos) << r.effect->hlsl.text;
+    EXPECT_EQ(code.find("float q = 0;"), std::string::npos) << r.effect->hlsl.text;
+    EXPECT_EQ(r.effect->hlsl.files, (std::vector<std::string>{"fx/p.json", "fx/common.fxh"}));
+    EXPECT_EQ(r.effect->defines, std::vector<std::string>{"QUALITY=3"});
+    auto lines = mappedLines(r.effect->hlsl.text);
+    auto q = std::find_if(lines.begin(), lines.end(), [](const MappedLine& l) { return l.text.find("float q") != std::string::npos; });
+    ASSERT_NE(q, lines.end());
+    EXPECT_EQ(q->file, "fx/p.json");
+    EXPECT_EQ(q->line, 4u) << "the code stays on the JSON line it was written on";
+}
+
+TEST(JsonEffect, PreprocessorErrorsPointIntoTheJson) {
+    auto r = parseJsonEffect("{\"hlsl\": [\n  \"float a;\",\n  \"#include \\\"missing.fxh\\\"\"\n]}", "fx/q.json");
+    EXPECT_FALSE(r.effect);
+    ASSERT_TRUE(r.diagnostics.hasErrors());
+    const auto& d = r.diagnostics.items()[0];
+    EXPECT_EQ(d.location.file, "fx/q.json") << formatGcc(d);
+    EXPECT_EQ(d.location.line, 3u) << formatGcc(d);
 }
 
 TEST(JsonEffect, HlslFileIsReadThroughTheFileSystemRelativeToTheJson) {
@@ -467,7 +550,7 @@ EffectDesc everyField() {
     e.techniques.push_back(empty);
 
     e.hlsl.text = "float4x4 WVP : WorldViewProjection;\n\nfloat4 VS(float4 p : POSITION) : SV_Position\n{\n    return "
-                  "mul(p, WVP); // \"quoted\" \\ comment\n}\n";
+                  "mul(p, WVP) * 0.5;\n}\n";
     return e;
 }
 

@@ -14,7 +14,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "fxrt/parse/hlsl_writer.h"
 #include "fxrt/parse/json_document.h"
+#include "fxrt/parse/preprocessor.h"
 
 namespace fxrt {
 namespace {
@@ -886,50 +888,72 @@ private:
         }
     }
 
+    // The code goes through the same preprocessor as .fx code (#include, #define, #if,
+    // LoadOptions::defines), so EffectDesc::hlsl.text honours the preprocessed-HLSL contract
+    // whichever form the effect came in; Wave follows the #line directives written for
+    // inline code, so its messages and the final text point into the JSON file.
     void readHlsl(const Node& node, HlslSource& hlsl) {
-        if (!m_path.empty()) hlsl.files.push_back(m_path);
+        std::string raw, rawPath = m_path;
+        if (!readRawHlsl(node, raw, rawPath)) return;
+        Diagnostics preprocessing;
+        PreprocessedSource source = preprocess(raw, rawPath, m_options, preprocessing);
+        m_diagnostics.append(preprocessing);
+        if (preprocessing.hasErrors()) {
+            m_failed = true;
+            return;
+        }
+        hlsl.text = writeHlsl(source);
+        hlsl.files.clear();
+        if (!m_path.empty() && rawPath != m_path) hlsl.files.push_back(m_path);
+        for (const auto& f : source.files)
+            if (std::find(hlsl.files.begin(), hlsl.files.end(), f) == hlsl.files.end()) hlsl.files.push_back(f);
+    }
+
+    // The code as written: inline lines with #line directives, or the file's contents
+    // (then `path` becomes the file's, so its own #includes resolve next to it).
+    bool readRawHlsl(const Node& node, std::string& text, std::string& path) {
         uint32_t nextLine = 0;
         switch (node.kind) {
-            case Kind::String: appendInlineLine(hlsl.text, nextLine, node); return;
+            case Kind::String: appendInlineLine(text, nextLine, node); return true;
             case Kind::Array:
                 for (const auto& item : node.items) {
                     if (!expectKind(item, Kind::String, "a line of \"hlsl\"")) continue;
-                    appendInlineLine(hlsl.text, nextLine, item);
-                    if (hlsl.text.size() > m_limits.maxFileBytes) {
+                    appendInlineLine(text, nextLine, item);
+                    if (text.size() > m_limits.maxFileBytes) {
                         error(item.position, fmt::format("inline HLSL is over the limit of {} bytes", m_limits.maxFileBytes));
-                        return;
+                        return false;
                     }
                 }
-                return;
+                return !m_failed;
             case Kind::Object: {
                 checkKeys(node, {"file"}, "\"hlsl\"");
                 const auto* m = node.find("file");
                 if (!m) {
                     error(node.position, "\"hlsl\" as an object needs a \"file\" (relative to the JSON file)");
-                    return;
+                    return false;
                 }
                 auto file = readString(m->value, "\"file\"");
-                if (!file) return;
+                if (!file) return false;
                 auto resolved = resolveCodeFile(*file, m->value.position);
-                if (!resolved) return;
+                if (!resolved) return false;
                 auto contents = m_fileSystem->readFile(*resolved);
                 if (!contents) {
                     error(m->value.position, fmt::format("cannot read HLSL file \"{}\"", *resolved));
-                    return;
+                    return false;
                 }
                 if (contents->size() > m_limits.maxFileBytes) {
                     error(m->value.position, fmt::format("HLSL file \"{}\" is {} bytes, over the limit of {}", *resolved,
                                                          contents->size(), m_limits.maxFileBytes));
-                    return;
+                    return false;
                 }
-                hlsl.text = lineDirective(1, *resolved) + *contents;
-                if (!hlsl.text.empty() && hlsl.text.back() != '\n') hlsl.text += '\n';
-                hlsl.files.push_back(*resolved);
-                return;
+                text = std::move(*contents);
+                path = *resolved;
+                return true;
             }
             default:
                 error(node.position, fmt::format("\"hlsl\" must be a string, an array of lines or {{\"file\": path}}, not {}",
                                                  json::toString(node.kind)));
+                return false;
         }
     }
 
@@ -1479,8 +1503,8 @@ private:
                 if (j == std::string_view::npos) break;  // trailing
                 char next = line[j];
                 bool run = j - i > 1 || ch == '\t';
-                // Spaces left by removed syntax before ';' or ',' go; other runs shrink to one.
-                if (run && (next == ';' || next == ',')) {
+                // Spaces left by removed syntax (or macro layout) before ; , ) ] go; other runs shrink to one.
+                if (run && (next == ';' || next == ',' || next == ')' || next == ']')) {
                 } else {
                     s.append(run ? std::string_view(" ") : line.substr(i, 1));
                 }
