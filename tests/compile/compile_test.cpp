@@ -262,6 +262,22 @@ TEST(Compile, PixelInputNotWrittenByVertexShaderIsAnErrorAtThePass) {
     EXPECT_FALSE(r.effect->techniques[0].runnable);
 }
 
+TEST(Compile, DeclaredButUnreadPixelInputNeedsNoWriter) {
+    // D3D9 accepts a PS that declares an input the VS does not write as long as it never reads it
+    // (DirectX SDK ShadowMap sample); GL would refuse to link, so it becomes a zero constant.
+    EffectDesc e = vsPsEffect(
+        "void VS(float4 p : POSITION, out float4 oPos : POSITION, out float2 uv : TEXCOORD0) { oPos = p; uv = p.xy; }\n"
+        "float4 PS(float2 uv : TEXCOORD0, float4 unused : TEXCOORD1) : COLOR { return float4(uv, 0, 1); }\n");
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    const CompiledShader& ps = r.effect->shaders[r.effect->techniques[0].passes[0].shaders[1]];
+    const ShaderVarying* unused = findVarying(ps.inputs, "TEXCOORD1");
+    ASSERT_TRUE(unused);
+    EXPECT_NE(ps.glsl.find("vec4 " + unused->name + " = vec4(0);"), std::string::npos) << ps.glsl;
+    EXPECT_EQ(ps.glsl.find(") in vec4 " + unused->name + ";"), std::string::npos) << ps.glsl;
+    EXPECT_EQ(glslErrors(ps), "");
+}
+
 TEST(Compile, UniformArgumentsGetAGeneratedEntryPoint) {
     EffectDesc e = vsPsEffect(
         "float4 VS(float4 p : POSITION, uniform float scale, uniform bool flip) : POSITION {\n"
@@ -361,6 +377,27 @@ TEST(Compile, D3D10CBufferAndSeparateTextureSampler) {
     const std::string& ps = c.shaders[pass.shaders[1]].glsl;
     EXPECT_NE(ps.find("layout(binding = 2) uniform samplerCube " + pass.samplers[2].glslName), std::string::npos) << ps;
     EXPECT_NE(ps.find("layout(binding = 1, std140) uniform PerFrame"), std::string::npos) << ps;
+}
+
+TEST(Compile, CBufferPackedTheHlslWayIsLaidOutStd140) {
+    // HLSL would put b at 4 and d at 36; GLSL blocks cannot say that, so the block is std140
+    // in every stage and the reflection tells the host where each value goes.
+    EffectDesc e = vsPsEffect(
+        "cbuffer Constants { float a; float3 b; float c; float2 d; float4 f; };\n"
+        "float4 VS(float4 p : POSITION) : SV_Position { return p * a + float4(b, c); }\n"
+        "float4 PS() : SV_Target { return float4(d, 0, 0) + f; }\n",
+        "VS", "PS", "vs_4_0", "ps_4_0");
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_EQ(r.effect->blocks.size(), 1u);
+    const ParameterBlockLayout& b = r.effect->blocks[0];
+    EXPECT_EQ(b.name, "Constants");
+    ASSERT_EQ(b.members.size(), 5u);
+    std::vector<uint32_t> offsets;
+    for (const auto& m : b.members) offsets.push_back(m.offset);
+    EXPECT_EQ(offsets, (std::vector<uint32_t>{0, 16, 28, 32, 48}));
+    EXPECT_EQ(b.size, 64u);
+    for (const auto& s : r.effect->shaders) EXPECT_EQ(glslErrors(s), "");
 }
 
 // The unit as the parser hands it over: an #include expanded between #line directives.
@@ -483,9 +520,8 @@ TEST(Compile, NotRunnableTechniquesWarnAndTheRestCompiles) {
     EXPECT_FALSE(c.techniques[1].runnable);
     EXPECT_FALSE(c.techniques[2].runnable);
     EXPECT_FALSE(c.techniques[3].runnable);
-    // One warning per pass, every reason in the reflection.
-    ASSERT_EQ(c.techniques[1].passes[0].notRunnable.size(), 2u);
-    EXPECT_NE(c.techniques[1].passes[0].notRunnable[1].reason.find("no vertex or pixel shader"), std::string::npos);
+    // The parser's reasons are final: nothing else is checked for that pass.
+    ASSERT_EQ(c.techniques[1].passes[0].notRunnable.size(), 1u);
     EXPECT_EQ(c.techniques[1].passes[0].notRunnable[0].location, (SourceLocation{"fx.fx", 41, 9}));
     EXPECT_EQ(c.techniques[0].passes[0].shaders.size(), 2u);
 }

@@ -209,6 +209,9 @@ void EffectCompiler::planPasses() {
         for (const auto& pass : t.passes) {
             PassPlan& plan = plans.emplace_back();
             for (const auto& u : pass.unsupported) notRunnable(plan, t, u.location, u.reason);
+            // The parser already knows this pass cannot run (its shaders may be incomplete,
+            // e.g. chosen from a shader array at run time): nothing more to check or compile.
+            if (!pass.unsupported.empty()) continue;
             bool shaderError = false;
             for (ShaderStage stage : kPipelineOrder) {
                 const ShaderDesc* s = pass.shader(stage);

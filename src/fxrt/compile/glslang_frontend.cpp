@@ -97,6 +97,7 @@ void parseLog(const std::string& log, const SourceLines& lines, const SourceLoca
                     // "Expected ';'": the token is what is missing, so glslang's own column
                     // (the "error at column" line that follows) is the position to show.
                     syntax = text == "Expected";
+                    while (!text.empty() && text.front() == ' ') text.erase(text.begin());
                     message = token.empty() ? text : text + " '" + token + "'";
                 }
             }
@@ -139,7 +140,7 @@ public:
         shader.setEnvTargetHlslFunctionality1();
         shader.setAutoMapLocations(true);
         shader.setAutoMapBindings(true);
-        auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgReadHlsl | EShMsgHlslOffsets | EShMsgEnhanced |
+        auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgReadHlsl | EShMsgEnhanced |
                                                  (request.dx9Compatible ? int(EShMsgHlslDX9Compatible) : 0));
         bool ok = shader.parse(GetDefaultResources(), 100, false, messages);
         parseLog(shader.getInfoLog(), lines, fallback, result.diagnostics);
@@ -157,6 +158,9 @@ public:
         }
         glslang::SpvOptions options;
         options.validate = false;
+        // No SPIRV-Tools optimisation: it strips unused block members, and every stage must
+        // declare the same effect-wide block layout.
+        options.disableOptimizer = true;
         spv::SpvBuildLogger logger;
         glslang::GlslangToSpv(*program.getIntermediate(language), result.spirv, &logger, &options);
         std::string spvMessages = logger.getAllMessages();

@@ -1,6 +1,7 @@
 // SPIRV-Cross driver: the only file that includes SPIRV-Cross headers.
 #include "fxrt/compile/spirv_backend.h"
 
+#include <spirv-tools/optimizer.hpp>
 #include <spirv_cross/spirv_glsl.hpp>
 
 #include <algorithm>
@@ -24,11 +25,16 @@ struct DecorationEdit {
 
 // Writes the location/binding/builtin changes made through SPIRV-Cross into the binary, so the
 // SPIR-V a GL_ARB_gl_spirv path would load agrees with the GLSL.
-void patchSpirv(std::vector<uint32_t>& words, const std::unordered_map<uint32_t, DecorationEdit>& edits) {
-    constexpr uint32_t kOpDecorate = 71;
+void patchSpirv(std::vector<uint32_t>& words, const std::unordered_map<uint32_t, DecorationEdit>& edits,
+                const std::map<std::pair<uint32_t, uint32_t>, uint32_t>& memberOffsets) {
+    constexpr uint32_t kOpDecorate = 71, kOpMemberDecorate = 72;
     for (size_t i = 5; i < words.size();) {
         uint32_t count = words[i] >> 16, op = words[i] & 0xffffu;
         if (count == 0) break;
+        if (op == kOpMemberDecorate && count >= 5 && words[i + 3] == spv::DecorationOffset) {
+            auto it = memberOffsets.find({words[i + 1], words[i + 2]});
+            if (it != memberOffsets.end()) words[i + 4] = it->second;
+        }
         if (op == kOpDecorate && count >= 4) {
             auto it = edits.find(words[i + 1]);
             if (it != edits.end()) {
@@ -111,6 +117,24 @@ const char* compareOperator(CompareFunc f) {
 // Stages whose inputs (and, for hull shaders, outputs) are arrays over control points.
 bool arrayedInputs(ShaderStage s) { return s == ShaderStage::Geometry || s == ShaderStage::Hull || s == ShaderStage::Domain; }
 
+// Semantics of the inputs the entry point really reads. glslang's main() copies every declared
+// input into the entry function's arguments, so only after inlining and dead-code elimination
+// (on a copy; the real SPIR-V keeps its full layout) does an unread input disappear.
+std::vector<std::string> readInputSemantics(const std::vector<uint32_t>& spirv) {
+    spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
+    optimizer.RegisterLegalizationPasses();
+    optimizer.RegisterPass(spvtools::CreateAggressiveDCEPass());
+    std::vector<uint32_t> optimized;
+    std::vector<std::string> semantics;
+    if (!optimizer.Run(spirv.data(), spirv.size(), &optimized)) return {};
+    CompilerGLSL compiler(std::move(optimized));
+    auto active = compiler.get_active_interface_variables();
+    for (const auto& r : compiler.get_shader_resources().stage_inputs)
+        if (active.count(r.id))
+            semantics.push_back(normaliseSemantic(compiler.get_decoration_string(r.id, spv::DecorationHlslSemanticGOOGLE)));
+    return semantics;
+}
+
 std::string glslType(const ValueType& t) {
     std::string_view scalar = t.base == BaseType::Int ? "int" : t.base == BaseType::UInt ? "uint" : t.base == BaseType::Bool ? "bool" : "float";
     if (t.columns <= 1) return std::string(scalar);
@@ -156,6 +180,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                      const SourceLocation& where) {
     std::vector<uint32_t> spirv = *request.spirv;
     std::unordered_map<uint32_t, DecorationEdit> edits;
+    std::map<std::pair<uint32_t, uint32_t>, uint32_t> memberOffsets;  // (struct type, member) -> offset
     const ShaderStage stage = request.stage;
     try {
         CompilerGLSL compiler(spirv);
@@ -168,6 +193,8 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         spirv_cross::ShaderResources res = compiler.get_shader_resources();
         std::vector<uint32_t> outputIds, inputIds;  // parallel to out.outputs / out.inputs
         struct WidthFix { uint32_t input; uint32_t location; ValueType mine, producer; };
+        struct Unwritten { uint32_t input; uint32_t location; std::string semantic; };
+        std::vector<Unwritten> unwritten;
         std::vector<WidthFix> widths;  // D3D lets a stage read fewer/more components than written
         auto active = compiler.get_active_interface_variables();
 
@@ -230,6 +257,9 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         }
 
         // Inputs: vertex attributes keep glslang's locations; later stages take the producer's.
+        uint32_t unusedLocation = 0;
+        if (request.producerOutputs)
+            for (const auto& o : *request.producerOutputs) unusedLocation = std::max(unusedLocation, o.location + o.locationCount);
         for (const auto& r : byLocation(res.stage_inputs)) {
             std::string sem = semanticOf(r.id);
             const SPIRType& type = compiler.get_type(r.type_id);
@@ -241,7 +271,8 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                 inputIds.push_back(r.id);
                 continue;
             }
-            if (stage == ShaderStage::Pixel && (sem == "POSITION0" || sem == "VPOS0") && type.vecsize == 4 && type.array.empty()) {
+            if (stage == ShaderStage::Pixel && (sem == "POSITION0" || sem == "VPOS0" || sem == "SV_POSITION0") &&
+                type.vecsize == 4 && type.array.empty()) {
                 compiler.unset_decoration(r.id, spv::DecorationLocation);
                 compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInFragCoord);
                 edits[r.id].builtIn = spv::BuiltInFragCoord;
@@ -253,7 +284,11 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                     if (o.semantic == sem) source = &o;
             uint32_t loc = 0;
             if (source) loc = source->location;
-            else out.missingInputs.push_back(sem);
+            else {
+                unwritten.push_back({static_cast<uint32_t>(inputIds.size()), unusedLocation, sem});
+                loc = unusedLocation;
+                unusedLocation += locationCount(type, arrayed);
+            }
             ValueType mine = toValueType(type, arrayed);
             if (source && !arrayed && mine.arraySize == 0 && source->type.arraySize == 0 && !mine.isMatrix() &&
                 !source->type.isMatrix() && mine.base == source->type.base && mine.columns != source->type.columns)
@@ -263,7 +298,14 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), loc, locationCount(type, arrayed), patch});
             inputIds.push_back(r.id);
         }
-        if (!out.missingInputs.empty()) return true;  // the caller reports them at the pass
+        // An input nothing writes: an error if the code reads it; if it is only declared (D3D
+        // accepts that) it becomes a zero-valued global below, so GL has nothing to link.
+        if (!unwritten.empty()) {
+            std::vector<std::string> read = readInputSemantics(spirv);
+            for (const auto& u : unwritten)
+                if (std::find(read.begin(), read.end(), u.semantic) != read.end()) out.missingInputs.push_back(u.semantic);
+            if (!out.missingInputs.empty()) return true;  // the caller reports them at the pass
+        }
 
         // Uniform blocks: one fixed binding per block name, the layout reflected member by member.
         for (const auto& r : res.uniform_buffers) {
@@ -275,6 +317,26 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             compiler.set_decoration(r.id, spv::DecorationBinding, binding);
             edits[r.id].binding = binding;
             const SPIRType& type = compiler.get_type(r.base_type_id);
+            // glslang packs cbuffers the HLSL way (a float3 right after a float, at offset 4),
+            // which GLSL cannot express; re-lay every block out as std140, the same in every
+            // stage. The host uploads by these reflected offsets, so nothing else changes.
+            {
+                uint32_t offset = 0;
+                for (uint32_t i = 0; i < type.member_types.size(); ++i) {
+                    const SPIRType& mt = compiler.get_type(type.member_types[i]);
+                    uint32_t align = 16;
+                    if (mt.array.empty() && mt.columns == 1 && mt.basetype != SPIRType::Struct) {
+                        uint32_t component = mt.width == 64 ? 8 : 4;
+                        align = mt.vecsize == 1 ? component : mt.vecsize == 2 ? 2 * component : 4 * component;
+                    }
+                    offset = (offset + align - 1) / align * align;
+                    if (compiler.type_struct_member_offset(type, i) != offset) {
+                        compiler.set_member_decoration(r.base_type_id, i, spv::DecorationOffset, offset);
+                        memberOffsets[{r.base_type_id, i}] = offset;
+                    }
+                    offset += static_cast<uint32_t>(compiler.get_declared_struct_member_size(type, i));
+                }
+            }
             ParameterBlockLayout block;
             block.name = hlslName;
             block.glslName = hlslName == "$Global" ? "_Global" : hlslName;
@@ -341,6 +403,15 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         for (size_t i = 0; i < outputIds.size(); ++i) out.outputs[i].name = compiler.get_name(outputIds[i]);
         for (size_t i = 0; i < inputIds.size(); ++i) out.inputs[i].name = compiler.get_name(inputIds[i]);
         for (const auto& w : widths) fixInputWidth(glsl, out.inputs[w.input].name, w.location, w.mine, w.producer);
+        for (const auto& u : unwritten) {
+            const InterfaceVariable& in = out.inputs[u.input];
+            if (in.type.arraySize != 0 || in.type.isMatrix()) continue;
+            std::string decl = "layout(location = " + std::to_string(u.location) + ") in " + glslType(in.type) + " " + in.name + ";";
+            size_t at = glsl.find(decl);
+            if (at != std::string::npos)
+                glsl.replace(at, decl.size(), glslType(in.type) + " " + in.name + " = " + glslType(in.type) + "(0);  // " +
+                                                  in.semantic + ": declared, never read, not written by the previous stage");
+        }
 
         if (request.alphaTest && stage == ShaderStage::Pixel) {
             const char* op = compareOperator(request.alphaTest->func);
@@ -359,7 +430,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         diagnostics.error(where, std::string("SPIRV-Cross: ") + e.what());
         return false;
     }
-    patchSpirv(spirv, edits);
+    patchSpirv(spirv, edits, memberOffsets);
     out.shader.stage = stage;
     out.shader.spirv = std::move(spirv);
     return true;
