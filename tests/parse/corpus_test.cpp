@@ -56,3 +56,43 @@ TEST(Corpus, KeptTokensStayAtTheirPositionsInTheHlsl) {
 
 }  // namespace
 }  // namespace fxrt
+
+#include <random>
+
+namespace fxrt {
+namespace {
+
+// Broken input must never crash or throw, and every error must say where it is.
+TEST(Corpus, TruncatedAndMutatedEffectsFailWithPositions) {
+    namespace fs = std::filesystem;
+    fs::path root = fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
+    if (!fs::is_directory(root)) GTEST_SKIP() << "no corpus at " << root;
+    DiskFileSystem disk;
+    std::mt19937 random(1234);
+    const std::string breakers = "{}()[]<>;=\"'#/\\*\n,.:";
+    int variants = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(root)) {
+        if (!entry.is_regular_file() || entry.path().extension() != ".fx") continue;
+        auto text = disk.readFile(entry.path().string());
+        ASSERT_TRUE(text);
+        for (int i = 0; i < 24; ++i) {
+            std::string broken = *text;
+            if (i < 12) {
+                broken.resize(broken.size() * size_t(i + 1) / 13);
+            } else {
+                for (int k = 0; k < 3; ++k)
+                    broken[random() % broken.size()] = breakers[random() % breakers.size()];
+            }
+            ++variants;
+            LoadResult r = parseFxEffect(broken, entry.path().string());
+            EXPECT_EQ(r.effect.has_value(), !r.diagnostics.hasErrors());
+            for (const auto& d : r.diagnostics.items())
+                if (d.severity == Severity::Error)
+                    EXPECT_TRUE(d.location.known()) << entry.path() << " variant " << i << ": " << formatGcc(d);
+        }
+    }
+    EXPECT_GT(variants, 0);
+}
+
+}  // namespace
+}  // namespace fxrt

@@ -1846,8 +1846,8 @@ private:
         m_pos = e + 1;
         std::string stateName = indexText.empty() ? nameToken.text : fmt::format("{}[{}]", nameToken.text, indexText);
         if (auto stage = shaderStageOf(nameToken.text)) {
-            if (tech.syntax == TechniqueSyntax::D3D9 && *stage != ShaderStage::Vertex && *stage != ShaderStage::Pixel)
-                pass.unsupported.push_back({loc(nameToken), fmt::format("'{}' in a D3D9 technique", nameToken.text)});
+            // `GeometryShader = compile gs_4_0 ...` in a D3D9-style technique: D3D9 never had it,
+            // but GL runs it, so fxrt's dialect takes any stage in either syntax.
             setShader(pass, parseShaderRange(*stage, b, e));
             return;
         }
