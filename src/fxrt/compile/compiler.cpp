@@ -253,6 +253,21 @@ void EffectCompiler::planPasses() {
                     shaderError = true;
                     continue;
                 }
+                if (stage == ShaderStage::Geometry) {
+                    std::string bad;
+                    for (const auto& param : fn->parameters) {
+                        std::string compact;
+                        for (char c : param.text)
+                            if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
+                        for (const auto& st : m_scan.structsWithArrays)
+                            if (compact.find("Stream<" + st + ">") != std::string::npos) bad = st;
+                    }
+                    if (!bad.empty()) {
+                        notRunnable(plan, t, s->location, "geometry shader '" + s->entryPoint + "' streams struct '" + bad +
+                                                              "', which has an array member (glslang cannot compile that)");
+                        continue;
+                    }
+                }
                 StageJob job;
                 job.desc = s;
                 job.profile = *profile;

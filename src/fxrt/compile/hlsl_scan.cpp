@@ -144,6 +144,19 @@ HlslScan scanHlsl(std::string_view text) {
         if (isPunct(t, '}')) { if (depth > 0) --depth; if (depth == 0) declStart = i + 1; continue; }
         if (depth == 0 && isPunct(t, ';')) { declStart = i + 1; continue; }
 
+        if (t.kind == TokKind::Ident && t.text == "struct" && i + 2 < toks.size() && toks[i + 1].kind == TokKind::Ident &&
+            isPunct(toks[i + 2], '{')) {
+            size_t close = matchClose(toks, i + 2, '{', '}');
+            int nest = 0;
+            for (size_t k = i + 3; k < close; ++k) {
+                if (isPunct(toks[k], '{') || isPunct(toks[k], '(')) ++nest;
+                else if (isPunct(toks[k], '}') || isPunct(toks[k], ')')) --nest;
+                else if (nest == 0 && isPunct(toks[k], '[')) {
+                    scan.structsWithArrays.emplace_back(toks[i + 1].text);
+                    break;
+                }
+            }
+        }
         if (t.kind == TokKind::Ident && (t.text == "cbuffer" || t.text == "tbuffer") && i + 1 < toks.size() &&
             toks[i + 1].kind == TokKind::Ident) {
             scan.cbuffers.emplace_back(toks[i + 1].text);

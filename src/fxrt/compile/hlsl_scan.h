@@ -40,6 +40,9 @@ struct HlslScan {
     std::vector<std::pair<std::string, std::string>> samplePairs;
     // How D3D9 intrinsics use each sampler name: tex1D/tex2D/tex3D/texCUBE(name, ...).
     std::vector<std::pair<std::string, TextureKind>> samplerUses;
+    // Structs with an array member (`float3 n[6] : SIXNORMS;`): glslang 12 crashes appending one
+    // to a geometry shader stream, so the compiler must not hand such a shader to it.
+    std::vector<std::string> structsWithArrays;
 
     const HlslFunction* findFunction(std::string_view name) const;
     TextureKind usedKind(std::string_view sampler) const;  // Unspecified when unused
