@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 
@@ -12,7 +13,10 @@
 namespace fs = std::filesystem;
 
 TEST(CliCorpus, CheckPassesMostRealEffectsAndExplainsTheRest) {
-    const fs::path corpus = fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
+    // FXRT_CORPUS_DIR overrides where the corpus is (e.g. a build of a copied tree).
+    const char* overrideDir = std::getenv("FXRT_CORPUS_DIR");
+    const fs::path corpus = overrideDir && *overrideDir ? fs::path(overrideDir)
+                                                        : fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
     if (!fs::is_directory(corpus)) GTEST_SKIP() << "corpus not present at " << corpus;
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(corpus))

@@ -65,6 +65,38 @@ const std::vector<Command>& allCommands() {
                {"force", 0, false, "", "overwrite OUT if it exists"}},
               loadOptionSpecs()),
          runConvert},
+#ifdef FXRT_CLI_HAS_RUNTIME
+        {"render", "render an effect headless on a built-in scene to a PNG",
+         "fxrt render EFFECT -o out.png [--technique T] [--scene sphere|cube|plane|fullscreen] [--size WxH]\n"
+         "                  [--set Param=value ...] [--texture Name=path ...] [--context osmesa|egl] [options]",
+         "Draws every pass of the technique (default: the first runnable one) on the scene's mesh\n"
+         "with a camera looking at the origin, reads the image back and writes it as PNG.\n"
+         "Prints the GL renderer and the frame time (median of --frames frames after the first,\n"
+         "which includes llvmpipe's shader JIT). --set values are numbers in HLSL order:\n"
+         "--set Tint=1,0,0,1  --set SpecularPower=16.\n",
+         with({{"output", 'o', true, "out.png", "the PNG to write"},
+               {"technique", 't', true, "T", "technique to draw (default: first runnable)"},
+               {"scene", 0, true, "NAME", "sphere (default), cube, plane or fullscreen"},
+               {"size", 0, true, "WxH", "image size (default 256x256)"},
+               {"set", 0, true, "NAME=VALUE", "set a parameter (repeatable)"},
+               {"texture", 0, true, "NAME=PATH", "bind an image file to a texture or sampler (repeatable)"},
+               {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"},
+               {"frames", 0, true, "N", "frames timed after the first (default 10)"}},
+              loadOptionSpecs()),
+         runRender},
+        {"test", "render golden-image test cases and compare them with tolerances",
+         "fxrt test MANIFEST [--update-goldens] [--filter PATTERN] [--out DIR] [--context osmesa|egl]",
+         "Renders every case of the JSON manifest (paths relative to it), compares it with its\n"
+         "golden PNG (max channel difference, share of pixels over it, minimum PSNR), prints one\n"
+         "line per case and 'N passed, N failed'. Writes DIR/<case>.actual.png for every case,\n"
+         "DIR/<case>.diff.png for each failure and DIR/report.html (golden, actual, diff side by\n"
+         "side). Exit 1 when any case fails. --update-goldens rewrites the goldens instead.\n",
+         {{"update-goldens", 0, false, "", "write each rendered image as its golden"},
+          {"filter", 0, true, "PATTERN", "only cases whose name matches (glob, or substring)"},
+          {"out", 'o', true, "DIR", "where actual/diff images and report.html go (default fxrt-test-output)"},
+          {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"}},
+         runTest},
+#endif
     };
     return commands;
 }

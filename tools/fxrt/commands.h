@@ -42,5 +42,9 @@ int runCheck(const ParsedArgs& args);
 int runReflect(const ParsedArgs& args);
 int runCompile(const ParsedArgs& args);
 int runConvert(const ParsedArgs& args);
+#ifdef FXRT_CLI_HAS_RUNTIME
+int runRender(const ParsedArgs& args);
+int runTest(const ParsedArgs& args);
+#endif
 
 }  // namespace fxrt::cli

@@ -89,6 +89,8 @@ Json renderStateToJson(const RenderState& s) {
     face("stencilFront", s.stencilFront);
     face("stencilBack", s.stencilBack);
     put("srgbWriteEnable", optionalToJson(s.srgbWriteEnable));
+    put("multisampleEnable", optionalToJson(s.multisampleEnable));
+    put("antialiasedLineEnable", optionalToJson(s.antialiasedLineEnable));
     return j;
 }
 
@@ -227,6 +229,9 @@ Json reflectionToJson(const CompiledEffect& effect) {
         j["mipLodBias"] = optionalToJson(s.mipLodBias);
         j["maxMipLevel"] = optionalToJson(s.maxMipLevel);
         j["comparisonFunc"] = optionalToJson(s.comparisonFunc);
+        j["minLod"] = optionalToJson(s.minLod);
+        j["maxLod"] = optionalToJson(s.maxLod);
+        j["srgbTexture"] = optionalToJson(s.srgbTexture);
         j["annotations"] = annotationsToJson(s.annotations);
         j["location"] = locationToJson(s.location);
         samplers.push_back(std::move(j));

@@ -1,0 +1,258 @@
+#include "render_session.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include <glm/glm.hpp>
+
+#include "fxrt/compile/compiler.h"
+#include "fxrt/gl/device.h"
+#include "fxrt/gl/effect.h"
+#include "fxrt/gl/host_target.h"
+#include "fxrt/gl/mesh.h"
+#include "fxrt/parse/load_effect.h"
+#include "fxrt/scene/primitives.h"
+#include "fxrt/scene/transforms.h"
+
+namespace fxrt::cli {
+
+namespace {
+
+constexpr uint32_t kMaxRenderSide = 16384;
+
+std::optional<MeshData> sceneMesh(const std::string& scene) {
+    if (scene == "sphere") return makeUvSphere(SphereOptions{});
+    if (scene == "cube") return makeCube(0.75f);
+    if (scene == "plane") return makePlane(2.0f, 2.0f, 8);
+    if (scene == "fullscreen") return makeFullscreenTriangle();
+    return std::nullopt;
+}
+
+glm::vec3 defaultEye(const std::string& scene) {
+    if (scene == "plane") return {0.0f, 2.2f, 2.2f};
+    if (scene == "cube") return {1.6f, 1.4f, 2.6f};
+    return {0.0f, 0.0f, 3.0f};
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+const std::vector<std::string>& sceneNames() {
+    static const std::vector<std::string> names = {"sphere", "cube", "plane", "fullscreen"};
+    return names;
+}
+
+std::optional<std::vector<double>> parseValueList(const std::string& text) {
+    std::string t = text;
+    // Brackets and braces are accepted so values can be pasted from JSON or HLSL.
+    for (char& c : t)
+        if (c == '[' || c == ']' || c == '{' || c == '}' || c == ',') c = ' ';
+    std::istringstream in(t);
+    std::vector<double> out;
+    std::string word;
+    while (in >> word) {
+        if (word == "true") {
+            out.push_back(1.0);
+            continue;
+        }
+        if (word == "false") {
+            out.push_back(0.0);
+            continue;
+        }
+        char* end = nullptr;
+        const double v = std::strtod(word.c_str(), &end);
+        if (end == word.c_str() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+        out.push_back(v);
+    }
+    if (out.empty()) return std::nullopt;
+    return out;
+}
+
+struct RenderSession::Impl {
+    std::unique_ptr<GraphicsContext> context;
+    std::unique_ptr<gl::Device> device;
+};
+
+RenderSession::~RenderSession() {
+    if (m_impl) {
+        // GL objects die while their context is current, then the context.
+        m_impl->device.reset();
+        m_impl->context.reset();
+    }
+}
+
+std::unique_ptr<RenderSession> RenderSession::create(ContextKind kind, Diagnostics& diagnostics) {
+    ContextResult ctx = createHeadlessContext(kind, 16, 16);
+    diagnostics.append(ctx.diagnostics);
+    if (!ctx.context) return nullptr;
+    GraphicsContext* raw = ctx.context.get();
+    gl::DeviceResult dev = gl::Device::create([raw](const char* name) { return raw->getProcAddress(name); });
+    diagnostics.append(dev.diagnostics);
+    if (!dev.device) return nullptr;
+    std::unique_ptr<RenderSession> session(new RenderSession());
+    session->m_impl = std::make_unique<Impl>();
+    session->m_impl->context = std::move(ctx.context);
+    session->m_impl->device = std::move(dev.device);
+    return session;
+}
+
+std::string RenderSession::renderer() const { return m_impl->context->renderer(); }
+
+RenderOutput RenderSession::render(const RenderRequest& request) {
+    RenderOutput out;
+    Diagnostics& d = out.diagnostics;
+    const SourceLocation& origin = request.origin;
+
+    if (request.width == 0 || request.height == 0 || request.width > kMaxRenderSide || request.height > kMaxRenderSide) {
+        d.error(origin, fmt::format("image size {}x{} is out of range (1..{} a side)", request.width, request.height,
+                                    kMaxRenderSide));
+        return out;
+    }
+    std::optional<MeshData> meshData = sceneMesh(request.scene);
+    if (!meshData) {
+        std::vector<std::string_view> names(sceneNames().begin(), sceneNames().end());
+        const std::string best = closestMatch(request.scene, names);
+        d.error(origin, fmt::format("unknown scene '{}'{} (scenes: sphere, cube, plane, fullscreen)", request.scene,
+                                    best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
+        return out;
+    }
+
+    LoadResult loaded = loadEffectFile(request.effectPath, request.loadOptions);
+    d.append(loaded.diagnostics);
+    if (!loaded.effect || loaded.diagnostics.hasErrors()) return out;
+    CompileResult compiled = compileEffect(*loaded.effect);
+    d.append(compiled.diagnostics);
+    if (!compiled.effect || compiled.diagnostics.hasErrors()) return out;
+
+    m_impl->context->makeCurrent();
+    gl::Device& device = *m_impl->device;
+    gl::EffectOptions effectOptions;
+    effectOptions.assetDirs = request.loadOptions.assetDirs;
+    effectOptions.allowPathsOutside = request.loadOptions.allowPathsOutside;
+    gl::EffectResult created = gl::Effect::create(device, *compiled.effect, effectOptions);
+    d.append(created.diagnostics);
+    if (!created.effect || created.diagnostics.hasErrors()) return out;
+    gl::Effect& effect = *created.effect;
+
+    gl::Technique* technique = nullptr;
+    if (!request.technique.empty()) {
+        technique = effect.findTechnique(request.technique);
+        if (!technique) {
+            std::vector<std::string_view> names;
+            for (const auto& t : effect.desc().techniques) names.push_back(t.name);
+            const std::string best = closestMatch(request.technique, names);
+            d.error(origin, fmt::format("effect has no technique '{}'{}", request.technique,
+                                        best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
+            return out;
+        }
+    } else {
+        for (uint32_t i = 0; i < effect.techniqueCount() && !technique; ++i)
+            if (effect.technique(i).runnable()) technique = &effect.technique(i);
+        if (!technique) {
+            d.error(origin, "effect has no runnable technique");
+            return out;
+        }
+    }
+    out.technique = technique->name();
+    if (!technique->runnable()) {
+        d.error(origin, fmt::format("technique '{}' cannot run on OpenGL (see `fxrt reflect` for why)", technique->name()));
+        return out;
+    }
+
+    for (const ParameterSetting& p : request.parameters) {
+        gl::ParameterHandle h = effect.parameter(p.name);
+        if (!h) {
+            std::vector<std::string_view> names;
+            for (const auto& desc : effect.desc().parameters) names.push_back(desc.name);
+            const std::string best = closestMatch(p.name, names);
+            d.error(p.location, fmt::format("effect has no parameter '{}'{}", p.name,
+                                            best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
+            continue;
+        }
+        const ValueType& type = effect.parameterDesc(h).type;
+        if (!type.isNumeric()) {
+            d.error(p.location, fmt::format("parameter '{}' is not numeric; use --texture for textures", p.name));
+            continue;
+        }
+        if (p.values.size() != type.componentCount()) {
+            d.error(p.location, fmt::format("parameter '{}' takes {} value(s), got {}", p.name, type.componentCount(),
+                                            p.values.size()));
+            continue;
+        }
+        bool ok = false;
+        if (type.base == BaseType::Int || type.base == BaseType::UInt || type.base == BaseType::Bool) {
+            std::vector<int32_t> v;
+            for (double x : p.values) v.push_back(int32_t(std::llround(x)));
+            ok = effect.set(h, std::span<const int32_t>(v));
+        } else {
+            std::vector<float> v(p.values.begin(), p.values.end());
+            ok = effect.set(h, std::span<const float>(v));
+        }
+        if (!ok) d.error(p.location, fmt::format("could not set parameter '{}'", p.name));
+    }
+    for (const TextureSetting& t : request.textures)
+        if (!effect.setTexture(t.name, t.path)) d.error(t.location, fmt::format("could not set texture '{}' from '{}'", t.name, t.path));
+    d.append(effect.takeDiagnostics());
+    if (d.hasErrors()) return out;
+
+    gl::Mesh mesh = gl::Mesh::create(device, *meshData);
+    gl::HostTarget target = gl::HostTarget::create(device, request.width, request.height);
+
+    gl::FrameContext frame;
+    const glm::vec3 eye = request.camera.eye ? glm::vec3((*request.camera.eye)[0], (*request.camera.eye)[1], (*request.camera.eye)[2])
+                                             : defaultEye(request.scene);
+    frame.view = lookAt(eye, glm::vec3(request.camera.target[0], request.camera.target[1], request.camera.target[2]),
+                        glm::vec3(request.camera.up[0], request.camera.up[1], request.camera.up[2]));
+    frame.projection = perspectiveD3D(glm::radians(request.camera.fovYDegrees),
+                                      float(request.width) / float(request.height), 0.1f, 100.0f);
+    frame.target = &target;
+
+    auto drawFrame = [&]() -> bool {
+        bool ok = true;
+        target.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f, 0);  // opaque black, far depth
+        for (uint32_t i = 0; i < technique->passCount(); ++i) {
+            gl::Pass& pass = technique->pass(i);
+            ok = pass.apply(frame) && ok;
+            ok = pass.draw(mesh) && ok;
+        }
+        m_impl->context->swapBuffers();  // headless: glFinish, so the time covers the GPU work
+        return ok;
+    };
+    auto start = std::chrono::steady_clock::now();
+    const bool drawn = drawFrame();
+    out.firstFrameMs = msSince(start);
+    std::vector<double> times;
+    for (uint32_t i = 0; drawn && i < request.timedFrames; ++i) {
+        start = std::chrono::steady_clock::now();
+        drawFrame();
+        times.push_back(msSince(start));
+    }
+    if (!times.empty()) {
+        std::sort(times.begin(), times.end());
+        out.medianFrameMs = times[times.size() / 2];
+    }
+    d.append(effect.takeDiagnostics());
+    if (!drawn || d.hasErrors()) {
+        if (!d.hasErrors()) d.error(origin, fmt::format("drawing technique '{}' failed", technique->name()));
+        return out;
+    }
+    std::vector<uint8_t> pixels = target.readRgba8();
+    Image image(request.width, request.height, ImageFormat::RGBA8);
+    if (pixels.size() != image.bytes().size()) {
+        d.error(origin, "reading the rendered image back failed");
+        return out;
+    }
+    std::memcpy(image.bytes().data(), pixels.data(), pixels.size());
+    out.image = std::move(image);
+    return out;
+}
+
+}  // namespace fxrt::cli

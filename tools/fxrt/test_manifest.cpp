@@ -1,0 +1,261 @@
+#include "test_manifest.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "fxrt/parse/json_document.h"
+
+namespace fxrt::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class ManifestReader {
+public:
+    ManifestReader(const std::string& path, Diagnostics& d) : m_path(path), m_d(d) {
+        const fs::path p(path);
+        m_dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+    }
+
+    SourceLocation at(const json::Position& p) const { return {m_path, p.line, p.column}; }
+    void error(const json::Position& p, std::string message) { m_d.error(at(p), std::move(message)); }
+
+    std::string resolve(const std::string& relative) const {
+        const fs::path p(relative);
+        return p.is_absolute() ? relative : (m_dir / p).lexically_normal().string();
+    }
+
+    // Reports keys outside `allowed` with a suggestion.
+    void checkKeys(const json::Node& object, const std::vector<std::string_view>& allowed, const char* what) {
+        for (const auto& m : object.members) {
+            if (std::find(allowed.begin(), allowed.end(), m.key) != allowed.end()) continue;
+            const std::string best = closestMatch(m.key, allowed);
+            error(m.keyPosition, fmt::format("unknown key '{}' in {}{}", m.key, what,
+                                             best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
+        }
+    }
+
+    bool string(const json::Node& n, const char* what, std::string& out) {
+        if (n.kind != json::Kind::String || n.text.empty()) {
+            error(n.position, fmt::format("{} must be a non-empty string", what));
+            return false;
+        }
+        out = n.text;
+        return true;
+    }
+
+    bool number(const json::Node& n, const char* what, double& out) {
+        if (n.kind != json::Kind::Number) {
+            error(n.position, fmt::format("{} must be a number, not {}", what, json::toString(n.kind)));
+            return false;
+        }
+        out = n.number;
+        return true;
+    }
+
+    bool vec3(const json::Node& n, const char* what, std::array<float, 3>& out) {
+        if (n.kind != json::Kind::Array || n.items.size() != 3) {
+            error(n.position, fmt::format("{} must be an array of 3 numbers", what));
+            return false;
+        }
+        for (size_t i = 0; i < 3; ++i) {
+            double v = 0;
+            if (!number(n.items[i], what, v)) return false;
+            out[i] = float(v);
+        }
+        return true;
+    }
+
+    void tolerance(const json::Node& n, CompareTolerance& t) {
+        if (n.kind != json::Kind::Object) {
+            error(n.position, "\"tolerance\" must be an object");
+            return;
+        }
+        checkKeys(n, {"maxChannelDiff", "maxPixelsOver", "minPsnr"}, "tolerance");
+        double v = 0;
+        if (const auto* m = n.find("maxChannelDiff"); m && number(m->value, "maxChannelDiff", v)) {
+            if (v < 0 || v > 255 || v != std::floor(v))
+                error(m->value.position, "maxChannelDiff must be an integer 0..255");
+            else
+                t.maxChannelDiff = uint32_t(v);
+        }
+        if (const auto* m = n.find("maxPixelsOver"); m && number(m->value, "maxPixelsOver", v)) {
+            if (v < 0 || v > 1)
+                error(m->value.position, "maxPixelsOver is a share of pixels, 0..1");
+            else
+                t.maxPixelsOver = v;
+        }
+        if (const auto* m = n.find("minPsnr"); m && number(m->value, "minPsnr", v)) {
+            if (v < 0)
+                error(m->value.position, "minPsnr must be >= 0 (dB)");
+            else
+                t.minPsnr = v;
+        }
+    }
+
+    void camera(const json::Node& n, CameraSpec& c) {
+        if (n.kind != json::Kind::Object) {
+            error(n.position, "\"camera\" must be an object");
+            return;
+        }
+        checkKeys(n, {"eye", "target", "up", "fovY"}, "camera");
+        std::array<float, 3> v{};
+        if (const auto* m = n.find("eye"); m && vec3(m->value, "eye", v)) c.eye = v;
+        if (const auto* m = n.find("target"); m && vec3(m->value, "target", v)) c.target = v;
+        if (const auto* m = n.find("up"); m && vec3(m->value, "up", v)) c.up = v;
+        double fov = 0;
+        if (const auto* m = n.find("fovY"); m && number(m->value, "fovY", fov)) {
+            if (fov <= 0 || fov >= 180)
+                error(m->value.position, "fovY is in degrees, between 0 and 180");
+            else
+                c.fovYDegrees = float(fov);
+        }
+    }
+
+    void parameters(const json::Node& n, std::vector<ParameterSetting>& out) {
+        if (n.kind != json::Kind::Object) {
+            error(n.position, "\"params\" must be an object of name: value");
+            return;
+        }
+        for (const auto& m : n.members) {
+            ParameterSetting s{m.key, {}, at(m.value.position)};
+            auto add = [&](const json::Node& v) {
+                if (v.kind == json::Kind::Number) {
+                    s.values.push_back(v.number);
+                    return true;
+                }
+                if (v.kind == json::Kind::Bool) {
+                    s.values.push_back(v.boolean ? 1.0 : 0.0);
+                    return true;
+                }
+                error(v.position, fmt::format("value of parameter '{}' must be numbers or booleans", m.key));
+                return false;
+            };
+            bool ok = true;
+            if (m.value.kind == json::Kind::Array) {
+                for (const auto& item : m.value.items) ok = add(item) && ok;
+                if (m.value.items.empty()) {
+                    error(m.value.position, fmt::format("parameter '{}' has an empty value", m.key));
+                    ok = false;
+                }
+            } else {
+                ok = add(m.value);
+            }
+            if (ok) out.push_back(std::move(s));
+        }
+    }
+
+    void textures(const json::Node& n, std::vector<TextureSetting>& out) {
+        if (n.kind != json::Kind::Object) {
+            error(n.position, "\"textures\" must be an object of name: file");
+            return;
+        }
+        for (const auto& m : n.members) {
+            std::string file;
+            if (string(m.value, "a texture file", file)) out.push_back({m.key, resolve(file), at(m.value.position)});
+        }
+    }
+
+    fs::path m_dir;
+
+private:
+    std::string m_path;
+    Diagnostics& m_d;
+};
+
+}  // namespace
+
+TestManifest parseTestManifest(const std::string& text, const std::string& path) {
+    TestManifest manifest;
+    Diagnostics& d = manifest.diagnostics;
+    json::ParseResult parsed = json::parse(text);
+    if (!parsed.root) {
+        d.error({path, parsed.error->position.line, parsed.error->position.column}, parsed.error->message);
+        return manifest;
+    }
+    ManifestReader r(path, d);
+    const json::Node& root = *parsed.root;
+    if (root.kind != json::Kind::Object) {
+        r.error(root.position, "a test manifest is an object with a \"cases\" array");
+        return manifest;
+    }
+    r.checkKeys(root, {"cases", "tolerance"}, "the manifest");
+    CompareTolerance defaults;
+    if (const auto* t = root.find("tolerance")) r.tolerance(t->value, defaults);
+    const auto* cases = root.find("cases");
+    if (!cases || cases->value.kind != json::Kind::Array) {
+        r.error(cases ? cases->value.position : root.position, "the manifest needs a \"cases\" array");
+        return manifest;
+    }
+    std::set<std::string> names;
+    for (const json::Node& c : cases->value.items) {
+        if (c.kind != json::Kind::Object) {
+            r.error(c.position, "each case is an object");
+            continue;
+        }
+        r.checkKeys(c, {"name", "effect", "technique", "scene", "camera", "size", "params", "textures", "golden", "tolerance"},
+                    "a case");
+        TestCase tc;
+        tc.location = r.at(c.position);
+        tc.tolerance = defaults;
+        tc.request.origin = tc.location;
+        bool ok = true;
+        const auto* name = c.find("name");
+        const auto* effect = c.find("effect");
+        const auto* golden = c.find("golden");
+        if (!name || !effect || !golden) {
+            r.error(c.position, "a case needs \"name\", \"effect\" and \"golden\"");
+            continue;
+        }
+        ok = r.string(name->value, "\"name\"", tc.name) && ok;
+        if (ok && !names.insert(tc.name).second) {
+            r.error(name->value.position, fmt::format("duplicate case name '{}'", tc.name));
+            ok = false;
+        }
+        std::string file;
+        if (r.string(effect->value, "\"effect\"", file)) tc.request.effectPath = r.resolve(file); else ok = false;
+        if (r.string(golden->value, "\"golden\"", file)) tc.goldenPath = r.resolve(file); else ok = false;
+        if (const auto* m = c.find("technique")) ok = r.string(m->value, "\"technique\"", tc.request.technique) && ok;
+        if (const auto* m = c.find("scene")) ok = r.string(m->value, "\"scene\"", tc.request.scene) && ok;
+        if (const auto* m = c.find("size")) {
+            const json::Node& s = m->value;
+            bool good = s.kind == json::Kind::Array && s.items.size() == 2;
+            for (size_t i = 0; good && i < 2; ++i)
+                good = s.items[i].kind == json::Kind::Number && s.items[i].integral && s.items[i].number >= 1 &&
+                       s.items[i].number <= 16384;
+            if (good) {
+                tc.request.width = uint32_t(s.items[0].number);
+                tc.request.height = uint32_t(s.items[1].number);
+            } else {
+                r.error(s.position, "\"size\" must be [width, height], integers 1..16384");
+                ok = false;
+            }
+        }
+        const size_t errorsBefore = d.errorCount();
+        if (const auto* m = c.find("camera")) r.camera(m->value, tc.request.camera);
+        if (const auto* m = c.find("params")) r.parameters(m->value, tc.request.parameters);
+        if (const auto* m = c.find("textures")) r.textures(m->value, tc.request.textures);
+        if (const auto* m = c.find("tolerance")) r.tolerance(m->value, tc.tolerance);
+        if (d.errorCount() != errorsBefore) ok = false;
+        if (ok) manifest.cases.push_back(std::move(tc));
+    }
+    return manifest;
+}
+
+TestManifest loadTestManifest(const std::string& path) {
+    DiskFileSystem disk;
+    auto text = disk.readFile(path);
+    if (!text) {
+        TestManifest m;
+        m.diagnostics.error({path, 0, 0}, "cannot read test manifest (missing or unreadable)");
+        return m;
+    }
+    return parseTestManifest(*text, path);
+}
+
+}  // namespace fxrt::cli

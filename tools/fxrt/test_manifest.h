@@ -1,0 +1,39 @@
+// fxrt CLI: the golden-image test manifest `fxrt test` runs.
+//
+// JSON, paths relative to the manifest:
+//   {"tolerance": {...default for every case...},
+//    "cases": [{"name": "n", "effect": "e.fx", "technique": "T", "scene": "sphere",
+//               "camera": {"eye": [0,0,3], "target": [0,0,0], "up": [0,1,0], "fovY": 45},
+//               "size": [64, 64], "params": {"Tint": [1, 0, 0, 1]},
+//               "textures": {"Diffuse": "t.png"}, "golden": "n.png",
+//               "tolerance": {"maxChannelDiff": 2, "maxPixelsOver": 0.001, "minPsnr": 40}}]}
+// Every mistake (bad JSON, unknown key, wrong type, duplicate case name) is an error at the
+// manifest's file:line:col; unknown keys are never ignored.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fxrt/core/diagnostic.h"
+#include "fxrt/image/image_compare.h"
+#include "render_session.h"
+
+namespace fxrt::cli {
+
+struct TestCase {
+    std::string name;
+    RenderRequest request;  // effectPath resolved against the manifest's folder
+    std::string goldenPath;
+    CompareTolerance tolerance;
+    SourceLocation location;
+};
+
+struct TestManifest {
+    std::vector<TestCase> cases;
+    Diagnostics diagnostics;
+};
+
+TestManifest parseTestManifest(const std::string& text, const std::string& path);
+TestManifest loadTestManifest(const std::string& path);
+
+}  // namespace fxrt::cli
