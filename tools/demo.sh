@@ -51,6 +51,22 @@ fi
 out="$root/out/demo"
 mkdir -p "$out"
 
+showcase="$build_dir/bin/fxrt-showcase"
+if [ -x "$showcase" ]; then
+  # The main job: the dual paraboloid sample rendered headless (OSMesa, llvmpipe). The
+  # showcase prints what it measured; the PNGs are listed after it.
+  echo "== dual paraboloid showcase (headless)"
+  # Pinned malloc thresholds (256 MiB / 512 MiB, as bench/ uses) and llvmpipe thread count keep
+  # frame times stable: glibc's defaults make llvmpipe page-fault heavily.
+  export MALLOC_MMAP_THRESHOLD_="${MALLOC_MMAP_THRESHOLD_:-268435456}" MALLOC_TRIM_THRESHOLD_="${MALLOC_TRIM_THRESHOLD_:-536870912}"
+  export LP_NUM_THREADS="${LP_NUM_THREADS:-$jobs}"
+  "$showcase" --out "$out"
+  echo "== images"
+  for png in "$out"/*.png; do [ -e "$png" ] && echo "  $png"; done
+  exit 0
+fi
+echo "tools/demo.sh: fxrt-showcase is not part of this build; compiling the shipped effects instead" >&2
+
 # Compile and reflect every shipped effect: proves the front end and the cross-compiler
 # on the showcase's own files, and leaves the generated GLSL to look at.
 echo "== compile shipped effects"
