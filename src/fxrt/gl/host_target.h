@@ -6,6 +6,7 @@
 // stores them.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -30,8 +31,15 @@ public:
     uint32_t height() const { return m_height; }
     Device& device() const { return *m_device; }
 
+    // Clears colour and (when owned) depth/stencil through the state cache.
+    void clear(const float color[4], float depth = 1.0f, int32_t stencil = 0) const;
+
     // width*height*4 bytes, row 0 = top of the image.
     std::vector<uint8_t> readRgba8() const;
+
+    // Clears colour, depth and stencil (a new target's contents are undefined; a host
+    // starts each frame with this). Goes through the state cache (write masks, scissor).
+    void clear(const std::array<float, 4>& color = {0, 0, 0, 0}, float depth = 1.0f, int32_t stencil = 0) const;
 
 private:
     HostTarget() = default;
