@@ -366,6 +366,7 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
     return result;
 }
 
+Effect::Effect(Device& device, CompiledEffect compiled) : m_device(&device), m_compiled(std::move(compiled)) {}
 Effect::~Effect() = default;
 
 Technique* Effect::findTechnique(std::string_view name) {
@@ -461,7 +462,8 @@ void Effect::bindSemantics(const FrameContext& frame) {
     m_impl->lastViewport = viewport;
     for (const auto& [index, binding] : m_impl->semantics) {
         const std::vector<float> v = semanticValue(binding, desc().parameters[index].type, frame, viewport);
-        m_impl->store.set(index, ParameterStore::Source::Float, asWords(v.data(), v.size()));
+        const std::string error = m_impl->store.set(index, ParameterStore::Source::Float, asWords(v.data(), v.size()));
+        if (!error.empty()) reportOnce(m_diagnostics, Severity::Error, desc().parameters[index].location, "semantic binding: " + error);
     }
 }
 

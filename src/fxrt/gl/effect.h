@@ -115,7 +115,7 @@ public:
 
 private:
     friend class Pass;
-    Effect(Device& device, CompiledEffect compiled) : m_device(&device), m_compiled(std::move(compiled)) {}
+    Effect(Device& device, CompiledEffect compiled);
     struct Impl;
 
     Device* m_device;

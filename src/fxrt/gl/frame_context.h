@@ -1,9 +1,10 @@
 // fxrt gl: what the host tells the runtime about the frame being drawn.
 //
 // Matrix rule (see /tmp/team.md): the host passes GLM matrices in GLM's column-vector
-// convention (clip = projection * view * world * p); they are uploaded as their memory
-// into the HLSL row_major matrices glslang declares, so effect code written the D3D way,
-// mul(pos, WorldViewProjection), computes projection * view * world * pos.
+// convention (clip = projection * view * world * p), and effect code written the D3D way,
+// mul(pos, WorldViewProjection), computes projection * view * world * pos. (The runtime
+// stores the matrix into the block layout reflection gives; for glslang's row_major blocks
+// that is the transpose of GLM's memory: tests/gl MulPosWvpMatchesGlmOnTheCpu.)
 // Semantic auto-binding (Effect::bindSemantics) derives every WORLD/VIEW/... variant from
 // these fields; see semantic_binding.h for the list.
 #pragma once

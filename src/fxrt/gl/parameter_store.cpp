@@ -72,7 +72,12 @@ void ParameterStore::scatter(uint32_t parameter) {
         const uint32_t rows = t.rows, cols = t.columns;
         const uint32_t elements = std::max<uint32_t>(t.arraySize, 1);
         const uint32_t matrixStride = m.matrixStride ? m.matrixStride : 16;
-        const uint32_t elementSize = t.isMatrix() ? (m.rowMajor ? rows : cols) * matrixStride : 16;
+        // glslang turns an HLSL floatRxC into a GLSL matrix that is its transpose (HLSL rows
+        // are GLSL columns) and mul(v, M) into M_glsl * v. So GLSL row_major storage (the
+        // HLSL default packing) holds one HLSL column per matrixStride chunk, column_major
+        // storage one HLSL row per chunk. Measured: uploading GLM memory unchanged into the
+        // row_major block makes mul(v, M) compute transpose(M_glm) * v.
+        const uint32_t elementSize = t.isMatrix() ? (m.rowMajor ? cols : rows) * matrixStride : 16;
         const uint32_t arrayStride = m.arrayStride ? m.arrayStride : elementSize;
         uint32_t lo = UINT32_MAX, hi = 0;
         auto put = [&](uint32_t byteOffset, uint32_t word) {
@@ -88,10 +93,10 @@ void ParameterStore::scatter(uint32_t parameter) {
                 for (uint32_t c = 0; c < cols; ++c) put(base + 4 * c, src[c]);
             } else if (m.rowMajor) {
                 for (uint32_t r = 0; r < rows; ++r)
-                    for (uint32_t c = 0; c < cols; ++c) put(base + r * matrixStride + 4 * c, src[r * cols + c]);
+                    for (uint32_t c = 0; c < cols; ++c) put(base + c * matrixStride + 4 * r, src[r * cols + c]);
             } else {
                 for (uint32_t r = 0; r < rows; ++r)
-                    for (uint32_t c = 0; c < cols; ++c) put(base + c * matrixStride + 4 * r, src[r * cols + c]);
+                    for (uint32_t c = 0; c < cols; ++c) put(base + r * matrixStride + 4 * c, src[r * cols + c]);
             }
         }
         if (lo < hi) {

@@ -3,9 +3,10 @@
 namespace fxrt::gl {
 
 GLenum d3dFrontFaceWinding() {
-    // Measured by tests/gl (D3DCullSemantics): under glClipControl(GL_UPPER_LEFT) a
-    // triangle that is clockwise in the read-back image (the D3D screen) is GL_CCW.
-    return GL_CCW;
+    // Measured by tests/gl (D3DCullModesCullTheRightWinding): under
+    // glClipControl(GL_UPPER_LEFT) Mesa computes facing in the flipped window space, so a
+    // triangle that is clockwise in the read-back image (the D3D screen) is GL_CW.
+    return GL_CW;
 }
 
 GLenum glCompareFunc(CompareFunc f) {

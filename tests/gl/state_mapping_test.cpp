@@ -1,0 +1,236 @@
+// Each D3D render and sampler state maps to the right GL value (tables), unset states
+// resolve to the Direct3D defaults, and the values really reach GL (glGet after apply).
+#include "fxrt/gl/pipeline_state.h"
+
+#include "gl_test_support.h"
+
+namespace fxrt::test {
+namespace {
+
+using namespace fxrt::gl;
+
+TEST(GlStateMapping, CompareFunctions) {
+    const std::pair<CompareFunc, GLenum> table[] = {
+        {CompareFunc::Never, GL_NEVER}, {CompareFunc::Less, GL_LESS}, {CompareFunc::Equal, GL_EQUAL},
+        {CompareFunc::LessEqual, GL_LEQUAL}, {CompareFunc::Greater, GL_GREATER}, {CompareFunc::NotEqual, GL_NOTEQUAL},
+        {CompareFunc::GreaterEqual, GL_GEQUAL}, {CompareFunc::Always, GL_ALWAYS}};
+    for (auto [d3d, expected] : table) EXPECT_EQ(glCompareFunc(d3d), expected) << toString(d3d);
+}
+
+TEST(GlStateMapping, BlendFactorsAndOps) {
+    const std::pair<Blend, GLenum> blends[] = {
+        {Blend::Zero, GL_ZERO}, {Blend::One, GL_ONE}, {Blend::SrcColor, GL_SRC_COLOR},
+        {Blend::InvSrcColor, GL_ONE_MINUS_SRC_COLOR}, {Blend::SrcAlpha, GL_SRC_ALPHA},
+        {Blend::InvSrcAlpha, GL_ONE_MINUS_SRC_ALPHA}, {Blend::DestAlpha, GL_DST_ALPHA},
+        {Blend::InvDestAlpha, GL_ONE_MINUS_DST_ALPHA}, {Blend::DestColor, GL_DST_COLOR},
+        {Blend::InvDestColor, GL_ONE_MINUS_DST_COLOR}, {Blend::SrcAlphaSat, GL_SRC_ALPHA_SATURATE},
+        {Blend::BlendFactor, GL_CONSTANT_COLOR}, {Blend::InvBlendFactor, GL_ONE_MINUS_CONSTANT_COLOR}};
+    for (auto [d3d, expected] : blends) EXPECT_EQ(glBlendFactor(d3d), expected) << toString(d3d);
+    ASSERT_EQ(enumNames<Blend>().size(), std::size(blends)) << "a Blend value has no row in this table";
+    const std::pair<BlendOp, GLenum> ops[] = {{BlendOp::Add, GL_FUNC_ADD}, {BlendOp::Subtract, GL_FUNC_SUBTRACT},
+                                              {BlendOp::RevSubtract, GL_FUNC_REVERSE_SUBTRACT},
+                                              {BlendOp::Min, GL_MIN}, {BlendOp::Max, GL_MAX}};
+    for (auto [d3d, expected] : ops) EXPECT_EQ(glBlendEquation(d3d), expected) << toString(d3d);
+}
+
+TEST(GlStateMapping, StencilOpsFillModesAddressModes) {
+    // D3D INCRSAT/DECRSAT clamp (GL_INCR/GL_DECR), INCR/DECR wrap (GL_*_WRAP).
+    const std::pair<StencilOp, GLenum> stencil[] = {
+        {StencilOp::Keep, GL_KEEP}, {StencilOp::Zero, GL_ZERO}, {StencilOp::Replace, GL_REPLACE},
+        {StencilOp::IncrSat, GL_INCR}, {StencilOp::DecrSat, GL_DECR}, {StencilOp::Invert, GL_INVERT},
+        {StencilOp::Incr, GL_INCR_WRAP}, {StencilOp::Decr, GL_DECR_WRAP}};
+    for (auto [d3d, expected] : stencil) EXPECT_EQ(glStencilOp(d3d), expected) << toString(d3d);
+    EXPECT_EQ(glPolygonMode(FillMode::Point), GLenum(GL_POINT));
+    EXPECT_EQ(glPolygonMode(FillMode::Wireframe), GLenum(GL_LINE));
+    EXPECT_EQ(glPolygonMode(FillMode::Solid), GLenum(GL_FILL));
+    const std::pair<AddressMode, GLenum> address[] = {
+        {AddressMode::Wrap, GL_REPEAT}, {AddressMode::Mirror, GL_MIRRORED_REPEAT}, {AddressMode::Clamp, GL_CLAMP_TO_EDGE},
+        {AddressMode::Border, GL_CLAMP_TO_BORDER}, {AddressMode::MirrorOnce, GL_MIRROR_CLAMP_TO_EDGE}};
+    for (auto [d3d, expected] : address) EXPECT_EQ(glAddressMode(d3d), expected) << toString(d3d);
+}
+
+TEST(GlStateMapping, FiltersIncludingMipFilterNone) {
+    struct Row { Filter min, mip; GLenum expected; };
+    const Row rows[] = {
+        {Filter::Point, Filter::None, GL_NEAREST}, {Filter::Linear, Filter::None, GL_LINEAR},
+        {Filter::Anisotropic, Filter::None, GL_LINEAR}, {Filter::Point, Filter::Point, GL_NEAREST_MIPMAP_NEAREST},
+        {Filter::Linear, Filter::Point, GL_LINEAR_MIPMAP_NEAREST}, {Filter::Point, Filter::Linear, GL_NEAREST_MIPMAP_LINEAR},
+        {Filter::Linear, Filter::Linear, GL_LINEAR_MIPMAP_LINEAR}};
+    for (const Row& r : rows)
+        EXPECT_EQ(glMinFilter(r.min, r.mip), r.expected) << "min " << toString(r.min) << " mip " << toString(r.mip);
+    EXPECT_EQ(glMagFilter(Filter::Point), GLenum(GL_NEAREST));
+    EXPECT_EQ(glMagFilter(Filter::Linear), GLenum(GL_LINEAR));
+}
+
+TEST(GlStateMapping, UnsetRenderStatesAreD3D9Defaults) {
+    const PipelineState p = resolvePipelineState(RenderState{});
+    EXPECT_TRUE(p.cullEnable);
+    EXPECT_EQ(p.cullFace, GLenum(GL_BACK)) << "D3D default CullMode = CCW culls the back (counter-clockwise) faces";
+    EXPECT_TRUE(p.depthTest);
+    EXPECT_TRUE(p.depthWrite);
+    EXPECT_EQ(p.depthFunc, GLenum(GL_LEQUAL));
+    EXPECT_FALSE(p.blend);
+    EXPECT_EQ(p.srcRgb, GLenum(GL_ONE));
+    EXPECT_EQ(p.dstRgb, GLenum(GL_ZERO));
+    EXPECT_EQ(p.colorMask, 0xF);
+    EXPECT_FALSE(p.stencilTest);
+    EXPECT_EQ(p.stencilFront.func, GLenum(GL_ALWAYS));
+    EXPECT_EQ(p.stencilFront.mask, 0xFFFFFFFFu);
+    EXPECT_EQ(p.polygonMode, GLenum(GL_FILL));
+    EXPECT_FALSE(p.scissorTest);
+    EXPECT_FALSE(p.depthClamp);
+}
+
+TEST(GlStateMapping, CullModesAndSeparateAlpha) {
+    RenderState s;
+    s.cullMode = CullMode::CW;
+    EXPECT_EQ(resolvePipelineState(s).cullFace, GLenum(GL_FRONT));
+    s.cullMode = CullMode::None;
+    EXPECT_FALSE(resolvePipelineState(s).cullEnable);
+    s.alphaBlendEnable = true;
+    s.srcBlend = Blend::SrcAlpha;
+    s.destBlend = Blend::InvSrcAlpha;
+    PipelineState p = resolvePipelineState(s);
+    EXPECT_EQ(p.srcAlpha, GLenum(GL_SRC_ALPHA)) << "without SeparateAlphaBlendEnable alpha blends like colour";
+    s.separateAlphaBlendEnable = true;
+    s.srcBlendAlpha = Blend::One;
+    s.destBlendAlpha = Blend::Zero;
+    p = resolvePipelineState(s);
+    EXPECT_EQ(p.srcAlpha, GLenum(GL_ONE));
+    EXPECT_EQ(p.dstAlpha, GLenum(GL_ZERO));
+    EXPECT_EQ(p.srcRgb, GLenum(GL_SRC_ALPHA));
+}
+
+TEST(GlStateMapping, SamplerDefaultsD3D9AndD3D10) {
+    SamplerDesc d3d9;
+    SamplerState s = resolveSamplerState(d3d9);
+    EXPECT_EQ(s.minFilter, GLenum(GL_NEAREST)) << "D3D9 default MinFilter Point, MipFilter None";
+    EXPECT_EQ(s.magFilter, GLenum(GL_NEAREST));
+    EXPECT_EQ(s.wrapS, GLenum(GL_REPEAT));
+    EXPECT_EQ(s.borderColor, (std::array<float, 4>{0, 0, 0, 0}));
+    SamplerDesc d3d10;
+    d3d10.d3d10SamplerState = true;
+    s = resolveSamplerState(d3d10);
+    EXPECT_EQ(s.minFilter, GLenum(GL_LINEAR_MIPMAP_LINEAR)) << "D3D10 default MIN_MAG_MIP_LINEAR";
+    EXPECT_EQ(s.wrapT, GLenum(GL_CLAMP_TO_EDGE));
+    SamplerDesc full;
+    full.minFilter = Filter::Anisotropic;
+    full.magFilter = Filter::Linear;
+    full.mipFilter = Filter::None;
+    full.addressU = AddressMode::Border;
+    full.addressV = AddressMode::Mirror;
+    full.addressW = AddressMode::Clamp;
+    full.borderColor = std::array<float, 4>{0.25f, 0.5f, 0.75f, 1.0f};
+    full.maxAnisotropy = 8;
+    full.mipLodBias = -0.5f;
+    full.maxMipLevel = 2;
+    s = resolveSamplerState(full);
+    EXPECT_EQ(s.minFilter, GLenum(GL_LINEAR)) << "MipFilter None = no mipmapping";
+    EXPECT_EQ(s.wrapS, GLenum(GL_CLAMP_TO_BORDER));
+    EXPECT_EQ(s.wrapT, GLenum(GL_MIRRORED_REPEAT));
+    EXPECT_EQ(s.wrapR, GLenum(GL_CLAMP_TO_EDGE));
+    EXPECT_EQ(s.maxAnisotropy, 8.0f);
+    EXPECT_EQ(s.lodBias, -0.5f);
+    EXPECT_EQ(s.minLod, 2.0f) << "D3D MaxMipLevel is the most detailed level used";
+}
+
+// Every pipeline field reaches GL: apply a state with every field non-default, glGet it all.
+TEST_F(GlTest, PipelineStateReachesGl) {
+    RenderState s;
+    s.cullMode = CullMode::CW;
+    s.fillMode = FillMode::Wireframe;
+    s.zEnable = true;
+    s.zWriteEnable = false;
+    s.zFunc = CompareFunc::Greater;
+    s.depthBias = 0.001f;
+    s.slopeScaleDepthBias = 2.0f;
+    s.depthClipEnable = false;
+    s.scissorTestEnable = true;
+    s.alphaBlendEnable = true;
+    s.separateAlphaBlendEnable = true;
+    s.srcBlend = Blend::SrcAlpha;
+    s.destBlend = Blend::InvSrcAlpha;
+    s.srcBlendAlpha = Blend::DestColor;
+    s.destBlendAlpha = Blend::InvBlendFactor;
+    s.blendOp = BlendOp::RevSubtract;
+    s.blendOpAlpha = BlendOp::Max;
+    s.blendFactor = std::array<float, 4>{0.25f, 0.5f, 0.75f, 1.0f};
+    s.colorWriteMask = 0x5;  // red + blue
+    s.stencilEnable = true;
+    s.twoSidedStencilMode = true;
+    s.stencilRef = 3;
+    s.stencilMask = 0x0F;
+    s.stencilWriteMask = 0xF0;
+    s.stencilFront = {CompareFunc::Equal, StencilOp::Replace, StencilOp::IncrSat, StencilOp::Invert};
+    s.stencilBack = {CompareFunc::NotEqual, StencilOp::Zero, StencilOp::Decr, StencilOp::Incr};
+    const PipelineState p = resolvePipelineState(s);
+    device().state().setPipeline(p);
+    const Functions& gl = glf();
+    auto integer = [&](GLenum e) { GLint v = 0; gl.GetIntegerv(e, &v); return v; };
+    auto enabled = [&](GLenum e) { return gl.IsEnabled(e) == GL_TRUE; };
+    EXPECT_TRUE(enabled(GL_CULL_FACE));
+    EXPECT_EQ(integer(GL_CULL_FACE_MODE), GL_FRONT);
+    EXPECT_EQ(GLenum(integer(GL_FRONT_FACE)), d3dFrontFaceWinding());
+    GLint modes[2] = {0, 0};
+    gl.GetIntegerv(GL_POLYGON_MODE, modes);
+    EXPECT_EQ(modes[0], GL_LINE);
+    EXPECT_TRUE(enabled(GL_DEPTH_TEST));
+    GLboolean depthMask = GL_TRUE;
+    gl.GetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+    EXPECT_EQ(depthMask, GL_FALSE);
+    EXPECT_EQ(integer(GL_DEPTH_FUNC), GL_GREATER);
+    EXPECT_TRUE(enabled(GL_DEPTH_CLAMP)) << "DepthClipEnable = false";
+    EXPECT_TRUE(enabled(GL_POLYGON_OFFSET_FILL));
+    float factor = 0, units = 0;
+    gl.GetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
+    gl.GetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
+    EXPECT_FLOAT_EQ(factor, 2.0f);
+    EXPECT_NEAR(units, 0.001f * 16777215.0f, 1.0f);
+    EXPECT_TRUE(enabled(GL_SCISSOR_TEST));
+    EXPECT_TRUE(enabled(GL_BLEND));
+    EXPECT_EQ(integer(GL_BLEND_SRC_RGB), GL_SRC_ALPHA);
+    EXPECT_EQ(integer(GL_BLEND_DST_RGB), GL_ONE_MINUS_SRC_ALPHA);
+    EXPECT_EQ(integer(GL_BLEND_SRC_ALPHA), GL_DST_COLOR);
+    EXPECT_EQ(integer(GL_BLEND_DST_ALPHA), GL_ONE_MINUS_CONSTANT_COLOR);
+    EXPECT_EQ(integer(GL_BLEND_EQUATION_RGB), GL_FUNC_REVERSE_SUBTRACT);
+    EXPECT_EQ(integer(GL_BLEND_EQUATION_ALPHA), GL_MAX);
+    float color[4] = {0, 0, 0, 0};
+    gl.GetFloatv(GL_BLEND_COLOR, color);
+    EXPECT_FLOAT_EQ(color[1], 0.5f);
+    GLboolean mask[4] = {0, 0, 0, 0};
+    gl.GetBooleanv(GL_COLOR_WRITEMASK, mask);
+    EXPECT_EQ(mask[0], GL_TRUE);
+    EXPECT_EQ(mask[1], GL_FALSE);
+    EXPECT_EQ(mask[2], GL_TRUE);
+    EXPECT_EQ(mask[3], GL_FALSE);
+    EXPECT_TRUE(enabled(GL_STENCIL_TEST));
+    EXPECT_EQ(integer(GL_STENCIL_FUNC), GL_EQUAL);
+    EXPECT_EQ(integer(GL_STENCIL_REF), 3);
+    EXPECT_EQ(integer(GL_STENCIL_VALUE_MASK), 0x0F);
+    EXPECT_EQ(integer(GL_STENCIL_WRITEMASK), 0xF0);
+    EXPECT_EQ(integer(GL_STENCIL_FAIL), GL_REPLACE);
+    EXPECT_EQ(integer(GL_STENCIL_PASS_DEPTH_FAIL), GL_INCR);
+    EXPECT_EQ(integer(GL_STENCIL_PASS_DEPTH_PASS), GL_INVERT);
+    EXPECT_EQ(integer(GL_STENCIL_BACK_FUNC), GL_NOTEQUAL);
+    EXPECT_EQ(integer(GL_STENCIL_BACK_FAIL), GL_ZERO);
+    EXPECT_EQ(integer(GL_STENCIL_BACK_PASS_DEPTH_FAIL), GL_DECR_WRAP);
+    EXPECT_EQ(integer(GL_STENCIL_BACK_PASS_DEPTH_PASS), GL_INCR_WRAP);
+    // And back to the defaults: nothing of the previous state survives.
+    device().state().setPipeline(resolvePipelineState(RenderState{}));
+    EXPECT_EQ(integer(GL_CULL_FACE_MODE), GL_BACK);
+    gl.GetIntegerv(GL_POLYGON_MODE, modes);
+    EXPECT_EQ(modes[0], GL_FILL);
+    EXPECT_FALSE(enabled(GL_BLEND));
+    EXPECT_FALSE(enabled(GL_STENCIL_TEST));
+    EXPECT_FALSE(enabled(GL_SCISSOR_TEST));
+    EXPECT_FALSE(enabled(GL_DEPTH_CLAMP));
+    EXPECT_FALSE(enabled(GL_POLYGON_OFFSET_FILL));
+    gl.GetBooleanv(GL_COLOR_WRITEMASK, mask);
+    EXPECT_EQ(mask[1], GL_TRUE);
+    gl.GetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+    EXPECT_EQ(depthMask, GL_TRUE);
+    EXPECT_EQ(integer(GL_DEPTH_FUNC), GL_LEQUAL);
+}
+
+}  // namespace
+}  // namespace fxrt::test
