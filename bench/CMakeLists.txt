@@ -15,3 +15,8 @@ if(TARGET fxrt_parse)
 else()
   fxrt_add_bench(fxrt_compile_bench SOURCES compile_bench.cpp DEPS fxrt::compile)
 endif()
+
+# parse: preprocessing vs parsing of .fx effects (hot-reload budget).
+if(TARGET fxrt_parse)
+  fxrt_add_bench(fxrt_parse_bench SOURCES parse_bench.cpp DEPS fxrt::parse)
+endif()

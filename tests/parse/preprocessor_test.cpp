@@ -199,6 +199,25 @@ TEST(Preprocessor, PragmasStayOneToken) {
     EXPECT_EQ(p.source.tokens[0].text, "#pragma pack_matrix(row_major)");
 }
 
+TEST(Preprocessor, TokenLimitStopsRunawayExpansion) {
+    LoadOptions options;
+    options.limits.maxMacroExpansionTokens = 50;
+    Pre p = run("#define A x x x x x x x x x x\n#define B A A A A A A A A A A\nB\n", nullptr, options);
+    ASSERT_TRUE(p.diagnostics.hasErrors());
+    EXPECT_EQ(formatGcc(p.diagnostics.items()[0]), "fx/main.fx:3:1: error: preprocessed effect has more than 50 tokens (limit)");
+}
+
+TEST(Preprocessor, BackslashIncludePaths) {
+    MemoryFileSystem fs;
+    fs.set("fx/sub/w.fxh", "int w;\n");
+    Pre p = run("#include \"sub\\\\w.fxh\"\n", &fs);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_EQ(p.words(), "int w ;");
+    Pre single = run("#include \"sub\\w.fxh\"\n", &fs);  // as Windows effects write it
+    EXPECT_FALSE(single.diagnostics.hasErrors()) << test::describe(single.diagnostics);
+    EXPECT_EQ(single.words(), "int w ;");
+}
+
 TEST(Preprocessor, FileSizeLimit) {
     LoadOptions options;
     options.limits.maxFileBytes = 8;

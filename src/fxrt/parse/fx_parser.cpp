@@ -833,7 +833,7 @@ private:
             return;
         }
         bool removeWhole = type.kind == DeclKind::Texture9 || type.kind == DeclKind::Sampler9 ||
-                           (type.kind == DeclKind::String && !mods.isStatic) || type.kind == DeclKind::Shader;
+                           type.kind == DeclKind::String || type.kind == DeclKind::Shader;
         for (;;) {
             parseDeclarator(type, mods, cbuffer);
             if (is(",")) {

@@ -1,5 +1,6 @@
 #include "fxrt/parse/preprocessor.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <unordered_map>
@@ -100,6 +101,8 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
                 s.includeFailure = fmt::format("includes nested too deeply (limit {})", options.limits.maxIncludeDepth);
             return false;
         }
+        // Effects written on Windows spell folders with backslashes.
+        std::replace(filePath.begin(), filePath.end(), '\\', '/');
         if (PathSandbox::isAbsolute(filePath) && !options.allowPathsOutside) {
             s.includeFailure = fmt::format(
                 "include path \"{}\" is absolute; effects may only include files inside their folder and the "
@@ -177,7 +180,10 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
     void noteCall(TokenT const& call) {
         auto& open = state->stack.back();
         const auto& pos = call.get_position();
-        auto named = state->waveNames.find(pos.get_file().c_str());
+        std::string waveFile(pos.get_file().c_str(), pos.get_file().size());
+        auto named = state->waveNames.find(waveFile);
+        if (named == state->waveNames.end() && state->stack.size() == 1)  // the effect, by its absolute path
+            named = state->waveNames.emplace(waveFile, 0).first;
         if (named == state->waveNames.end() || named->second != open.file) return;
         Position p{uint32_t(pos.get_line()), uint32_t(pos.get_column())};
         if (!(open.cursor <= p)) return;
@@ -308,6 +314,9 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
         // After a recoverable error thrown by ++it, *it is still the token already taken:
         // advance again rather than taking it twice.
         bool consumed = false;
+        std::string lastWaveFile;
+        uint32_t lastFileIndex = UINT32_MAX;
+        source.tokens.reserve(text.size() / 5);
         for (;;) {
             try {
                 if (consumed) {
@@ -320,24 +329,24 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                 consumed = true;
                 if (isSpace(id)) continue;
                 const auto& pos = t.get_position();
-                if (++tokenCount > options.limits.maxMacroExpansionTokens) {
-                    diagnostics.error(locationOf(pos.get_file().c_str(), pos.get_line(), pos.get_column()),
-                                      fmt::format("preprocessed effect has more than {} tokens (limit)",
-                                                  options.limits.maxMacroExpansionTokens));
-                    break;
-                }
                 Token token;
                 token.kind = kindOf(id);
                 token.text = t.get_value().c_str();
                 auto& open = state.stack.back();
-                auto named = state.waveNames.find(pos.get_file().c_str());
-                if (named == state.waveNames.end() && state.stack.size() == 1) {
-                    // Wave names the effect by its absolute path.
-                    state.waveNames[pos.get_file().c_str()] = 0;
-                    named = state.waveNames.find(pos.get_file().c_str());
+                // Most tokens name the same file as the one before: skip the map (and the
+                // std::string a lookup would build) then.
+                std::string_view waveFile(pos.get_file().c_str(), pos.get_file().size());
+                if (waveFile != lastWaveFile) {
+                    auto named = state.waveNames.find(std::string(waveFile));
+                    if (named == state.waveNames.end() && state.stack.size() == 1) {
+                        // Wave names the effect by its absolute path.
+                        named = state.waveNames.emplace(std::string(waveFile), 0).first;
+                    }
+                    lastWaveFile = waveFile;
+                    lastFileIndex = named == state.waveNames.end() ? UINT32_MAX : named->second;
                 }
                 Position p{uint32_t(pos.get_line()), uint32_t(pos.get_column())};
-                if (named != state.waveNames.end() && named->second == open.file && open.cursor <= p) {
+                if (lastFileIndex == open.file && open.cursor <= p) {
                     token.file = open.file;
                     token.line = p.line;
                     token.column = p.column;
@@ -353,6 +362,11 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                         token.line = open.cursor.line;
                         token.column = open.cursor.column;
                     }
+                }
+                if (++tokenCount > options.limits.maxMacroExpansionTokens) {
+                    diagnostics.error(source.location(token), fmt::format("preprocessed effect has more than {} tokens (limit)",
+                                                                          options.limits.maxMacroExpansionTokens));
+                    break;
                 }
                 if (BASE_TOKEN(id) == wave::T_PP_PRAGMA) {
                     // Keep the pragma line as one token; the HLSL writer gives it its own line.
