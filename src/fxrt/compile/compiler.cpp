@@ -178,12 +178,19 @@ std::string EffectCompiler::wrapperFor(const ShaderDesc& shader, const detail::H
             args += p.name;
         }
     }
-    // The wrapper's own lines map to the pass that asked for it.
-    m_wrappers += "#line " + std::to_string(shader.location.line ? shader.location.line : 1) + " \"" +
-                  (shader.location.file.empty() ? m_mainFile : shader.location.file) + "\"\n";
+    // Each wrapper is compiled only for its own entry point (a bad argument in one pass must not
+    // break the others); its lines map to the pass that asked for it.
+    m_wrappers += "#ifdef FXRT_WRAPPER_" + name + "\n";
+    std::string lineDirective = "#line " + std::to_string(shader.location.line ? shader.location.line : 1) + " \"" +
+                                (shader.location.file.empty() ? m_mainFile : shader.location.file) + "\"\n";
+    m_wrappers += lineDirective;
     m_wrappers += fn.attributes + (fn.attributes.empty() ? "" : " ") + fn.returnType + " " + name + "(" + params + ")" +
-                  (fn.semantic.empty() ? "" : " : " + fn.semantic) + " { " +
-                  (fn.returnType == "void" ? "" : "return ") + fn.name + "(" + args + "); }\n";
+                  (fn.semantic.empty() ? "" : " : " + fn.semantic) + " {" + (fn.returnType == "void" ? "" : " return") + "\n";
+    // The call sits where the pass wrote it (entry name at the shader's column), so a message
+    // about an argument points into the pass's `compile` statement.
+    m_wrappers += lineDirective;
+    m_wrappers += std::string(shader.location.column > 1 ? shader.location.column - 1 : 0, ' ') + fn.name + "(" + args + "); }\n";
+    m_wrappers += "#endif\n";
     m_wrapperNames.emplace(key, name);
     return name;
 }
@@ -323,6 +330,7 @@ const detail::FrontendResult& EffectCompiler::frontend(const StageJob& job) {
         request.stage = job.desc->stage;
         request.entryPoint = job.glslangEntry;
         request.dx9Compatible = job.profile.dx9;
+        if (job.glslangEntry != job.desc->entryPoint) request.preamble = "#define FXRT_WRAPPER_" + job.glslangEntry + "\n";
         slot = std::make_unique<detail::FrontendResult>(detail::glslangFrontend().compile(request, *m_lines, job.desc->location));
     }
     return *slot;

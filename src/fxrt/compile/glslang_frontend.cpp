@@ -5,6 +5,7 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <algorithm>
 #include <cctype>
 #include <mutex>
 #include <regex>
@@ -103,15 +104,20 @@ void parseLog(const std::string& log, const SourceLines& lines, const SourceLoca
             }
             // Positions before the first #line are fxrt's generated declarations: the
             // fallback (the pass's shader) is the best place to show them.
-            if (const std::string* src = lines.find(file, lineNo); src && file != "" && file != "0") {
+            if (const std::vector<std::string>* texts = lines.find(file, lineNo); texts && file != "" && file != "0") {
                 d.location = SourceLocation{file, lineNo, 0};
-                uint32_t col = syntax ? 0 : findColumn(*src, token);
+                uint32_t col = 0;
+                for (size_t k = 0; k < texts->size() && col == 0 && !syntax; ++k) col = findColumn((*texts)[k], token);
                 fromToken = col != 0;
-                d.location.column = col != 0 ? col : firstNonBlank(*src);
+                d.location.column = col != 0 ? col : firstNonBlank(texts->front());
             } else if (file != "0" && !file.empty()) {
                 d.location = SourceLocation{file, lineNo, 0};
             }
         }
+        // After a parse error glslang stops inside fxrt's #ifdef'd wrapper and complains about it.
+        bool cascade = message == "missing #endif" &&
+                       std::any_of(items.begin(), items.end(), [](const Diagnostic& x) { return x.severity == Severity::Error; });
+        if (cascade) continue;
         d.message = message;
         items.push_back(std::move(d));
         columnFromToken.push_back(fromToken);
@@ -133,6 +139,7 @@ public:
         int length = static_cast<int>(request.source.size());
         shader.setStringsWithLengths(&text, &length, 1);
         shader.setEntryPoint(request.entryPoint.c_str());
+        if (!request.preamble.empty()) shader.setPreamble(request.preamble.c_str());
         shader.setEnvInput(glslang::EShSourceHlsl, language, glslang::EShClientOpenGL, 100);
         shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
         shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);

@@ -22,7 +22,8 @@ struct FrontendRequest {
     std::string_view source;  // the whole unit
     ShaderStage stage = ShaderStage::Vertex;
     std::string entryPoint;
-    bool dx9Compatible = false;  // *_1_x/_2_x/_3_0 profiles: tex2D, sampler2D, DX9 semantics
+    bool dx9Compatible = false;
+    std::string preamble;  // e.g. the #define that enables one generated wrapper entry point  // *_1_x/_2_x/_3_0 profiles: tex2D, sampler2D, DX9 semantics
 };
 
 struct FrontendResult {

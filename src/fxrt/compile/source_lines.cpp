@@ -27,7 +27,7 @@ SourceLines::SourceLines(std::string_view unit) {
             if (q2 != std::string::npos) file = rest.substr(q1 + 1, q2 - q1 - 1);
             line = static_cast<uint32_t>(n);
         } else {
-            m_lines[{file, line}] = std::string(text);
+            m_lines[{file, line}].emplace_back(text);
             ++line;
         }
         if (end == unit.size()) break;
@@ -35,7 +35,7 @@ SourceLines::SourceLines(std::string_view unit) {
     }
 }
 
-const std::string* SourceLines::find(const std::string& file, uint32_t line) const {
+const std::vector<std::string>* SourceLines::find(const std::string& file, uint32_t line) const {
     auto it = m_lines.find({file, line});
     return it == m_lines.end() ? nullptr : &it->second;
 }

@@ -9,17 +9,19 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace fxrt::detail {
 
 class SourceLines {
 public:
     explicit SourceLines(std::string_view unit);
-    // The text of `line` of `file` as the unit holds it, or nullptr when unknown.
-    const std::string* find(const std::string& file, uint32_t line) const;
+    // The texts the unit holds for `line` of `file` (the user's first, then lines fxrt generated
+    // for it, e.g. a pass's entry-point wrapper), or nullptr when unknown.
+    const std::vector<std::string>* find(const std::string& file, uint32_t line) const;
 
 private:
-    std::map<std::pair<std::string, uint32_t>, std::string> m_lines;
+    std::map<std::pair<std::string, uint32_t>, std::vector<std::string>> m_lines;
 };
 
 }  // namespace fxrt::detail

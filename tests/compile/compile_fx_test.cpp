@@ -1,0 +1,132 @@
+// Compiler tests through the .fx front end: fixture files with their exact diagnostics, the
+// shipped effects, and the real-world corpus (never crash, every message positioned).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fxrt/compile/compiler.h"
+#include "fxrt/parse/load_effect.h"
+
+namespace fs = std::filesystem;
+
+namespace fxrt {
+namespace {
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Parse + compile diagnostics, GCC format, paths relative to `dir`.
+std::string diagnosticsOf(const fs::path& file, const fs::path& dir, CompileResult* out = nullptr) {
+    LoadResult loaded = loadEffectFile(file.string());
+    Diagnostics all = loaded.diagnostics;
+    if (loaded.effect) {
+        CompileResult compiled = compileEffect(*loaded.effect);
+        all.append(compiled.diagnostics);
+        if (out) *out = std::move(compiled);
+    }
+    std::string text;
+    std::string prefix = dir.string() + "/";
+    for (const auto& d : all.items()) {
+        std::string line = formatGcc(d);
+        for (size_t at = line.find(prefix); at != std::string::npos; at = line.find(prefix)) line.erase(at, prefix.size());
+        text += line + "\n";
+    }
+    return text;
+}
+
+TEST(CompileFixtures, DiagnosticsMatchExpectedFiles) {
+    fs::path dir = fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/compile";
+    std::vector<fs::path> fixtures;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".fx") fixtures.push_back(e.path());
+    std::sort(fixtures.begin(), fixtures.end());
+    ASSERT_GE(fixtures.size(), 6u) << "fixtures missing in " << dir;
+    for (const auto& fx : fixtures) {
+        fs::path expectedFile = fx;
+        expectedFile.replace_extension(".expected");
+        ASSERT_TRUE(fs::exists(expectedFile)) << expectedFile;
+        EXPECT_EQ(diagnosticsOf(fx, dir), readText(expectedFile)) << "fixture " << fx.filename();
+    }
+}
+
+TEST(CompileFixtures, UniformArgumentPassesShareTheVertexShader) {
+    fs::path dir = fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/compile";
+    CompileResult r;
+    diagnosticsOf(dir / "uniform_arguments.fx", dir, &r);
+    ASSERT_TRUE(r.effect);
+    const CompiledTechnique& t = r.effect->techniques[0];
+    ASSERT_EQ(t.passes.size(), 3u);
+    EXPECT_TRUE(t.passes[0].runnable);
+    EXPECT_TRUE(t.passes[1].runnable);
+    EXPECT_FALSE(t.passes[2].runnable);  // its argument does not compile
+    EXPECT_EQ(t.passes[0].shaders[0], t.passes[1].shaders[0]);
+    EXPECT_NE(t.passes[0].shaders[1], t.passes[1].shaders[1]);
+    EXPECT_FALSE(t.runnable);
+}
+
+// Every shipped effect compiles without errors, and what the runtime needs is there.
+TEST(CompileShippedEffects, AllCompile) {
+    fs::path dir = fs::path(FXRT_SOURCE_DIR) / "effects";
+    int count = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        if (e.path().extension() != ".fx") continue;
+        ++count;
+        LoadResult loaded = loadEffectFile(e.path().string());
+        ASSERT_TRUE(loaded.effect) << e.path();
+        CompileResult r = compileEffect(*loaded.effect);
+        std::string log;
+        for (const auto& d : r.diagnostics.items()) log += formatGcc(d) + "\n";
+        EXPECT_FALSE(r.diagnostics.hasErrors()) << e.path() << "\n" << log;
+        ASSERT_TRUE(r.effect);
+        bool anyRunnable = false;
+        for (const auto& t : r.effect->techniques) {
+            anyRunnable = anyRunnable || t.runnable;
+            for (const auto& p : t.passes) {
+                if (!p.runnable) continue;
+                EXPECT_FALSE(p.vertexInputs.empty()) << e.path() << " " << t.name << "/" << p.name;
+                for (uint32_t s : p.shaders) EXPECT_NE(r.effect->shaders[s].glsl.find("#version 450"), std::string::npos);
+            }
+        }
+        EXPECT_TRUE(anyRunnable) << e.path();
+    }
+    EXPECT_GT(count, 0);
+}
+
+// Real effect files (not in the repo): compile never crashes, every diagnostic has a position.
+TEST(CompileCorpus, NeverCrashesAndPositionsEveryMessage) {
+    fs::path dir = "/work/shared/corpus/fx";
+    if (!fs::exists(dir)) GTEST_SKIP() << "no corpus at " << dir;
+    int files = 0, runnable = 0, techniques = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        std::string ext = e.path().extension().string();
+        if (ext != ".fx" && ext != ".FX") continue;
+        ++files;
+        LoadResult loaded = loadEffectFile(e.path().string());
+        if (!loaded.effect) continue;
+        CompileResult r = compileEffect(*loaded.effect);
+        ASSERT_TRUE(r.effect) << e.path();
+        for (const auto& d : r.diagnostics.items()) {
+            EXPECT_TRUE(d.location.known()) << e.path() << ": " << formatGcc(d);
+            EXPECT_FALSE(d.location.file.empty()) << e.path() << ": " << formatGcc(d);
+            EXPECT_EQ(d.message.find("No code generated"), std::string::npos) << formatGcc(d);
+        }
+        for (const auto& t : r.effect->techniques) {
+            ++techniques;
+            runnable += t.runnable ? 1 : 0;
+        }
+    }
+    EXPECT_GT(files, 0);
+    // Most corpus techniques must run; the rest are D3D9-only constructs reported as such.
+    EXPECT_GE(runnable * 10, techniques * 6) << runnable << " of " << techniques << " techniques runnable";
+    std::printf("corpus: %d files, %d of %d techniques runnable\n", files, runnable, techniques);
+}
+
+}  // namespace
+}  // namespace fxrt
