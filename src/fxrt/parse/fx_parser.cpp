@@ -281,6 +281,7 @@ private:
 
     // ---- constant expressions -----------------------------------------------------------
     bool evaluate(size_t b, size_t e, Constant& out, std::string& why) {
+        m_whyToken = SIZE_MAX;
         size_t i = b;
         if (i >= e) {
             why = "expected a value";
