@@ -671,5 +671,73 @@ TEST(Compile, VersionStringNamesTheTools) {
     EXPECT_NE(v.find("fxrt"), std::string::npos) << v;
 }
 
+TEST(Compile, GeometryShaderSitsBetweenVertexAndPixel) {
+    EffectDesc e = vsPsEffect(
+        "struct V { float4 pos : SV_Position; float3 n : NORMAL; };\n"
+        "struct G { float4 pos : SV_Position; float3 n : NORMAL; float4 c : COLOR0; };\n"
+        "V VS(float4 p : POSITION, float3 n : NORMAL) { V o; o.pos = p; o.n = n; return o; }\n"
+        "[maxvertexcount(3)]\n"
+        "void GS(triangle V input[3], inout TriangleStream<G> stream) {\n"
+        "    for (int i = 0; i < 3; ++i) { G g; g.pos = input[i].pos; g.n = input[i].n; g.c = float4(input[i].n, 1); stream.Append(g); }\n"
+        "}\n"
+        "float4 PS(float4 c : COLOR0, float3 n : NORMAL) : SV_Target { return c + float4(n, 0); }\n",
+        "VS", "PS", "vs_4_0", "ps_4_0");
+    e.techniques[0].passes[0].shaders.push_back(shader(ShaderStage::Geometry, "GS", "gs_4_0", 34, "fx.fx"));
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    const CompiledPass& pass = r.effect->techniques[0].passes[0];
+    ASSERT_EQ(pass.shaders.size(), 3u);
+    const CompiledShader& vs = r.effect->shaders[pass.shaders[0]];
+    const CompiledShader& gs = r.effect->shaders[pass.shaders[1]];
+    const CompiledShader& ps = r.effect->shaders[pass.shaders[2]];
+    EXPECT_EQ(gs.stage, ShaderStage::Geometry);
+    // VS -> GS by semantic, GS -> PS by semantic.
+    ASSERT_TRUE(findVarying(vs.outputs, "NORMAL0") && findVarying(gs.inputs, "NORMAL0"));
+    EXPECT_EQ(findVarying(vs.outputs, "NORMAL0")->location, findVarying(gs.inputs, "NORMAL0")->location);
+    for (const char* sem : {"NORMAL0", "COLOR0"}) {
+        ASSERT_TRUE(findVarying(gs.outputs, sem) && findVarying(ps.inputs, sem)) << sem;
+        EXPECT_EQ(findVarying(gs.outputs, sem)->location, findVarying(ps.inputs, sem)->location) << sem;
+    }
+    EXPECT_NE(gs.glsl.find("gl_Position"), std::string::npos) << gs.glsl;
+    for (const auto& s : r.effect->shaders) EXPECT_EQ(glslErrors(s), "");
+}
+
+TEST(Compile, TessellationStagesCompile) {
+    EffectDesc e = vsPsEffect(
+        "struct CP { float3 pos : POSITION; };\n"
+        "struct PatchData { float edges[3] : SV_TessFactor; float inside : SV_InsideTessFactor; };\n"
+        "struct DSOut { float4 pos : SV_Position; float3 bary : TEXCOORD0; };\n"
+        "CP VS(float3 p : POSITION) { CP o; o.pos = p; return o; }\n"
+        "PatchData Constants(InputPatch<CP, 3> patch) { PatchData d; d.edges[0] = d.edges[1] = d.edges[2] = 4; d.inside = 4; return d; }\n"
+        "[domain(\"tri\")] [partitioning(\"integer\")] [outputtopology(\"triangle_cw\")] [outputcontrolpoints(3)]\n"
+        "[patchconstantfunc(\"Constants\")]\n"
+        "CP HS(InputPatch<CP, 3> patch, uint i : SV_OutputControlPointID) { return patch[i]; }\n"
+        "[domain(\"tri\")]\n"
+        "DSOut DS(PatchData d, float3 uvw : SV_DomainLocation, const OutputPatch<CP, 3> patch) {\n"
+        "    DSOut o; o.pos = float4(patch[0].pos * uvw.x + patch[1].pos * uvw.y + patch[2].pos * uvw.z, 1); o.bary = uvw; return o;\n"
+        "}\n"
+        "float4 PS(float3 bary : TEXCOORD0) : SV_Target { return float4(bary, 1); }\n",
+        "VS", "PS", "vs_5_0", "ps_5_0");
+    auto& shaders = e.techniques[0].passes[0].shaders;
+    shaders.push_back(shader(ShaderStage::Hull, "HS", "hs_5_0", 34, "fx.fx"));
+    shaders.push_back(shader(ShaderStage::Domain, "DS", "ds_5_0", 35, "fx.fx"));
+    CompileResult r = compileEffect(e);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    const CompiledPass& pass = r.effect->techniques[0].passes[0];
+    ASSERT_EQ(pass.shaders.size(), 4u);
+    std::vector<ShaderStage> stages;
+    for (uint32_t s : pass.shaders) stages.push_back(r.effect->shaders[s].stage);
+    EXPECT_EQ(stages, (std::vector<ShaderStage>{ShaderStage::Vertex, ShaderStage::Hull, ShaderStage::Domain, ShaderStage::Pixel}));
+    const CompiledShader& vs = r.effect->shaders[pass.shaders[0]];
+    const CompiledShader& hs = r.effect->shaders[pass.shaders[1]];
+    const CompiledShader& ds = r.effect->shaders[pass.shaders[2]];
+    // The VS feeds the hull shader, so its POSITION stays a varying; the DS writes gl_Position.
+    ASSERT_TRUE(findVarying(vs.outputs, "POSITION0") && findVarying(hs.inputs, "POSITION0"));
+    EXPECT_EQ(findVarying(vs.outputs, "POSITION0")->location, findVarying(hs.inputs, "POSITION0")->location);
+    EXPECT_NE(hs.glsl.find("layout(vertices = 3) out;"), std::string::npos) << hs.glsl;
+    EXPECT_NE(ds.glsl.find("gl_Position"), std::string::npos) << ds.glsl;
+    for (const auto& s : r.effect->shaders) EXPECT_EQ(glslErrors(s), "");
+}
+
 }  // namespace
 }  // namespace fxrt
