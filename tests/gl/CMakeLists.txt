@@ -4,6 +4,6 @@ if(NOT TARGET fxrt_gl OR NOT TARGET fxrt_context OR NOT TARGET fxrt_compile)
   return()
 endif()
 fxrt_add_test(fxrt_gl_tests
-  SOURCES context_test.cpp state_mapping_test.cpp state_cache_test.cpp render_test.cpp parameter_test.cpp
-  DEPS fxrt::gl fxrt::context fxrt::compile fxrt::scene
+  SOURCES context_test.cpp state_mapping_test.cpp state_cache_test.cpp render_test.cpp parameter_test.cpp texture_test.cpp
+  DEPS fxrt::gl fxrt::context fxrt::compile fxrt::scene PkgConfig::STB
   LABELS gl)

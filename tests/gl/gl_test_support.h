@@ -158,10 +158,10 @@ public:
         return "(" + std::to_string(p.r) + "," + std::to_string(p.g) + "," + std::to_string(p.b) + "," + std::to_string(p.a) + ")";
     }
 
-protected:
     // A quad over the whole clip space with a colour per corner (TL red, TR green,
     // BL blue, BR yellow), POSITION0 in clip space, TEXCOORD0 D3D-style (v = 0 at top).
-    static MeshData cornerQuad() {
+    static MeshData cornerQuad() { return cornerQuadData(); }
+    static MeshData cornerQuadData() {
         MeshData m;
         m.streams.push_back({"POSITION0", 3, {-1, 1, 0, 1, 1, 0, -1, -1, 0, 1, -1, 0}});
         m.streams.push_back({"COLOR0", 4, {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 0, 1}});
@@ -171,6 +171,7 @@ protected:
         return m;
     }
 
+protected:
     static inline std::unique_ptr<GraphicsContext> s_context;
     static inline std::unique_ptr<gl::Device> s_device;
     static inline std::string s_skipReason;
