@@ -190,6 +190,8 @@ void commandLineTools(benchmark::State& state, const EffectDesc* desc) {
         std::vector<std::string> glslang = {"glslangValidator", "-V", "-D", "-S", stageName(s.stage),
                                             "-e", s.glslangEntryPoint, "--amb", "--aml", "--hlsl-offsets", "-o", spv};
         if (s.profile.size() > 3 && s.profile[3] <= '3') glslang.push_back("--hlsl-dx9-compatible");
+        // A generated uniform-argument wrapper is enabled by its macro (as compileEffect does).
+        if (s.glslangEntryPoint != s.entryPoint) glslang.push_back("-DFXRT_WRAPPER_" + s.glslangEntryPoint);
         glslang.push_back(unit.string());
         commands.push_back(glslang);
         commands.push_back({"spirv-cross", spv, "--version", "450", "--no-es", "--output",

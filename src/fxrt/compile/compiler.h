@@ -5,6 +5,18 @@
 // cannot run on GL is reported with a warning and marked not runnable; the rest of the
 // effect still compiles. Shaders shared by passes compile once; with a cacheDir, an
 // unchanged effect is served from a content-addressed disk cache.
+//
+// What the GL side can rely on (all in the reflection, nothing implicit):
+// - uniform blocks are std140 with explicit bindings ($Global = 0, cbuffers 1.. in source
+//   order), the same layout in every stage; upload by BlockMember::offset.
+// - one texture unit per D3D9 sampler (effect order), then one per D3D10 texture+SamplerState
+//   pair (first use in the code); SamplerBinding says which sampler states and texture.
+// - varyings are located by semantic (a consumer takes its producer's locations); vertex
+//   inputs are reflected by normalised semantic ("TEXCOORD1") with their location.
+// - the D3D9 alpha test (AlphaTestEnable/AlphaFunc/AlphaRef) is compiled into the pixel
+//   shader as a discard, so the runtime sets no alpha-test state.
+// Implementation map: hlsl_scan (lexical facts), glslang_frontend (HLSL -> SPIR-V + messages),
+// spirv_backend (locations, bindings, GLSL, reflection), shader_cache (disk cache).
 #pragma once
 
 #include <cstdint>
