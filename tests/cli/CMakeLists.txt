@@ -16,3 +16,20 @@ fxrt_add_test(fxrt_cli_corpus_tests
   LABELS unit)
 target_compile_definitions(fxrt_cli_corpus_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
 add_dependencies(fxrt_cli_corpus_tests fxrt_cli)
+
+# render/test on a headless context, and the project's own golden images.
+if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
+  fxrt_add_test(fxrt_cli_gl_tests
+    SOURCES cli_gl_test.cpp run_process.cpp
+    DEPS fxrt::image
+    LABELS gl)
+  target_compile_definitions(fxrt_cli_gl_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
+  add_dependencies(fxrt_cli_gl_tests fxrt_cli)
+
+  # Goldens were made once with `fxrt test tests/cli/golden/manifest.json --update-goldens`
+  # and are committed; this renders and compares (tolerances), never hashes.
+  add_test(NAME golden.ShippedEffects
+    COMMAND fxrt_cli test "${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json"
+            --out "${CMAKE_CURRENT_BINARY_DIR}/golden-output")
+  set_tests_properties(golden.ShippedEffects PROPERTIES LABELS gl TIMEOUT 300)
+endif()

@@ -7,3 +7,12 @@ set_target_properties(fxrt_cli PROPERTIES OUTPUT_NAME fxrt RUNTIME_OUTPUT_DIRECT
 target_compile_definitions(fxrt_cli PRIVATE FXRT_VERSION="${PROJECT_VERSION}")
 target_compile_options(fxrt_cli PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_link_libraries(fxrt_cli PRIVATE fxrt::parse fxrt::compile fxrt::image fmt::fmt nlohmann_json::nlohmann_json)
+
+# render/test need the GL runtime, headless contexts and the scene meshes.
+if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
+  target_sources(fxrt_cli PRIVATE render_session.cpp cmd_render.cpp cmd_test.cpp test_manifest.cpp)
+  target_compile_definitions(fxrt_cli PRIVATE FXRT_CLI_HAS_RUNTIME=1)
+  target_link_libraries(fxrt_cli PRIVATE fxrt::gl fxrt::context fxrt::scene)
+else()
+  message(STATUS "fxrt render/test not built: need the gl, context and scene modules")
+endif()

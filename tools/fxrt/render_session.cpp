@@ -177,6 +177,15 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
                                             best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
             continue;
         }
+        // Semantic parameters are rebound from the frame by every Pass::apply: a value set
+        // here would be silently replaced, so say so instead.
+        const std::vector<std::string> bound = effect.boundSemanticParameters();
+        if (std::find(bound.begin(), bound.end(), p.name) != bound.end()) {
+            d.error(p.location, fmt::format("parameter '{}' is bound from the camera/scene by its semantic '{}' on every "
+                                            "draw; it cannot be set by hand",
+                                            p.name, effect.parameterDesc(h).semantic));
+            continue;
+        }
         const ValueType& type = effect.parameterDesc(h).type;
         if (!type.isNumeric()) {
             d.error(p.location, fmt::format("parameter '{}' is not numeric; use --texture for textures", p.name));
