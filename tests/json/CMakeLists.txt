@@ -8,7 +8,7 @@ if(TARGET fxrt_parse)
   # Round trips through the .fx parser and the compiler, once those modules exist.
   if(TARGET fxrt_compile)
     fxrt_add_test(fxrt_json_fx_tests
-      SOURCES json_fx_roundtrip_test.cpp effect_compare.cpp
+      SOURCES json_fx_roundtrip_test.cpp fuzz_regression_test.cpp effect_compare.cpp
       DEPS fxrt::parse fxrt::compile fmt::fmt
       LABELS unit)
   endif()
