@@ -130,6 +130,13 @@ protected:
         s_device->state().invalidate();
     }
 
+    // Tear GL down before exit: OSMesa crashes when its context is destroyed by a static
+    // destructor after Mesa's own exit handlers ran.
+    static void TearDownTestSuite() {
+        s_device.reset();
+        s_context.reset();
+    }
+
     gl::Device& device() { return *s_device; }
     const gl::Functions& glf() { return s_device->functions(); }
 
