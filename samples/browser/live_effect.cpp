@@ -1,0 +1,137 @@
+#include "samples/browser/live_effect.h"
+
+#include <chrono>
+
+namespace fxrt::samples {
+
+namespace {
+
+bool isIntegerType(const ValueType& type) {
+    return type.base == BaseType::Int || type.base == BaseType::UInt || type.base == BaseType::Bool;
+}
+
+// Every technique the compiler called runnable must also have linked.
+bool linked(gl::Effect& effect, Diagnostics& out) {
+    bool ok = true;
+    const CompiledEffect& compiled = effect.compiled();
+    for (uint32_t t = 0; t < effect.techniqueCount() && t < compiled.techniques.size(); ++t) {
+        if (compiled.techniques[t].runnable && !effect.technique(t).runnable()) {
+            out.error({compiled.desc.path, 0, 0},
+                      "technique '" + compiled.techniques[t].name + "' did not link; still drawing the last good effect");
+            ok = false;
+        }
+    }
+    return ok;
+}
+
+}  // namespace
+
+LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions options)
+    : m_device(device), m_path(std::move(path)) {
+    EffectBuildOptions build;
+    build.load.defines = options.defines;
+    build.compile.cacheDir = options.compileCacheDir;
+    ReloadOptions reload;
+    reload.timing = options.timing;
+    if (options.onBuild) reload.onAttempt = [wake = options.onBuild](const ReloadAttempt&) { wake(); };
+    m_reloader = std::make_unique<Reloader>(m_path, makeEffectBuilder(std::move(build)), std::move(reload));
+    m_reloader->start();
+}
+
+LiveEffect::~LiveEffect() {
+    m_reloader->stop();
+    m_effect.reset();
+}
+
+bool LiveEffect::failing() const { return !m_lastAttemptSwapped && m_diagnostics.hasErrors(); }
+
+bool LiveEffect::waitForAttempts(uint64_t count, std::chrono::milliseconds timeout) {
+    bool reached = m_reloader->waitForAttempts(count, timeout);
+    update();
+    return reached;
+}
+
+bool LiveEffect::update() {
+    if (m_reloader->attempts() == m_attemptsSeen) return false;
+    ReloadSnapshot snap = m_reloader->snapshot();
+    m_attemptsSeen = snap.attempts;
+    m_diagnostics = snap.last.diagnostics;
+    m_lastAttemptSwapped = false;
+    if (snap.generation == m_generationSeen || !snap.effect) return false;
+    m_generationSeen = snap.generation;
+
+    auto start = std::chrono::steady_clock::now();
+    gl::EffectResult created = gl::Effect::create(m_device, *snap.effect);
+    double createMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    m_diagnostics.append(created.diagnostics);
+    if (!created.effect) {
+        m_diagnostics.error({m_path, 0, 0}, "the GL runtime could not build the effect; still drawing the last good one");
+        return false;
+    }
+    if (!linked(*created.effect, m_diagnostics)) return false;
+
+    for (const auto& [name, numbers] : m_overrides) applyOverride(*created.effect, name, numbers, &m_diagnostics);
+    m_effect = std::move(created.effect);  // frees the previous effect's GL objects
+    ++m_swaps;
+    m_lastAttemptSwapped = true;
+    m_lastSwap = {};
+    m_lastSwap.attempt = snap.last;
+    m_lastSwap.glCreateMilliseconds = createMs;
+    return true;
+}
+
+void LiveEffect::frameDrawn() {
+    if (m_lastSwap.frameDrawn || m_swaps == 0) return;
+    m_lastSwap.frameDrawn = true;
+    m_lastSwap.saveToFrameMilliseconds =
+        std::chrono::duration<double, std::milli>(ReloadClock::now() - m_lastSwap.attempt.firstEvent).count();
+}
+
+bool LiveEffect::applyOverride(gl::Effect& effect, const std::string& name, const std::vector<float>& numbers,
+                               Diagnostics* out) {
+    gl::ParameterHandle handle = effect.parameter(name);
+    if (!handle) {
+        if (out) out->warning({m_path, 0, 0}, "the effect has no parameter '" + name + "' any more; its value is kept for later");
+        return false;
+    }
+    bool ok;
+    if (isIntegerType(handle.type)) {
+        std::vector<int32_t> ints(numbers.begin(), numbers.end());
+        ok = effect.set(handle, std::span<const int32_t>(ints));
+    } else {
+        ok = effect.set(handle, std::span<const float>(numbers));
+    }
+    if (!ok && out) {
+        out->warning({m_path, 0, 0}, "the value set for '" + name + "' no longer fits its type; using the file's default");
+        resetToDefault(effect, name);
+    }
+    return ok;
+}
+
+void LiveEffect::resetToDefault(gl::Effect& effect, const std::string& name) {
+    gl::ParameterHandle handle = effect.parameter(name);
+    if (!handle) return;
+    const ParameterDesc& desc = effect.parameterDesc(handle);
+    std::vector<float> numbers(handle.type.componentCount(), 0.0f);
+    if (desc.defaultValue)
+        for (size_t i = 0; i < numbers.size() && i < desc.defaultValue->numbers.size(); ++i)
+            numbers[i] = float(desc.defaultValue->numbers[i]);
+    if (isIntegerType(handle.type)) {
+        std::vector<int32_t> ints(numbers.begin(), numbers.end());
+        effect.set(handle, std::span<const int32_t>(ints));
+    } else {
+        effect.set(handle, std::span<const float>(numbers));
+    }
+}
+
+void LiveEffect::setOverride(const std::string& name, std::vector<float> numbers) {
+    if (m_effect) applyOverride(*m_effect, name, numbers, nullptr);
+    m_overrides[name] = std::move(numbers);
+}
+
+void LiveEffect::clearOverride(const std::string& name) {
+    m_overrides.erase(name);
+    if (m_effect) resetToDefault(*m_effect, name);
+}
+
+}  // namespace fxrt::samples

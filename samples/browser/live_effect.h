@@ -1,0 +1,92 @@
+// fxrt samples: one effect file kept live on the GPU — a Reloader (reload/) rebuilding it
+// off the render thread, and the gl::Effect currently drawn.
+//
+// update(), called once per frame on the render thread, looks at the newest build. A
+// successful one is turned into a gl::Effect; it replaces the current effect only when it
+// linked (every technique the compiler found runnable is runnable on GL), otherwise the
+// last good effect keeps drawing and the link errors are shown. Parameter values the user
+// (or the sample file) set are carried over to each new effect; everything else takes the
+// new file's defaults, so editing a default in the file shows up. The old effect's GL
+// objects are freed on the swap (Device::liveObjects() proves it). Diagnostics of the
+// latest attempt are kept for the overlay; a successful reload clears them.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fxrt/gl/device.h"
+#include "fxrt/gl/effect.h"
+#include "fxrt/reload/effect_builder.h"
+#include "fxrt/reload/reloader.h"
+
+namespace fxrt::samples {
+
+struct LiveEffectOptions {
+    std::vector<std::string> defines;
+    std::string compileCacheDir;  // "" = no compile cache (reload timings then are honest)
+    WatchTiming timing;
+    std::function<void()> onBuild;  // called on the reloader's thread after each build (wake the UI)
+};
+
+// The timings of the newest swap, from the file event to the first frame drawn with it.
+struct SwapTiming {
+    ReloadAttempt attempt;            // what the reloader measured (detect, load, compile)
+    double glCreateMilliseconds = 0;  // gl::Effect::create: GL compile + link + resources
+    double saveToFrameMilliseconds = 0;  // file event -> first frame finished (frameDrawn)
+    bool frameDrawn = false;
+};
+
+class LiveEffect {
+public:
+    LiveEffect(gl::Device& device, std::string path, LiveEffectOptions options = {});
+    ~LiveEffect();
+    LiveEffect(const LiveEffect&) = delete;
+    LiveEffect& operator=(const LiveEffect&) = delete;
+
+    const std::string& path() const { return m_path; }
+
+    // Render thread, once a frame. True when a new gl::Effect was swapped in.
+    bool update();
+    // Blocks (up to timeout) until the reloader finished `count` attempts; then update().
+    bool waitForAttempts(uint64_t count, std::chrono::milliseconds timeout);
+
+    gl::Effect* effect() { return m_effect.get(); }
+    uint64_t swaps() const { return m_swaps; }            // effects swapped in so far
+    uint64_t attemptsSeen() const { return m_attemptsSeen; }
+    bool failing() const;                                  // latest attempt did not give a new effect
+    // What the overlay shows: the latest attempt's build diagnostics plus link problems.
+    const Diagnostics& diagnostics() const { return m_diagnostics; }
+    Reloader& reloader() { return *m_reloader; }
+
+    // Call after the first frame drawn with a newly swapped effect has finished.
+    void frameDrawn();
+    const SwapTiming& lastSwap() const { return m_lastSwap; }
+
+    // Values set by the user or the sample (numbers in HLSL order); survive reloads.
+    void setOverride(const std::string& name, std::vector<float> numbers);
+    void clearOverride(const std::string& name);  // back to the file's default
+    bool hasOverride(const std::string& name) const { return m_overrides.count(name) != 0; }
+    const std::map<std::string, std::vector<float>>& overrides() const { return m_overrides; }
+
+private:
+    bool applyOverride(gl::Effect& effect, const std::string& name, const std::vector<float>& numbers, Diagnostics* out);
+    void resetToDefault(gl::Effect& effect, const std::string& name);
+
+    gl::Device& m_device;
+    std::string m_path;
+    std::unique_ptr<Reloader> m_reloader;
+    std::unique_ptr<gl::Effect> m_effect;
+    uint64_t m_attemptsSeen = 0;
+    uint64_t m_generationSeen = 0;
+    uint64_t m_swaps = 0;
+    bool m_lastAttemptSwapped = false;
+    Diagnostics m_diagnostics;
+    SwapTiming m_lastSwap;
+    std::map<std::string, std::vector<float>> m_overrides;
+};
+
+}  // namespace fxrt::samples
