@@ -16,7 +16,23 @@ else()
   fxrt_add_bench(fxrt_compile_bench SOURCES compile_bench.cpp DEPS fxrt::compile)
 endif()
 
+# showcase: dual paraboloid vs cube vs sphere map — speed (with hand-written GL beside),
+# angular error, seam and sampling density (figures in the README).
+if(TARGET fxrt_showcase)
+  fxrt_add_bench(paraboloid_bench SOURCES paraboloid_bench.cpp DEPS fxrt_showcase)
+endif()
+
 # parse: preprocessing vs parsing of .fx effects (hot-reload budget).
 if(TARGET fxrt_parse)
   fxrt_add_bench(fxrt_parse_bench SOURCES parse_bench.cpp DEPS fxrt::parse)
+endif()
+
+# gl: pass.apply()+parameter updates vs hand-written GL for a 200-draw frame (same run).
+if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_compile)
+  fxrt_add_bench(fxrt_runtime_bench SOURCES runtime_bench.cpp DEPS fxrt::gl fxrt::context fxrt::compile fxrt::scene)
+endif()
+
+# browser: hot-reload latency (save -> first frame with the new effect), Mesa cache off/on.
+if(TARGET fxrt_sample_host AND TARGET fxrt_context)
+  fxrt_add_bench(reload_bench SOURCES reload_bench.cpp DEPS fxrt_sample_host fxrt::context)
 endif()

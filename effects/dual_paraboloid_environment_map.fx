@@ -16,7 +16,8 @@
 //   GenerateParaboloidAtlas one pass fills both maps: a geometry shader emits each
 //                           triangle into the left (front) and right (back) half of a 2N x N
 //                           atlas (layered rendering without an array texture).
-//   RenderScene             the environment drawn normally into the host's framebuffer.
+//   RenderScene             the environment drawn normally into the host's framebuffer
+//                           (it clears the frame first: draw it before the reflector).
 //   ParaboloidReflection    the reflector; its pixel shader is the article's code as
 //                           written (reflect, mul by ParaboloidBasis, front/back
 //                           coordinates, border-black samplers, max).
@@ -623,7 +624,7 @@ technique RenderScene
 {
     pass Environment
     <
-        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; Draw=Geometry;";
+        string Script = "RenderColorTarget0=; RenderDepthStencilTarget=; ClearSetColor=FrameClearColor; ClearSetDepth=FrameClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
     >
     {
         VertexShader = compile vs_3_0 SceneVS();

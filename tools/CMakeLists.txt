@@ -5,3 +5,7 @@ if(TARGET fxrt_parse AND TARGET fxrt_compile AND TARGET fxrt_image)
 else()
   message(STATUS "fxrt CLI not built: needs the parse, compile and image modules")
 endif()
+# The dual paraboloid showcase program (and the library bench/ and tests/showcase share).
+if(TARGET fxrt_parse AND TARGET fxrt_compile AND TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_image AND TARGET fxrt_scene)
+  add_subdirectory(showcase)
+endif()
