@@ -36,9 +36,3 @@ endif()
 if(TARGET fxrt_sample_host AND TARGET fxrt_context)
   fxrt_add_bench(reload_bench SOURCES reload_bench.cpp DEPS fxrt_sample_host fxrt::context)
 endif()
-
-# showcase: dual paraboloid vs cube vs sphere map — speed (with hand-written GL beside),
-# angular error, seam and sampling density (figures in the README).
-if(TARGET fxrt_showcase)
-  fxrt_add_bench(paraboloid_bench SOURCES paraboloid_bench.cpp DEPS fxrt_showcase)
-endif()
