@@ -2,8 +2,8 @@
 # temporary prefix, then configure and build tests/install/consumer (find_package(fxrt),
 # link fxrt::fxrt) against that prefix only, and run it. Needs a complete build (ctest
 # after `cmake --build`), as `cmake --install` does.
-if(NOT (TARGET fxrt_parse AND TARGET fxrt_compile))
-  message(STATUS "install test not registered: needs the parse and compile modules")
+if(NOT (TARGET fxrt_parse AND TARGET fxrt_compile AND TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene))
+  message(STATUS "install test not registered: needs the parse, compile, gl, context and scene modules")
   return()
 endif()
 
