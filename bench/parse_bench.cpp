@@ -60,6 +60,14 @@ int main(int argc, char** argv) {
         mallopt(M_TRIM_THRESHOLD, 256 << 20);
     }
     std::string root = FXRT_SOURCE_DIR;
+    // The fixed cost of one preprocessor run (Wave context, predefined macros).
+    benchmark::RegisterBenchmark("preprocess/one_line", [](benchmark::State& state) {
+        for (auto _ : state) {
+            fxrt::Diagnostics d;
+            auto source = fxrt::preprocess("float4 x;\n", "one_line.fx", {}, d);
+            benchmark::DoNotOptimize(source.tokens.data());
+        }
+    });
     registerFor("dual_paraboloid", root + "/effects/dual_paraboloid_environment_map.fx");
     registerFor("ShadowVolume_11KB",
                 root + "/../shared/corpus/fx/walbourn__directx-sdk-legacy-samples/Direct3D/ShadowVolume/ShadowVolume.fx");
