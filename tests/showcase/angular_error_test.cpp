@@ -1,0 +1,83 @@
+// Angular error without an eye: the environment's colour is its own direction
+// (fxrt::makeDirectionSphere), maps are float, and the probe measures, per looked-up
+// direction, the angle between the direction it asked for and the one it got back.
+// Targets (the showcase brief): the improved generation at a coarse 16x8 environment keeps
+// the rim band's p99 within one rim texel (2/N rad) with no holes in the rim band; a fine 256x128
+// environment does so with the plain generation too; the article's generation at 16x8
+// does not (the straight-edge artefact), which the test also checks so the metric is
+// known to discriminate.
+#include "fxrt/scene/environment_mapping.h"
+#include "probe_stats.h"
+#include "showcase_fixture.h"
+
+namespace fxrt::showcase {
+namespace {
+
+constexpr uint32_t kN = 512, kM = 256;
+
+class AngularError : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        s_renderer = testing::makeRenderer(true, kN, kM, 64, 64).release();
+        if (s_renderer) s_renderer->setReflectorWorld(testing::tiltedReflector());
+    }
+    static void TearDownTestSuite() {
+        delete s_renderer;
+        s_renderer = nullptr;
+    }
+    ErrorReport measure(uint32_t slices, uint32_t stacks, const std::function<bool()>& generate, Method method,
+                        ParaboloidLookup lookup) {
+        testing::useEnvironmentSphere(*s_renderer, makeDirectionSphere(50.0f, slices, stacks));
+        s_renderer->setReflectorWorld(testing::tiltedReflector());
+        EXPECT_TRUE(generate()) << testing::describe(s_renderer->takeDiagnostics());
+        ProbeImage p = s_renderer->probe(method, lookup, ProbeKind::Error, 1024, 1024);
+        EXPECT_EQ(p.rgba.size(), 1024u * 1024u * 4u) << testing::describe(s_renderer->takeDiagnostics());
+        return errorReport(p.rgba, p.width, p.height);
+    }
+    static ShowcaseRenderer* s_renderer;
+};
+ShowcaseRenderer* AngularError::s_renderer = nullptr;
+
+const double kRimTexel = paraboloidRimTexelAngle(kN);
+
+TEST_F(AngularError, ArticleGenerationAtCoarseTessellationBreaksTheRimBound) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    ErrorReport e = measure(16, 8, [&] { return r.generateParaboloid(ParaboloidGeneration::Seamless); }, Method::Paraboloid,
+                            ParaboloidLookup::Seamless);
+    EXPECT_GT(e.rim.p99, kRimTexel) << "straight edges at 16x8 should bow past one rim texel: " << formatStats(e.rim);
+}
+
+TEST_F(AngularError, SubdividedGenerationAtCoarseTessellationStaysWithinOneRimTexel) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    ErrorReport e = measure(16, 8, [&] { return r.generateParaboloid(ParaboloidGeneration::Subdivided); }, Method::Paraboloid,
+                            ParaboloidLookup::Seamless);
+    EXPECT_LE(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
+    EXPECT_EQ(e.rim.holes, 0u) << "rim band: " << formatStats(e.rim);
+    // Known: a few pinholes remain off the rim (measured 22 of 1M lookups), most likely
+    // T-junction cracks where neighbouring triangles split at different levels. Guard the
+    // count so it cannot grow unnoticed.
+    EXPECT_LE(e.all.holes, e.all.samples / 20000) << "all: " << formatStats(e.all);
+    EXPECT_LE(e.centre.p99, paraboloidCentreTexelAngle(kN)) << "centre band: " << formatStats(e.centre);
+}
+
+TEST_F(AngularError, PlainGenerationAtFineTessellationStaysWithinOneRimTexel) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    ErrorReport e = measure(256, 128, [&] { return r.generateParaboloid(ParaboloidGeneration::Seamless); }, Method::Paraboloid,
+                            ParaboloidLookup::Seamless);
+    EXPECT_LE(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
+    EXPECT_EQ(e.all.holes, 0u) << formatStats(e.all);
+}
+
+TEST_F(AngularError, CubeMapStaysWithinOneFaceTexel) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    ErrorReport e = measure(16, 8, [&] { return r.generateCube(CubeGeneration::SixPass); }, Method::Cube, ParaboloidLookup::Seed);
+    EXPECT_LE(e.all.p99, cubeCentreTexelAngle(kM)) << formatStats(e.all);
+    EXPECT_EQ(e.all.holes, 0u) << formatStats(e.all);
+}
+
+}  // namespace
+}  // namespace fxrt::showcase
