@@ -1,0 +1,283 @@
+// reload_bench: hot-reload latency — effect file saved to the first frame drawn with the
+// new effect — for the shipped effects, with Mesa's shader cache off and on.
+//
+// Headless (OSMesa, llvmpipe). For each effect, the browser's own pieces (LiveEffect:
+// inotify watcher + reloader thread + gl::Effect swap; SampleRenderer: the sample's whole
+// frame) run on a copy of effects/ and samples/ in a temporary folder. Each edit saves the
+// effect the way editors do (write a temporary file, rename it over the original) and
+// appends a comment line, so the file is new to fxrt but its GLSL is unchanged: with Mesa's
+// cache on, GL's compile/link can be served from it; with it off, every reload is cold.
+//
+// Printed per effect (medians over the edits): total save->frame, and its parts: detect
+// (save -> build start: inotify + settle), parse, compile (glslang + SPIRV-Cross),
+// GL create (gl::Effect::create: GL compile + link + resources), first frame (incl.
+// llvmpipe's lazy shader JIT), a steady frame for comparison, and fxrt's share =
+// total - GL create - (first frame - steady frame), i.e. everything but GL compile/link.
+//
+//   reload_bench [--edits N] [--effect NAME]...   (runs itself twice: cache off, cache on)
+#include <malloc.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fxrt/context/graphics_context.h"
+#include "fxrt/gl/device.h"
+#include "fxrt/gl/host_target.h"
+#include "samples/browser/live_effect.h"
+#include "samples/browser/sample_definition.h"
+#include "samples/browser/sample_renderer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using namespace fxrt;
+using namespace fxrt::samples;
+
+double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+long minorFaults() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_minflt;
+}
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void saveViaRename(const fs::path& p, const std::string& text) {
+    fs::path temp = p.string() + ".bench~";
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out << text;
+    }
+    fs::rename(temp, p);
+}
+
+struct Case {
+    std::string name;    // printed
+    std::string sample;  // samples/<sample>.json
+    std::optional<EnvironmentMapping> mapping;
+};
+
+struct Row {
+    std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults;
+    double steadyFrame = 0;
+    int failed = 0;
+};
+
+bool drawFrame(SampleRenderer& renderer, LiveEffect& clear, LiveEffect& live, LiveEffect* env,
+               const SampleDefinition& sample, const FrameSettings& settings, const gl::HostTarget& target,
+               GraphicsContext& context) {
+    SampleRenderer::Effects e;
+    e.clear = clear.effect();
+    e.effect = live.effect();
+    e.which = sample.currentEffect();
+    e.environment = env ? env->effect() : live.effect();
+    if (sample.environment) e.environmentTechnique = sample.environment->technique;
+    Diagnostics d;
+    renderer.draw(e, settings, target, d);
+    context.swapBuffers();  // headless: glFinish, so the frame is really drawn
+    return !d.hasErrors();
+}
+
+Row runCase(const Case& c, const fs::path& root, int edits, gl::Device& device, GraphicsContext& context,
+            const std::string& clearFx) {
+    Row row;
+    SampleResult loaded = loadSampleFile((root / "samples" / (c.sample + ".json")).string());
+    if (!loaded.sample) {
+        std::fprintf(stderr, "%s: cannot load sample\n", c.name.c_str());
+        row.failed = edits;
+        return row;
+    }
+    SampleDefinition sample = *loaded.sample;
+    if (c.mapping) sample.mapping = *c.mapping;
+    const SampleEffect* which = sample.currentEffect();
+
+    LiveEffect clear(device, clearFx);
+    LiveEffect live(device, which->file);
+    std::unique_ptr<LiveEffect> env;
+    if (sample.environment && sample.environment->file != which->file)
+        env = std::make_unique<LiveEffect>(device, sample.environment->file);
+    clear.waitForAttempts(1, std::chrono::seconds(120));
+    live.waitForAttempts(1, std::chrono::seconds(120));
+    if (env) env->waitForAttempts(1, std::chrono::seconds(120));
+    if (!live.effect()) {
+        std::fprintf(stderr, "%s: the effect did not build\n", c.name.c_str());
+        row.failed = edits;
+        return row;
+    }
+
+    SampleRenderer renderer(device);
+    renderer.setSample(sample);
+    gl::HostTarget target = gl::HostTarget::create(device, 640, 480);
+    FrameSettings settings;
+    settings.camera = OrbitCamera(sample.camera.target, sample.camera.distance, sample.camera.yaw, sample.camera.pitch);
+    std::vector<double> steady;
+    for (int i = 0; i < 5; ++i) {
+        auto t = Clock::now();
+        drawFrame(renderer, clear, live, env.get(), sample, settings, target, context);
+        if (i >= 2) steady.push_back(ms(Clock::now() - t));
+    }
+    row.steadyFrame = median(steady);
+
+    const std::string original = readText(which->file);
+    for (int i = 0; i < edits; ++i) {
+        const uint64_t swapsBefore = live.swaps();
+        const long faultsBefore = minorFaults();
+        const auto saved = Clock::now();
+        saveViaRename(which->file, original + "\n// reload_bench edit " + std::to_string(i) + "\n");
+        bool swapped = false;
+        Clock::time_point swapAt;
+        while (Clock::now() - saved < std::chrono::seconds(60)) {
+            if (live.update() || live.swaps() != swapsBefore) {
+                swapped = true;
+                swapAt = Clock::now();
+                break;
+            }
+            if (live.attemptsSeen() > 0 && live.failing()) break;
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
+        if (!swapped) {
+            ++row.failed;
+            continue;
+        }
+        drawFrame(renderer, clear, live, env.get(), sample, settings, target, context);
+        const auto done = Clock::now();
+        const SwapTiming& s = live.lastSwap();
+        const double total = ms(done - saved);
+        const double first = ms(done - swapAt);
+        row.total.push_back(total);
+        row.detect.push_back(ms(s.attempt.buildStart - saved));
+        row.parse.push_back(s.attempt.loadMilliseconds);
+        row.compile.push_back(s.attempt.compileMilliseconds);
+        row.glCreate.push_back(s.glCreateMilliseconds);
+        row.firstFrame.push_back(first);
+        row.share.push_back(total - s.glCreateMilliseconds - std::max(0.0, first - row.steadyFrame));
+        row.faults.push_back(double(minorFaults() - faultsBefore));
+        // Let the watcher see the next edit as a new save.
+        std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    }
+    saveViaRename(which->file, original);
+    return row;
+}
+
+int child(int edits, const std::vector<std::string>& only) {
+    // Benchmarks pin malloc's thresholds: llvmpipe otherwise page-faults in bursts.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    ContextResult ctx = createHeadlessContext(ContextKind::OSMesa, 640, 480);
+    if (!ctx.context) {
+        for (const auto& d : ctx.diagnostics.items()) std::fprintf(stderr, "%s\n", formatGcc(d).c_str());
+        return 2;
+    }
+    GraphicsContext* context = ctx.context.get();
+    gl::DeviceResult dev = gl::Device::create([context](const char* n) { return context->getProcAddress(n); });
+    if (!dev.device) {
+        for (const auto& d : dev.diagnostics.items()) std::fprintf(stderr, "%s\n", formatGcc(d).c_str());
+        return 2;
+    }
+
+    // Work on copies: the benchmark edits the files.
+    std::string pattern = (fs::temp_directory_path() / "fxrt-reload-bench-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) return 2;
+    const fs::path root = pattern, src = FXRT_SOURCE_DIR;
+    fs::copy(src / "effects", root / "effects", fs::copy_options::recursive);
+    fs::create_directories(root / "samples");
+    for (const auto& e : fs::directory_iterator(src / "samples"))
+        if (e.path().extension() == ".json") fs::copy(e.path(), root / "samples" / e.path().filename());
+
+    const std::vector<Case> cases = {
+        {"dual_paraboloid_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Paraboloid},
+        {"cube_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Cube},
+        {"sphere_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Sphere},
+        {"basic_lit.fx", "basic_lit", std::nullopt},
+    };
+    std::printf("%-36s %7s %7s %7s %7s %8s %8s %7s %8s %8s  (ms, medians of %d edits)\n", "effect", "total", "detect",
+                "parse", "compile", "GLcreate", "1stframe", "steady", "fxrt", "faults", edits);
+    for (const Case& c : cases) {
+        if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
+        Row r = runCase(c, root, edits, *dev.device, *context, (src / "samples/browser/clear.fx").string());
+        std::printf("%-36s %7.1f %7.1f %7.1f %7.1f %8.1f %8.1f %7.1f %8.1f %8.0f%s\n", c.name.c_str(), median(r.total),
+                    median(r.detect), median(r.parse), median(r.compile), median(r.glCreate), median(r.firstFrame),
+                    r.steadyFrame, median(r.share), median(r.faults),
+                    r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");
+        std::fflush(stdout);
+    }
+    dev.device.reset();
+    ctx.context.reset();
+    std::error_code ec;
+    fs::remove_all(root, ec);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int edits = 8;
+    bool isChild = false;
+    std::vector<std::string> only;
+    std::vector<std::string> passOn;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--child") {
+            isChild = true;
+        } else if (a == "--edits" && i + 1 < argc) {
+            edits = std::max(1, std::atoi(argv[++i]));
+            passOn.insert(passOn.end(), {"--edits", std::to_string(edits)});
+        } else if (a == "--effect" && i + 1 < argc) {
+            only.push_back(argv[++i]);
+            passOn.insert(passOn.end(), {"--effect", only.back()});
+        } else {
+            std::fprintf(stderr, "usage: reload_bench [--edits N] [--effect NAME]...\n");
+            return 2;
+        }
+    }
+    if (isChild) return child(edits, only);
+
+    // Mesa reads its cache settings at context creation: one process per setting.
+    setenv("LP_NUM_THREADS", std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "2", 1);
+    std::string cacheDir = (fs::temp_directory_path() / ("fxrt-reload-bench-mesa-" + std::to_string(getpid()))).string();
+    int status = 0;
+    for (const bool cacheOn : {false, true}) {
+        std::printf("\n== Mesa shader cache %s (LP_NUM_THREADS=%s)\n", cacheOn ? "ON" : "OFF", std::getenv("LP_NUM_THREADS"));
+        std::fflush(stdout);
+        pid_t pid = fork();
+        if (pid == 0) {
+            setenv("MESA_SHADER_CACHE_DISABLE", cacheOn ? "false" : "true", 1);
+            setenv("MESA_SHADER_CACHE_DIR", cacheDir.c_str(), 1);
+            std::vector<char*> args{argv[0], const_cast<char*>("--child")};
+            for (std::string& s : passOn) args.push_back(s.data());
+            args.push_back(nullptr);
+            execv("/proc/self/exe", args.data());
+            _exit(127);
+        }
+        int st = 0;
+        waitpid(pid, &st, 0);
+        if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) status = 1;
+    }
+    std::error_code ec;
+    fs::remove_all(cacheDir, ec);
+    return status;
+}
