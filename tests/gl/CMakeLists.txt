@@ -7,3 +7,11 @@ fxrt_add_test(fxrt_gl_tests
   SOURCES context_test.cpp state_mapping_test.cpp state_cache_test.cpp render_test.cpp parameter_test.cpp texture_test.cpp
   DEPS fxrt::gl fxrt::context fxrt::compile fxrt::scene PkgConfig::STB
   LABELS gl)
+
+# The shipped .fx effects through parse -> compile -> gl (needs the .fx front end).
+if(TARGET fxrt_parse)
+  fxrt_add_test(fxrt_gl_fx_tests
+    SOURCES fx_effects_test.cpp
+    DEPS fxrt::gl fxrt::context fxrt::compile fxrt::parse
+    LABELS gl)
+endif()
