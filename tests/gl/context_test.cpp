@@ -43,3 +43,42 @@ TEST(GlContext, WindowKindIsRejectedByTheHeadlessFactory) {
 
 }  // namespace
 }  // namespace fxrt::test
+
+#include "fxrt/context/glfw_window_context.h"
+
+namespace fxrt::test {
+namespace {
+
+// The window shows the runtime's top row at the top: present() flips once. Needs a
+// display (run under `xvfb-run -a`); skips without one.
+TEST(GlContext, WindowPresentFlipsOnce) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (run under xvfb-run -a to test the window context)";
+    auto r = createGlfwWindowContext("fxrt test", 32, 32, false);
+    if (!r.context) GTEST_SKIP() << formatAll(r.diagnostics);
+    auto* window = static_cast<GlfwWindowContext*>(r.context.get());
+    auto d = gl::Device::create([&](const char* n) { return window->getProcAddress(n); });
+    ASSERT_TRUE(d.device) << formatAll(d.diagnostics);
+    const gl::Functions& gl = d.device->functions();
+    // (Declared after the device: destroyed before it, as the runtime requires.)
+    gl::HostTarget frame = gl::HostTarget::create(*d.device, 32, 32);
+    // Runtime image: row 0 (the top) red, every other row blue.
+    std::vector<uint8_t> pixels(32 * 32 * 4);
+    for (size_t i = 0; i < 32 * 32; ++i) {
+        const bool top = i < 32;
+        pixels[i * 4 + 0] = top ? 255 : 0;
+        pixels[i * 4 + 2] = top ? 0 : 255;
+        pixels[i * 4 + 3] = 255;
+    }
+    gl.TextureSubImage2D(frame.colorTexture(), 0, 0, 0, 32, 32, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    d.device->presentToDefaultFramebuffer(frame, window->width(), window->height());
+    // Framebuffer 0 has GL's bottom-left origin: the top of the window is its last row.
+    d.device->state().bindReadFramebuffer(0);
+    uint8_t top[4] = {0, 0, 0, 0}, bottom[4] = {0, 0, 0, 0};
+    gl.ReadPixels(4, GLint(window->height()) - 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, top);
+    gl.ReadPixels(4, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, bottom);
+    EXPECT_EQ(top[0], 255) << "the runtime's top row is not at the top of the window";
+    EXPECT_EQ(bottom[2], 255);
+}
+
+}  // namespace
+}  // namespace fxrt::test
