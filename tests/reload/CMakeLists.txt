@@ -5,7 +5,7 @@ fxrt_add_test(fxrt_reload_tests
 # The standard build needs the parse and compile modules.
 if(TARGET fxrt_parse AND TARGET fxrt_compile)
   fxrt_add_test(fxrt_effect_builder_tests
-    SOURCES effect_builder_test.cpp
+    SOURCES effect_builder_test.cpp reload_soak_real_test.cpp
     DEPS fxrt::reload
     LABELS unit)
 endif()
