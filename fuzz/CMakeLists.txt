@@ -1,0 +1,76 @@
+# libFuzzer targets (-DFXRT_FUZZ=ON, clang only): the .fx parser, the JSON loader and the
+# whole check pipeline. tools/fuzz.sh builds them in build-fuzz/ and runs each for a bounded
+# time over a seed corpus; with FXRT_FUZZ on, CTest gets a short smoke run of each.
+#
+# The fxrt modules are instrumented for coverage (-fsanitize=fuzzer-no-link) and built with
+# ASan + UBSan; third-party static libraries (glslang, SPIRV-Tools, Boost) stay as Debian
+# built them with GCC, which links fine because clang uses the same libstdc++.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "FXRT_FUZZ needs clang (configure with CC=clang CXX=clang++)")
+endif()
+
+set(FXRT_FUZZ_SANITIZERS "address,undefined")
+set(FXRT_FUZZ_SMOKE_SECONDS 20 CACHE STRING "How long each CTest fuzz smoke run lasts")
+
+# UBSan's vptr check needs RTTI of every polymorphic class it meets; Debian builds glslang
+# with -fno-rtti (no typeinfo for glslang::TShader), so that one check is left out.
+set(FXRT_FUZZ_NO_VPTR -fno-sanitize=vptr)
+
+get_property(fxrt_modules GLOBAL PROPERTY FXRT_MODULES)
+foreach(module IN LISTS fxrt_modules)
+  target_compile_options(${module} PRIVATE
+    -fsanitize=fuzzer-no-link,${FXRT_FUZZ_SANITIZERS} ${FXRT_FUZZ_NO_VPTR} -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  # Whatever links an instrumented module needs the sanitizer runtimes.
+  target_link_options(${module} INTERFACE -fsanitize=${FXRT_FUZZ_SANITIZERS})
+endforeach()
+
+function(fxrt_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "DICT" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  target_compile_options(${name} PRIVATE
+    -fsanitize=fuzzer,${FXRT_FUZZ_SANITIZERS} ${FXRT_FUZZ_NO_VPTR} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,${FXRT_FUZZ_SANITIZERS} ${FXRT_FUZZ_NO_VPTR})
+  if(FXRT_BUILD_TESTS)
+    # Smoke run: new inputs go to a scratch folder in the build tree, seeds are read only.
+    set(scratch "${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus/${name}")
+    file(MAKE_DIRECTORY "${scratch}")
+    set(dict_args)
+    if(ARG_DICT)
+      set(dict_args "-dict=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DICT}")
+    endif()
+    add_test(NAME ${name}_smoke
+      COMMAND ${name} -max_total_time=${FXRT_FUZZ_SMOKE_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=65536
+              -print_final_stats=1 ${dict_args} "${scratch}" ${FXRT_FUZZ_SEED_DIRS})
+    set_tests_properties(${name}_smoke PROPERTIES LABELS "fuzz" TIMEOUT 300)
+  endif()
+endfunction()
+
+# Seeds, copied flat into the build tree at configure time (libFuzzer reads folders
+# recursively, and tests/fixtures/fuzz/pending/ holds open findings that would stall it).
+set(seed_dir "${CMAKE_CURRENT_BINARY_DIR}/seeds")
+file(REMOVE_RECURSE "${seed_dir}")
+file(MAKE_DIRECTORY "${seed_dir}")
+set(seed_roots "${PROJECT_SOURCE_DIR}/effects" "${PROJECT_SOURCE_DIR}/tests/fixtures" "${PROJECT_SOURCE_DIR}/tests/json/fixtures")
+if(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/../shared/corpus/fx")
+  list(APPEND seed_roots "${PROJECT_SOURCE_DIR}/../shared/corpus/fx")
+endif()
+foreach(root IN LISTS seed_roots)
+  file(GLOB_RECURSE seed_files "${root}/*.fx" "${root}/*.fxh" "${root}/*.json" "${root}/*.hlsl")
+  foreach(f IN LISTS seed_files)
+    if(f MATCHES "/pending/")
+      continue()
+    endif()
+    file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}/.." "${f}")
+    string(REPLACE "/" "_" flat "${rel}")
+    configure_file("${f}" "${seed_dir}/${flat}" COPYONLY)
+  endforeach()
+endforeach()
+set(FXRT_FUZZ_SEED_DIRS "${seed_dir}")
+
+fxrt_add_fuzzer(fuzz_fx_parser SOURCES fuzz_fx_parser.cpp DEPS fxrt::parse DICT fx.dict)
+fxrt_add_fuzzer(fuzz_json_loader SOURCES fuzz_json_loader.cpp DEPS fxrt::parse DICT json.dict)
+if(TARGET fxrt_compile)
+  fxrt_add_fuzzer(fuzz_check_pipeline SOURCES fuzz_check_pipeline.cpp DEPS fxrt::parse fxrt::compile DICT fx.dict)
+endif()
