@@ -86,6 +86,7 @@ TEST_F(CliGl, RenderRejectsBadRequestsWithClearMessages) {
     EXPECT_EQ(runFxrt({"render", kBasicLit, "--size", "0x5", "-o", out}).exitCode, 2);
     EXPECT_EQ(runFxrt({"render", kBasicLit, "--set", "Tint=red", "-o", out}).exitCode, 2);
     EXPECT_FALSE(fs::exists(out)) << "nothing is written for a failed render";
+    EXPECT_EQ(runFxrt({"bench"}).exitCode, 2) << "bench without --out";
 }
 
 TEST_F(CliGl, TestCommandCreatesGoldensPassesThenCatchesAChange) {

@@ -96,6 +96,19 @@ const std::vector<Command>& allCommands() {
           {"out", 'o', true, "DIR", "where actual/diff images and report.html go (default fxrt-test-output)"},
           {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"}},
          runTest},
+        {"bench", "measure the dual paraboloid showcase (runs fxrt-showcase)",
+         "fxrt bench --out DIR [--size WxH] [--frames K] [--paraboloid N] [--cube M] [--egl]",
+         "Renders the dual paraboloid sample headless with the article's method, fxrt's improved\n"
+         "one, a cube map and a sphere map, writes their PNGs to DIR and prints generation and\n"
+         "frame times (median of K frames after a warm-up). Runs the fxrt-showcase program\n"
+         "installed beside fxrt.\n",
+         {{"out", 'o', true, "DIR", "where the PNGs go"},
+          {"size", 0, true, "WxH", "final image size"},
+          {"frames", 0, true, "K", "timed frames per method"},
+          {"paraboloid", 0, true, "N", "paraboloid map size"},
+          {"cube", 0, true, "M", "cube map face size"},
+          {"egl", 0, false, "", "EGL surfaceless instead of OSMesa"}},
+         runBench},
 #endif
     };
     return commands;

@@ -45,6 +45,7 @@ int runConvert(const ParsedArgs& args);
 #ifdef FXRT_CLI_HAS_RUNTIME
 int runRender(const ParsedArgs& args);
 int runTest(const ParsedArgs& args);
+int runBench(const ParsedArgs& args);
 #endif
 
 }  // namespace fxrt::cli
