@@ -19,13 +19,14 @@ targets=("$@")
 build="${FXRT_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="${FXRT_FUZZ_BUILD_JOBS:-2}"
 
+mkdir -p "$build"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_FUZZ=ON \
-    -DFXRT_BUILD_TESTS=OFF -DFXRT_BUILD_BENCHMARKS=OFF -DFXRT_BUILD_BROWSER=OFF >"$build.configure.log" 2>&1 ||
-    { tail -30 "$build.configure.log" >&2; exit 1; }
+    -DFXRT_BUILD_TESTS=OFF -DFXRT_BUILD_BENCHMARKS=OFF -DFXRT_BUILD_BROWSER=OFF >"$build/fuzz-configure.log" 2>&1 ||
+    { tail -30 "$build/fuzz-configure.log" >&2; exit 1; }
 fi
-cmake --build "$build" -j"$jobs" --target "${targets[@]}" >"$build.build.log" 2>&1 ||
-  { grep -E "error|Error" "$build.build.log" | head -30 >&2; exit 1; }
+cmake --build "$build" -j"$jobs" --target "${targets[@]}" >"$build/fuzz-build.log" 2>&1 ||
+  { grep -E "error|Error" "$build/fuzz-build.log" | head -30 >&2; exit 1; }
 
 seeds="$(mktemp -d /tmp/fxrt-fuzz-seeds.XXXXXX)"
 trap 'rm -rf "$seeds"' EXIT
