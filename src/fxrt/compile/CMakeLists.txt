@@ -19,3 +19,7 @@ fxrt_add_module(compile
 target_compile_definitions(fxrt_compile PRIVATE ENABLE_HLSL
   FXRT_SPIRV_CROSS_VERSION="${FXRT_SPIRV_CROSS_VERSION}"
   FXRT_VERSION="${PROJECT_VERSION}")
+# Debian's glslang is built without RTTI, so UBSan's vptr check cannot link against it.
+if(FXRT_SANITIZE)
+  set_source_files_properties(glslang_frontend.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()
