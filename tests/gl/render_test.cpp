@@ -91,7 +91,7 @@ TEST_F(GlTest, D3DCullModesCullTheRightWinding) {
         for (bool clockwise : {true, false}) {
             gl::Pass& pass = effect->findTechnique(c.technique)->pass(0);
             ASSERT_TRUE(pass.apply(frame));
-            const float black[4] = {0, 0, 0, 1};
+            const std::array<float, 4> black = {0, 0, 0, 1};
             host.clear(black);
             ASSERT_TRUE(pass.draw(clockwise ? cw : ccw));
             const auto img = host.readRgba8();
@@ -120,7 +120,7 @@ TEST_F(GlTest, MulPosWvpMatchesGlmOnTheCpu) {
     frame.projection = glm::perspectiveRH_ZO(glm::radians(60.0f), 1.0f, 0.1f, 10.0f);
     gl::Pass& pass = effect->findTechnique("ToHost")->pass(0);
     ASSERT_TRUE(pass.apply(frame));
-    const float black[4] = {0, 0, 0, 1};
+    const std::array<float, 4> black = {0, 0, 0, 1};
     host.clear(black);
     ASSERT_TRUE(pass.draw(mesh));
     const auto img = host.readRgba8();

@@ -30,13 +30,6 @@ HostTarget HostTarget::wrap(Device& device, uint32_t framebuffer, uint32_t width
     return t;
 }
 
-void HostTarget::clear(const float color[4], float depth, int32_t stencil) const {
-    m_device->state().prepareForClear();
-    const Functions& gl = m_device->functions();
-    gl.ClearNamedFramebufferfv(framebuffer(), GL_COLOR, 0, color);
-    gl.ClearNamedFramebufferfi(framebuffer(), GL_DEPTH_STENCIL, 0, depth, stencil);
-}
-
 std::vector<uint8_t> HostTarget::readRgba8() const {
     return readFramebufferRgba8(*m_device, framebuffer(), m_width, m_height);
 }

@@ -31,9 +31,6 @@ public:
     uint32_t height() const { return m_height; }
     Device& device() const { return *m_device; }
 
-    // Clears colour and (when owned) depth/stencil through the state cache.
-    void clear(const float color[4], float depth = 1.0f, int32_t stencil = 0) const;
-
     // width*height*4 bytes, row 0 = top of the image.
     std::vector<uint8_t> readRgba8() const;
 
