@@ -130,8 +130,7 @@ World& world() {
 }
 
 void clearTarget(World& w) {
-    const float color[4] = {0, 0, 0, 1};
-    w.target->clear(color);
+    w.target->clear({0, 0, 0, 1});
 }
 
 void fxrtFrame(World& w) {
