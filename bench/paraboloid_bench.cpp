@@ -68,6 +68,36 @@ Timing measure(ShowcaseRenderer& r, const std::function<void()>& work, uint32_t 
     return {t[t.size() / 2], double(f1 - f0) / repeats};
 }
 
+// fxrt and hand-written GL alternated frame by frame in one loop, so drift of the machine
+// (other processes, llvmpipe thread scheduling) lands on both sides alike; the ratio is the
+// median of the per-pair ratios.
+struct PairTiming {
+    double fxrtMs = 0.0, handMs = 0.0, ratio = 0.0;
+};
+
+PairTiming measureAlternated(ShowcaseRenderer& r, const std::function<void()>& fxrtWork,
+                             const std::function<void()>& handWork, uint32_t pairs) {
+    auto timeOnce = [&](const std::function<void()>& work) {
+        auto a = std::chrono::steady_clock::now();
+        work();
+        r.finish();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+    };
+    r.finish();
+    fxrtWork(); handWork();  // warm-up: llvmpipe JIT-compiles shaders on first draw
+    r.finish();
+    std::vector<double> f, h, ratio;
+    for (uint32_t i = 0; i < pairs; ++i) {
+        // Alternate which side goes first, so neither always follows the other.
+        double tf, th;
+        if (i % 2 == 0) { tf = timeOnce(fxrtWork); th = timeOnce(handWork); }
+        else { th = timeOnce(handWork); tf = timeOnce(fxrtWork); }
+        f.push_back(tf); h.push_back(th); ratio.push_back(tf / th);
+    }
+    auto median = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
+    return {median(f), median(h), median(ratio)};
+}
+
 // ---------------------------------------------------------------------------------------
 // Hand-written GL baseline: the article's two-pass paraboloid and the six-pass cube, and
 // the frame around each, with the same meshes, the same shading and one uniform buffer
@@ -399,22 +429,22 @@ void speedTable(uint32_t n, uint32_t m, const char* title, uint32_t repeats) {
     if (!hand.ok()) { std::printf("  hand-written GL failed: %s\n", hand.error().c_str()); return; }
     const glm::mat4 vp = cam.projection(float(w) / h) * cam.view();
     const glm::mat4 reflector = r->scene().reflectorWorld(1.0f);
-    Timing hp = measure(*r, [&] { hand.generateParaboloid(basis); }, repeats);
-    Timing hc = measure(*r, [&] { hand.generateCube(basis); }, repeats);
-    Timing hpf = measure(*r, [&] { hand.generateParaboloid(basis); hand.drawFrame(true, basis, vp, reflector, cam.position()); }, repeats);
-    Timing hcf = measure(*r, [&] { hand.generateCube(basis); hand.drawFrame(false, basis, vp, reflector, cam.position()); }, repeats);
-    // fxrt again right after, so drift between the two halves shows.
-    Timing fp = measure(*r, rows[0].gen, repeats);
-    Timing fpf = measure(*r, [&] { rows[0].gen(); rows[0].frame(); }, repeats);
-    Timing fc = measure(*r, rows[5].gen, repeats);
-    Timing fcf = measure(*r, [&] { rows[5].gen(); rows[5].frame(); }, repeats);
-    std::printf("  hand-written GL vs fxrt (same work, same run):\n");
+    auto handParaboloid = [&] { hand.generateParaboloid(basis); };
+    auto handCube = [&] { hand.generateCube(basis); };
+    auto handParaboloidFrame = [&] { hand.generateParaboloid(basis); hand.drawFrame(true, basis, vp, reflector, cam.position()); };
+    auto handCubeFrame = [&] { hand.generateCube(basis); hand.drawFrame(false, basis, vp, reflector, cam.position()); };
+    const uint32_t pairs = std::max(repeats, 5u) * 2 + 1;
+    PairTiming pm = measureAlternated(*r, rows[0].gen, handParaboloid, pairs);
+    PairTiming pf = measureAlternated(*r, [&] { rows[0].gen(); rows[0].frame(); }, handParaboloidFrame, pairs);
+    PairTiming cm = measureAlternated(*r, rows[5].gen, handCube, pairs);
+    PairTiming cf = measureAlternated(*r, [&] { rows[5].gen(); rows[5].frame(); }, handCubeFrame, pairs);
+    std::printf("  hand-written GL vs fxrt (same work, alternated frame by frame, %u pairs):\n", pairs);
     std::printf("  %-46s %9s %9s %9s\n", "", "hand ms", "fxrt ms", "fxrt/hand");
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "paraboloid two-pass maps", hp.ms, fp.ms, fp.ms / hp.ms);
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "paraboloid frame (maps + scene + reflector)", hpf.ms, fpf.ms, fpf.ms / hpf.ms);
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "cube six-pass maps", hc.ms, fc.ms, fc.ms / hc.ms);
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "cube frame (maps + scene + reflector)", hcf.ms, fcf.ms, fcf.ms / hcf.ms);
-    std::printf("  hand-written paraboloid two-pass / cube six-pass: %.3f\n", hp.ms / hc.ms);
+    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "paraboloid two-pass maps", pm.handMs, pm.fxrtMs, pm.ratio);
+    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "paraboloid frame (maps + scene + reflector)", pf.handMs, pf.fxrtMs, pf.ratio);
+    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "cube six-pass maps", cm.handMs, cm.fxrtMs, cm.ratio);
+    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "cube frame (maps + scene + reflector)", cf.handMs, cf.fxrtMs, cf.ratio);
+    std::printf("  hand-written paraboloid two-pass / cube six-pass: %.3f\n", pm.handMs / cm.handMs);
     Diagnostics d = r->takeDiagnostics();
     for (const auto& x : d.items()) std::fprintf(stderr, "%s\n", formatGcc(x).c_str());
 }
