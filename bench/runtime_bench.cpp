@@ -207,11 +207,9 @@ void uploadMatrices(const gl::Functions& gl, const HandState& h, const glm::mat4
     }
 }
 
-void handFrame(World& w, HandState& h) {
-    const gl::Functions& gl = w.device->functions();
-    const float color[4] = {0, 0, 0, 1};
-    gl.ClearNamedFramebufferfv(w.target->framebuffer(), GL_COLOR, 0, color);
-    gl.ClearNamedFramebufferfi(w.target->framebuffer(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+// The hand-written frame's state and draws, issued identically by handFrame() and the
+// submit-only benchmark so both measure the same GL work.
+void issueHandDraws(const gl::Functions& gl, World& w, HandState& h) {
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, w.target->framebuffer());
     gl.Viewport(0, 0, kSize, kSize);
     gl.Enable(GL_DEPTH_TEST);
@@ -226,6 +224,14 @@ void handFrame(World& w, HandState& h) {
         uploadMatrices(gl, h, vp, m);
         gl.DrawElements(GL_TRIANGLES, GLsizei(h.indexCount), GL_UNSIGNED_INT, nullptr);
     }
+}
+
+void handFrame(World& w, HandState& h) {
+    const gl::Functions& gl = w.device->functions();
+    const float color[4] = {0, 0, 0, 1};
+    gl.ClearNamedFramebufferfv(w.target->framebuffer(), GL_COLOR, 0, color);
+    gl.ClearNamedFramebufferfi(w.target->framebuffer(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    issueHandDraws(gl, w, h);
     gl.Finish();
 }
 
@@ -292,20 +298,7 @@ void BM_HandWrittenSubmitOnly(benchmark::State& state) {
     HandState& h = handState(w);
     const gl::Functions& gl = w.device->functions();
     for (auto _ : state) {
-        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, w.target->framebuffer());
-        gl.Viewport(0, 0, kSize, kSize);
-        gl.Enable(GL_DEPTH_TEST);
-        gl.DepthFunc(GL_LEQUAL);
-        gl.Enable(GL_CULL_FACE);
-        gl.CullFace(GL_FRONT);
-        gl.UseProgram(h.program);
-        gl.BindBufferBase(GL_UNIFORM_BUFFER, h.binding, h.ubo.name());
-        gl.BindVertexArray(h.vao.name());
-        const glm::mat4 vp = w.projection * w.view;
-        for (const glm::mat4& m : w.worlds) {
-            uploadMatrices(gl, h, vp, m);
-            gl.DrawElements(GL_TRIANGLES, GLsizei(h.indexCount), GL_UNSIGNED_INT, nullptr);
-        }
+        issueHandDraws(gl, w, h);
         state.PauseTiming();
         gl.Finish();
         state.ResumeTiming();
