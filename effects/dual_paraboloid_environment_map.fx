@@ -12,7 +12,8 @@
 //   GenerateParaboloidMapsSubdivided the improved generation: a geometry shader splits
 //                           each triangle by its projected edge length in paraboloid space
 //                           (up to 8 x 8) before the warp, so edges follow the curved
-//                           image of the scene and the rim has no straight-edge holes.
+//                           image of the scene and the rim has no straight-edge holes; each
+//                           edge splits by its own length, so neighbours meet without cracks.
 //   GenerateParaboloidAtlas one pass fills both maps: a geometry shader emits each
 //                           triangle into the left (front) and right (back) half of a 2N x N
 //                           atlas (layered rendering without an array texture).
@@ -251,8 +252,50 @@ GS_OUTPUT paraboloidVertex(float3 worldPosition, float4 color, float3 normal, fl
     return OUT;
 }
 
-// Splits the triangle into n x n (n <= 8) by its longest edge in paraboloid texels and warps
-// every new vertex: 80 vertices of 12 floats fit GL's 1024-component GS output minimum.
+// Lexicographic order of two points: the two triangles that share an edge see its
+// endpoints in opposite order, and must still compute the same points along it.
+bool pointBefore(float3 a, float3 b)
+{
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.z < b.z;
+}
+
+// How many pieces an edge is split into: from its own two warped endpoints only, so both
+// triangles that share it split it alike (no T-junctions, so no cracks).
+int edgeLevel(float2 a, float2 b)
+{
+    float texels = length(a - b) * 0.5 * PARABOLOID_SIZE;
+    return (int)clamp(ceil(texels / SubdivisionEdgeTexels), 1.0, 8.0);
+}
+
+// Point m of n along edge p -> q (grid step of the triangle's n x n split), snapped to the
+// nearest of the edge's own level + 1 points, which are computed from the endpoints in
+// their lexicographic order: bit-identical in both triangles that share the edge.
+WORLD_VERTEX edgePoint(WORLD_VERTEX p, WORLD_VERTEX q, int level, int m, int n)
+{
+    int k = (2 * m * level + n) / (2 * n);
+    WORLD_VERTEX lo = p;
+    WORLD_VERTEX hi = q;
+    if (pointBefore(q.worldPosition.xyz, p.worldPosition.xyz))
+    {
+        lo = q;
+        hi = p;
+        k = level - k;
+    }
+    float s = (float)k / (float)level;
+    WORLD_VERTEX v;
+    v.worldPosition = lo.worldPosition * (1.0 - s) + hi.worldPosition * s;
+    v.color = lo.color * (1.0 - s) + hi.color * s;
+    v.normal = lo.normal * (1.0 - s) + hi.normal * s;
+    return v;
+}
+
+// Splits the triangle into n x n (n <= 8, from its longest edge in paraboloid texels) and
+// warps every new vertex; vertices on an edge snap to that edge's own split (edgeLevel),
+// so neighbours that split at other levels still meet without cracks (the snapped grid
+// has some zero-area triangles, which rasterise nothing). 80 vertices of 12 floats fit
+// GL's 1024-component GS output minimum.
 void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<GS_OUTPUT> stream)
 {
     GS_OUTPUT a = paraboloidVertex(IN[0].worldPosition.xyz, IN[0].color, IN[0].normal, direction);
@@ -261,15 +304,15 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
     float guard = -ParaboloidGuardBand;
     if (a.hemisphere < guard && b.hemisphere < guard && c.hemisphere < guard)
         return;  // wholly in the other map
-    float halfSize = 0.5 * PARABOLOID_SIZE;
-    float longest = max(length(a.position.xy - b.position.xy),
-                        max(length(b.position.xy - c.position.xy), length(c.position.xy - a.position.xy))) * halfSize;
-    int n = (int)clamp(ceil(longest / SubdivisionEdgeTexels), 1.0, 8.0);
+    int levelAB = edgeLevel(a.position.xy, b.position.xy);
+    int levelCB = edgeLevel(c.position.xy, b.position.xy);
+    int levelAC = edgeLevel(a.position.xy, c.position.xy);
+    int n = max(levelAB, max(levelCB, levelAC));
     float invN = 1.0 / n;
 
-    // Grid point (i, j), 0 <= j <= i <= n: A + i/n (C - A) + j/n (B - C). Row strips
+    // Grid point (i, j), 0 <= j <= i <= n: A + i/n (C - A) + j/n (B - C); row n is edge
+    // C -> B, column 0 edge A -> C, the diagonal j = i edge A -> B. Row strips
     // b0 t0 b1 t1 ... keep the input's winding (n = 1 emits C, A, B).
-    float3 pA = IN[0].worldPosition.xyz, pB = IN[1].worldPosition.xyz, pC = IN[2].worldPosition.xyz;
     for (int i = 0; i < n; ++i)
     {
         for (int j = 0; j <= i + 1; ++j)
@@ -279,12 +322,22 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
                 int row = i + 1 - k;     // bottom (i + 1) first, then top (i)
                 if (k == 1 && j > i)
                     break;
-                float s = row * invN, t = j * invN;
-                float wA = 1.0 - s, wC = s - t, wB = t;
-                float3 p = wA * pA + wB * pB + wC * pC;
-                float4 col = wA * IN[0].color + wB * IN[1].color + wC * IN[2].color;
-                float3 nrm = wA * IN[0].normal + wB * IN[1].normal + wC * IN[2].normal;
-                stream.Append(paraboloidVertex(p, col, nrm, direction));
+                WORLD_VERTEX v;
+                if (row == n)
+                    v = edgePoint(IN[2], IN[1], levelCB, j, n);
+                else if (j == 0)
+                    v = edgePoint(IN[0], IN[2], levelAC, row, n);
+                else if (j == row)
+                    v = edgePoint(IN[0], IN[1], levelAB, row, n);
+                else
+                {
+                    float s = row * invN, t = j * invN;
+                    float wA = 1.0 - s, wC = s - t, wB = t;
+                    v.worldPosition = wA * IN[0].worldPosition + wB * IN[1].worldPosition + wC * IN[2].worldPosition;
+                    v.color = wA * IN[0].color + wB * IN[1].color + wC * IN[2].color;
+                    v.normal = wA * IN[0].normal + wB * IN[1].normal + wC * IN[2].normal;
+                }
+                stream.Append(paraboloidVertex(v.worldPosition.xyz, v.color, v.normal, direction));
             }
         }
         stream.RestartStrip();

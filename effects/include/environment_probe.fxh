@@ -6,9 +6,11 @@
 // so every pixel carries the same solid angle and z = 0, the paraboloid rim, is the
 // middle row). The method under test looks the direction up; the pixel stores, as exact
 // 8-bit fields the host decodes (see tests/showcase and bench/paraboloid_bench.cpp):
-//   ProbeError:     R,G = angular error in 0.1 mrad units (16 bits), B = 1 for a hole
-//                   (the lookup returned nothing: alpha < 0.5), against an environment
-//                   whose colour is its own world direction (fxrt::makeDirectionSphere).
+//   ProbeError:     R,G = angular error in 0.1 mrad units (16 bits), against an environment
+//                   whose colour is its own world direction (fxrt::makeDirectionSphere);
+//                   B = 255 for a hole (the lookup returned nothing: alpha < 0.5), 128
+//                   when the lookup blended in an unwritten texel (0.5 <= alpha < 0.999:
+//                   a pinhole or crack next to it), 0 when every tap it read was written.
 //   ProbeLuminance: R,G = luminance in 1/65535 units (16 bits), for the seam metrics.
 // The maps must be float (PARABOLOID_FLOAT etc.) for errors below 8-bit quantisation.
 #ifndef FXRT_ENVIRONMENT_PROBE_FXH
@@ -51,8 +53,8 @@ float4 encodeProbeError(float4 looked, float3 expectedWorld)
     float len = length(d);
     float3 e = normalize(expectedWorld);
     float err = len > 0.0 ? atan2(length(cross(d / len, e)), dot(d / len, e)) : 3.14159265;
-    bool hole = looked.a < 0.5;
-    return float4(split16(err * 10000.0), hole ? 1.0 : 0.0, 1.0);
+    float hole = looked.a < 0.5 ? 1.0 : looked.a < 0.999 ? 128.0 / 255.0 : 0.0;
+    return float4(split16(err * 10000.0), hole, 1.0);
 }
 
 float4 encodeProbeLuminance(float4 looked)

@@ -2,7 +2,7 @@
 // (fxrt::makeDirectionSphere), maps are float, and the probe measures, per looked-up
 // direction, the angle between the direction it asked for and the one it got back.
 // Targets (the showcase brief): the improved generation at a coarse 16x8 environment keeps
-// the rim band's p99 within one rim texel (2/N rad) with no holes in the rim band; a fine 256x128
+// the rim band's p99 within one rim texel (2/N rad) with no holes in the whole disc; a fine 256x128
 // environment does so with the plain generation too; the article's generation at 16x8
 // does not (the straight-edge artefact), which the test also checks so the metric is
 // known to discriminate.
@@ -15,7 +15,7 @@ namespace {
 
 constexpr uint32_t kN = 512, kM = 256;
 
-class AngularError : public ::testing::Test {
+class ShowcaseAngularError : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         s_renderer = testing::makeRenderer(true, kN, kM, 64, 64).release();
@@ -36,11 +36,11 @@ protected:
     }
     static ShowcaseRenderer* s_renderer;
 };
-ShowcaseRenderer* AngularError::s_renderer = nullptr;
+ShowcaseRenderer* ShowcaseAngularError::s_renderer = nullptr;
 
 const double kRimTexel = paraboloidRimTexelAngle(kN);
 
-TEST_F(AngularError, ArticleGenerationAtCoarseTessellationBreaksTheRimBound) {
+TEST_F(ShowcaseAngularError, ArticleGenerationAtCoarseTessellationBreaksTheRimBound) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
     ErrorReport e = measure(16, 8, [&] { return r.generateParaboloid(ParaboloidGeneration::Seamless); }, Method::Paraboloid,
@@ -48,21 +48,44 @@ TEST_F(AngularError, ArticleGenerationAtCoarseTessellationBreaksTheRimBound) {
     EXPECT_GT(e.rim.p99, kRimTexel) << "straight edges at 16x8 should bow past one rim texel: " << formatStats(e.rim);
 }
 
-TEST_F(AngularError, SubdividedGenerationAtCoarseTessellationStaysWithinOneRimTexel) {
+TEST_F(ShowcaseAngularError, SubdividedGenerationAtCoarseTessellationStaysWithinOneRimTexel) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
     ErrorReport e = measure(16, 8, [&] { return r.generateParaboloid(ParaboloidGeneration::Subdivided); }, Method::Paraboloid,
                             ParaboloidLookup::Seamless);
     EXPECT_LE(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
-    EXPECT_EQ(e.rim.holes, 0u) << "rim band: " << formatStats(e.rim);
-    // Known: a few pinholes remain off the rim (measured 22 of 1M lookups), most likely
-    // T-junction cracks where neighbouring triangles split at different levels. Guard the
-    // count so it cannot grow unnoticed.
-    EXPECT_LE(e.all.holes, e.all.samples / 20000) << "all: " << formatStats(e.all);
     EXPECT_LE(e.centre.p99, paraboloidCentreTexelAngle(kN)) << "centre band: " << formatStats(e.centre);
 }
 
-TEST_F(AngularError, PlainGenerationAtFineTessellationStaysWithinOneRimTexel) {
+// No holes anywhere in either disc: every lookup reads only written texels. Neighbouring
+// triangles split at different levels must still share their edges' points exactly (a
+// T-junction leaves pinholes that a bilinear tap blends in); several orientations, since
+// where a crack opens depends on how the triangles land in the maps.
+TEST_F(ShowcaseAngularError, SubdividedGenerationLeavesNoHolesInTheWholeDisc) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    const glm::mat4 orientations[] = {testing::tiltedReflector(), glm::mat4(1.0f),
+                                      composeTransform(glm::vec3(0.0f), glm::vec3(-0.7f, 0.2f, 0.5f), 2.3f, 1.0f)};
+    for (const glm::mat4& reflector : orientations) {
+        ErrorReport e = measure(16, 8, [&] {
+            r.setReflectorWorld(reflector);
+            return r.generateParaboloid(ParaboloidGeneration::Subdivided);
+        }, Method::Paraboloid, ParaboloidLookup::Seamless);
+        EXPECT_EQ(e.all.emptyTouched(), 0u) << "all directions: " << formatStats(e.all);
+    }
+}
+
+// The same measure finds the holes the article's plain generation leaves at 16x8, so a
+// count of 0 above means something.
+TEST_F(ShowcaseAngularError, HoleCountSeesThePlainGenerationsRimHoles) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    ErrorReport e = measure(16, 8, [&] { return r.generateParaboloid(ParaboloidGeneration::Seamless); }, Method::Paraboloid,
+                            ParaboloidLookup::Seamless);
+    EXPECT_GT(e.all.emptyTouched(), 0u) << "all directions: " << formatStats(e.all);
+}
+
+TEST_F(ShowcaseAngularError, PlainGenerationAtFineTessellationStaysWithinOneRimTexel) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
     ErrorReport e = measure(256, 128, [&] { return r.generateParaboloid(ParaboloidGeneration::Seamless); }, Method::Paraboloid,
@@ -71,7 +94,7 @@ TEST_F(AngularError, PlainGenerationAtFineTessellationStaysWithinOneRimTexel) {
     EXPECT_EQ(e.all.holes, 0u) << formatStats(e.all);
 }
 
-TEST_F(AngularError, CubeMapStaysWithinOneFaceTexel) {
+TEST_F(ShowcaseAngularError, CubeMapStaysWithinOneFaceTexel) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
     ErrorReport e = measure(16, 8, [&] { return r.generateCube(CubeGeneration::SixPass); }, Method::Cube, ParaboloidLookup::Seed);

@@ -27,7 +27,7 @@ std::string classify(const Image& img, uint32_t x, uint32_t y) {
     return best;
 }
 
-class Orientation : public ::testing::Test {
+class ShowcaseOrientation : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         s_renderer = makeRenderer(false, 256, 128, 96, 96).release();
@@ -41,9 +41,9 @@ protected:
     }
     static ShowcaseRenderer* s_renderer;
 };
-ShowcaseRenderer* Orientation::s_renderer = nullptr;
+ShowcaseRenderer* ShowcaseOrientation::s_renderer = nullptr;
 
-TEST_F(Orientation, ParaboloidMapsHoldEachMarkerAtThePredictedTexel) {
+TEST_F(ShowcaseOrientation, ParaboloidMapsHoldEachMarkerAtThePredictedTexel) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
     ASSERT_TRUE(r.generateParaboloid(ParaboloidGeneration::Seed)) << testing::describe(r.takeDiagnostics());
@@ -64,7 +64,7 @@ TEST_F(Orientation, ParaboloidMapsHoldEachMarkerAtThePredictedTexel) {
     EXPECT_GE(checked, 8);
 }
 
-TEST_F(Orientation, CubeFacesHoldEachMarkerAtThePredictedTexel) {
+TEST_F(ShowcaseOrientation, CubeFacesHoldEachMarkerAtThePredictedTexel) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
     const glm::mat4 basis = paraboloidBasis(tiltedReflector());
@@ -83,7 +83,7 @@ TEST_F(Orientation, CubeFacesHoldEachMarkerAtThePredictedTexel) {
 
 // The camera looks at the reflector's centre from direction m: the reflected ray at the
 // centre pixel goes straight back along m, so that pixel must show marker m.
-TEST_F(Orientation, EveryMarkerComesBackThroughTheReflectorWithEveryMethod) {
+TEST_F(ShowcaseOrientation, EveryMarkerComesBackThroughTheReflectorWithEveryMethod) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
     struct Case { const char* name; std::function<bool()> generate; Method method; ParaboloidLookup lookup; };

@@ -9,7 +9,7 @@
 namespace fxrt::showcase {
 namespace {
 
-class Seam : public ::testing::Test {
+class ShowcaseSeam : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         s_renderer = testing::makeRenderer(false, 512, 256, 64, 64).release();
@@ -29,16 +29,16 @@ protected:
     }
     static ShowcaseRenderer* s_renderer;
 };
-ShowcaseRenderer* Seam::s_renderer = nullptr;
+ShowcaseRenderer* ShowcaseSeam::s_renderer = nullptr;
 
-TEST_F(Seam, ArticleLookupDarkensTheSeamAndTheMetricSeesIt) {
+TEST_F(ShowcaseSeam, ArticleLookupDarkensTheSeamAndTheMetricSeesIt) {
     ASSERT_TRUE(s_renderer);
     SeamReport s = measure(ParaboloidGeneration::Seed, ParaboloidLookup::Seed);
     EXPECT_LT(s.minNearSeam, 0.9) << "the article's border-black + max() should darken the seam";
     EXPECT_GT(s.stepAcrossSeam, s.stepElsewhere) << "a dark seam is a step across the boundary";
 }
 
-TEST_F(Seam, SeamTreatmentKeepsTheSeamWhite) {
+TEST_F(ShowcaseSeam, SeamTreatmentKeepsTheSeamWhite) {
     ASSERT_TRUE(s_renderer);
     for (auto [g, lookup, name] : {std::tuple{ParaboloidGeneration::Seamless, ParaboloidLookup::Seamless, "guard band"},
                                    std::tuple{ParaboloidGeneration::Subdivided, ParaboloidLookup::Seamless, "subdivided"},

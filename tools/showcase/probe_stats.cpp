@@ -9,10 +9,11 @@ namespace {
 
 double rowZ(uint32_t y, uint32_t height) { return 1.0 - 2.0 * (y + 0.5) / height; }
 
-ErrorStats statsOf(std::vector<double>& errors, uint64_t holes) {
+ErrorStats statsOf(std::vector<double>& errors, uint64_t holes, uint64_t partial) {
     ErrorStats s;
     s.samples = errors.size() + holes;
     s.holes = holes;
+    s.partial = partial;
     if (errors.empty()) return s;
     double sum = 0.0;
     for (double e : errors) sum += e;
@@ -31,13 +32,18 @@ double decodeLuminance(const uint8_t* p) { return (p[0] * 256.0 + p[1]) / 65535.
 
 ErrorReport errorReport(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height, const ProbeBands& bands) {
     std::vector<double> all, centre, rim;
-    uint64_t holesAll = 0, holesCentre = 0, holesRim = 0;
+    uint64_t holesAll = 0, holesCentre = 0, holesRim = 0, partialAll = 0, partialCentre = 0, partialRim = 0;
     for (uint32_t y = 0; y < height; ++y) {
         double z = std::abs(rowZ(y, height));
         bool inCentre = z >= bands.centreMinAbsZ, inRim = z <= bands.rimMaxAbsZ;
         for (uint32_t x = 0; x < width; ++x) {
             const uint8_t* p = &rgba[(size_t(y) * width + x) * 4];
-            bool hole = p[2] > 127;
+            bool hole = p[2] > 191, partial = !hole && p[2] > 63;
+            if (partial) {
+                ++partialAll;
+                partialCentre += inCentre;
+                partialRim += inRim;
+            }
             if (hole) {
                 ++holesAll;
                 holesCentre += inCentre;
@@ -50,7 +56,7 @@ ErrorReport errorReport(const std::vector<uint8_t>& rgba, uint32_t width, uint32
             if (inRim) rim.push_back(e);
         }
     }
-    return {statsOf(all, holesAll), statsOf(centre, holesCentre), statsOf(rim, holesRim)};
+    return {statsOf(all, holesAll, partialAll), statsOf(centre, holesCentre, partialCentre), statsOf(rim, holesRim, partialRim)};
 }
 
 SeamReport seamReport(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height, double seamBand,
@@ -95,8 +101,9 @@ SeamReport seamReport(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t
 
 std::string formatStats(const ErrorStats& s) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "mean %7.3f  p99 %7.3f  max %7.3f mrad  holes %llu of %llu", s.mean * 1e3, s.p99 * 1e3,
-                  s.max * 1e3, (unsigned long long)s.holes, (unsigned long long)s.samples);
+    std::snprintf(buf, sizeof buf, "mean %7.3f  p99 %7.3f  max %7.3f mrad  holes %llu (+%llu partly empty) of %llu", s.mean * 1e3,
+                  s.p99 * 1e3, s.max * 1e3, (unsigned long long)s.holes, (unsigned long long)s.partial,
+                  (unsigned long long)s.samples);
     return buf;
 }
 

@@ -14,8 +14,11 @@ namespace fxrt::showcase {
 
 struct ErrorStats {
     uint64_t samples = 0;
-    uint64_t holes = 0;  // lookups that returned nothing (alpha < 0.5)
-    double mean = 0.0, p99 = 0.0, max = 0.0;  // radians, over the non-hole samples
+    uint64_t holes = 0;    // lookups that returned nothing (alpha < 0.5)
+    uint64_t partial = 0;  // lookups that blended in an unwritten texel (0.5 <= alpha < 0.999)
+    double mean = 0.0, p99 = 0.0, max = 0.0;  // radians, over the non-hole samples (partial ones included)
+    // Every lookup that touched an unwritten texel inside the map: what "no holes" asks.
+    uint64_t emptyTouched() const { return holes + partial; }
 };
 
 struct ProbeBands {
@@ -42,7 +45,7 @@ struct SeamReport {
 SeamReport seamReport(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height, double seamBand = 0.002,
                       double referenceLo = 0.02, double referenceHi = 0.1);
 
-// "mean 1.23 p99 4.56 max 7.89 mrad (holes 0 of 1234)"
+// "mean 1.23 p99 4.56 max 7.89 mrad  holes 0 (+0 partly empty) of 1234"
 std::string formatStats(const ErrorStats& stats);
 
 }  // namespace fxrt::showcase
