@@ -25,6 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         o.fileSystem = &fs;
         o.limits.maxFileBytes = 256u << 10;
         o.limits.maxMacroExpansionTokens = 1u << 14;
+        o.limits.maxMacroExpansionWork = 1u << 16;
         o.limits.maxTechniques = 16;
         o.limits.maxPassesPerTechnique = 8;
         o.limits.maxRenderTargetBytes = 64u << 20;

@@ -26,7 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         o.includeDirs = {"fuzz/include"};
         o.defines = {"FUZZ=1"};
         o.limits.maxFileBytes = 1u << 20;
-        o.limits.maxMacroExpansionTokens = 1u << 14;  // Wave needs ~70 us a nested-macro token
+        // Below the defaults so a macro bomb the fuzzer builds costs milliseconds, not 0.3 s.
+        o.limits.maxMacroExpansionTokens = 1u << 14;
+        o.limits.maxMacroExpansionWork = 1u << 16;
         o.limits.maxRenderTargetBytes = 64u << 20;
         return o;
     }();

@@ -21,6 +21,8 @@ fxrt::LoadOptions fuzzOptions(fxrt::MemoryFileSystem& fs) {
     options.limits.maxFileBytes = 1u << 20;
     options.limits.maxNestingDepth = 64;
     options.limits.maxRenderTargetBytes = 64u << 20;
+    options.limits.maxMacroExpansionTokens = 1u << 14;  // the JSON's HLSL goes through Boost.Wave too
+    options.limits.maxMacroExpansionWork = 1u << 16;
     return options;
 }
 

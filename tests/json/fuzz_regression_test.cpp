@@ -9,9 +9,12 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "fxrt/compile/compiler.h"
 #include "fxrt/parse/json_effect.h"
 #include "fxrt/parse/load_effect.h"
+#include "fxrt/parse/preprocessor.h"
 
 using namespace fxrt;
 namespace fs = std::filesystem;
@@ -39,13 +42,19 @@ void expectModelOrPositionedError(const LoadResult& r, const std::string& what) 
         if (d.severity == Severity::Error) EXPECT_FALSE(d.location.file.empty()) << what << ": " << d.message;
 }
 
-// The fuzz targets' limits. The macro-expansion limit is lower than the default because
-// Wave expands nested macros at roughly 70 us a token here (2^21 tokens of a macro bomb
-// took over a minute with the default 4M limit; reported to the parse module).
+// The fuzz targets' limits: lower than the defaults so a macro bomb costs milliseconds.
 LoadOptions fuzzOptions() {
     LoadOptions o;
     o.limits.maxMacroExpansionTokens = 1u << 14;
+    o.limits.maxMacroExpansionWork = 1u << 16;
     return o;
+}
+
+// `#define A0 x x`, `#define A1 A0 A0` ... `#define A<depth> ...`, then `A<depth>` on the last line.
+std::string macroChain(int depth) {
+    std::string s = "#define A0 x x\n";
+    for (int i = 1; i <= depth; ++i) s += "#define A" + std::to_string(i) + " A" + std::to_string(i - 1) + " A" + std::to_string(i - 1) + "\n";
+    return s + "A" + std::to_string(depth) + "\n";
 }
 
 }  // namespace
@@ -56,7 +65,7 @@ TEST(FuzzRegression, EveryFixtureGivesAModelOrAPositionedError) {
     size_t count = 0;
     for (const auto& entry : fs::recursive_directory_iterator(dir)) {
         if (!entry.is_regular_file()) continue;
-        // pending/: open findings of another module, run by their own (disabled) test below.
+        // pending/: open findings of another module, waiting for their fix.
         if (entry.path().parent_path().filename() == "pending") continue;
         ++count;
         const std::string path = entry.path().string();
@@ -102,14 +111,41 @@ TEST(FuzzRegression, HostileInputsHitTheirLimits) {
     }
 }
 
-// Open finding for the parse module (preprocessor.cpp): a nested macro chain whose expansion
-// is 2^40 tokens never finishes, because Boost.Wave expands a macro completely before the
-// token-count limit (maxMacroExpansionTokens) sees its first token. Found while seeding the
-// fuzzers; enable once the limit is enforced inside Wave's expansion hooks.
-TEST(FuzzRegression, DISABLED_MacroBombIsRefusedQuickly) {
-    fs::path path = fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/fuzz/pending/macro_bomb.fx";
-    auto r = loadEffectFile(path.string(), fuzzOptions());
+// A chain of nested macros (2^40 tokens) used to take Boost.Wave minutes, because Wave
+// expands a macro completely before the preprocessed-token limit sees its first token. The
+// expansion hooks now count what Wave copies and stop it at maxMacroExpansionWork, with the
+// error at the outermost macro use. Run with the default limits: the fixture must return.
+TEST(FuzzRegression, MacroBombIsRefusedAtTheExpansionLimit) {
+    fs::path path = fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/fuzz/macro_bomb.fx";
+    LoadOptions defaults;
+    auto r = loadEffectFile(path.string(), defaults);
     EXPECT_FALSE(r.effect);
     ASSERT_TRUE(r.diagnostics.hasErrors());
-    EXPECT_NE(r.diagnostics.items()[0].message.find("limit"), std::string::npos) << formatGcc(r.diagnostics.items()[0]);
+    const auto& first = r.diagnostics.items()[0];
+    EXPECT_EQ(first.location.file, path.string()) << formatGcc(first);
+    EXPECT_EQ(first.location.line, 41u) << formatGcc(first);    // `float y = A39;`
+    EXPECT_EQ(first.location.column, 11u) << formatGcc(first);  // the A39
+    EXPECT_NE(first.message.find("'A39'"), std::string::npos) << formatGcc(first);
+    EXPECT_NE(first.message.find(fmt::format("more than {} tokens", defaults.limits.maxMacroExpansionWork)),
+              std::string::npos) << formatGcc(first);
+    EXPECT_NE(first.message.find("maxMacroExpansionWork"), std::string::npos) << formatGcc(first);
+}
+
+// The same shape, small: the limit counts every nesting level, so a chain whose output fits
+// is refused when its expansion work does not, and expands in full when it does.
+TEST(FuzzRegression, MacroExpansionWorkCountsEveryNestingLevel) {
+    const std::string text = macroChain(9);  // 2^10 tokens of output
+    LoadOptions options;
+    Diagnostics fits;
+    auto full = preprocess(text, "chain.fx", options, fits);
+    EXPECT_FALSE(fits.hasErrors()) << diagnosticsText(fits);
+    EXPECT_EQ(full.tokens.size(), 1024u);
+
+    options.limits.maxMacroExpansionWork = 1024;  // the output alone, without the levels above it
+    Diagnostics refused;
+    preprocess(text, "chain.fx", options, refused);
+    ASSERT_TRUE(refused.hasErrors());
+    EXPECT_EQ(formatGcc(refused.items()[0]),
+              "chain.fx:11:1: error: expanding macro 'A9' copies more than 1024 tokens, counted at every nesting "
+              "level (limit maxMacroExpansionWork)");
 }

@@ -29,7 +29,11 @@ struct LoadLimits {
     uint32_t maxStringBytes = 1u << 20;     // one string literal / annotation
     uint32_t maxTextureDimension = 16384;   // render targets
     uint64_t maxRenderTargetBytes = 1ull << 30;  // all render targets together
-    uint64_t maxMacroExpansionTokens = 4u << 20;
+    uint64_t maxMacroExpansionTokens = 4u << 20;  // tokens in the preprocessed effect
+    // Tokens macro expansion copies, counted at every nesting level: Boost.Wave expands a
+    // macro completely before any of it comes out, so a chain like `#define A1 A0 A0` ... is
+    // stopped by this count while expanding (4M: ~0.3 s of Wave; shipped effects need < 2000).
+    uint64_t maxMacroExpansionWork = 4u << 20;
 };
 
 struct LoadOptions {

@@ -40,6 +40,10 @@ struct WaveState {
     std::string includeFailure;    // why the last include failed (message for the diagnostic)
     bool haveCallSite = false;     // the outermost macro call being expanded
     Token callSite;
+    uint64_t expansionWork = 0;    // tokens macro expansions produced, counted at every level
+    uint32_t expansionDepth = 0;   // macros being expanded, the outermost one included
+    Token outermostCall;           // where the outermost one was used, for the limit diagnostic
+    std::string outermostName;
 
     uint32_t fileIndex(const std::string& path) {
         auto& files = source->files;
@@ -74,6 +78,10 @@ struct InputPolicy {
         std::string instring;
     };
 };
+
+// Thrown from the expansion hooks to abandon a runaway expansion: Wave expands a macro
+// completely before the token loop sees its first token, so the loop's count comes too late.
+struct ExpansionLimitExceeded {};
 
 struct Hooks : wave::context_policies::default_preprocessing_hooks {
     WaveState* state = nullptr;
@@ -162,7 +170,7 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
 
     template <typename ContextT, typename TokenT, typename ContainerT>
     bool expanding_object_like_macro(ContextT const&, TokenT const&, ContainerT const&, TokenT const& call) {
-        noteCall(call);
+        enterExpansion(call);
         return false;
     }
 
@@ -170,8 +178,37 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
     bool expanding_function_like_macro(ContextT const&, TokenT const&, std::vector<TokenT> const&,
                                        ContainerT const&, TokenT const& call, std::vector<ContainerT> const&,
                                        IteratorT const&, IteratorT const&) {
-        noteCall(call);
+        enterExpansion(call);
         return false;
+    }
+
+    // Wave's cost is the tokens it copies: each replacement list, and each rescanned result
+    // again on its way up. A nested chain (`#define A1 A0 A0` ...) grows exponentially in
+    // both, so counting them stops it after a bounded amount of work.
+    template <typename ContextT, typename ContainerT>
+    void expanded_macro(ContextT const&, ContainerT const& replacement) {
+        spend(replacement.size());
+    }
+
+    template <typename ContextT, typename ContainerT>
+    void rescanned_macro(ContextT const&, ContainerT const& result) {
+        if (state->expansionDepth > 0) --state->expansionDepth;
+        spend(result.size());
+    }
+
+    template <typename TokenT>
+    void enterExpansion(TokenT const& call) {
+        noteCall(call);
+        if (state->expansionDepth++ == 0) {
+            state->outermostCall = state->callSite;
+            state->outermostName = call.get_value().c_str();
+        }
+        spend(1);
+    }
+
+    void spend(uint64_t tokens) {
+        state->expansionWork += tokens;
+        if (state->expansionWork > state->options->limits.maxMacroExpansionWork) throw ExpansionLimitExceeded{};
     }
 
     // Only a call written in the current file, after what was read, is the outermost one;
@@ -319,6 +356,7 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
         source.tokens.reserve(text.size() / 5);
         for (;;) {
             try {
+                state.expansionDepth = 0;  // a token comes out only once every expansion is done
                 if (consumed) {
                     ++it;
                     consumed = false;
@@ -413,6 +451,12 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                     diagnostics.error(where, message);
                 }
                 if (!e.is_recoverable() || e.get_errorcode() == wave::preprocess_exception::bad_include_file) break;
+            } catch (ExpansionLimitExceeded const&) {
+                diagnostics.error(source.location(state.outermostCall),
+                                  fmt::format("expanding macro '{}' copies more than {} tokens, counted at every "
+                                              "nesting level (limit maxMacroExpansionWork)",
+                                              state.outermostName, options.limits.maxMacroExpansionWork));
+                break;
             } catch (wave::cpplexer::lexing_exception const& e) {
                 diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
                 break;
