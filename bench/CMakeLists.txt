@@ -19,7 +19,7 @@ endif()
 # showcase: dual paraboloid vs cube vs sphere map — speed (with hand-written GL beside),
 # angular error, seam and sampling density (figures in the README).
 if(TARGET fxrt_showcase)
-  fxrt_add_bench(paraboloid_bench SOURCES paraboloid_bench.cpp DEPS fxrt_showcase)
+  fxrt_add_bench(paraboloid_bench SOURCES paraboloid_bench.cpp paraboloid_hand_gl.cpp DEPS fxrt_showcase)
 endif()
 
 # parse: preprocessing vs parsing of .fx effects (hot-reload budget).

@@ -1,14 +1,18 @@
 // paraboloid_bench: the dual paraboloid showcase's figures, in one run.
 //
-//   paraboloid_bench [--quick] [--frames K]
+//   paraboloid_bench [--quick] [--frames K] [--speed | --quality]
 //
 // Speed: map generation and whole-frame time for every method (paraboloid two-pass as in
 // the article, with host hemisphere culling, with the guard band, GS-subdivided, one-pass
 // atlas; cube six-pass, with host face culling, one-pass GS layered; sphere map) at equal
-// worst-case angular resolution (N = 2M) and at equal texel count (2N^2 = 6M^2), ratios
-// against the six-pass cube from the same run, and the article's two-pass paraboloid and
-// the six-pass cube redone by hand-written GL (through the same GL function table) for
-// the fxrt/hand ratio. Quality: angular error (mean/p99/max, centre and rim bands, holes)
+// worst-case angular resolution (N = 2M) and at equal texel count (2N^2 = 6M^2), all
+// methods rotated frame by frame so the ratios against the six-pass cube come from
+// neighbouring frames; a summary of every paraboloid generation against every cube
+// generation at both resolutions. Every method is also redone by hand-written GL
+// (paraboloid_hand_gl.h) twice, with its own GLSL (same math) and with fxrt's generated
+// GLSL, rotated with fxrt's frames: fxrt/own is the whole cost of fxrt, fxrt/raw its
+// runtime alone; the maps of the three sides are compared to show they did the same work.
+// Quality: angular error (mean/p99/max, centre and rim bands and all directions, holes)
 // through every method against a direction-encoding environment, swept over its
 // tessellation; seam metrics; sampling-density ratios. Conditions are pinned and printed:
 // Mesa's shader cache off, LP_NUM_THREADS, malloc thresholds (mallopt), page faults.
@@ -32,6 +36,7 @@
 #include "fxrt/scene/orbit_camera.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
+#include "paraboloid_hand_gl.h"
 #include "probe_stats.h"
 #include "showcase_renderer.h"
 
@@ -46,324 +51,67 @@ long minorFaults() {
     return u.ru_minflt + u.ru_majflt;
 }
 
-struct Timing {
-    double ms = 0.0;      // median
-    double faults = 0.0;  // page faults per repetition
+// fxrt and the hand-written sides rotated frame by frame in one loop, so drift of the
+// machine (other processes, llvmpipe thread scheduling) lands on all alike; a ratio is the
+// median of the per-round ratios.
+struct RotatedTiming {
+    std::vector<double> ms, faults;  // per side: median ms, page faults per frame
+    std::vector<double> ratio;       // per side: median of side `reference` / side k (the default) or side k / reference
 };
 
-Timing measure(ShowcaseRenderer& r, const std::function<void()>& work, uint32_t repeats) {
+// reference < 0: ratio[k] = median(side 0 / side k) (fxrt against each hand-written side);
+// reference >= 0: ratio[k] = median(side k / side reference) (each method against the cube).
+RotatedTiming measureRotated(ShowcaseRenderer& r, const std::vector<std::function<void()>>& sides, uint32_t rounds,
+                             int reference = -1) {
+    const size_t k = sides.size();
     r.finish();
-    work();  // warm-up: llvmpipe JIT-compiles shaders on first draw
+    for (const auto& s : sides) s();  // warm-up: llvmpipe JIT-compiles shaders on first draw
     r.finish();
-    std::vector<double> t;
-    long f0 = minorFaults();
-    for (uint32_t i = 0; i < repeats; ++i) {
-        auto a = std::chrono::steady_clock::now();
-        work();
-        r.finish();
-        t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-    }
-    long f1 = minorFaults();
-    std::sort(t.begin(), t.end());
-    return {t[t.size() / 2], double(f1 - f0) / repeats};
-}
-
-// fxrt and hand-written GL alternated frame by frame in one loop, so drift of the machine
-// (other processes, llvmpipe thread scheduling) lands on both sides alike; the ratio is the
-// median of the per-pair ratios.
-struct PairTiming {
-    double fxrtMs = 0.0, handMs = 0.0, ratio = 0.0;
-};
-
-PairTiming measureAlternated(ShowcaseRenderer& r, const std::function<void()>& fxrtWork,
-                             const std::function<void()>& handWork, uint32_t pairs) {
-    auto timeOnce = [&](const std::function<void()>& work) {
-        auto a = std::chrono::steady_clock::now();
-        work();
-        r.finish();
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
-    };
-    r.finish();
-    fxrtWork(); handWork();  // warm-up: llvmpipe JIT-compiles shaders on first draw
-    r.finish();
-    std::vector<double> f, h, ratio;
-    for (uint32_t i = 0; i < pairs; ++i) {
-        // Alternate which side goes first, so neither always follows the other.
-        double tf, th;
-        if (i % 2 == 0) { tf = timeOnce(fxrtWork); th = timeOnce(handWork); }
-        else { th = timeOnce(handWork); tf = timeOnce(fxrtWork); }
-        f.push_back(tf); h.push_back(th); ratio.push_back(tf / th);
+    std::vector<std::vector<double>> t(k), ratio(k);
+    std::vector<long> faults(k, 0);
+    for (uint32_t i = 0; i < rounds; ++i) {
+        std::vector<double> round(k);
+        for (size_t j = 0; j < k; ++j) {  // rotate the order, so no side always follows another
+            const size_t side = (i + j) % k;
+            const long f0 = minorFaults();
+            auto a = std::chrono::steady_clock::now();
+            sides[side]();
+            r.finish();
+            round[side] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+            faults[side] += minorFaults() - f0;
+        }
+        for (size_t j = 0; j < k; ++j) {
+            t[j].push_back(round[j]);
+            ratio[j].push_back(reference < 0 ? round[0] / round[j] : round[j] / round[size_t(reference)]);
+        }
     }
     auto median = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
-    return {median(f), median(h), median(ratio)};
+    RotatedTiming out;
+    for (size_t j = 0; j < k; ++j) {
+        out.ms.push_back(median(t[j]));
+        out.faults.push_back(double(faults[j]) / rounds);
+        out.ratio.push_back(median(ratio[j]));
+    }
+    return out;
 }
 
-// ---------------------------------------------------------------------------------------
-// Hand-written GL baseline: the article's two-pass paraboloid and the six-pass cube, and
-// the frame around each, with the same meshes, the same shading and one uniform buffer
-// update per draw, through fxrt's GL function table (the benchmark is the one place
-// outside src/fxrt/gl that issues GL calls, to have something to compare with).
-const char* kCommonGlsl = R"(#version 450
-layout(std140, binding = 0) uniform Object { mat4 world; mat4 wvp; vec4 material; vec4 emissiveFarDirFace; mat4 basis; vec4 camera; };
-vec3 shade(vec4 c, vec3 n) {
-    vec3 L = normalize(vec3(0.4, 0.8, 0.45));
-    vec3 lit = vec3(0.18, 0.2, 0.24) + vec3(1.0, 0.97, 0.9) * clamp(dot(normalize(n), L), 0.0, 1.0);
-    return (c * material).rgb * mix(lit, vec3(1.0), emissiveFarDirFace.x);
+// How far two RGBA8 images of the same size are apart: max channel difference and the
+// share of pixels with any channel off by more than 2 (cross-compiled float math may
+// round a shade differently; different work shows as many pixels or large differences).
+struct ImageDiff { int maxDiff = 0; double share = 0.0; bool sizeMismatch = false; };
+ImageDiff diff(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+    ImageDiff d;
+    if (a.size() != b.size() || a.empty()) { d.sizeMismatch = true; return d; }
+    size_t off = 0;
+    for (size_t i = 0; i < a.size(); i += 4) {
+        int m = 0;
+        for (size_t c = 0; c < 4; ++c) m = std::max(m, std::abs(int(a[i + c]) - int(b[i + c])));
+        d.maxDiff = std::max(d.maxDiff, m);
+        off += m > 2;
+    }
+    d.share = double(off) / double(a.size() / 4);
+    return d;
 }
-)";
-const char* kParaboloidVs = R"(
-layout(location = 0) in vec3 position; layout(location = 1) in vec3 normal; layout(location = 3) in vec4 color;
-layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal; layout(location = 2) out float vHemi;
-void main() {
-    vec4 P = basis * (world * vec4(position, 1.0));
-    P /= P.w;
-    P.z *= emissiveFarDirFace.z;
-    float L = length(P.xyz);
-    P.xyz /= L;
-    vHemi = P.z;
-    P.z += 1.0;
-    P.xy /= P.z;
-    gl_Position = vec4(P.xy, L / emissiveFarDirFace.y, 1.0);
-    vColor = color;
-    vNormal = normalize(mat3(world) * normal);
-})";
-const char* kCubeVs = R"(
-layout(location = 0) in vec3 position; layout(location = 1) in vec3 normal; layout(location = 3) in vec4 color;
-layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal; layout(location = 2) out float vHemi;
-const vec3 R[6] = vec3[](vec3(0,0,-1), vec3(0,0,1), vec3(1,0,0), vec3(1,0,0), vec3(1,0,0), vec3(-1,0,0));
-const vec3 U[6] = vec3[](vec3(0,1,0), vec3(0,1,0), vec3(0,0,-1), vec3(0,0,1), vec3(0,1,0), vec3(0,1,0));
-const vec3 F[6] = vec3[](vec3(1,0,0), vec3(-1,0,0), vec3(0,1,0), vec3(0,-1,0), vec3(0,0,1), vec3(0,0,-1));
-void main() {
-    int face = int(emissiveFarDirFace.w);
-    vec3 p = (basis * (world * vec4(position, 1.0))).xyz;
-    vec3 f = vec3(dot(p, R[face]), dot(p, U[face]), dot(p, F[face]));
-    float n = 0.05, fa = emissiveFarDirFace.y, a = fa / (fa - n);
-    gl_Position = vec4(f.x, f.y, f.z * a - n * a, f.z);
-    vColor = color;
-    vNormal = normalize(mat3(world) * normal);
-    vHemi = 1.0;
-})";
-const char* kSceneVs = R"(
-layout(location = 0) in vec3 position; layout(location = 1) in vec3 normal; layout(location = 3) in vec4 color;
-layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal; layout(location = 2) out float vHemi;
-void main() { gl_Position = wvp * vec4(position, 1.0); vColor = color; vNormal = normalize(mat3(world) * normal); vHemi = 1.0; })";
-const char* kShadeFs = R"(
-layout(location = 0) in vec4 vColor; layout(location = 1) in vec3 vNormal; layout(location = 2) in float vHemi;
-layout(location = 0) out vec4 outColor;
-void main() { if (vHemi < 0.0) discard; outColor = vec4(shade(vColor, vNormal), (vColor * material).a); })";
-const char* kReflectVs = R"(
-layout(location = 0) in vec3 position; layout(location = 1) in vec3 normal;
-layout(location = 0) out vec3 vNormal; layout(location = 1) out vec3 vEye;
-void main() { vec4 w = world * vec4(position, 1.0); gl_Position = wvp * vec4(position, 1.0);
-              vNormal = normalize(mat3(world) * normal); vEye = w.xyz - camera.xyz; })";
-const char* kParaboloidFs = R"(
-layout(location = 0) in vec3 vNormal; layout(location = 1) in vec3 vEye; layout(location = 0) out vec4 outColor;
-layout(binding = 0) uniform sampler2D frontMap; layout(binding = 1) uniform sampler2D backMap;
-void main() {
-    vec3 R = mat3(basis) * reflect(normalize(vEye), normalize(vNormal));
-    vec2 f = vec2(R.x / (2.0 * (1.0 + R.z)) + 0.5, 1.0 - (R.y / (2.0 * (1.0 + R.z)) + 0.5));
-    vec2 b = vec2(R.x / (2.0 * (1.0 - R.z)) + 0.5, 1.0 - (R.y / (2.0 * (1.0 - R.z)) + 0.5));
-    outColor = max(texture(frontMap, f), texture(backMap, b));
-})";
-const char* kCubeFs = R"(
-layout(location = 0) in vec3 vNormal; layout(location = 1) in vec3 vEye; layout(location = 0) out vec4 outColor;
-layout(binding = 0) uniform samplerCube envMap;
-void main() { outColor = texture(envMap, mat3(basis) * reflect(normalize(vEye), normalize(vNormal))); })";
-
-struct ObjectBlock {
-    float world[16], wvp[16], material[4], emissiveFarDirFace[4], basis[16], camera[4];
-};
-
-class HandWrittenGl {
-public:
-    HandWrittenGl(gl::Device& device, const SampleScene& scene, uint32_t n, uint32_t m, uint32_t w, uint32_t h)
-        : m_gl(device.functions()), m_device(device), m_scene(scene), m_n(n), m_m(m), m_w(w), m_h(h) {
-        const gl::Functions& g = m_gl;
-        m_paraboloid = program(kParaboloidVs, kShadeFs);
-        m_cube = program(kCubeVs, kShadeFs);
-        m_sceneProgram = program(kSceneVs, kShadeFs);
-        m_reflectParaboloid = program(kReflectVs, kParaboloidFs);
-        m_reflectCube = program(kReflectVs, kCubeFs);
-        for (const MeshData& mesh : scene.meshes) m_meshes.push_back(upload(mesh));
-        g.CreateBuffers(1, &m_ubo);
-        g.NamedBufferData(m_ubo, sizeof(ObjectBlock), nullptr, GL_DYNAMIC_DRAW);
-        auto tex2d = [&](GLenum format, uint32_t a, uint32_t b) {
-            GLuint t; g.CreateTextures(GL_TEXTURE_2D, 1, &t); g.TextureStorage2D(t, 1, format, a, b); return t; };
-        m_front = tex2d(GL_RGBA8, n, n);
-        m_back = tex2d(GL_RGBA8, n, n);
-        m_pdepth = tex2d(GL_DEPTH24_STENCIL8, n, n);
-        g.CreateTextures(GL_TEXTURE_CUBE_MAP, 1, &m_cubeTex);
-        g.TextureStorage2D(m_cubeTex, 1, GL_RGBA8, m, m);
-        m_cdepth = tex2d(GL_DEPTH24_STENCIL8, m, m);
-        m_frameColor = tex2d(GL_RGBA8, w, h);
-        m_frameDepth = tex2d(GL_DEPTH24_STENCIL8, w, h);
-        auto fbo = [&](GLuint color, GLint layer, GLuint depth) {
-            GLuint f; g.CreateFramebuffers(1, &f);
-            if (layer < 0) g.NamedFramebufferTexture(f, GL_COLOR_ATTACHMENT0, color, 0);
-            else g.NamedFramebufferTextureLayer(f, GL_COLOR_ATTACHMENT0, color, 0, layer);
-            g.NamedFramebufferTexture(f, GL_DEPTH_STENCIL_ATTACHMENT, depth, 0);
-            return f; };
-        m_fboFront = fbo(m_front, -1, m_pdepth);
-        m_fboBack = fbo(m_back, -1, m_pdepth);
-        for (int f = 0; f < 6; ++f) m_fboCube[f] = fbo(m_cubeTex, f, m_cdepth);
-        m_fboFrame = fbo(m_frameColor, -1, m_frameDepth);
-        g.CreateSamplers(1, &m_border);
-        g.SamplerParameteri(m_border, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        g.SamplerParameteri(m_border, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        g.SamplerParameteri(m_border, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-        g.SamplerParameteri(m_border, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-        const float black[4] = {0, 0, 0, 0};
-        g.SamplerParameterfv(m_border, GL_TEXTURE_BORDER_COLOR, black);
-        g.CreateSamplers(1, &m_clamp);
-        g.SamplerParameteri(m_clamp, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        g.SamplerParameteri(m_clamp, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        g.SamplerParameteri(m_clamp, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        g.SamplerParameteri(m_clamp, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        g.SamplerParameteri(m_clamp, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-        m_device.state().invalidate();
-    }
-
-    bool ok() const { return m_ok; }
-    const std::string& error() const { return m_error; }
-
-    void generateParaboloid(const glm::mat4& basis) {
-        for (int pass = 0; pass < 2; ++pass) {
-            begin(pass == 0 ? m_fboFront : m_fboBack, m_n, m_n, m_paraboloid, pass == 0 ? GL_BACK : GL_FRONT);
-            drawEnvironment(basis, nullptr, pass == 0 ? 1.0f : -1.0f, 0.0f);
-        }
-        m_device.state().invalidate();
-    }
-    void generateCube(const glm::mat4& basis) {
-        for (int face = 0; face < 6; ++face) {
-            begin(m_fboCube[face], m_m, m_m, m_cube, GL_BACK);
-            drawEnvironment(basis, nullptr, 1.0f, float(face));
-        }
-        m_device.state().invalidate();
-    }
-    void drawFrame(bool paraboloid, const glm::mat4& basis, const glm::mat4& vp, const glm::mat4& reflector, glm::vec3 eye) {
-        const gl::Functions& g = m_gl;
-        begin(m_fboFrame, m_w, m_h, m_sceneProgram, GL_FRONT);
-        drawEnvironment(basis, &vp, 1.0f, 0.0f);
-        g.UseProgram(paraboloid ? m_reflectParaboloid : m_reflectCube);
-        if (paraboloid) {
-            g.BindTextureUnit(0, m_front); g.BindSampler(0, m_border);
-            g.BindTextureUnit(1, m_back); g.BindSampler(1, m_border);
-        } else {
-            g.BindTextureUnit(0, m_cubeTex); g.BindSampler(0, m_clamp);
-        }
-        ObjectBlock b = block(reflector, vp * reflector, glm::vec4(1.0f), 0.0f, 1.0f, 0.0f, basis, eye);
-        g.NamedBufferSubData(m_ubo, 0, sizeof b, &b);
-        drawMesh(m_meshes[m_scene.reflector.mesh]);
-        m_device.state().invalidate();
-    }
-
-private:
-    struct GpuMesh { GLuint vao = 0; GLsizei count = 0; std::vector<GLuint> buffers; };
-
-    GLuint program(const char* vs, const char* fs) {
-        const gl::Functions& g = m_gl;
-        auto shader = [&](GLenum type, const char* body) {
-            GLuint s = g.CreateShader(type);
-            const char* parts[2] = {kCommonGlsl, body};
-            g.ShaderSource(s, 2, parts, nullptr);
-            g.CompileShader(s);
-            GLint okv = 0;
-            g.GetShaderiv(s, GL_COMPILE_STATUS, &okv);
-            if (!okv) { char log[2048]; g.GetShaderInfoLog(s, sizeof log, nullptr, log); m_ok = false; m_error += log; }
-            return s; };
-        GLuint p = g.CreateProgram();
-        GLuint a = shader(GL_VERTEX_SHADER, vs), b = shader(GL_FRAGMENT_SHADER, fs);
-        g.AttachShader(p, a);
-        g.AttachShader(p, b);
-        g.LinkProgram(p);
-        GLint okv = 0;
-        g.GetProgramiv(p, GL_LINK_STATUS, &okv);
-        if (!okv) { char log[2048]; g.GetProgramInfoLog(p, sizeof log, nullptr, log); m_ok = false; m_error += log; }
-        g.DeleteShader(a);
-        g.DeleteShader(b);
-        return p;
-    }
-    GpuMesh upload(const MeshData& mesh) {
-        const gl::Functions& g = m_gl;
-        GpuMesh out;
-        g.CreateVertexArrays(1, &out.vao);
-        const char* semantics[4] = {"POSITION0", "NORMAL0", "TEXCOORD0", "COLOR0"};
-        for (GLuint loc = 0; loc < 4; ++loc) {
-            const VertexStream* s = mesh.stream(semantics[loc]);
-            if (!s) continue;
-            GLuint buf;
-            g.CreateBuffers(1, &buf);
-            g.NamedBufferStorage(buf, s->data.size() * sizeof(float), s->data.data(), 0);
-            g.VertexArrayVertexBuffer(out.vao, loc, buf, 0, GLsizei(s->components * sizeof(float)));
-            g.VertexArrayAttribFormat(out.vao, loc, GLint(s->components), GL_FLOAT, GL_FALSE, 0);
-            g.VertexArrayAttribBinding(out.vao, loc, loc);
-            g.EnableVertexArrayAttrib(out.vao, loc);
-            out.buffers.push_back(buf);
-        }
-        GLuint ibo;
-        g.CreateBuffers(1, &ibo);
-        g.NamedBufferStorage(ibo, mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), 0);
-        g.VertexArrayElementBuffer(out.vao, ibo);
-        out.buffers.push_back(ibo);
-        out.count = GLsizei(mesh.indices.size());
-        return out;
-    }
-    void begin(GLuint fbo, uint32_t w, uint32_t h, GLuint program, GLenum cull) {
-        const gl::Functions& g = m_gl;
-        g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-        g.Viewport(0, 0, GLsizei(w), GLsizei(h));
-        g.Disable(GL_SCISSOR_TEST);
-        g.Disable(GL_BLEND);
-        g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        g.DepthMask(GL_TRUE);
-        const float clear[4] = {0, 0, 0, 0};
-        const float depth = 1.0f;
-        g.ClearNamedFramebufferfv(fbo, GL_COLOR, 0, clear);
-        g.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &depth);
-        g.Enable(GL_DEPTH_TEST);
-        g.DepthFunc(GL_LEQUAL);
-        g.Enable(GL_CULL_FACE);
-        g.CullFace(cull);
-        g.UseProgram(program);
-        g.BindBufferBase(GL_UNIFORM_BUFFER, 0, m_ubo);
-    }
-    static ObjectBlock block(const glm::mat4& world, const glm::mat4& wvp, glm::vec4 material, float emissive, float direction,
-                             float face, const glm::mat4& basis, glm::vec3 eye) {
-        ObjectBlock b;
-        std::memcpy(b.world, glm::value_ptr(world), 64);
-        std::memcpy(b.wvp, glm::value_ptr(wvp), 64);
-        std::memcpy(b.material, glm::value_ptr(material), 16);
-        b.emissiveFarDirFace[0] = emissive;
-        b.emissiveFarDirFace[1] = 200.0f;
-        b.emissiveFarDirFace[2] = direction;
-        b.emissiveFarDirFace[3] = face;
-        std::memcpy(b.basis, glm::value_ptr(basis), 64);
-        b.camera[0] = eye.x; b.camera[1] = eye.y; b.camera[2] = eye.z; b.camera[3] = 1.0f;
-        return b;
-    }
-    void drawEnvironment(const glm::mat4& basis, const glm::mat4* vp, float direction, float face) {
-        for (const SceneObject& o : m_scene.environment) {
-            ObjectBlock b = block(o.world, vp ? *vp * o.world : glm::mat4(1.0f), o.color, o.emissive, direction, face, basis, {});
-            m_gl.NamedBufferSubData(m_ubo, 0, sizeof b, &b);
-            drawMesh(m_meshes[o.mesh]);
-        }
-    }
-    void drawMesh(const GpuMesh& m) {
-        m_gl.BindVertexArray(m.vao);
-        m_gl.DrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-    }
-
-    const gl::Functions& m_gl;
-    gl::Device& m_device;
-    const SampleScene& m_scene;
-    uint32_t m_n, m_m, m_w, m_h;
-    bool m_ok = true;
-    std::string m_error;
-    GLuint m_paraboloid = 0, m_cube = 0, m_sceneProgram = 0, m_reflectParaboloid = 0, m_reflectCube = 0, m_ubo = 0;
-    GLuint m_front = 0, m_back = 0, m_pdepth = 0, m_cubeTex = 0, m_cdepth = 0, m_frameColor = 0, m_frameDepth = 0;
-    GLuint m_fboFront = 0, m_fboBack = 0, m_fboCube[6] = {}, m_fboFrame = 0, m_border = 0, m_clamp = 0;
-    std::vector<GpuMesh> m_meshes;
-};
 
 // ---------------------------------------------------------------------------------------
 std::unique_ptr<ShowcaseRenderer> makeRenderer(uint32_t n, uint32_t m, bool floatMaps, uint32_t w, uint32_t h) {
@@ -381,72 +129,174 @@ std::unique_ptr<ShowcaseRenderer> makeRenderer(uint32_t n, uint32_t m, bool floa
     return r;
 }
 
-void speedTable(uint32_t n, uint32_t m, const char* title, uint32_t repeats) {
+// One row of a speed table, kept for the summary across the two resolutions.
+struct SpeedRow {
+    std::string name;
+    double mapsMs = 0.0, frameMs = 0.0, mapsVsCube6 = 0.0, frameVsCube6 = 0.0, mapsFaults = 0.0, frameFaults = 0.0;
+};
+
+std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint32_t repeats) {
     const uint32_t w = 960, h = 640;
     auto r = makeRenderer(n, m, false, w, h);
-    if (!r) { std::printf("  (renderer failed)\n"); return; }
+    if (!r) { std::printf("  (renderer failed)\n"); return {}; }
     OrbitCamera cam(glm::vec3(0.0f), 3.6f, 0.5f, 0.25f);
     r->setCamera(cam.view(), cam.projection(float(w) / h), cam.position());
     r->setReflectorWorld(r->scene().reflectorWorld(1.0f));
-    const glm::mat4 basis = paraboloidBasis(r->scene().reflectorWorld(1.0f));
+    // The sphere map in the paraboloid basis, as the hand-written side draws it.
+    r->setSphereMapViewAligned(false);
+    const glm::mat4 reflector = r->scene().reflectorWorld(1.0f);
+    const glm::mat4 basis = paraboloidBasis(reflector);
+    const glm::mat4 vp = cam.projection(float(w) / h) * cam.view();
 
     std::printf("\n== speed: %s (paraboloid N=%u: %u texels; cube M=%u: %u texels; frame %ux%u; %u triangles a pass)\n", title,
                 n, 2 * n * n, m, 6 * m * m, w, h, r->scene().environmentTriangles());
-    struct Row { std::string name; std::function<void()> gen; std::function<void()> frame; bool cull; };
+    struct Row {
+        std::string name;
+        std::function<void()> gen, frame;
+        bool cull;
+        bench::HandMethod hand;
+        Method method;
+        const char* map;  // a map to compare between the sides
+    };
+    using bench::HandMethod;
     std::vector<Row> rows = {
         {"paraboloid two-pass (article)", [&] { r->generateParaboloid(ParaboloidGeneration::Seed); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, false},
+         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, false, HandMethod::ParaboloidTwoPass, Method::Paraboloid, "FrontMap"},
         {"paraboloid two-pass + host hemisphere cull", [&] { r->generateParaboloid(ParaboloidGeneration::Seed); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, true},
+         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, true, HandMethod::ParaboloidTwoPass, Method::Paraboloid, "BackMap"},
         {"paraboloid two-pass + guard band (seam fix)", [&] { r->generateParaboloid(ParaboloidGeneration::Seamless); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true},
+         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidGuard, Method::Paraboloid, "FrontMap"},
         {"paraboloid GS-subdivided (rim fix)", [&] { r->generateParaboloid(ParaboloidGeneration::Subdivided); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true},
+         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSubdivided, Method::Paraboloid, "FrontMap"},
         {"paraboloid one pass (GS atlas)", [&] { r->generateParaboloid(ParaboloidGeneration::Atlas); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Atlas); }, false},
-        {"cube six-pass", [&] { r->generateCube(CubeGeneration::SixPass); }, [&] { r->drawFrame(Method::Cube); }, false},
-        {"cube six-pass + host face cull", [&] { r->generateCube(CubeGeneration::SixPass); }, [&] { r->drawFrame(Method::Cube); }, true},
-        {"cube one pass (GS layered)", [&] { r->generateCube(CubeGeneration::Layered); }, [&] { r->drawFrame(Method::Cube); }, false},
-        {"sphere map one pass", [&] { r->generateSphere(); }, [&] { r->drawFrame(Method::Sphere); }, false},
+         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Atlas); }, false, HandMethod::ParaboloidAtlas, Method::Paraboloid, "ParaboloidAtlas"},
+        {"cube six-pass", [&] { r->generateCube(CubeGeneration::SixPass); }, [&] { r->drawFrame(Method::Cube); }, false,
+         HandMethod::CubeSixPass, Method::Cube, "EnvCube"},
+        {"cube six-pass + host face cull", [&] { r->generateCube(CubeGeneration::SixPass); }, [&] { r->drawFrame(Method::Cube); }, true,
+         HandMethod::CubeSixPass, Method::Cube, "EnvCube"},
+        {"cube one pass (GS layered)", [&] { r->generateCube(CubeGeneration::Layered); }, [&] { r->drawFrame(Method::Cube); }, false,
+         HandMethod::CubeLayered, Method::Cube, "EnvCube"},
+        {"sphere map one pass", [&] { r->generateSphere(); }, [&] { r->drawFrame(Method::Sphere); }, false, HandMethod::Sphere,
+         Method::Sphere, "SphereMap"},
     };
-    std::vector<Timing> gens, frames;
+    // Every method rotated round by round with the others, so the ratios against the six-pass
+    // cube come from neighbouring frames (separate runs drift too much on a shared machine).
+    std::vector<std::function<void()>> genSides, frameSides;
     std::vector<uint32_t> draws;
     for (Row& row : rows) {
-        r->setHostCulling(row.cull);
-        gens.push_back(measure(*r, row.gen, repeats));
+        genSides.push_back([&r, &row] { r->setHostCulling(row.cull); row.gen(); });
+        frameSides.push_back([&r, &row] { r->setHostCulling(row.cull); row.gen(); row.frame(); });
+        genSides.back()();
         draws.push_back(r->lastDrawCount());
-        frames.push_back(measure(*r, [&] { row.gen(); row.frame(); }, repeats));
     }
+    const int cube6 = 5;
+    RotatedTiming gens = measureRotated(*r, genSides, 2 * repeats + 1, cube6);
+    RotatedTiming frames = measureRotated(*r, frameSides, 2 * repeats + 1, cube6);
     r->setHostCulling(false);
-    const double cubeGen = gens[5].ms, cubeFrame = frames[5].ms;
-    std::printf("  %-46s %9s %7s %9s %7s %6s %9s\n", "method", "maps ms", "/cube6", "frame ms", "/cube6", "draws", "faults/fr");
-    for (size_t i = 0; i < rows.size(); ++i)
-        std::printf("  %-46s %9.2f %7.2f %9.2f %7.2f %6u %9.0f\n", rows[i].name.c_str(), gens[i].ms, gens[i].ms / cubeGen,
-                    frames[i].ms, frames[i].ms / cubeFrame, draws[i], frames[i].faults);
+    std::printf("  %-46s %9s %7s %9s %7s %6s %10s %10s\n", "method", "maps ms", "/cube6", "frame ms", "/cube6", "draws",
+                "faults/map", "faults/fr");
+    std::vector<SpeedRow> result;
+    for (size_t i = 0; i < rows.size(); ++i) {
+        std::printf("  %-46s %9.2f %7.2f %9.2f %7.2f %6u %10.0f %10.0f\n", rows[i].name.c_str(), gens.ms[i], gens.ratio[i],
+                    frames.ms[i], frames.ratio[i], draws[i], gens.faults[i], frames.faults[i]);
+        result.push_back({rows[i].name, gens.ms[i], frames.ms[i], gens.ratio[i], frames.ratio[i], gens.faults[i], frames.faults[i]});
+    }
 
-    // Hand-written GL, same run, same scene.
-    HandWrittenGl hand(r->device(), r->scene(), n, m, w, h);
-    if (!hand.ok()) { std::printf("  hand-written GL failed: %s\n", hand.error().c_str()); return; }
-    const glm::mat4 vp = cam.projection(float(w) / h) * cam.view();
-    const glm::mat4 reflector = r->scene().reflectorWorld(1.0f);
-    auto handParaboloid = [&] { hand.generateParaboloid(basis); };
-    auto handCube = [&] { hand.generateCube(basis); };
-    auto handParaboloidFrame = [&] { hand.generateParaboloid(basis); hand.drawFrame(true, basis, vp, reflector, cam.position()); };
-    auto handCubeFrame = [&] { hand.generateCube(basis); hand.drawFrame(false, basis, vp, reflector, cam.position()); };
-    const uint32_t pairs = std::max(repeats, 5u) * 2 + 1;
-    PairTiming pm = measureAlternated(*r, rows[0].gen, handParaboloid, pairs);
-    PairTiming pf = measureAlternated(*r, [&] { rows[0].gen(); rows[0].frame(); }, handParaboloidFrame, pairs);
-    PairTiming cm = measureAlternated(*r, rows[5].gen, handCube, pairs);
-    PairTiming cf = measureAlternated(*r, [&] { rows[5].gen(); rows[5].frame(); }, handCubeFrame, pairs);
-    std::printf("  hand-written GL vs fxrt (same work, alternated frame by frame, %u pairs):\n", pairs);
-    std::printf("  %-46s %9s %9s %9s\n", "", "hand ms", "fxrt ms", "fxrt/hand");
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "paraboloid two-pass maps", pm.handMs, pm.fxrtMs, pm.ratio);
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "paraboloid frame (maps + scene + reflector)", pf.handMs, pf.fxrtMs, pf.ratio);
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "cube six-pass maps", cm.handMs, cm.fxrtMs, cm.ratio);
-    std::printf("  %-46s %9.2f %9.2f %9.3f\n", "cube frame (maps + scene + reflector)", cf.handMs, cf.fxrtMs, cf.ratio);
-    std::printf("  hand-written paraboloid two-pass / cube six-pass: %.3f\n", pm.handMs / cm.handMs);
+    // Hand-written GL, same run, same scene: own GLSL and fxrt's generated GLSL.
+    bench::HandSizes sizes{n, m, n, w, h};
+    bench::HandEffects fx{&r->effect(Method::Paraboloid), &r->effect(Method::Cube), &r->effect(Method::Sphere)};
+    std::string error;
+    auto own = bench::HandGl::create(r->device(), r->scene(), sizes, fx, bench::HandShaders::Own, error);
+    auto raw = bench::HandGl::create(r->device(), r->scene(), sizes, fx, bench::HandShaders::Fxrt, error);
+    auto baked = bench::HandGl::create(r->device(), r->scene(), sizes, fx, bench::HandShaders::OwnConstantLight, error);
+    if (!own || !raw || !baked) { std::printf("  hand-written GL failed: %s\n", error.c_str()); return result; }
+    const uint32_t rounds = 2 * repeats + 1;
+    std::vector<std::string> bakedLines;
+    auto fmt3 = [](double v) { char b[16]; std::snprintf(b, sizeof b, "%.3f", v); return std::string(b); };
+    std::printf("  fxrt vs the same work by hand-written GL (own GLSL; fxrt's generated GLSL through raw GL calls), rotated\n"
+                "  frame by frame, %u rounds, median of per-round ratios; maps compared after one generation (max channel\n"
+                "  difference, share of pixels off by > 2):\n", rounds);
+    std::printf("  %-46s %8s %8s %8s %9s %9s %9s %9s %7s %7s  %s\n", "method", "fxrt ms", "own ms", "raw ms", "fxrt/own",
+                "fxrt/raw", "frame/own", "frame/raw", "flt/fr", "own", "maps fxrt~own, fxrt~raw");
+    for (size_t i = 0; i < rows.size(); ++i) {
+        Row& row = rows[i];
+        const bool hasOwn = own->supports(row.hand);
+        r->setHostCulling(row.cull);
+        auto ownGen = [&] { own->generate(row.hand, basis, row.cull); };
+        auto rawGen = [&] { raw->generate(row.hand, basis, row.cull); };
+        auto ownFrame = [&] { ownGen(); own->drawFrame(row.hand, basis, vp, reflector, cam.position()); };
+        auto rawFrame = [&] { rawGen(); raw->drawFrame(row.hand, basis, vp, reflector, cam.position()); };
+        auto fxrtFrame = [&] { row.gen(); row.frame(); };
+        std::vector<std::function<void()>> genSides = {row.gen, rawGen}, frameSides = {fxrtFrame, rawFrame};
+        if (hasOwn) { genSides.push_back(ownGen); frameSides.push_back(ownFrame); }
+        // The first baseline's shortcut (light baked in as constants), for the two headline rows.
+        const bool showBaked = hasOwn && (i == 0 || i == 5);
+        if (showBaked) {
+            genSides.push_back([&] { baked->generate(row.hand, basis, row.cull); });
+            frameSides.push_back([&] { baked->generate(row.hand, basis, row.cull); baked->drawFrame(row.hand, basis, vp, reflector, cam.position()); });
+        }
+        RotatedTiming g = measureRotated(*r, genSides, rounds);
+        RotatedTiming f = measureRotated(*r, frameSides, rounds);
+        // Compare one map after a fresh generation by each side.
+        row.gen();
+        r->finish();
+        const uint32_t layer = row.method == Method::Cube ? 4 : 0;  // +z: the face the camera sees in the reflector
+        Image mine = r->mapImage(row.method, row.map, layer);
+        rawGen();
+        ImageDiff dr = diff(mine.bytes(), raw->readMap(row.map, layer));
+        ImageDiff dO;
+        if (hasOwn) { ownGen(); dO = diff(mine.bytes(), own->readMap(row.map, layer)); }
+        auto cell = [](bool on, double v, const char* fmt) {
+            char b[32];
+            if (on) std::snprintf(b, sizeof b, fmt, v); else std::snprintf(b, sizeof b, "%s", "-");
+            return std::string(b);
+        };
+        char maps[96];
+        std::snprintf(maps, sizeof maps, "%s%d/%.4f%%, %d/%.4f%%", "", hasOwn ? dO.maxDiff : -1, hasOwn ? dO.share * 100 : 0.0,
+                      dr.maxDiff, dr.share * 100);
+        std::printf("  %-46s %8.2f %8s %8.2f %9s %9.3f %9s %9.3f %7.0f %7s  %s\n", row.name.c_str(), g.ms[0],
+                    cell(hasOwn, hasOwn ? g.ms[2] : 0, "%.2f").c_str(), g.ms[1], cell(hasOwn, hasOwn ? g.ratio[2] : 0, "%.3f").c_str(),
+                    g.ratio[1], cell(hasOwn, hasOwn ? f.ratio[2] : 0, "%.3f").c_str(), f.ratio[1], f.faults[0],
+                    cell(hasOwn, hasOwn ? f.faults[2] : 0, "%.0f").c_str(), maps);
+        if (showBaked) bakedLines.push_back(row.name + ": fxrt / own-with-constant-light " + fmt3(g.ratio[3]) + " maps, " + fmt3(f.ratio[3]) +
+                                            " frame (own with uniform light: " + fmt3(g.ratio[2]) + ", " + fmt3(f.ratio[2]) + ")");
+    }
+    for (const std::string& l : bakedLines) std::printf("  %s\n", l.c_str());
+    r->setHostCulling(false);
     Diagnostics d = r->takeDiagnostics();
     for (const auto& x : d.items()) std::fprintf(stderr, "%s\n", formatGcc(x).c_str());
+    return result;
+}
+
+// Every paraboloid generation against every cube generation, at both resolutions: the
+// issue's "equal worst-case angular resolution" and "equal texel count" comparisons.
+void summaryTable(const std::vector<SpeedRow>& worstCase, const std::vector<SpeedRow>& texels) {
+    auto find = [](const std::vector<SpeedRow>& rows, const std::string& name) -> const SpeedRow* {
+        for (const SpeedRow& r : rows)
+            if (r.name == name) return &r;
+        return nullptr;
+    };
+    const char* cubes[] = {"cube six-pass", "cube six-pass + host face cull", "cube one pass (GS layered)"};
+    std::printf("\n== summary: paraboloid maps time / cube maps time (whole frame in brackets), N = 2M (equal worst-case\n"
+                "   resolution, N=512) and 2N^2 ~ 6M^2 (equal texel count, N=444), M = 256; from the per-round ratios against the\n"
+                "   six-pass cube of each table above\n");
+    std::printf("  %-44s %-12s", "paraboloid generation", "resolution");
+    for (const char* c : cubes) std::printf(" | %-30s", c);
+    std::printf("\n");
+    for (const SpeedRow& p : worstCase) {
+        if (p.name.rfind("paraboloid", 0) != 0) continue;
+        for (int res = 0; res < 2; ++res) {
+            const std::vector<SpeedRow>& table = res == 0 ? worstCase : texels;
+            const SpeedRow* pr = find(table, p.name);
+            if (!pr) continue;
+            std::printf("  %-44s %-12s", res == 0 ? p.name.c_str() : "", res == 0 ? "N=2M" : "equal texels");
+            for (const char* c : cubes) {
+                const SpeedRow* cr = find(table, c);
+                if (cr) std::printf(" | maps %5.2f (frame %5.2f)      ", pr->mapsVsCube6 / cr->mapsVsCube6, pr->frameVsCube6 / cr->frameVsCube6);
+            }
+            std::printf("\n");
+        }
+    }
 }
 
 void useEnvironment(ShowcaseRenderer& r, MeshData mesh) {
@@ -471,7 +321,8 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
                 " %ux%u probe directions, equal-area)\n", n, m, n, pw, ph);
     std::printf("  bounds: paraboloid rim texel 2/N = %.2f mrad, centre texel 4/N = %.2f mrad; cube centre texel 2/M = %.2f mrad\n",
                 paraboloidRimTexelAngle(n) * 1e3, paraboloidCentreTexelAngle(n) * 1e3, cubeCentreTexelAngle(m) * 1e3);
-    std::printf("  bands: centre |z| >= 0.9, rim |z| <= 0.05 in the paraboloid basis\n");
+    std::printf("  bands: centre |z| >= 0.9, rim |z| <= 0.05 in the paraboloid basis, all = every direction (the whole disc of\n"
+                "  both maps); holes = lookups that returned nothing, partly empty = lookups that blended in an unwritten texel\n");
     struct Variant { const char* name; std::function<void()> gen; Method method; ParaboloidLookup lookup; };
     std::vector<Variant> variants = {
         {"paraboloid article (gen + border/max lookup)", [&] { r->generateParaboloid(ParaboloidGeneration::Seed); }, Method::Paraboloid, ParaboloidLookup::Seed},
@@ -491,7 +342,8 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
             ProbeImage p = r->probe(v.method, v.lookup, ProbeKind::Error, pw, ph);
             if (p.rgba.empty()) { std::printf("  %-46s probe failed\n", v.name); continue; }
             ErrorReport e = errorReport(p.rgba, pw, ph);
-            std::printf("  %-46s centre %s\n  %-46s rim    %s\n", v.name, formatStats(e.centre).c_str(), "", formatStats(e.rim).c_str());
+            std::printf("  %-46s centre %s\n  %-46s rim    %s\n  %-46s all    %s\n", v.name, formatStats(e.centre).c_str(), "",
+                        formatStats(e.rim).c_str(), "", formatStats(e.all).c_str());
         }
     }
 
@@ -524,12 +376,14 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool quick = false;
+    bool quick = false, speed = true, quality = true;
     uint32_t repeats = 7;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--quick")) { quick = true; repeats = 3; }
         else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) repeats = uint32_t(std::max(1, std::atoi(argv[++i])));
-        else { std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K]\n"); return 2; }
+        else if (!std::strcmp(argv[i], "--speed")) quality = false;
+        else if (!std::strcmp(argv[i], "--quality")) speed = false;
+        else { std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K] [--speed | --quality]\n"); return 2; }
     }
     // Pinned conditions: cold shader compiles, fixed rasterizer threads, no malloc
     // trimming/mmap churn (glibc's defaults make llvmpipe page-fault heavily).
@@ -539,13 +393,16 @@ int main(int argc, char** argv) {
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
     mallopt(M_TOP_PAD, 64 << 20);
     std::printf("paraboloid_bench: MESA_SHADER_CACHE_DISABLE=%s LP_NUM_THREADS=%s, mallopt M_MMAP_THRESHOLD=256MiB "
-                "M_TRIM_THRESHOLD=512MiB M_TOP_PAD=64MiB; times are medians of %u after one warm-up; ratios from this run\n",
-                getenv("MESA_SHADER_CACHE_DISABLE"), getenv("LP_NUM_THREADS"), repeats);
+                "M_TRIM_THRESHOLD=512MiB M_TOP_PAD=64MiB; methods rotated frame by frame, %u rounds after one warm-up, times\n"
+                "are medians, ratios medians of per-round ratios, all from this run\n",
+                getenv("MESA_SHADER_CACHE_DISABLE"), getenv("LP_NUM_THREADS"), 2 * repeats + 1);
     std::printf("sampling density (max/min texel solid angle): paraboloid %.3f:1 (N=512), cube %.3f:1 (M=256)\n",
                 paraboloidDensityRatio(512), cubeDensityRatio(256));
 
-    speedTable(512, 256, "equal worst-case angular resolution (N = 2M)", repeats);
-    if (!quick) speedTable(444, 256, "equal texel count (2N^2 ~ 6M^2)", repeats);
-    qualityTables(512, 256, quick);
+    if (speed) {
+        std::vector<SpeedRow> worstCase = speedTable(512, 256, "equal worst-case angular resolution (N = 2M)", repeats);
+        if (!quick) summaryTable(worstCase, speedTable(444, 256, "equal texel count (2N^2 ~ 6M^2)", repeats));
+    }
+    if (quality) qualityTables(512, 256, quick);
     return 0;
 }
