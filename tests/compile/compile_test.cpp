@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "fxrt/compile/compiler.h"
+#include "fxrt/compile/hlsl_scan.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -587,12 +589,9 @@ void writeFile(const std::filesystem::path& p, const std::string& s) {
     out << s;
 }
 
-TEST(Compile, DiskCacheHitsOnSecondCompileAndMissesWhenAnIncludeChanges) {
+TEST(Compile, DiskCacheHitsOnSecondCompileAndMissesWhenTheShadersSourceChanges) {
     TempDir dir;
-    std::filesystem::path include = dir.path / "common.fxh";
-    writeFile(include, "float4 Helper(float4 v) { return v; }\n");
     EffectDesc e = basicEffect();
-    e.hlsl.files = {"basic.fx", include.string()};
     CompileOptions options;
     options.cacheDir = (dir.path / "cache").string();
 
@@ -615,10 +614,121 @@ TEST(Compile, DiskCacheHitsOnSecondCompileAndMissesWhenAnIncludeChanges) {
     EXPECT_EQ(warm.effect->techniques[0].passes[0].parameterUsed, cold.effect->techniques[0].passes[0].parameterUsed);
     EXPECT_EQ(warm.effect->techniques[0].passes[0].samplers.size(), 2u);
 
-    writeFile(include, "float4 Helper(float4 v) { return v * 2; }\n");
-    CompileResult changed = compileEffect(e, options);
-    EXPECT_EQ(changed.stats.shadersCompiled, 2u);
-    EXPECT_EQ(changed.stats.shadersFromCache, 0u);
+    // A global both stages see (a declaration) changes every shader's source.
+    EffectDesc changed = e;
+    changed.hlsl.text.replace(changed.hlsl.text.find("float Unused;"), 13, "float Unused2;");
+    CompileResult recompiled = compileEffect(changed, options);
+    EXPECT_EQ(recompiled.stats.shadersCompiled, 2u);
+    EXPECT_EQ(recompiled.stats.shadersFromCache, 0u);
+}
+
+// Only the shaders whose reachable source changed go back through glslang.
+TEST(Compile, MemoryCacheRecompilesOnlyTheShadersAnEditReaches) {
+    EffectDesc e = vsPsEffect(
+        "float4 Scale(float4 v) { return v * 0.5; }\n"              // 1: only the PS calls it
+        "float4 Unused(float4 v) { return v; }\n"                   // 2: nobody calls it
+        "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"  // 3
+        "float4 PS() : COLOR { return Scale(1); }\n");               // 4
+    ShaderMemoryCache cache;
+    CompileOptions options;
+    options.memoryCache = &cache;
+    CompileResult first = compileEffect(e, options);
+    ASSERT_FALSE(first.diagnostics.hasErrors()) << dump(first.diagnostics);
+    EXPECT_EQ(first.stats.shadersCompiled, 2u);
+    EXPECT_EQ(cache.size(), 2u);
+
+    CompileResult same = compileEffect(e, options);
+    EXPECT_EQ(same.stats.shadersCompiled, 0u);
+    EXPECT_EQ(same.stats.shadersFromMemory, 2u);
+    EXPECT_EQ(same.effect->shaders[1].glsl, first.effect->shaders[1].glsl);
+
+    EffectDesc unusedEdit = e;
+    unusedEdit.hlsl.text.replace(unusedEdit.hlsl.text.find("return v; }"), 11, "return v + 1; }");
+    CompileResult afterUnused = compileEffect(unusedEdit, options);
+    EXPECT_EQ(afterUnused.stats.shadersCompiled, 0u) << "a function no shader calls changed";
+
+    EffectDesc scaleEdit = e;
+    scaleEdit.hlsl.text.replace(scaleEdit.hlsl.text.find("0.5"), 3, "0.25");
+    CompileResult afterScale = compileEffect(scaleEdit, options);
+    ASSERT_FALSE(afterScale.diagnostics.hasErrors()) << dump(afterScale.diagnostics);
+    EXPECT_EQ(afterScale.stats.shadersCompiled, 1u) << "only the pixel shader calls Scale";
+    EXPECT_EQ(afterScale.stats.shadersFromMemory, 1u);
+    EXPECT_NE(afterScale.effect->shaders[1].glsl.find("0.25"), std::string::npos) << afterScale.effect->shaders[1].glsl;
+}
+
+// The text glslang gets for one entry point: unreachable bodies blanked, positions kept.
+TEST(Compile, UnreachableFunctionsAreBlankedWithLinesAndDirectivesKept) {
+    const std::string text =
+        "float4 Used(float4 v) { return v; }\n"
+        "float4 Dead(float4 v)\n"
+        "{\n"
+        "#line 40 \"other.fxh\"\n"
+        "    /* a comment\n"
+        "#not a directive */ return Deeper(v);\n"
+        "}\n"
+        "float4 Deeper(float4 v) { return v; }\n"
+        "static const float4 K = Helper(1);\n"
+        "float4 Helper(float4 v) { return v; }\n"
+        "float4 Entry() : COLOR { return Used(K); }\n";
+    detail::HlslScan scan = detail::scanHlsl(text);
+    const std::string kept = detail::keepReachable(text, scan, "Entry");
+    EXPECT_EQ(std::count(kept.begin(), kept.end(), '\n'), std::count(text.begin(), text.end(), '\n'));
+    // Every kept line is where it was; what a dropped body said does not show.
+    auto lineOf = [](const std::string& s, const std::string& what) {
+        size_t at = s.find(what);
+        return at == std::string::npos ? -1 : int(std::count(s.begin(), s.begin() + at, '\n'));
+    };
+    EXPECT_EQ(lineOf(kept, "float4 Entry()"), lineOf(text, "float4 Entry()"));
+    EXPECT_EQ(lineOf(kept, "#line 40"), lineOf(text, "#line 40"));
+    std::string longerDeadBody = text;
+    longerDeadBody.replace(longerDeadBody.find("return Deeper(v);"), 17, "return Deeper(v) * 2.0 + 1.0;");
+    EXPECT_EQ(detail::keepReachable(longerDeadBody, detail::scanHlsl(longerDeadBody), "Entry"), kept);
+    EXPECT_NE(kept.find("float4 Used(float4 v) { return v; }"), std::string::npos) << kept;
+    EXPECT_NE(kept.find("float4 Helper(float4 v) { return v; }"), std::string::npos) << "called by a global initialiser";
+    EXPECT_NE(kept.find("float4 Entry() : COLOR { return Used(K); }"), std::string::npos) << kept;
+    EXPECT_EQ(kept.find("Dead"), std::string::npos) << kept;
+    EXPECT_EQ(kept.find("Deeper"), std::string::npos) << "only the dead function calls it";
+    EXPECT_NE(kept.find("\n#line 40 \"other.fxh\"\n"), std::string::npos) << "positions after it depend on it";
+    EXPECT_EQ(kept.find("#not"), std::string::npos) << "inside a comment: blanked with it";
+    // Code after a dropped body on the same line keeps its column.
+    const std::string sameLine = "float4 Gone() { return 0; } float4 Kept() : COLOR { return 1; }\n";
+    const std::string keptSameLine = detail::keepReachable(sameLine, detail::scanHlsl(sameLine), "Kept");
+    EXPECT_EQ(keptSameLine.find("float4 Kept()"), sameLine.find("float4 Kept()")) << keptSameLine;
+    EXPECT_EQ(keptSameLine.find("Gone"), std::string::npos) << keptSameLine;
+    // Reachable through the dead function only if something calls it.
+    const std::string fromDead = detail::keepReachable(text, scan, "Dead");
+    EXPECT_NE(fromDead.find("float4 Deeper(float4 v) { return v; }"), std::string::npos) << fromDead;
+}
+
+TEST(Compile, OnlyTheRequestedTechniquesCompile) {
+    EffectDesc e = twoTechniques();
+    TechniqueDesc second = e.techniques[0];
+    second.name = "Second";
+    second.passes[0].shaders[1].entryPoint = "PS2";
+    e.hlsl.text += "float4 PS2() : COLOR { return 0.5; }\n";
+    e.techniques.push_back(second);
+    CompileOptions options;
+    options.techniques = {"Second"};
+    CompileResult r = compileEffect(e, options);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    EXPECT_EQ(r.stats.shadersCompiled, 2u);
+    EXPECT_EQ(r.stats.techniquesSkipped, 4u);
+    const CompiledEffect& c = *r.effect;
+    ASSERT_EQ(c.techniques.size(), 5u);
+    EXPECT_FALSE(c.techniques[0].compiled);
+    EXPECT_FALSE(c.techniques[0].runnable);
+    ASSERT_FALSE(c.techniques[0].passes[0].notRunnable.empty());
+    EXPECT_NE(c.techniques[0].passes[0].notRunnable.back().reason.find("not compiled"), std::string::npos);
+    EXPECT_TRUE(c.techniques[4].compiled);
+    EXPECT_TRUE(c.techniques[4].runnable);
+    // Planning still checks every technique: the not-runnable ones still warn.
+    EXPECT_EQ(r.diagnostics.warningCount(), 3u) << dump(r.diagnostics);
+
+    options.techniques = {"Secnd"};
+    CompileResult unknown = compileEffect(e, options);
+    ASSERT_TRUE(unknown.diagnostics.hasErrors());
+    EXPECT_NE(dump(unknown.diagnostics).find("technique 'Secnd' is not in the effect; did you mean 'Second'?"), std::string::npos)
+        << dump(unknown.diagnostics);
 }
 
 TEST(Compile, CorruptCacheEntriesAreRecompiled) {

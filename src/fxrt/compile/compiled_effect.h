@@ -94,6 +94,9 @@ struct CompiledTechnique {
     std::string name;
     std::vector<CompiledPass> passes;
     bool runnable = true;  // every pass runnable
+    // False when CompileOptions::techniques left it out: no shaders, not runnable, and its
+    // passes say so; compile again with it listed to use it.
+    bool compiled = true;
 };
 
 struct CompiledEffect {

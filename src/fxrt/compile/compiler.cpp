@@ -14,7 +14,6 @@
 #include "fxrt/compile/shader_cache.h"
 #include "fxrt/compile/source_lines.h"
 #include "fxrt/compile/spirv_backend.h"
-#include "fxrt/core/file_system.h"
 
 #ifndef FXRT_VERSION
 #define FXRT_VERSION "0"
@@ -113,11 +112,14 @@ private:
     void planBindings();
     void planPasses();
     std::string buildUnit();
+    // The unit glslang compiles for one entry point: functions it cannot reach blanked out.
+    const std::string& unitFor(const std::string& entryPoint);
     std::string wrapperFor(const ShaderDesc& shader, const detail::HlslFunction& fn);
     void notRunnable(PassPlan& plan, const TechniqueDesc& t, SourceLocation where, std::string reason);
     std::optional<uint32_t> compileStage(const PassDesc& pass, const PassPlan& plan, size_t stageIndex,
                                          std::string& identity, const ShaderArtifact*& artifact);
     void assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& artifacts);
+    std::vector<bool> wantedTechniques();  // per technique: compile it (CompileOptions::techniques)
     const detail::FrontendResult& frontend(const StageJob& job);
 
     const EffectDesc& m_desc;
@@ -133,6 +135,8 @@ private:
     std::map<std::string, std::string> m_wrapperNames;  // entry + args -> wrapper function
     std::vector<std::vector<PassPlan>> m_passPlans;     // [technique][pass]
     std::string m_unit;
+    std::string m_unitHeader;  // sampler declarations and the #line that starts the effect's text
+    std::map<std::string, std::string> m_prunedUnits;  // entry point -> unitFor()
     std::unique_ptr<detail::SourceLines> m_lines;
     std::string m_effectKey;
 
@@ -315,10 +319,17 @@ std::string EffectCompiler::buildUnit() {
         unit += std::string(declaration(kind)) + " " + s.name + ";\n";
     }
     unit += "#line 1 \"" + m_mainFile + "\"\n";
+    m_unitHeader = unit;
     unit += m_desc.hlsl.text;
     unit += "\n";
     unit += m_wrappers;
     return unit;
+}
+
+const std::string& EffectCompiler::unitFor(const std::string& entryPoint) {
+    auto& slot = m_prunedUnits[entryPoint];
+    if (slot.empty()) slot = m_unitHeader + detail::keepReachable(m_desc.hlsl.text, m_scan, entryPoint) + "\n" + m_wrappers;
+    return slot;
 }
 
 const detail::FrontendResult& EffectCompiler::frontend(const StageJob& job) {
@@ -326,7 +337,7 @@ const detail::FrontendResult& EffectCompiler::frontend(const StageJob& job) {
     auto& slot = m_front[key];
     if (!slot) {
         detail::FrontendRequest request;
-        request.source = m_unit;
+        request.source = unitFor(job.desc->entryPoint);
         request.stage = job.desc->stage;
         request.entryPoint = job.glslangEntry;
         request.dx9Compatible = job.profile.dx9;
@@ -373,14 +384,27 @@ std::optional<uint32_t> EffectCompiler::compileStage(const PassDesc& pass, const
     }
     if (m_failedIdentities.count(id)) return std::nullopt;
 
+    // The key: the options and binding plan, what this shader can reach in the source, its identity.
     std::string cacheKey;
     std::optional<ShaderArtifact> artifact;
-    if (m_cache.enabled()) {
-        cacheKey = detail::ContentHash().add(m_effectKey).add(id).hex();
+    // The cached entry must describe this very shader; anything else is a collision or corruption.
+    auto describesThis = [&](const std::optional<ShaderArtifact>& a) {
+        return a && a->shader.stage == stage && a->shader.entryPoint == s.entryPoint;
+    };
+    if (m_options.memoryCache || m_cache.enabled())
+        cacheKey = detail::ContentHash().add(m_effectKey).add(unitFor(s.entryPoint)).add(id).hex();
+    if (m_options.memoryCache) {
+        artifact = detail::memoryCacheLoad(*m_options.memoryCache, cacheKey);
+        if (!describesThis(artifact)) artifact.reset();
+        if (artifact) ++m_result.stats.shadersFromMemory;
+    }
+    if (!artifact && m_cache.enabled()) {
         artifact = m_cache.load(cacheKey);
-        // The cached entry must describe this very shader; anything else is a collision or corruption.
-        if (artifact && (artifact->shader.stage != stage || artifact->shader.entryPoint != s.entryPoint)) artifact.reset();
-        if (artifact) ++m_result.stats.shadersFromCache;
+        if (!describesThis(artifact)) artifact.reset();
+        if (artifact) {
+            ++m_result.stats.shadersFromCache;
+            if (m_options.memoryCache) detail::memoryCacheStore(*m_options.memoryCache, cacheKey, *artifact);
+        }
     }
     if (!artifact) {
         const detail::FrontendResult& front = frontend(job);
@@ -411,6 +435,7 @@ std::optional<uint32_t> EffectCompiler::compileStage(const PassDesc& pass, const
         a.shader.glslangEntryPoint = job.glslangEntry;
         ++m_result.stats.shadersCompiled;
         if (m_cache.enabled()) m_cache.store(cacheKey, a);
+        if (m_options.memoryCache) detail::memoryCacheStore(*m_options.memoryCache, cacheKey, a);
         artifact = std::move(a);
     }
     for (const auto& d : artifact->diagnostics) diags().add(d);
@@ -429,6 +454,25 @@ std::optional<uint32_t> EffectCompiler::compileStage(const PassDesc& pass, const
     m_shaderByIdentity.emplace(id, shaderIndex);
     producer = &m_artifacts.back();
     return shaderIndex;
+}
+
+std::vector<bool> EffectCompiler::wantedTechniques() {
+    std::vector<bool> wanted(m_desc.techniques.size(), m_options.techniques.empty());
+    std::vector<std::string_view> names;
+    for (const auto& t : m_desc.techniques) names.push_back(t.name);
+    for (const std::string& name : m_options.techniques) {
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it != names.end()) {
+            wanted[size_t(it - names.begin())] = true;
+            continue;
+        }
+        std::string hint = closestMatch(name, names);
+        SourceLocation where;
+        where.file = m_mainFile;
+        diags().error(where, "technique '" + name + "' is not in the effect" +
+                                 (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
+    return wanted;
 }
 
 void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& shaders) {
@@ -464,35 +508,40 @@ void EffectCompiler::run() {
     m_unit = buildUnit();
     m_lines = std::make_unique<detail::SourceLines>(m_unit);
 
-    if (m_cache.enabled()) {
-        // Everything the output depends on besides the shader identity.
+    if (m_cache.enabled() || m_options.memoryCache) {
+        // Everything a shader's output depends on besides its source (unitFor) and identity:
+        // tool versions, options, and the effect-wide texture units and block bindings.
         detail::ContentHash key;
-        key.add(compilerVersionString()).add("\n").add(m_unit).add("\n");
-        DiskFileSystem disk;
-        for (const auto& file : m_desc.hlsl.files) {
-            key.add(file).add("\n");
-            std::optional<std::string> contents = disk.readFile(file);
-            key.add(contents ? *contents : std::string("<unreadable>")).add("\n");
-        }
-        for (const auto& d : m_desc.defines) key.add(d).add("\n");
-        key.add(m_options.strict ? "strict" : "lenient");
+        key.add(compilerVersionString()).add(m_options.strict ? "strict" : "lenient");
+        for (const auto& d : m_desc.defines) key.add(d);
+        for (const auto& [name, binding] : m_plan.blockBindings) key.add("block").add(name).add(std::to_string(binding));
+        for (const auto& [name, unit] : m_plan.samplerUnits) key.add("sampler").add(name).add(std::to_string(unit));
+        for (const auto& [pair, unit] : m_plan.pairUnits)
+            key.add("pair").add(pair.first).add(pair.second).add(std::to_string(unit));
+        key.add(std::to_string(m_plan.nextFreeUnit)).add(std::to_string(m_plan.nextFreeBinding));
         m_effectKey = key.hex();
     }
 
+    const std::vector<bool> wanted = wantedTechniques();
     CompiledEffect effect;
     effect.desc = m_desc;
     for (size_t t = 0; t < m_desc.techniques.size(); ++t) {
         const TechniqueDesc& technique = m_desc.techniques[t];
         CompiledTechnique& ct = effect.techniques.emplace_back();
         ct.name = technique.name;
+        ct.compiled = wanted[t];
+        if (!ct.compiled) ++m_result.stats.techniquesSkipped;
         for (size_t p = 0; p < technique.passes.size(); ++p) {
             const PassDesc& pass = technique.passes[p];
             const PassPlan& plan = m_passPlans[t][p];
             CompiledPass& cp = ct.passes.emplace_back();
             cp.name = pass.name;
-            cp.runnable = plan.runnable;
+            cp.runnable = plan.runnable && ct.compiled;
             cp.notRunnable = plan.notRunnable;
-            if (!plan.runnable) {
+            if (plan.runnable && !ct.compiled)
+                cp.notRunnable.push_back({pass.location, "technique '" + technique.name +
+                                                             "' was not compiled (not among the techniques requested)"});
+            if (!cp.runnable) {
                 cp.parameterUsed.assign(m_desc.parameters.size(), false);
                 continue;
             }

@@ -19,9 +19,12 @@
 // spirv_backend (locations, bindings, GLSL, reflection), shader_cache (disk cache).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fxrt/compile/compiled_effect.h"
 #include "fxrt/core/diagnostic.h"
@@ -29,14 +32,42 @@
 
 namespace fxrt {
 
+// Compiled shaders kept in memory across compiles of an effect (hot reload: the shaders an
+// edit did not touch come back without glslang). Keyed like the disk cache, by what each
+// shader can reach in the source, so an edit to one function recompiles only the shaders
+// that call it. Thread-safe; bounded (least recently used entries go first).
+class ShaderMemoryCache {
+public:
+    explicit ShaderMemoryCache(size_t maxEntries = 512);
+    ~ShaderMemoryCache();
+    ShaderMemoryCache(const ShaderMemoryCache&) = delete;
+    ShaderMemoryCache& operator=(const ShaderMemoryCache&) = delete;
+    size_t size() const;
+
+    struct Impl;  // compile/shader_cache.cpp
+    Impl& impl() { return *m_impl; }
+
+private:
+    std::unique_ptr<Impl> m_impl;
+};
+
 struct CompileOptions {
     std::string cacheDir;  // "" = no disk cache
     bool strict = false;   // warnings (not-runnable techniques, ...) become errors
+    // Techniques to compile, by name; empty = all. Every technique is still planned and
+    // checked (entry points, profiles), but only these go through glslang: the others are in
+    // the result with CompiledTechnique::compiled == false. A host that draws a few
+    // techniques of a large effect (the browser, on every hot reload) pays only for those.
+    // A name the effect does not have is an error.
+    std::vector<std::string> techniques;
+    ShaderMemoryCache* memoryCache = nullptr;  // null = none; checked before the disk cache
 };
 
 struct CompileStats {
     uint32_t shadersCompiled = 0;  // went through glslang + SPIRV-Cross
-    uint32_t shadersFromCache = 0;
+    uint32_t shadersFromCache = 0;   // from the disk cache
+    uint32_t shadersFromMemory = 0;  // from CompileOptions::memoryCache
+    uint32_t techniquesSkipped = 0;  // not in CompileOptions::techniques
     double milliseconds = 0.0;
 };
 

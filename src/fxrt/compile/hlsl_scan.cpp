@@ -1,6 +1,8 @@
 #include "fxrt/compile/hlsl_scan.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
 
 namespace fxrt::detail {
 namespace {
@@ -138,6 +140,9 @@ HlslScan scanHlsl(std::string_view text) {
     std::vector<Token> toks = tokenize(text);
     int depth = 0;          // brace depth
     size_t declStart = 0;   // first token of the current top-level declaration
+    // Token indices of the braces of the last function body seen (none yet: nothing is inside).
+    size_t bodyOpen = SIZE_MAX, bodyClose = 0;
+    bool topLevelCallAdded = false;  // the current token was recorded as a top-level call
     for (size_t i = 0; i < toks.size(); ++i) {
         const Token& t = toks[i];
         if (isPunct(t, '{')) { ++depth; continue; }
@@ -160,6 +165,13 @@ HlslScan scanHlsl(std::string_view text) {
         if (t.kind == TokKind::Ident && (t.text == "cbuffer" || t.text == "tbuffer") && i + 1 < toks.size() &&
             toks[i + 1].kind == TokKind::Ident) {
             scan.cbuffers.emplace_back(toks[i + 1].text);
+        }
+        topLevelCallAdded = false;
+        const bool inBody = i > bodyOpen && i < bodyClose;
+        if (!inBody && t.kind == TokKind::Ident && i + 1 < toks.size() && isPunct(toks[i + 1], '(') &&
+            std::find(scan.topLevelCalls.begin(), scan.topLevelCalls.end(), t.text) == scan.topLevelCalls.end()) {
+            scan.topLevelCalls.emplace_back(t.text);
+            topLevelCallAdded = true;
         }
         // Sampling calls anywhere: tex2D(S, ...), Obj.Sample(S, ...).
         if (t.kind == TokKind::Ident && i + 2 < toks.size() && isPunct(toks[i + 1], '(') &&
@@ -190,6 +202,15 @@ HlslScan scanHlsl(std::string_view text) {
             f.name = std::string(t.text);
             f.semantic = semantic;
             f.line = t.line;
+            f.begin = declStart < toks.size() ? toks[declStart].offset : t.offset;
+            if (topLevelCallAdded) scan.topLevelCalls.pop_back();  // a definition, not a call
+            bodyOpen = after;
+            bodyClose = matchClose(toks, after, '{', '}');
+            f.end = bodyClose < toks.size() ? toks[bodyClose].offset + 1 : text.size();
+            for (size_t k = after + 1; k + 1 < bodyClose && k + 1 < toks.size(); ++k)
+                if (toks[k].kind == TokKind::Ident && isPunct(toks[k + 1], '(') &&
+                    std::find(f.calls.begin(), f.calls.end(), toks[k].text) == f.calls.end())
+                    f.calls.emplace_back(toks[k].text);
             // Leading [attribute(...)] groups, then the return type (with modifiers).
             size_t b = declStart;
             size_t attrBegin = b;
@@ -217,6 +238,94 @@ HlslScan scanHlsl(std::string_view text) {
         }
     }
     return scan;
+}
+
+std::string keepReachable(std::string_view text, const HlslScan& scan, std::string_view entryPoint) {
+    std::vector<bool> keep(scan.functions.size(), false);
+    std::vector<std::string_view> pending(scan.topLevelCalls.begin(), scan.topLevelCalls.end());
+    pending.push_back(entryPoint);
+    std::vector<std::string_view> seen;
+    while (!pending.empty()) {
+        std::string_view name = pending.back();
+        pending.pop_back();
+        if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+        seen.push_back(name);
+        for (size_t f = 0; f < scan.functions.size(); ++f) {
+            if (keep[f] || scan.functions[f].name != name) continue;
+            keep[f] = true;
+            pending.insert(pending.end(), scan.functions[f].calls.begin(), scan.functions[f].calls.end());
+            // Attributes name functions in strings: [patchconstantfunc("HullConstants")].
+            const std::string_view attributes = scan.functions[f].attributes;
+            for (size_t q = attributes.find('"'); q != std::string_view::npos; q = attributes.find('"', q + 1)) {
+                const size_t close = attributes.find('"', q + 1);
+                if (close == std::string_view::npos) break;
+                pending.push_back(attributes.substr(q + 1, close - q - 1));
+                q = close;
+            }
+        }
+    }
+    // Dropped bodies leave only their newlines and preprocessor lines, so the kept text is the
+    // same whatever a dropped body said (it is also the cache key) and every kept token keeps its
+    // line; columns are kept too (a kept token after a dropped body on its last line is re-padded).
+    std::vector<std::pair<size_t, size_t>> dropped;
+    for (size_t f = 0; f < scan.functions.size(); ++f)
+        if (!keep[f]) dropped.emplace_back(scan.functions[f].begin, std::min(scan.functions[f].end, text.size()));
+    std::sort(dropped.begin(), dropped.end());
+    std::string out;
+    out.reserve(text.size());
+    size_t at = 0;
+    for (auto [begin, end] : dropped) {
+        if (begin < at) continue;  // nested in one already dropped (cannot happen at top level)
+        out.append(text.substr(at, begin - at));
+        bool lineStart = true;  // a definition starts a declaration
+        bool directive = false, blockComment = false, lineComment = false;
+        for (size_t i = begin; i < end; ++i) {
+            const char c = text[i];
+            const char next = i + 1 < end ? text[i + 1] : '\0';
+            if (c == '\n') {
+                out += '\n';
+                lineStart = true;
+                directive = lineComment = false;
+                continue;
+            }
+            if (directive) {
+                out += c;
+                continue;
+            }
+            if (blockComment) {
+                if (c == '*' && next == '/') {
+                    blockComment = false;
+                    ++i;
+                }
+                continue;
+            }
+            if (!lineComment && c == '/' && next == '*') {
+                blockComment = true;
+                ++i;
+                continue;
+            }
+            if (c == '/' && next == '/') lineComment = true;
+            else if (lineStart && !lineComment && c == '#') {
+                directive = true;
+                out += c;
+                continue;
+            }
+            if (c != ' ' && c != '\t') lineStart = false;
+        }
+        // Code after the dropped body on its last line keeps its column.
+        const size_t eol = text.find('\n', end);
+        const std::string_view rest = text.substr(end, (eol == std::string_view::npos ? text.size() : eol) - end);
+        if (rest.find_first_not_of(" \t\r") != std::string_view::npos) {
+            const size_t lineBegin = text.rfind('\n', end == 0 ? 0 : end - 1);
+            const size_t column = lineBegin == std::string_view::npos ? end : end - lineBegin - 1;
+            const size_t outLineBegin = out.rfind('\n');
+            const size_t outColumn = outLineBegin == std::string::npos ? out.size() : out.size() - outLineBegin - 1;
+            if (column > outColumn) out.append(column - outColumn, ' ');
+        }
+        at = end;
+    }
+    out.append(text.substr(at));
+    return out;
 }
 
 }  // namespace fxrt::detail

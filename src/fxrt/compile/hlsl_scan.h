@@ -31,6 +31,10 @@ struct HlslFunction {
     std::string semantic;    // return semantic without ':' ("" when none)
     std::vector<HlslParameter> parameters;
     uint32_t line = 0;       // line of the name in the unit (1-based, raw unit numbering)
+    // The definition's bytes in the scanned text, attributes and return type to the closing
+    // brace, and the names it calls (`name(` in its body: user functions and intrinsics).
+    size_t begin = 0, end = 0;
+    std::vector<std::string> calls;
 };
 
 struct HlslScan {
@@ -44,10 +48,20 @@ struct HlslScan {
     // to a geometry shader stream, so the compiler must not hand such a shader to it.
     std::vector<std::string> structsWithArrays;
 
+    // Names called outside any function body (global initialisers, struct methods, prototypes).
+    std::vector<std::string> topLevelCalls;
+
     const HlslFunction* findFunction(std::string_view name) const;
     TextureKind usedKind(std::string_view sampler) const;  // Unspecified when unused
 };
 
 HlslScan scanHlsl(std::string_view text);
+
+// `text` with the body of every function that `entryPoint` cannot reach blanked out: a
+// conservative call graph by name (overloads stay together; top-level calls are roots).
+// Newlines and preprocessor lines (#line) stay, so every kept token keeps its line and
+// column. glslang then parses what the shader can use, not the whole effect; the result
+// is also what the shader's output depends on (the cache key).
+std::string keepReachable(std::string_view text, const HlslScan& scan, std::string_view entryPoint);
 
 }  // namespace fxrt::detail

@@ -1,14 +1,33 @@
 #include "fxrt/compile/shader_cache.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <list>
+#include <mutex>
 #include <sstream>
 #include <thread>
+#include <unordered_map>
 
 #include <unistd.h>
+
+namespace fxrt {
+
+struct ShaderMemoryCache::Impl {
+    struct Entry {
+        detail::ShaderArtifact artifact;
+        std::list<std::string>::iterator place;  // in `order`
+    };
+    mutable std::mutex mutex;
+    size_t maxEntries = 512;
+    std::unordered_map<std::string, Entry> entries;
+    std::list<std::string> order;  // most recently used first
+};
+
+}  // namespace fxrt
 
 namespace fxrt::detail {
 namespace {
@@ -255,4 +274,44 @@ void ShaderCache::store(const std::string& key, const ShaderArtifact& artifact) 
     if (ec) std::filesystem::remove(tmp, ec);
 }
 
+std::optional<ShaderArtifact> memoryCacheLoad(ShaderMemoryCache& cache, const std::string& key) {
+    ShaderMemoryCache::Impl& impl = cache.impl();
+    std::lock_guard lock(impl.mutex);
+    auto it = impl.entries.find(key);
+    if (it == impl.entries.end()) return std::nullopt;
+    impl.order.splice(impl.order.begin(), impl.order, it->second.place);  // most recently used
+    return it->second.artifact;
+}
+
+void memoryCacheStore(ShaderMemoryCache& cache, const std::string& key, const ShaderArtifact& artifact) {
+    ShaderMemoryCache::Impl& impl = cache.impl();
+    std::lock_guard lock(impl.mutex);
+    if (auto it = impl.entries.find(key); it != impl.entries.end()) {
+        it->second.artifact = artifact;
+        impl.order.splice(impl.order.begin(), impl.order, it->second.place);
+        return;
+    }
+    impl.order.push_front(key);
+    impl.entries.emplace(key, ShaderMemoryCache::Impl::Entry{artifact, impl.order.begin()});
+    while (impl.entries.size() > impl.maxEntries && !impl.order.empty()) {
+        impl.entries.erase(impl.order.back());
+        impl.order.pop_back();
+    }
+}
+
 }  // namespace fxrt::detail
+
+namespace fxrt {
+
+ShaderMemoryCache::ShaderMemoryCache(size_t maxEntries) : m_impl(std::make_unique<Impl>()) {
+    m_impl->maxEntries = std::max<size_t>(1, maxEntries);
+}
+
+ShaderMemoryCache::~ShaderMemoryCache() = default;
+
+size_t ShaderMemoryCache::size() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->entries.size();
+}
+
+}  // namespace fxrt

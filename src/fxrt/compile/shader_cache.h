@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "fxrt/compile/compiler.h"
 #include "fxrt/compile/shader_artifact.h"
 
 namespace fxrt::detail {
@@ -38,6 +39,10 @@ private:
     std::string path(const std::string& key) const;
     std::string m_dir;
 };
+
+// The in-memory cache behind fxrt::ShaderMemoryCache (compiler.h).
+std::optional<ShaderArtifact> memoryCacheLoad(ShaderMemoryCache& cache, const std::string& key);
+void memoryCacheStore(ShaderMemoryCache& cache, const std::string& key, const ShaderArtifact& artifact);
 
 // Exposed for tests: byte form of an artifact and back (nullopt when malformed).
 std::string serialiseArtifact(const ShaderArtifact& artifact);

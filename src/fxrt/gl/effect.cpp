@@ -282,6 +282,7 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
         Technique& tech = effect->m_techniques[t];
         tech.m_desc = &desc.techniques[t];
         tech.m_compiledRunnable = ce.techniques[t].runnable;
+        tech.m_compiled = ce.techniques[t].compiled;
         const auto& cpasses = ce.techniques[t].passes;
         for (size_t p = 0; p < cpasses.size(); ++p) tech.m_passes.push_back(Pass());
         for (size_t p = 0; p < cpasses.size() && p < desc.techniques[t].passes.size(); ++p) {

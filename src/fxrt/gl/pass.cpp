@@ -19,8 +19,10 @@ bool Pass::apply(const FrameContext& frame) {
     StateCache& state = device.state();
     const Functions& gl = device.functions();
     if (!runnable()) {
-        reportOnce(effect.m_diagnostics, Severity::Error, m_desc->location,
-                   fmt::format("{} is not runnable (its shaders did not compile or link for GL)", where()));
+        // The compiler's reason when it has one (e.g. the technique was not among those compiled).
+        const std::string why = m_compiled && !m_compiled->notRunnable.empty() ? m_compiled->notRunnable.back().reason
+                                                                                : "its shaders did not compile or link for GL";
+        reportOnce(effect.m_diagnostics, Severity::Error, m_desc->location, fmt::format("{} is not runnable: {}", where(), why));
         return false;
     }
     const uint32_t hostWidth = frame.target ? frame.target->width() : device.defaultFramebufferWidth();

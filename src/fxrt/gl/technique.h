@@ -15,6 +15,9 @@ public:
     const TechniqueDesc& desc() const { return *m_desc; }
     // Every pass linked and the compiler marked it runnable.
     bool runnable() const;
+    // False when the effect was compiled without this technique (CompileOptions::techniques):
+    // not an error in the file; compile again with it requested to draw it.
+    bool compiled() const { return m_compiled; }
     uint32_t passCount() const { return uint32_t(m_passes.size()); }
     Pass& pass(uint32_t index) { return m_passes[index]; }
     const Pass& pass(uint32_t index) const { return m_passes[index]; }
@@ -29,6 +32,7 @@ private:
     Technique() = default;
     const TechniqueDesc* m_desc = nullptr;
     bool m_compiledRunnable = true;
+    bool m_compiled = true;
     std::vector<Pass> m_passes;
 };
 
