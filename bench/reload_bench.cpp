@@ -8,11 +8,23 @@
 // appends a comment line, so the file is new to fxrt but its GLSL is unchanged: with Mesa's
 // cache on, GL's compile/link can be served from it; with it off, every reload is cold.
 //
-// Printed per effect (medians over the edits): total save->frame, and its parts: detect
-// (save -> build start: inotify + settle), parse, compile (glslang + SPIRV-Cross),
-// GL create (gl::Effect::create: GL compile + link + resources), first frame (incl.
-// llvmpipe's lazy shader JIT), a steady frame for comparison, and fxrt's share =
-// total - GL create - (first frame - steady frame), i.e. everything but GL compile/link.
+// Two kinds of edit, each saved the way editors do (write a temporary file, rename it over
+// the original):
+//   end-of-file  a comment appended to the effect file: no shader's source changes, so
+//                every shader comes back from the reloader's in-memory shader cache;
+//   pixel-shader empty statements (`;`) appended to the line of the drawn pixel shader's
+//                opening brace (in whichever file defines it; a comment would not do: the
+//                preprocessor drops comments): that shader's source changes, so glslang
+//                recompiles the shaders that reach it. Its GLSL is unchanged, so with Mesa's
+//                cache on GL can serve its compile; with it off every GL compile is cold.
+// Like the browser, only the techniques the frame draws are compiled.
+//
+// Printed per effect and edit (medians over the edits): total save->frame, and its parts:
+// detect (save -> build start: inotify + settle), parse, compile (glslang + SPIRV-Cross,
+// with the shaders compiled / reused), GL create (gl::Effect::create: GL compile + link +
+// resources), first frame (incl. llvmpipe's lazy shader JIT), a steady frame for
+// comparison, and fxrt's share = save -> new effect swapped in, minus GL create: detect +
+// parse + compile + publishing and swapping (the frame itself is not fxrt's reload work).
 //
 //   reload_bench [--edits N] [--effect NAME]...   (runs itself twice: cache off, cache on)
 #include <malloc.h>
@@ -21,11 +33,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -82,10 +96,36 @@ struct Case {
 };
 
 struct Row {
-    std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults;
+    std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults, compiled, reused;
     double steadyFrame = 0;
     int failed = 0;
 };
+
+enum class EditKind { EndOfFile, PixelShader };
+
+// The file defining `function` (the effect or one of the files beside it) and the offset of
+// the end of the line holding its body's opening brace; nullopt when it cannot be found.
+std::optional<std::pair<fs::path, size_t>> findFunctionBrace(const fs::path& effectFile, const std::string& function) {
+    std::vector<fs::path> files{effectFile};
+    for (const auto& e : fs::recursive_directory_iterator(effectFile.parent_path()))
+        if (e.is_regular_file() && e.path() != effectFile) files.push_back(e.path());
+    for (const fs::path& file : files) {
+        const std::string text = readText(file);
+        for (size_t at = text.find(function + "("); at != std::string::npos; at = text.find(function + "(", at + 1)) {
+            if (at > 0 && (std::isalnum(static_cast<unsigned char>(text[at - 1])) || text[at - 1] == '_')) continue;
+            size_t close = text.find(')', at);
+            size_t brace = close == std::string::npos ? close : text.find_first_not_of(" \t\r\n", close + 1);
+            // `F(...) : SEMANTIC {` or `F(...) {`
+            if (brace != std::string::npos && text[brace] == ':') {
+                brace = text.find_first_of("{;", brace);
+            }
+            if (brace == std::string::npos || text[brace] != '{') continue;
+            size_t eol = text.find('\n', brace);
+            return std::make_pair(file, eol == std::string::npos ? text.size() : eol);
+        }
+    }
+    return std::nullopt;
+}
 
 bool drawFrame(SampleRenderer& renderer, LiveEffect& clear, LiveEffect& live, LiveEffect* env,
                const SampleDefinition& sample, const FrameSettings& settings, const gl::HostTarget& target,
@@ -102,7 +142,7 @@ bool drawFrame(SampleRenderer& renderer, LiveEffect& clear, LiveEffect& live, Li
     return !d.hasErrors();
 }
 
-Row runCase(const Case& c, const fs::path& root, int edits, gl::Device& device, GraphicsContext& context,
+Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::Device& device, GraphicsContext& context,
             const std::string& clearFx) {
     Row row;
     SampleResult loaded = loadSampleFile((root / "samples" / (c.sample + ".json")).string());
@@ -115,11 +155,17 @@ Row runCase(const Case& c, const fs::path& root, int edits, gl::Device& device, 
     if (c.mapping) sample.mapping = *c.mapping;
     const SampleEffect* which = sample.currentEffect();
 
+    // As the browser does: compile only the techniques the frame draws.
     LiveEffect clear(device, clearFx);
-    LiveEffect live(device, which->file);
+    LiveEffectOptions liveOptions;
+    liveOptions.techniques = sample.techniquesDrawnFrom(which->file);
+    LiveEffect live(device, which->file, liveOptions);
     std::unique_ptr<LiveEffect> env;
-    if (sample.environment && sample.environment->file != which->file)
-        env = std::make_unique<LiveEffect>(device, sample.environment->file);
+    if (sample.environment && sample.environment->file != which->file) {
+        LiveEffectOptions envOptions;
+        envOptions.techniques = sample.techniquesDrawnFrom(sample.environment->file);
+        env = std::make_unique<LiveEffect>(device, sample.environment->file, envOptions);
+    }
     clear.waitForAttempts(1, std::chrono::seconds(120));
     live.waitForAttempts(1, std::chrono::seconds(120));
     if (env) env->waitForAttempts(1, std::chrono::seconds(120));
@@ -142,12 +188,34 @@ Row runCase(const Case& c, const fs::path& root, int edits, gl::Device& device, 
     }
     row.steadyFrame = median(steady);
 
-    const std::string original = readText(which->file);
+    // What the edit touches: the effect file's end, or the drawn pixel shader's body.
+    fs::path editFile = which->file;
+    size_t editAt = std::string::npos;  // npos: the end of the file
+    if (kind == EditKind::PixelShader) {
+        std::string technique = which->techniques.reflector.empty() ? which->technique : which->techniques.reflector;
+        gl::Technique* t = technique.empty() ? (live.effect()->techniqueCount() ? &live.effect()->technique(0) : nullptr)
+                                             : live.effect()->findTechnique(technique);
+        const ShaderDesc* ps = t && t->passCount() ? t->pass(0).desc().shader(ShaderStage::Pixel) : nullptr;
+        auto found = ps ? findFunctionBrace(which->file, ps->entryPoint) : std::nullopt;
+        if (!found) {
+            std::fprintf(stderr, "%s: cannot find the drawn pixel shader's definition\n", c.name.c_str());
+            row.failed = edits;
+            return row;
+        }
+        editFile = found->first;
+        editAt = found->second;
+    }
+    const std::string original = readText(editFile);
     for (int i = 0; i < edits; ++i) {
         const uint64_t swapsBefore = live.swaps();
         const long faultsBefore = minorFaults();
+        // Comments never reach the compiler (the preprocessor drops them), so the pixel-shader
+        // edit adds empty statements: new tokens in that function, the same GLSL.
+        const std::string edited = editAt == std::string::npos
+                                       ? original + "\n// reload_bench edit " + std::to_string(i) + "\n"
+                                       : original.substr(0, editAt) + " " + std::string(1 + i % 2, ';') + original.substr(editAt);
         const auto saved = Clock::now();
-        saveViaRename(which->file, original + "\n// reload_bench edit " + std::to_string(i) + "\n");
+        saveViaRename(editFile, edited);
         bool swapped = false;
         Clock::time_point swapAt;
         while (Clock::now() - saved < std::chrono::seconds(60)) {
@@ -174,12 +242,14 @@ Row runCase(const Case& c, const fs::path& root, int edits, gl::Device& device, 
         row.compile.push_back(s.attempt.compileMilliseconds);
         row.glCreate.push_back(s.glCreateMilliseconds);
         row.firstFrame.push_back(first);
-        row.share.push_back(total - s.glCreateMilliseconds - std::max(0.0, first - row.steadyFrame));
+        row.share.push_back(ms(swapAt - saved) - s.glCreateMilliseconds);
+        row.compiled.push_back(s.attempt.shadersCompiled);
+        row.reused.push_back(s.attempt.shadersReused);
         row.faults.push_back(double(minorFaults() - faultsBefore));
         // Let the watcher see the next edit as a new save.
         std::this_thread::sleep_for(std::chrono::milliseconds(30));
     }
-    saveViaRename(which->file, original);
+    saveViaRename(editFile, original);
     return row;
 }
 
@@ -214,17 +284,23 @@ int child(int edits, const std::vector<std::string>& only) {
         {"sphere_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Sphere},
         {"basic_lit.fx", "basic_lit", std::nullopt},
     };
-    std::printf("%-36s %7s %7s %7s %7s %8s %8s %7s %8s %8s  (ms, medians of %d edits)\n", "effect", "total", "detect",
-                "parse", "compile", "GLcreate", "1stframe", "steady", "fxrt", "faults", edits);
+    std::printf("%-36s %-12s %7s %7s %7s %7s %9s %8s %8s %7s %7s %7s  (ms, medians of %d edits)\n", "effect", "edit",
+                "total", "detect", "parse", "compile", "shaders", "GLcreate", "1stframe", "steady", "fxrt", "faults", edits);
     for (const Case& c : cases) {
         if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
-        Row r = runCase(c, root, edits, *dev.device, *context, (src / "samples/browser/clear.fx").string());
-        std::printf("%-36s %7.1f %7.1f %7.1f %7.1f %8.1f %8.1f %7.1f %8.1f %8.0f%s\n", c.name.c_str(), median(r.total),
-                    median(r.detect), median(r.parse), median(r.compile), median(r.glCreate), median(r.firstFrame),
-                    r.steadyFrame, median(r.share), median(r.faults),
-                    r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");
-        std::fflush(stdout);
+        for (EditKind kind : {EditKind::EndOfFile, EditKind::PixelShader}) {
+            Row r = runCase(c, root, edits, kind, *dev.device, *context, (src / "samples/browser/clear.fx").string());
+            char shaders[32];
+            std::snprintf(shaders, sizeof shaders, "%.0f+%.0f", median(r.compiled), median(r.reused));
+            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7.1f %9s %8.1f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
+                        kind == EditKind::EndOfFile ? "end-of-file" : "pixel-shader", median(r.total), median(r.detect),
+                        median(r.parse), median(r.compile), shaders, median(r.glCreate), median(r.firstFrame),
+                        r.steadyFrame, median(r.share), median(r.faults),
+                        r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");
+            std::fflush(stdout);
+        }
     }
+    std::printf("(shaders: compiled by glslang + reused from the in-memory cache, per reload)\n");
     dev.device.reset();
     ctx.context.reset();
     std::error_code ec;

@@ -106,6 +106,7 @@ private:
     void openSampleFile(const std::string& path);
     void reopenEffect();
     void drawFrame();
+    void requireDrawnTechniques();
     void handleInput();
     void drawUi();
     void drawDiagnosticsOverlay();
@@ -247,12 +248,13 @@ bool BrowserApp::openSample(const SampleDefinition& sample) {
 void BrowserApp::reopenEffect() {
     const SampleEffect* which = m_sample.currentEffect();
     m_live.reset();
+    m_settings.technique.clear();
     LiveEffectOptions options;
     options.defines = which->defines;
+    options.techniques = m_sample.techniquesDrawnFrom(which->file);
     options.onBuild = [] { glfwPostEmptyEvent(); };
     m_live = std::make_unique<LiveEffect>(*m_device, which->file, options);
     for (const ParameterValue& p : m_sample.parameters) m_live->setOverride(p.name, p.numbers);
-    m_settings.technique.clear();
 
     // The environment's own effect, unless the mapping's file already is it.
     const bool separate = m_sample.scene == SceneKind::Environment && m_sample.environment &&
@@ -263,6 +265,7 @@ void BrowserApp::reopenEffect() {
         m_environment.reset();
         LiveEffectOptions env;
         env.defines = m_sample.environment->defines;
+        env.techniques = m_sample.techniquesDrawnFrom(m_sample.environment->file);
         env.onBuild = [] { glfwPostEmptyEvent(); };
         m_environment = std::make_unique<LiveEffect>(*m_device, m_sample.environment->file, env);
         for (const ParameterValue& p : m_sample.parameters) m_environment->setOverride(p.name, p.numbers);
@@ -346,7 +349,8 @@ void BrowserApp::drawUi() {
         if (ImGui::BeginCombo("Technique", active.c_str())) {
             for (uint32_t t = 0; t < effect->techniqueCount(); ++t) {
                 gl::Technique& tech = effect->technique(t);
-                std::string label = tech.name() + (tech.runnable() ? "" : " (not runnable)");
+                // Not compiled yet: the reload compiles only what is drawn; picking it compiles it.
+                std::string label = tech.name() + (!tech.compiled() ? "" : tech.runnable() ? "" : " (not runnable)");
                 if (ImGui::Selectable(label.c_str(), tech.name() == active)) m_settings.technique = tech.name();
             }
             ImGui::EndCombo();
@@ -365,6 +369,7 @@ void BrowserApp::drawUi() {
         ImGui::Text("Reload %.1f ms save->frame", swap.saveToFrameMilliseconds);
         ImGui::TextDisabled("  detect %.1f  parse %.1f  compile %.1f  GL %.1f ms", swap.attempt.detectMilliseconds(),
                             swap.attempt.loadMilliseconds, swap.attempt.compileMilliseconds, swap.glCreateMilliseconds);
+        ImGui::TextDisabled("  shaders compiled %u, reused %u", swap.attempt.shadersCompiled, swap.attempt.shadersReused);
     } else {
         ImGui::TextDisabled("Reload: edit %s to see it", std::filesystem::path(m_live->path()).filename().c_str());
     }
@@ -416,9 +421,20 @@ void BrowserApp::drawDiagnosticsOverlay() {
     ImGui::End();
 }
 
+// Reloads compile only what the frame draws; a technique picked in the UI is compiled on demand.
+void BrowserApp::requireDrawnTechniques() {
+    std::vector<std::string> names = m_sample.techniquesDrawnFrom(m_live->path(), m_settings.technique);
+    // A mesh sample that names no technique draws the effect's first one.
+    if (names.empty() && m_sample.scene == SceneKind::Mesh && m_live->effect() && m_live->effect()->techniqueCount() > 0)
+        names.push_back(m_live->effect()->technique(0).name());
+    m_live->require(std::move(names));
+    if (m_environment) m_environment->require(m_sample.techniquesDrawnFrom(m_environment->path()));
+}
+
 void BrowserApp::drawFrame() {
     glfwPollEvents();
     if (m_window->shouldClose()) m_quit = true;
+    requireDrawnTechniques();
     m_clear->update();
     if (m_environment) m_environment->update();
     m_swappedThisFrame = m_live->update();
@@ -518,6 +534,8 @@ void BrowserApp::writeStatus(const std::string& path) {
                           {"detectMs", swap.attempt.detectMilliseconds()},
                           {"loadMs", swap.attempt.loadMilliseconds},
                           {"compileMs", swap.attempt.compileMilliseconds},
+                          {"shadersCompiled", swap.attempt.shadersCompiled},
+                          {"shadersReused", swap.attempt.shadersReused},
                           {"glCreateMs", swap.glCreateMilliseconds},
                           {"frameDrawn", swap.frameDrawn}};
     status["frameMs"] = m_frameMs;

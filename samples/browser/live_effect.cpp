@@ -1,5 +1,6 @@
 #include "samples/browser/live_effect.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace fxrt::samples {
@@ -24,18 +25,63 @@ bool linked(gl::Effect& effect, Diagnostics& out) {
     return ok;
 }
 
+// Sorted, unique, no empty names: equal sets compare equal.
+std::vector<std::string> normalized(std::vector<std::string> names) {
+    names.erase(std::remove(names.begin(), names.end(), std::string()), names.end());
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    return names;
+}
+
 }  // namespace
 
 LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions options)
-    : m_device(device), m_path(std::move(path)) {
-    EffectBuildOptions build;
-    build.load.defines = options.defines;
-    build.compile.cacheDir = options.compileCacheDir;
+    : m_device(device),
+      m_path(std::move(path)),
+      m_selection(std::make_shared<TechniqueSelection>()),
+      m_shaderCache(std::make_shared<ShaderMemoryCache>()) {
+    m_selection->techniques = normalized(std::move(options.techniques));
+    EffectBuildOptions base;
+    base.load.defines = options.defines;
+    base.compile.cacheDir = options.compileCacheDir;
+    BuildFunction build = [base = std::move(base), selection = m_selection, cache = m_shaderCache](const std::string& effectPath) {
+        EffectBuildOptions build = base;
+        build.compile.memoryCache = cache.get();
+        {
+            std::lock_guard lock(selection->mutex);
+            build.compile.techniques = selection->techniques;
+        }
+        return buildEffect(effectPath, build);
+    };
     ReloadOptions reload;
     reload.timing = options.timing;
     if (options.onBuild) reload.onAttempt = [wake = options.onBuild](const ReloadAttempt&) { wake(); };
-    m_reloader = std::make_unique<Reloader>(m_path, makeEffectBuilder(std::move(build)), std::move(reload));
+    m_reloader = std::make_unique<Reloader>(m_path, std::move(build), std::move(reload));
     m_reloader->start();
+}
+
+void LiveEffect::require(std::vector<std::string> techniques) {
+    techniques = normalized(std::move(techniques));
+    {
+        std::lock_guard lock(m_selection->mutex);
+        if (techniques == m_selection->techniques) return;
+        m_selection->techniques = techniques;
+    }
+    // Fewer techniques needs no rebuild now (the next edit compiles only these); a missing one does.
+    bool missing = !m_effect;
+    if (m_effect && techniques.empty())
+        for (uint32_t t = 0; t < m_effect->techniqueCount(); ++t) missing = missing || !m_effect->technique(t).compiled();
+    if (m_effect)
+        for (const std::string& name : techniques) {
+            gl::Technique* t = m_effect->findTechnique(name);
+            missing = missing || !t || !t->compiled();
+        }
+    if (missing) m_reloader->requestReload();
+}
+
+std::vector<std::string> LiveEffect::requiredTechniques() const {
+    std::lock_guard lock(m_selection->mutex);
+    return m_selection->techniques;
 }
 
 LiveEffect::~LiveEffect() {

@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ namespace fxrt::samples {
 
 struct LiveEffectOptions {
     std::vector<std::string> defines;
+    // The techniques to compile (CompileOptions::techniques); empty = all. Drawing a few
+    // techniques of a large effect, a reload compiles and links only those; require()
+    // changes the set.
+    std::vector<std::string> techniques;
     std::string compileCacheDir;  // "" = no compile cache (reload timings then are honest)
     WatchTiming timing;
     std::function<void()> onBuild;  // called on the reloader's thread after each build (wake the UI)
@@ -66,6 +71,12 @@ public:
     void frameDrawn();
     const SwapTiming& lastSwap() const { return m_lastSwap; }
 
+    // The techniques the frame draws now ("" entries ignored; empty = all). A technique
+    // not in the current effect (or not compiled in it) triggers a rebuild that includes it;
+    // until it lands, that technique is not drawable. Cheap when nothing changed.
+    void require(std::vector<std::string> techniques);
+    std::vector<std::string> requiredTechniques() const;
+
     // Values set by the user or the sample (numbers in HLSL order); survive reloads.
     void setOverride(const std::string& name, std::vector<float> numbers);
     void clearOverride(const std::string& name);  // back to the file's default
@@ -76,8 +87,17 @@ private:
     bool applyOverride(gl::Effect& effect, const std::string& name, const std::vector<float>& numbers, Diagnostics* out);
     void resetToDefault(gl::Effect& effect, const std::string& name);
 
+    // Read by the build on the reloader's thread, written by require() on the render thread.
+    struct TechniqueSelection {
+        mutable std::mutex mutex;
+        std::vector<std::string> techniques;
+    };
+
     gl::Device& m_device;
     std::string m_path;
+    std::shared_ptr<TechniqueSelection> m_selection;
+    // Shaders an edit did not touch come back from here instead of glslang.
+    std::shared_ptr<ShaderMemoryCache> m_shaderCache;
     std::unique_ptr<Reloader> m_reloader;
     std::unique_ptr<gl::Effect> m_effect;
     uint64_t m_attemptsSeen = 0;

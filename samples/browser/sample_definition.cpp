@@ -163,6 +163,28 @@ const SampleEffect* SampleDefinition::currentEffect() const {
     return m ? &*m : nullptr;
 }
 
+std::vector<std::string> SampleDefinition::techniquesDrawnFrom(const std::string& file, const std::string& pickedTechnique) const {
+    std::vector<std::string> names;
+    auto add = [&](const std::string& name) {
+        if (!name.empty() && std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    };
+    const SampleEffect* which = currentEffect();
+    if (scene == SceneKind::Mesh) {
+        if (which && which->file == file) {
+            const std::string& drawn = pickedTechnique.empty() ? which->technique : pickedTechnique;
+            if (drawn.empty()) return {};  // the first technique, whichever it is
+            add(drawn);
+        }
+        return names;
+    }
+    if (which && which->file == file) {
+        add(which->techniques.generate);
+        add(which->techniques.reflector);
+    }
+    if (environment && environment->file == file) add(environment->technique);
+    return names;
+}
+
 SampleResult parseSample(const std::string& text, const std::string& path) {
     SampleResult result;
     Reader r(text, path, result.diagnostics);

@@ -77,6 +77,11 @@ struct SampleDefinition {
 
     // The effect drawn now: effects[0], or the current mapping's.
     const SampleEffect* currentEffect() const;
+    // The techniques a frame draws from the effect `file` (the current effect and/or the
+    // environment's), given the technique picked in the UI ("" = the sample's). Empty when
+    // the sample does not say (a mesh sample drawing the effect's first technique): then
+    // every technique is needed.
+    std::vector<std::string> techniquesDrawnFrom(const std::string& file, const std::string& pickedTechnique = {}) const;
 };
 
 struct SampleResult {

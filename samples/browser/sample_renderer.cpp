@@ -89,7 +89,7 @@ void SampleRenderer::drawMesh(gl::Effect& effect, const std::string& technique, 
                               FrameStats& stats) {
     gl::Technique* t = technique.empty() ? (effect.techniqueCount() ? &effect.technique(0) : nullptr)
                                          : effect.findTechnique(technique);
-    if (!t || m_meshes.empty()) return;
+    if (!t || !t->compiled() || m_meshes.empty()) return;  // not compiled: its rebuild is on the way
     frame.world = glm::mat4(1.0f);
     for (uint32_t p = 0; p < t->passCount(); ++p) {
         gl::Pass& pass = t->pass(p);
@@ -116,7 +116,8 @@ void SampleRenderer::drawEnvironment(const Effects& effects, const FrameSettings
     }
 
     // 1. The maps: every generation pass draws the whole environment (the sky included).
-    if (gl::Technique* generate = which.techniques.generate.empty() ? nullptr : effect.findTechnique(which.techniques.generate)) {
+    gl::Technique* generate = which.techniques.generate.empty() ? nullptr : effect.findTechnique(which.techniques.generate);
+    if (generate && generate->compiled()) {
         const bool paraboloid = m_sample.mapping == EnvironmentMapping::Paraboloid && generate->passCount() == 2;
         const glm::mat4 basis = paraboloidBasis(reflectorWorld);
         for (uint32_t p = 0; p < generate->passCount(); ++p) {
@@ -145,7 +146,8 @@ void SampleRenderer::drawEnvironment(const Effects& effects, const FrameSettings
     // 2. The environment in the frame.
     if (gl::Effect* envEffect = effects.environment) {
         const Handles envHandles = envEffect == &effect ? handles : resolve(*envEffect);
-        if (gl::Technique* env = envEffect->findTechnique(effects.environmentTechnique)) {
+        gl::Technique* env = envEffect->findTechnique(effects.environmentTechnique);
+        if (env && env->compiled()) {
             for (uint32_t p = 0; p < env->passCount(); ++p) {
                 gl::Pass& pass = env->pass(p);
                 frame.world = glm::mat4(1.0f);
@@ -156,7 +158,8 @@ void SampleRenderer::drawEnvironment(const Effects& effects, const FrameSettings
         }
     }
     // 3. The reflector, sampling the maps.
-    if (gl::Technique* reflector = effect.findTechnique(which.techniques.reflector)) {
+    gl::Technique* reflector = effect.findTechnique(which.techniques.reflector);
+    if (reflector && reflector->compiled()) {
         SceneObject r = scene.reflector;
         r.world = reflectorWorld;
         for (uint32_t p = 0; p < reflector->passCount(); ++p) {

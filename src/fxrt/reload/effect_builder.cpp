@@ -44,6 +44,8 @@ BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions&
     start = std::chrono::steady_clock::now();
     CompileResult compiled = compileEffect(*loaded.effect, options.compile);
     out.compileMilliseconds = millisecondsSince(start);
+    out.shadersCompiled = compiled.stats.shadersCompiled;
+    out.shadersReused = compiled.stats.shadersFromCache + compiled.stats.shadersFromMemory;
     out.diagnostics.append(compiled.diagnostics);
     if (compiled.effect && !compiled.diagnostics.hasErrors())
         out.effect = std::make_shared<const CompiledEffect>(std::move(*compiled.effect));

@@ -96,6 +96,8 @@ void Reloader::attempt(std::vector<std::string> changed, bool forced, ReloadCloc
     report.buildEnd = ReloadClock::now();
     report.loadMilliseconds = output.loadMilliseconds;
     report.compileMilliseconds = output.compileMilliseconds;
+    report.shadersCompiled = output.shadersCompiled;
+    report.shadersReused = output.shadersReused;
     // A build that returns no effect must say why; one that says nothing gets a message
     // here so the overlay never shows a silent failure.
     report.succeeded = output.effect != nullptr && !output.diagnostics.hasErrors();

@@ -38,6 +38,8 @@ struct BuildOutput {
     std::vector<FileDependency> dependencies;      // what it read or looked for
     double loadMilliseconds = 0.0;                 // parse (0 when the builder cannot tell)
     double compileMilliseconds = 0.0;              // glslang + SPIRV-Cross
+    uint32_t shadersCompiled = 0;                  // went through glslang
+    uint32_t shadersReused = 0;                    // from a shader cache (memory or disk)
 };
 
 using BuildFunction = std::function<BuildOutput(const std::string& effectPath)>;
@@ -57,6 +59,8 @@ struct ReloadAttempt {
     ReloadClock::time_point buildEnd;
     double loadMilliseconds = 0.0;
     double compileMilliseconds = 0.0;
+    uint32_t shadersCompiled = 0;
+    uint32_t shadersReused = 0;
 
     double detectMilliseconds() const;  // first event -> build start (debounce included)
     double buildMilliseconds() const;   // build start -> build end
