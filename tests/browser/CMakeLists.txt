@@ -5,6 +5,12 @@ if(TARGET fxrt_sample_host)
     SOURCES sample_definition_test.cpp
     DEPS fxrt_sample_host
     LABELS unit)
+  if(TARGET fxrt_context)
+    fxrt_add_test(fxrt_live_effect_tests
+      SOURCES live_effect_test.cpp
+      DEPS fxrt_sample_host fxrt::context
+      LABELS gl)
+  endif()
 endif()
 if(TARGET fxrt_browser)
   fxrt_add_test(fxrt_browser_tests

@@ -46,6 +46,27 @@ TEST(SampleDefinition, DualParaboloidIsTheShowcase) {
     EXPECT_TRUE(std::filesystem::path(s.currentEffect()->file).is_absolute());
 }
 
+// What a reload of each file must compile: the showcase draws three techniques of its effect.
+TEST(SampleDefinition, TechniquesDrawnFromEachFile) {
+    SampleResult r = loadSampleFile(kSamples + "/dual_paraboloid.json");
+    ASSERT_TRUE(r.sample) << dump(r.diagnostics);
+    SampleDefinition s = *r.sample;
+    const std::string paraboloid = s.currentEffect()->file;
+    EXPECT_EQ(s.techniquesDrawnFrom(paraboloid),
+              (std::vector<std::string>{"GenerateParaboloidMaps", "ParaboloidReflection", "RenderScene"}));
+    s.mapping = EnvironmentMapping::Cube;
+    const std::string cube = s.currentEffect()->file;
+    EXPECT_EQ(s.techniquesDrawnFrom(cube), (std::vector<std::string>{"GenerateCubeMap", "CubeReflection"}));
+    EXPECT_EQ(s.techniquesDrawnFrom(paraboloid), (std::vector<std::string>{"RenderScene"})) << "the environment only";
+
+    SampleDefinition mesh;
+    mesh.scene = SceneKind::Mesh;
+    mesh.effects.push_back({});
+    mesh.effects[0].file = "/x/lit.fx";
+    EXPECT_TRUE(mesh.techniquesDrawnFrom("/x/lit.fx").empty()) << "no technique named: the first one, i.e. all";
+    EXPECT_EQ(mesh.techniquesDrawnFrom("/x/lit.fx", "Picked"), (std::vector<std::string>{"Picked"}));
+}
+
 TEST(SampleDefinition, UnknownKeyIsAnErrorAtItsLineWithASuggestion) {
     const std::string text = "{\n  \"name\": \"x\",\n  \"scene\": \"mesh\",\n  \"camra\": {}\n}\n";
     SampleResult r = parseSample(text, "/tmp/x.json");
