@@ -33,16 +33,18 @@ function(fxrt_add_fuzzer name)
     -fsanitize=fuzzer,${FXRT_FUZZ_SANITIZERS} ${FXRT_FUZZ_NO_VPTR} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,${FXRT_FUZZ_SANITIZERS} ${FXRT_FUZZ_NO_VPTR})
   if(FXRT_BUILD_TESTS)
-    # Smoke run: new inputs go to a scratch folder in the build tree, seeds are read only.
+    # Smoke run: new inputs go to a scratch folder in the build tree, seeds are read only;
+    # a crash, leak or sanitizer report fails the test and leaves its input in findings/.
     set(scratch "${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus/${name}")
-    file(MAKE_DIRECTORY "${scratch}")
+    set(findings "${CMAKE_CURRENT_BINARY_DIR}/findings/${name}")
+    file(MAKE_DIRECTORY "${scratch}" "${findings}")
     set(dict_args)
     if(ARG_DICT)
       set(dict_args "-dict=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DICT}")
     endif()
     add_test(NAME ${name}_smoke
       COMMAND ${name} -max_total_time=${FXRT_FUZZ_SMOKE_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=65536
-              -print_final_stats=1 ${dict_args} "${scratch}" ${FXRT_FUZZ_SEED_DIRS})
+              -print_final_stats=1 -artifact_prefix=${findings}/ ${dict_args} "${scratch}" ${FXRT_FUZZ_SEED_DIRS})
     set_tests_properties(${name}_smoke PROPERTIES LABELS "fuzz" TIMEOUT 300)
   endif()
 endfunction()

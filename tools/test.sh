@@ -3,23 +3,28 @@
 # render headless through OSMesa, browser tests run under xvfb-run).
 #
 #   tools/test.sh              build/ (RelWithDebInfo), all tests
-#   tools/test.sh --sanitize   build-asan/ with -DFXRT_SANITIZE=ON (ASan + UBSan), all tests
+#   tools/test.sh --sanitize   build-asan/: clang, AddressSanitizer + UndefinedBehaviorSanitizer
+#                              (-O1, line tables, no benchmarks), all tests plus a short
+#                              smoke run of each libFuzzer target (label fuzz)
+#   CI=true tools/test.sh      both passes, one after the other (what .ci/run does); the
+#                              normal pass builds without debug info there
 #   tools/test.sh -- ARGS...   extra arguments for ctest (e.g. -- -L unit, -- -R cli)
 #
 # Installs missing Debian packages first (tools/deps.sh, as root or via sudo). Exits
-# non-zero when configuring, building or any test fails.
+# non-zero when configuring, building or any test of any pass fails.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
-sanitize=0
+passes=(normal)
+[ "${CI:-}" = "true" ] && passes=(normal sanitize)
 ctest_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --sanitize) sanitize=1 ;;
+    --sanitize) passes=(sanitize) ;;
     --) shift; ctest_args+=("$@"); break ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "tools/test.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
@@ -27,36 +32,66 @@ done
 
 "$root/tools/deps.sh"
 
-build_dir="$root/build"
-cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON)
-if [ "$sanitize" -eq 1 ]; then
-  build_dir="$root/build-asan"
-  cmake_args+=(-DFXRT_SANITIZE=ON)
-  # Fuzz smoke tests (owned by "json") hook in here: when fuzz/ exists they build with
-  # -DFXRT_FUZZ=ON under clang and run as ordinary CTest tests labelled `fuzz`.
-  if [ -f "$root/fuzz/CMakeLists.txt" ] && command -v clang++ >/dev/null; then
-    cmake_args+=(-DFXRT_FUZZ=ON)
-  fi
-  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
-  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-fi
-
-generator=()
-if [ ! -f "$build_dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then
-  generator=(-G Ninja)
-fi
-
 jobs="$(nproc 2>/dev/null || echo 2)"
-echo "== configure ($build_dir)"
-cmake -S "$root" -B "$build_dir" "${generator[@]}" "${cmake_args[@]}"
-echo "== build (-j$jobs)"
-cmake --build "$build_dir" -j"$jobs"
-echo "== test"
 # Headless GL: llvmpipe through OSMesa; keep Mesa's thread count bounded on small CI boxes.
 export LP_NUM_THREADS="${LP_NUM_THREADS:-$jobs}"
+
+# run_pass NAME BUILD_DIR CMAKE_ARGS...: configure, build, run ctest; returns ctest's status.
+run_pass() {
+  local name="$1" build_dir="$2"
+  shift 2
+  local generator=()
+  if [ ! -f "$build_dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then
+    generator=(-G Ninja)
+  fi
+  local started=$SECONDS
+  echo "== [$name] configure ($build_dir)"
+  cmake -S "$root" -B "$build_dir" "${generator[@]}" "$@"
+  echo "== [$name] build (-j$jobs)"
+  cmake --build "$build_dir" -j"$jobs"
+  echo "== [$name] test (built in $((SECONDS - started)) s)"
+  local status=0
+  ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "${ctest_args[@]}" || status=$?
+  echo "== [$name] done in $((SECONDS - started)) s"
+  if [ "$status" -ne 0 ]; then
+    echo "tools/test.sh: [$name] tests FAILED (ctest exit $status); logs: $build_dir/Testing/Temporary/LastTest.log" >&2
+  fi
+  return "$status"
+}
+
 status=0
-ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "${ctest_args[@]}" || status=$?
-if [ "$status" -ne 0 ]; then
-  echo "tools/test.sh: tests FAILED (ctest exit $status); logs: $build_dir/Testing/Temporary/LastTest.log" >&2
-fi
+for pass in "${passes[@]}"; do
+  case "$pass" in
+    normal)
+      args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON)
+      # CI reads no debug info and -g is a good part of the compile and link time.
+      [ "${CI:-}" = "true" ] && args+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG"
+                                      "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG")
+      run_pass normal "$root/build" "${args[@]}" || status=1
+      ;;
+    sanitize)
+      # clang: the same build then also links the libFuzzer targets (fuzz/), whose CTest
+      # smoke runs fail the pass on a crash, a leak or a sanitizer report.
+      args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON -DFXRT_SANITIZE=ON
+            -DFXRT_BUILD_BENCHMARKS=OFF
+            "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
+            "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
+            -DFXRT_FUZZ=ON -DFXRT_FUZZ_SMOKE_SECONDS="${FXRT_FUZZ_SMOKE_SECONDS:-15}")
+      if [ ! -f "$root/build-asan/CMakeCache.txt" ]; then
+        export CC=clang CXX=clang++
+      elif ! grep -q '^CMAKE_CXX_COMPILER:FILEPATH=.*clang' "$root/build-asan/CMakeCache.txt"; then
+        echo "tools/test.sh: build-asan/ was configured with GCC; the fuzz targets need clang" \
+             "(remove build-asan/ to get them)" >&2
+        args=("${args[@]/-DFXRT_FUZZ=ON/-DFXRT_FUZZ=OFF}")
+      fi
+      # Leak reports from Mesa and X11 internals are suppressed (tools/lsan.supp says why
+      # for each); fxrt's own code never is.
+      export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1}"
+      export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp:print_suppressions=0}"
+      export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+      run_pass sanitize "$root/build-asan" "${args[@]}" || status=1
+      unset CC CXX
+      ;;
+  esac
+done
 exit "$status"
