@@ -162,5 +162,44 @@ TEST_F(GlTest, MulPosWvpMatchesGlmOnTheCpu) {
     EXPECT_NEAR(litHi.y + 1, hi.y, 1.5f);
 }
 
+// A hot reload rebuilds the effect; passes whose GLSL and bindings did not change share the
+// live effect's linked program instead of compiling and linking again (and llvmpipe keeps
+// its JIT-compiled variants). Programs go when their last pass goes.
+TEST_F(GlTest, IdenticalPassesShareOneLinkedProgramAcrossEffects) {
+    const uint64_t before = device().liveObjects(gl::ObjectKind::Program);
+    CompileResult compiled = compileEffect(colorEffect());
+    ASSERT_TRUE(compiled.effect) << formatAll(compiled.diagnostics);
+    gl::EffectResult a = gl::Effect::create(device(), *compiled.effect);
+    ASSERT_TRUE(a.effect) << formatAll(a.diagnostics);
+    uint32_t passes = 0;
+    for (uint32_t t = 0; t < a.effect->techniqueCount(); ++t) passes += a.effect->technique(t).passCount();
+    ASSERT_EQ(passes, 5u);
+    EXPECT_EQ(a.programsLinked, 1u) << "the five passes link the same shaders";
+    EXPECT_EQ(a.effect->technique(4).pass(0).program(), a.effect->technique(0).pass(0).program());
+    EXPECT_EQ(a.programsReused, passes - 1);
+
+    gl::EffectResult b = gl::Effect::create(device(), *compiled.effect);
+    ASSERT_TRUE(b.effect) << formatAll(b.diagnostics);
+    EXPECT_EQ(b.programsLinked, 0u);
+    EXPECT_EQ(b.programsReused, passes);
+    EXPECT_EQ(b.effect->technique(0).pass(0).program(), a.effect->technique(0).pass(0).program());
+    EXPECT_EQ(device().liveObjects(gl::ObjectKind::Program), before + 1);
+
+    EffectDesc changed = colorEffect();
+    changed.hlsl.text.replace(changed.hlsl.text.find("return color;"), 13, "return color * 0.5;");
+    CompileResult recompiled = compileEffect(changed);
+    ASSERT_TRUE(recompiled.effect) << formatAll(recompiled.diagnostics);
+    gl::EffectResult c = gl::Effect::create(device(), *recompiled.effect);
+    ASSERT_TRUE(c.effect) << formatAll(c.diagnostics);
+    EXPECT_EQ(c.programsLinked, 1u) << "a new pixel shader is a new program";
+    EXPECT_NE(c.effect->technique(0).pass(0).program(), a.effect->technique(0).pass(0).program());
+
+    a.effect.reset();
+    EXPECT_EQ(device().liveObjects(gl::ObjectKind::Program), before + 2) << "b still uses the shared program";
+    b.effect.reset();
+    c.effect.reset();
+    EXPECT_EQ(device().liveObjects(gl::ObjectKind::Program), before);
+}
+
 }  // namespace
 }  // namespace fxrt::test

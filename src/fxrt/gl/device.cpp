@@ -176,6 +176,17 @@ void Device::destroyObject(ObjectKind kind, uint32_t name) {
     --m_live[size_t(kind)];
 }
 
+std::shared_ptr<Object> Device::sharedProgram(const std::string& key) {
+    auto it = m_programs.find(key);
+    return it == m_programs.end() ? nullptr : it->second.lock();
+}
+
+void Device::shareProgram(const std::string& key, const std::shared_ptr<Object>& program) {
+    // Forget programs no pass uses any more, so the map does not grow with every reload.
+    std::erase_if(m_programs, [](const auto& entry) { return entry.second.expired(); });
+    m_programs[key] = program;
+}
+
 uint32_t Device::internLayout(const std::string& signature) {
     auto [it, inserted] = m_layouts->ids.try_emplace(signature, uint32_t(m_layouts->ids.size() + 1));
     return it->second;

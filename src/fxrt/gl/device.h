@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 
 #include "fxrt/core/diagnostic.h"
 #include "fxrt/gl/gl_functions.h"
@@ -79,6 +80,13 @@ public:
     // Interned vertex-layout ids (VAO cache keys shared by meshes and passes).
     uint32_t internLayout(const std::string& signature);
 
+    // Linked programs shared between effects whose passes link the same GLSL with the same
+    // bindings (`key`: the stages' sources, block bindings, sampler units). A hot reload that
+    // left a pass's shaders unchanged then costs no GL compile or link, and llvmpipe keeps
+    // the program's JIT-compiled variants. An entry lives as long as a pass uses it.
+    std::shared_ptr<Object> sharedProgram(const std::string& key);  // null when none is alive
+    void shareProgram(const std::string& key, const std::shared_ptr<Object>& program);
+
 private:
     Device();
     Functions m_gl;
@@ -89,6 +97,7 @@ private:
     Object m_errorTexture2D, m_errorTextureCube;
     std::unique_ptr<DebugSink> m_debugSink;
     std::unique_ptr<struct LayoutRegistry> m_layouts;
+    std::unordered_map<std::string, std::weak_ptr<Object>> m_programs;
 };
 
 }  // namespace fxrt::gl

@@ -276,6 +276,35 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
         return shaderObjects.emplace(index, std::move(sh)).first->second.name();
     };
 
+    // Attaches a pass's shaders and links; false (with a diagnostic) when GL refuses.
+    auto linkProgram = [&](Object& program, const Pass& pass, const PassDesc& pd, const CompiledPass& cp) {
+        bool compiledAll = true;
+        for (uint32_t si : cp.shaders) {
+            if (si >= ce.shaders.size()) { compiledAll = false; continue; }
+            const GLuint sh = shaderObject(si);
+            if (!sh) {
+                compiledAll = false;
+                const ShaderDesc* sd = pd.shader(ce.shaders[si].stage);
+                diags.error(sd ? sd->location : pd.location,
+                            fmt::format("{}: GL rejected the generated {} shader '{}': {}", pass.where(),
+                                        toString(ce.shaders[si].stage), ce.shaders[si].entryPoint, shaderErrors[si]));
+                continue;
+            }
+            gl.AttachShader(program.name(), sh);
+        }
+        if (!compiledAll) return false;
+        gl.LinkProgram(program.name());
+        GLint linked = 0;
+        gl.GetProgramiv(program.name(), GL_LINK_STATUS, &linked);
+        for (uint32_t si : cp.shaders)
+            if (auto it = shaderObjects.find(si); it != shaderObjects.end()) gl.DetachShader(program.name(), it->second.name());
+        if (!linked) {
+            diags.error(pd.location, fmt::format("{}: GL link failed: {}", pass.where(), programLog(gl, program.name())));
+            return false;
+        }
+        return true;
+    };
+
     uint32_t targetSets = 0;
     for (size_t t = 0; t < ce.techniques.size(); ++t) effect->m_techniques.push_back(Technique());
     for (size_t t = 0; t < ce.techniques.size() && t < desc.techniques.size(); ++t) {
@@ -318,42 +347,34 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
             }
             if (!cp.runnable || cp.shaders.empty()) continue;
 
-            Object program(device, ObjectKind::Program, gl.CreateProgram());
-            bool compiledAll = true;
-            for (uint32_t si : cp.shaders) {
-                if (si >= ce.shaders.size()) { compiledAll = false; continue; }
-                const GLuint sh = shaderObject(si);
-                if (!sh) {
-                    compiledAll = false;
-                    const ShaderDesc* sd = pd.shader(ce.shaders[si].stage);
-                    diags.error(sd ? sd->location : pd.location,
-                                fmt::format("{}: GL rejected the generated {} shader '{}': {}", pass.where(),
-                                            toString(ce.shaders[si].stage), ce.shaders[si].entryPoint, shaderErrors[si]));
-                    continue;
-                }
-                gl.AttachShader(program.name(), sh);
-            }
-            if (!compiledAll) continue;
-            gl.LinkProgram(program.name());
-            GLint linked = 0;
-            gl.GetProgramiv(program.name(), GL_LINK_STATUS, &linked);
+            // What the linked program is made of: another effect's identical program is reused.
+            std::string programKey;
             for (uint32_t si : cp.shaders)
-                if (auto it = shaderObjects.find(si); it != shaderObjects.end()) gl.DetachShader(program.name(), it->second.name());
-            if (!linked) {
-                diags.error(pd.location, fmt::format("{}: GL link failed: {}", pass.where(), programLog(gl, program.name())));
-                continue;
+                if (si < ce.shaders.size())
+                    programKey += fmt::format("{}:{}\n{}\n", toString(ce.shaders[si].stage), ce.shaders[si].glsl.size(),
+                                              ce.shaders[si].glsl);
+            for (const auto& block : ce.blocks) programKey += fmt::format("block {}={}\n", block.glslName, block.binding);
+            for (const auto& sb : cp.samplers) programKey += fmt::format("sampler {}={}\n", sb.glslName, sb.textureUnit);
+            std::shared_ptr<Object> program = device.sharedProgram(programKey);
+            if (program) {
+                ++result.programsReused;
+            } else {
+                program = std::make_shared<Object>(device, ObjectKind::Program, gl.CreateProgram());
+                if (!linkProgram(*program, pass, pd, cp)) continue;
+                device.shareProgram(programKey, program);
+                ++result.programsLinked;
             }
             // Bindings by name as well as by layout qualifier, so both GLSL styles work.
             for (uint32_t b = 0; b < ce.blocks.size(); ++b) {
-                const GLuint index = gl.GetUniformBlockIndex(program.name(), ce.blocks[b].glslName.c_str());
+                const GLuint index = gl.GetUniformBlockIndex(program->name(), ce.blocks[b].glslName.c_str());
                 if (index != GL_INVALID_INDEX) {
-                    gl.UniformBlockBinding(program.name(), index, ce.blocks[b].binding);
+                    gl.UniformBlockBinding(program->name(), index, ce.blocks[b].binding);
                     pass.m_blocks.push_back(b);
                 }
             }
             for (const auto& sb : cp.samplers) {
-                const GLint loc = gl.GetUniformLocation(program.name(), sb.glslName.c_str());
-                if (loc >= 0) gl.ProgramUniform1i(program.name(), loc, GLint(sb.textureUnit));
+                const GLint loc = gl.GetUniformLocation(program->name(), sb.glslName.c_str());
+                if (loc >= 0) gl.ProgramUniform1i(program->name(), loc, GLint(sb.textureUnit));
                 if (sb.textureUnit >= StateCache::kTextureUnits)
                     diags.error(pd.location, fmt::format("{}: sampler '{}' uses texture unit {} (max {})", pass.where(),
                                                          sb.glslName, sb.textureUnit, StateCache::kTextureUnits - 1));

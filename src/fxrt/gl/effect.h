@@ -1,7 +1,8 @@
 // fxrt gl: an effect on the GPU, built from a CompiledEffect.
 //
 // create() links one program per pass (a link error is a Diagnostic naming technique and
-// pass; that technique is then not runnable, the rest still works), creates a sampler
+// pass; that technique is then not runnable, the rest still works; a pass whose linked
+// program another live effect already has, same GLSL and bindings, shares it), creates a sampler
 // object per sampler_state (all states, incl. Border + BorderColor), loads textures from
 // their ResourceName (relative to the effect file, sandboxed to its folder and the asset
 // dirs unless allowed; a missing or unloadable file = Diagnostic + the magenta/black error
@@ -46,6 +47,8 @@ struct EffectOptions {
 struct EffectResult {
     std::unique_ptr<class Effect> effect;  // nullptr only when nothing could be built
     Diagnostics diagnostics;
+    uint32_t programsLinked = 0;  // GL compile + link
+    uint32_t programsReused = 0;  // shared with a live effect's identical pass (Device::sharedProgram)
 };
 
 class Effect {

@@ -58,7 +58,7 @@ bool Pass::apply(const FrameContext& frame) {
     }
 
     state.setPipeline(m_pipeline);
-    state.useProgram(m_program.name());
+    state.useProgram(program());
     for (const SamplerUnit& su : m_samplerUnits) {
         if (su.unit >= StateCache::kTextureUnits) continue;
         const GLuint tex = su.texture < impl.textures.size() ? impl.textures[su.texture].name(device, su.kind)

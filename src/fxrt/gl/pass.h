@@ -30,9 +30,10 @@ public:
     const std::string& name() const { return m_desc->name; }
     const PassDesc& desc() const { return *m_desc; }
     const CompiledPass& compiled() const { return *m_compiled; }
-    bool runnable() const { return m_program.name() != 0; }
-    // The GL program (0 when the pass did not link).
-    uint32_t program() const { return m_program.name(); }
+    bool runnable() const { return m_program && m_program->name() != 0; }
+    // The GL program (0 when the pass did not link); shared with other effects' passes that
+    // link the same shaders with the same bindings (Device::sharedProgram).
+    uint32_t program() const { return m_program ? m_program->name() : 0; }
     const PipelineState& pipelineState() const { return m_pipeline; }
 
     bool apply(const FrameContext& frame);
@@ -57,7 +58,7 @@ private:
     const PassDesc* m_desc = nullptr;
     const CompiledPass* m_compiled = nullptr;
     std::string m_techniqueName;
-    Object m_program;
+    std::shared_ptr<Object> m_program;
     Object m_emptyVao;
     PipelineState m_pipeline;
     uint32_t m_layoutId = 0;
