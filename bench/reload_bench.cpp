@@ -3,26 +3,25 @@
 //
 // Headless (OSMesa, llvmpipe). For each effect, the browser's own pieces (LiveEffect:
 // inotify watcher + reloader thread + gl::Effect swap; SampleRenderer: the sample's whole
-// frame) run on a copy of effects/ and samples/ in a temporary folder. Each edit saves the
-// effect the way editors do (write a temporary file, rename it over the original) and
-// appends a comment line, so the file is new to fxrt but its GLSL is unchanged: with Mesa's
-// cache on, GL's compile/link can be served from it; with it off, every reload is cold.
+// frame) run on a copy of effects/ and samples/ in a temporary folder (Mesa's own cache
+// decides only how cold llvmpipe's compile of a changed program is).
 //
 // Two kinds of edit, each saved the way editors do (write a temporary file, rename it over
 // the original):
 //   end-of-file  a comment appended to the effect file: no shader's source changes, so
 //                every shader comes back from the reloader's in-memory shader cache;
-//   pixel-shader empty statements (`;`) appended to the line of the drawn pixel shader's
-//                opening brace (in whichever file defines it; a comment would not do: the
-//                preprocessor drops comments): that shader's source changes, so glslang
-//                recompiles the shaders that reach it. Its GLSL is unchanged, so with Mesa's
-//                cache on GL can serve its compile; with it off every GL compile is cold.
+//   pixel-shader a factor of 1.000d put into an expression of the drawn pixel shader (in
+//                whichever file defines it): that shader's source and GLSL change, so glslang
+//                recompiles the shaders that reach it and GL links that pass's program anew
+//                (cold whether Mesa's cache is on or off: the GLSL is new, for up to 9
+//                edits); every other pass shares the previous effect's linked program.
 // Like the browser, only the techniques the frame draws are compiled.
 //
 // Printed per effect and edit (medians over the edits): total save->frame, and its parts:
 // detect (save -> build start: inotify + settle), parse, compile (glslang + SPIRV-Cross,
 // with the shaders compiled / reused), GL create (gl::Effect::create: GL compile + link +
-// resources), first frame (incl. llvmpipe's lazy shader JIT), a steady frame for
+// resources; programs linked: the rest are shared with the previous effect's identical
+// passes), first frame (incl. llvmpipe's lazy shader JIT), a steady frame for
 // comparison, and fxrt's share = save -> new effect swapped in, minus GL create: detect +
 // parse + compile + publishing and swapping (the frame itself is not fxrt's reload work).
 //
@@ -93,10 +92,13 @@ struct Case {
     std::string name;    // printed
     std::string sample;  // samples/<sample>.json
     std::optional<EnvironmentMapping> mapping;
+    // The pixel-shader edit: `needle` in the drawn pixel shader's body becomes `replacement`
+    // with %d = 1..9 (a factor of 1.000d: a new value, so new GLSL, an invisible change).
+    std::string needle, replacement;
 };
 
 struct Row {
-    std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults, compiled, reused;
+    std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults, compiled, reused, linked;
     double steadyFrame = 0;
     int failed = 0;
 };
@@ -203,17 +205,25 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
             return row;
         }
         editFile = found->first;
-        editAt = found->second;
+        editAt = readText(editFile).find(c.needle, found->second);
+        if (editAt == std::string::npos) {
+            std::fprintf(stderr, "%s: '%s' is not in %s's body\n", c.name.c_str(), c.needle.c_str(), ps->entryPoint.c_str());
+            row.failed = edits;
+            return row;
+        }
     }
     const std::string original = readText(editFile);
     for (int i = 0; i < edits; ++i) {
         const uint64_t swapsBefore = live.swaps();
         const long faultsBefore = minorFaults();
-        // Comments never reach the compiler (the preprocessor drops them), so the pixel-shader
-        // edit adds empty statements: new tokens in that function, the same GLSL.
-        const std::string edited = editAt == std::string::npos
-                                       ? original + "\n// reload_bench edit " + std::to_string(i) + "\n"
-                                       : original.substr(0, editAt) + " " + std::string(1 + i % 2, ';') + original.substr(editAt);
+        std::string edited;
+        if (editAt == std::string::npos) {
+            edited = original + "\n// reload_bench edit " + std::to_string(i) + "\n";
+        } else {
+            char replacement[256];
+            std::snprintf(replacement, sizeof replacement, c.replacement.c_str(), 1 + i % 9);
+            edited = original.substr(0, editAt) + replacement + original.substr(editAt + c.needle.size());
+        }
         const auto saved = Clock::now();
         saveViaRename(editFile, edited);
         bool swapped = false;
@@ -245,6 +255,7 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
         row.share.push_back(ms(swapAt - saved) - s.glCreateMilliseconds);
         row.compiled.push_back(s.attempt.shadersCompiled);
         row.reused.push_back(s.attempt.shadersReused);
+        row.linked.push_back(s.programsLinked);
         row.faults.push_back(double(minorFaults() - faultsBefore));
         // Let the watcher see the next edit as a new save.
         std::this_thread::sleep_for(std::chrono::milliseconds(30));
@@ -279,28 +290,33 @@ int child(int edits, const std::vector<std::string>& only) {
         if (e.path().extension() == ".json") fs::copy(e.path(), root / "samples" / e.path().filename());
 
     const std::vector<Case> cases = {
-        {"dual_paraboloid_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Paraboloid},
-        {"cube_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Cube},
-        {"sphere_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Sphere},
-        {"basic_lit.fx", "basic_lit", std::nullopt},
+        {"dual_paraboloid_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Paraboloid,
+         "OUT.color = max(forward, backward);", "OUT.color = max(forward, backward) * 1.000%d;"},
+        {"cube_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Cube, "texCUBE(CubeSampler, R);",
+         "texCUBE(CubeSampler, R) * 1.000%d;"},
+        {"sphere_environment_map.fx", "dual_paraboloid", EnvironmentMapping::Sphere, "sphereMapCoords(R));",
+         "sphereMapCoords(R)) * 1.000%d;"},
+        {"basic_lit.fx", "basic_lit", std::nullopt, "* SpecularIntensity;", "* SpecularIntensity * 1.000%d;"},
     };
-    std::printf("%-36s %-12s %7s %7s %7s %7s %9s %8s %8s %7s %7s %7s  (ms, medians of %d edits)\n", "effect", "edit",
-                "total", "detect", "parse", "compile", "shaders", "GLcreate", "1stframe", "steady", "fxrt", "faults", edits);
+    std::printf("%-36s %-12s %7s %7s %7s %7s %9s %8s %7s %8s %7s %7s %7s  (ms, medians of %d edits)\n", "effect",
+                "edit", "total", "detect", "parse", "compile", "shaders", "GLcreate", "linked", "1stframe", "steady", "fxrt",
+                "faults", edits);
     for (const Case& c : cases) {
         if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
         for (EditKind kind : {EditKind::EndOfFile, EditKind::PixelShader}) {
             Row r = runCase(c, root, edits, kind, *dev.device, *context, (src / "samples/browser/clear.fx").string());
             char shaders[32];
             std::snprintf(shaders, sizeof shaders, "%.0f+%.0f", median(r.compiled), median(r.reused));
-            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7.1f %9s %8.1f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
+            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7.1f %9s %8.1f %7.0f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
                         kind == EditKind::EndOfFile ? "end-of-file" : "pixel-shader", median(r.total), median(r.detect),
-                        median(r.parse), median(r.compile), shaders, median(r.glCreate), median(r.firstFrame),
+                        median(r.parse), median(r.compile), shaders, median(r.glCreate), median(r.linked), median(r.firstFrame),
                         r.steadyFrame, median(r.share), median(r.faults),
                         r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");
             std::fflush(stdout);
         }
     }
-    std::printf("(shaders: compiled by glslang + reused from the in-memory cache, per reload)\n");
+    std::printf("(shaders: compiled by glslang + reused from the in-memory cache; linked: GL programs compiled and linked,\n"
+                " the others shared with the previous effect's identical passes; per reload)\n");
     dev.device.reset();
     ctx.context.reset();
     std::error_code ec;

@@ -369,7 +369,8 @@ void BrowserApp::drawUi() {
         ImGui::Text("Reload %.1f ms save->frame", swap.saveToFrameMilliseconds);
         ImGui::TextDisabled("  detect %.1f  parse %.1f  compile %.1f  GL %.1f ms", swap.attempt.detectMilliseconds(),
                             swap.attempt.loadMilliseconds, swap.attempt.compileMilliseconds, swap.glCreateMilliseconds);
-        ImGui::TextDisabled("  shaders compiled %u, reused %u", swap.attempt.shadersCompiled, swap.attempt.shadersReused);
+        ImGui::TextDisabled("  shaders compiled %u, reused %u; GL programs linked %u, reused %u", swap.attempt.shadersCompiled,
+                            swap.attempt.shadersReused, swap.programsLinked, swap.programsReused);
     } else {
         ImGui::TextDisabled("Reload: edit %s to see it", std::filesystem::path(m_live->path()).filename().c_str());
     }
@@ -536,6 +537,8 @@ void BrowserApp::writeStatus(const std::string& path) {
                           {"compileMs", swap.attempt.compileMilliseconds},
                           {"shadersCompiled", swap.attempt.shadersCompiled},
                           {"shadersReused", swap.attempt.shadersReused},
+                          {"programsLinked", swap.programsLinked},
+                          {"programsReused", swap.programsReused},
                           {"glCreateMs", swap.glCreateMilliseconds},
                           {"frameDrawn", swap.frameDrawn}};
     status["frameMs"] = m_frameMs;

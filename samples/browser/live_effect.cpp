@@ -123,6 +123,8 @@ bool LiveEffect::update() {
     m_lastSwap = {};
     m_lastSwap.attempt = snap.last;
     m_lastSwap.glCreateMilliseconds = createMs;
+    m_lastSwap.programsLinked = created.programsLinked;
+    m_lastSwap.programsReused = created.programsReused;
     return true;
 }
 

@@ -41,6 +41,7 @@ struct LiveEffectOptions {
 struct SwapTiming {
     ReloadAttempt attempt;            // what the reloader measured (detect, load, compile)
     double glCreateMilliseconds = 0;  // gl::Effect::create: GL compile + link + resources
+    uint32_t programsLinked = 0, programsReused = 0;  // reused: the previous effect's, same GLSL
     double saveToFrameMilliseconds = 0;  // file event -> first frame finished (frameDrawn)
     bool frameDrawn = false;
 };
