@@ -121,6 +121,20 @@ TEST_F(Cli, CheckAcceptsAValidEffect) {
     EXPECT_NE(r.out.find("OK"), std::string::npos) << r.out;
 }
 
+// --technique compiles a subset: the rest is listed as not compiled, a wrong name is an error.
+TEST_F(Cli, CheckTechniqueCompilesOnlyThoseNamed) {
+    const std::string fx = std::string(FXRT_SOURCE_DIR) + "/effects/dual_paraboloid_environment_map.fx";
+    ProcessResult one = runFxrt({"check", "--technique", "ParaboloidReflection", fx});
+    EXPECT_EQ(one.exitCode, 0) << describe(one);
+    EXPECT_NE(one.out.find("1 runnable, "), std::string::npos) << one.out;
+    EXPECT_NE(one.out.find(" not compiled"), std::string::npos) << one.out;
+    ProcessResult wrong = runFxrt({"check", "-t", "ParaboloidReflecton", fx});
+    EXPECT_EQ(wrong.exitCode, 1) << describe(wrong);
+    EXPECT_NE(wrong.err.find("technique 'ParaboloidReflecton' is not in the effect; did you mean 'ParaboloidReflection'?"),
+              std::string::npos)
+        << wrong.err;
+}
+
 TEST_F(Cli, CheckReportsGccStyleDiagnosticWithLineAndColumn) {
     const std::string fx = write("bad.fx", kBadEffect);
     ProcessResult r = runFxrt({"check", fx});

@@ -26,7 +26,7 @@ int runCheck(const ParsedArgs& args) {
     for (const std::string& path : args.positionals) {
         const size_t errorsBefore = reporter.errorCount();
         const size_t warningsBefore = reporter.warningCount();
-        PipelineResult r = loadAndCompile(path, options, strict, reporter);
+        PipelineResult r = loadAndCompile(path, options, strict, reporter, args.all("technique"));
         const size_t errors = reporter.errorCount() - errorsBefore;
         const size_t warnings = reporter.warningCount() - warningsBefore;
         if (r.hasErrors) {
@@ -35,11 +35,17 @@ int runCheck(const ParsedArgs& args) {
                         warnings, warnings == 1 ? "" : "s");
             continue;
         }
-        size_t runnable = 0;
-        for (const auto& t : r.effect->techniques) runnable += t.runnable ? 1 : 0;
-        std::printf("OK   %s (%zu technique%s, %zu runnable, %zu warning%s)\n", path.c_str(),
-                    r.effect->techniques.size(), r.effect->techniques.size() == 1 ? "" : "s", runnable, warnings,
-                    warnings == 1 ? "" : "s");
+        size_t runnable = 0, compiled = 0;
+        for (const auto& t : r.effect->techniques) {
+            runnable += t.runnable ? 1 : 0;
+            compiled += t.compiled ? 1 : 0;
+        }
+        const std::string skipped = compiled == r.effect->techniques.size()
+                                        ? std::string()
+                                        : fmt::format(", {} not compiled", r.effect->techniques.size() - compiled);
+        std::printf("OK   %s (%zu technique%s, %zu runnable%s, %zu warning%s)\n", path.c_str(),
+                    r.effect->techniques.size(), r.effect->techniques.size() == 1 ? "" : "s", runnable, skipped.c_str(),
+                    warnings, warnings == 1 ? "" : "s");
     }
     std::fflush(stdout);
     reporter.finish();

@@ -36,7 +36,7 @@ int runCompile(const ParsedArgs& args) {
     const auto outDir = args.value("out");
     if (!outDir || outDir->empty()) return usageError("compile", "no output folder given (--out DIR)");
     DiagnosticReporter reporter(DiagnosticsFormat::Gcc);
-    PipelineResult r = loadAndCompile(args.positionals[0], loadOptionsFrom(args), false, reporter);
+    PipelineResult r = loadAndCompile(args.positionals[0], loadOptionsFrom(args), false, reporter, args.all("technique"));
     if (r.hasErrors || !r.effect) {
         std::fprintf(stderr, "fxrt compile: nothing written (the effect has errors)\n");
         return kExitError;

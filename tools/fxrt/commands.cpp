@@ -36,10 +36,13 @@ const std::vector<Command>& allCommands() {
     static const std::vector<Command> commands = {
         {"check", "parse and compile effects, report every problem",
          "fxrt check FILE... [options]",
-         "Loads each effect (.fx or .json), cross-compiles every technique and prints\n"
+         "Loads each effect (.fx or .json), cross-compiles every technique (or those given\n"
+         "with --technique) and prints\n"
          "diagnostics to stderr as 'path:line:col: error|warning: message'. Prints one\n"
          "OK/FAIL line per file to stdout. Exit 0 when no file has errors, 1 otherwise.\n",
          with({{"strict", 0, false, "", "treat warnings (e.g. a technique that cannot run on GL) as errors"},
+               {"technique", 't', true, "T", "compile only technique T (repeatable; the others are still checked "
+                                             "for bad entry points and profiles)"},
                {"diagnostics-format", 0, true, "gcc|json", "how diagnostics are written to stderr (default gcc)"}},
               loadOptionSpecs()),
          runCheck},
@@ -55,7 +58,10 @@ const std::vector<Command>& allCommands() {
          "fxrt compile FILE --out DIR [options]",
          "Writes DIR/<technique>.<pass>.<stage>.glsl and .spv for every shader of every\n"
          "runnable pass, and DIR/reflection.json. Nothing is written when the effect has errors.\n",
-         with({{"out", 'o', true, "DIR", "output folder (created if missing)"}}, loadOptionSpecs()), runCompile},
+         with({{"out", 'o', true, "DIR", "output folder (created if missing)"},
+               {"technique", 't', true, "T", "write only technique T (repeatable)"}},
+              loadOptionSpecs()),
+         runCompile},
         {"convert", "write an effect in fxrt's JSON form",
          "fxrt convert FILE -o OUT.json [--force] [options]",
          "Loads FILE (.fx or .json) and writes the equivalent JSON effect (schema:\n"

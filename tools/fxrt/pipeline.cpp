@@ -5,7 +5,7 @@
 namespace fxrt::cli {
 
 PipelineResult loadAndCompile(const std::string& path, const LoadOptions& options, bool strict,
-                              DiagnosticReporter& reporter) {
+                              DiagnosticReporter& reporter, const std::vector<std::string>& techniques) {
     PipelineResult result;
     LoadResult loaded = loadEffectFile(path, options);
     if (strict) loaded.diagnostics.promoteWarningsToErrors();
@@ -16,6 +16,7 @@ PipelineResult loadAndCompile(const std::string& path, const LoadOptions& option
     }
     CompileOptions compileOptions;
     compileOptions.strict = strict;
+    compileOptions.techniques = techniques;
     CompileResult compiled = compileEffect(*loaded.effect, compileOptions);
     if (strict) compiled.diagnostics.promoteWarningsToErrors();
     reporter.report(compiled.diagnostics);

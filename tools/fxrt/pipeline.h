@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "diagnostics_output.h"
 #include "fxrt/compile/compiler.h"
@@ -16,8 +17,9 @@ struct PipelineResult {
     CompileStats stats;
 };
 
-// Loads `path` (any front end) and compiles it. With `strict`, warnings count as errors.
+// Loads `path` (any front end) and compiles it (only `techniques`, when not empty). With
+// `strict`, warnings count as errors.
 PipelineResult loadAndCompile(const std::string& path, const LoadOptions& options, bool strict,
-                              DiagnosticReporter& reporter);
+                              DiagnosticReporter& reporter, const std::vector<std::string>& techniques = {});
 
 }  // namespace fxrt::cli
