@@ -514,6 +514,13 @@ void BrowserApp::writeStatus(const std::string& path) {
     status["swaps"] = m_live->swaps();
     status["failing"] = m_live->failing();
     status["hasEffect"] = m_live->effect() != nullptr;
+    json techniques = json::array();
+    if (gl::Effect* effect = m_live->effect())
+        for (uint32_t t = 0; t < effect->techniqueCount(); ++t)
+            techniques.push_back({{"name", effect->technique(t).name()},
+                                  {"compiled", effect->technique(t).compiled()},
+                                  {"runnable", effect->technique(t).runnable()}});
+    status["techniques"] = techniques;
     json diags = json::array();
     for (const Diagnostics* list : std::initializer_list<const Diagnostics*>{&m_live->diagnostics(), &m_drawDiagnostics}) {
         for (const Diagnostic& d : list->items()) {
@@ -595,7 +602,24 @@ bool BrowserApp::runScriptCommand(const ScriptCommand& c) {
         case ScriptOp::Status: writeStatus(c.args[0]); return true;
         case ScriptOp::Set: m_live->setOverride(c.args[0], c.numbers); return true;
         case ScriptOp::Reset: m_live->clearOverride(c.args[0]); return true;
-        case ScriptOp::Technique: m_settings.technique = c.args[0]; return true;
+        case ScriptOp::Technique: {
+            // Switch, and (as a person would see) keep drawing until a technique that was not
+            // compiled yet has been: its rebuild was requested by requireDrawnTechniques().
+            m_settings.technique = c.args[0];
+            const auto deadline = Clock::now() + 60s;
+            auto ready = [&] {
+                gl::Technique* t = m_live->effect() ? m_live->effect()->findTechnique(c.args[0]) : nullptr;
+                return t && t->compiled();
+            };
+            const uint64_t attemptsBefore = m_live->reloader().attempts();
+            do {
+                drawFrame();
+                std::this_thread::sleep_for(1ms);
+            } while (!ready() && !(m_live->failing() && m_live->reloader().attempts() > attemptsBefore) &&
+                     Clock::now() < deadline && !m_quit);
+            m_editMark = m_live->reloader().attempts();
+            return true;
+        }
         case ScriptOp::Mapping:
             for (uint32_t i = 0; i < kMappingCount; ++i) {
                 if (c.args[0] != toString(EnvironmentMapping(i))) continue;

@@ -12,7 +12,9 @@
 //   reload                   rebuild now (as the UI's reload button)
 //   status PATH              JSON: reload state, diagnostics, GL object counts, timings
 //   set NAME V...            set a parameter (kept across reloads); reset NAME
-//   technique NAME | mapping paraboloid|cube|sphere | wireframe on|off | tessellation N
+//   technique NAME           draw NAME (mesh samples); waits while a technique the last
+//                            reload did not compile is compiled on demand
+//   mapping paraboloid|cube|sphere | wireframe on|off | tessellation N
 //   camera YAW_DEG PITCH_DEG DISTANCE
 //   quit
 // A malformed line is a Diagnostic at the script's file:line; the browser then exits 1.

@@ -216,6 +216,34 @@ TEST_F(BrowserReload, EditBreakAndFixShowUpInTheNextFrame) {
         EXPECT_EQ((*s)["glObjects"]["total"], s0["glObjects"]["total"]) << "GL objects leaked across reloads";
 }
 
+// A reload compiles only the technique drawn; picking another compiles it on demand.
+TEST_F(BrowserReload, PickingATechniqueCompilesItOnDemand) {
+    writeText(m_effect, m_original + "\nfloat4 FlatPS() : COLOR0 { return float4(1.0, 0.0, 1.0, 1.0); }\n"
+                                     "technique Flat { pass P0 { VertexShader = compile vs_3_0 BasicVS(); "
+                                     "PixelShader = compile ps_3_0 FlatPS(); CullMode = None; } }\n");
+    BrowserExit r = run("frames 3\nstatus " + p("0.json") + "\ntechnique Flat\nframes 2\nscreenshot " + p("1.png") +
+                        "\nstatus " + p("1.json") + "\nquit\n");
+    ASSERT_EQ(r.exitCode, 0) << r.log;
+    auto compiled = [](const json& status, const std::string& name) {
+        for (const json& t : status["techniques"])
+            if (t["name"] == name) return t["compiled"].get<bool>();
+        ADD_FAILURE() << "no technique " << name << " in " << status.dump(2);
+        return false;
+    };
+    json s0 = status("0.json");
+    EXPECT_TRUE(compiled(s0, "Main"));
+    EXPECT_FALSE(compiled(s0, "Flat")) << "the sample draws Main only";
+    json s1 = status("1.json");
+    EXPECT_TRUE(compiled(s1, "Flat")) << s1.dump(2);
+    EXPECT_FALSE(s1["failing"].get<bool>()) << s1.dump(2);
+    EXPECT_EQ(s1["lastSwap"]["shadersCompiled"].get<int>(), 1) << "FlatPS only";
+    EXPECT_EQ(s1["lastSwap"]["shadersReused"].get<int>(), 1) << "BasicVS comes from the memory cache";
+    auto c1 = centre(image("1.png"));
+    EXPECT_GT(c1[0], 0.9f);
+    EXPECT_LT(c1[1], 0.1f);
+    EXPECT_GT(c1[2], 0.9f) << "the flat magenta technique is drawn";
+}
+
 TEST_F(BrowserReload, SurvivesALongRunOfEdits) {
     const std::string fx = m_effect.string();
     const char* cycle[] = {"copy v/green.fx", "write v/broken.fx", "write v/half.fx", "remove", "copy v/blue.fx",
