@@ -1,6 +1,6 @@
 // paraboloid_bench: the dual paraboloid showcase's figures, in one run.
 //
-//   paraboloid_bench [--quick] [--frames K] [--speed | --quality]
+//   paraboloid_bench [--quick] [--frames K] [--speed | --quality] [--effects DIR]
 //
 // Speed: map generation and whole-frame time for every method (paraboloid two-pass as in
 // the article, with host hemisphere culling, with the guard band, GS-subdivided, one-pass
@@ -114,9 +114,12 @@ ImageDiff diff(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
 }
 
 // ---------------------------------------------------------------------------------------
+// --effects DIR: measure another copy of the effects (an edit against the committed ones).
+std::string g_effectsDir = std::string(FXRT_SOURCE_DIR) + "/effects";
+
 std::unique_ptr<ShowcaseRenderer> makeRenderer(uint32_t n, uint32_t m, bool floatMaps, uint32_t w, uint32_t h) {
     RendererOptions o;
-    o.effectsDir = std::string(FXRT_SOURCE_DIR) + "/effects";
+    o.effectsDir = g_effectsDir;
     o.paraboloidSize = n;
     o.cubeSize = m;
     o.sphereSize = n;
@@ -383,7 +386,8 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) repeats = uint32_t(std::max(1, std::atoi(argv[++i])));
         else if (!std::strcmp(argv[i], "--speed")) quality = false;
         else if (!std::strcmp(argv[i], "--quality")) speed = false;
-        else { std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K] [--speed | --quality]\n"); return 2; }
+        else if (!std::strcmp(argv[i], "--effects") && i + 1 < argc) g_effectsDir = argv[++i];
+        else { std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K] [--speed | --quality] [--effects DIR]\n"); return 2; }
     }
     // Pinned conditions: cold shader compiles, fixed rasterizer threads, no malloc
     // trimming/mmap churn (glibc's defaults make llvmpipe page-fault heavily).

@@ -170,7 +170,7 @@ void emitPoint(vec4 p, vec4 c, vec3 n) {
 // warps and emits once, after the branches (llvmpipe runs GS lanes masked through every branch).
 void edgePoint(vec4 pPos, vec4 pCol, vec3 pNrm, vec4 qPos, vec4 qCol, vec3 qNrm, int level, int m, int n,
                out vec4 pos, out vec4 col, out vec3 nrm) {
-    int k = (2 * m * level + n) / (2 * n);
+    int k = int(floor((2.0 * float(m * level) + float(n)) / (2.0 * float(n))));
     if (before(qPos.xyz, pPos.xyz)) {
         vec4 tp = pPos; pPos = qPos; qPos = tp;
         vec4 tc = pCol; pCol = qCol; qCol = tc;
@@ -197,10 +197,11 @@ void main() {
                 int row = i + 1 - k;
                 if (k == 1 && j > i) break;
                 vec4 pos, col; vec3 nrm;
-                if (row == n) edgePoint(wPosition[2], wColor[2], wNormal[2], wPosition[1], wColor[1], wNormal[1], levelCB, j, n, pos, col, nrm);
-                else if (j == 0) edgePoint(wPosition[0], wColor[0], wNormal[0], wPosition[2], wColor[2], wNormal[2], levelAC, row, n, pos, col, nrm);
-                else if (j == row) edgePoint(wPosition[0], wColor[0], wNormal[0], wPosition[1], wColor[1], wNormal[1], levelAB, row, n, pos, col, nrm);
-                else {
+                bool onCB = row == n, onAC = !onCB && j == 0;
+                edgePoint(onCB ? wPosition[2] : wPosition[0], onCB ? wColor[2] : wColor[0], onCB ? wNormal[2] : wNormal[0],
+                          onAC ? wPosition[2] : wPosition[1], onAC ? wColor[2] : wColor[1], onAC ? wNormal[2] : wNormal[1],
+                          onCB ? levelCB : onAC ? levelAC : levelAB, onCB ? j : row, n, pos, col, nrm);
+                if (!onCB && j != 0 && j != row) {
                     float s = float(row) * invN, t = float(j) * invN;
                     float wA = 1.0 - s, wC = s - t, wB = t;
                     pos = wA * wPosition[0] + wB * wPosition[1] + wC * wPosition[2];

@@ -274,7 +274,9 @@ int edgeLevel(float2 a, float2 b)
 // their lexicographic order: bit-identical in both triangles that share the edge.
 WORLD_VERTEX edgePoint(WORLD_VERTEX p, WORLD_VERTEX q, int level, int m, int n)
 {
-    int k = (2 * m * level + n) / (2 * n);
+    // Nearest integer to m * level / n in float (exact for these small integers; a vector
+    // integer division is scalarised on llvmpipe).
+    int k = (int)floor((2.0 * m * level + n) / (2.0 * n));
     WORLD_VERTEX lo = p;
     WORLD_VERTEX hi = q;
     if (pointBefore(q.worldPosition.xyz, p.worldPosition.xyz))
@@ -322,14 +324,16 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
                 int row = i + 1 - k;     // bottom (i + 1) first, then top (i)
                 if (k == 1 && j > i)
                     break;
-                WORLD_VERTEX v;
-                if (row == n)
-                    v = edgePoint(IN[2], IN[1], levelCB, j, n);
-                else if (j == 0)
-                    v = edgePoint(IN[0], IN[2], levelAC, row, n);
-                else if (j == row)
-                    v = edgePoint(IN[0], IN[1], levelAB, row, n);
-                else
+                // One edge point per vertex, its edge picked by selects (geometry-shader lanes
+                // run every branch), then the interior point where the vertex is on no edge.
+                bool onCB = row == n, onAC = !onCB && j == 0;
+                WORLD_VERTEX p = IN[0];
+                WORLD_VERTEX q = IN[1];
+                if (onCB) p = IN[2];
+                if (onAC) q = IN[2];
+                int level = onCB ? levelCB : onAC ? levelAC : levelAB;
+                WORLD_VERTEX v = edgePoint(p, q, level, onCB ? j : row, n);
+                if (!onCB && j != 0 && j != row)
                 {
                     float s = row * invN, t = j * invN;
                     float wA = 1.0 - s, wC = s - t, wB = t;
