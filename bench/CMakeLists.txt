@@ -35,4 +35,5 @@ endif()
 # browser: hot-reload latency (save -> first frame with the new effect), Mesa cache off/on.
 if(TARGET fxrt_sample_host AND TARGET fxrt_context)
   fxrt_add_bench(reload_bench SOURCES reload_bench.cpp DEPS fxrt_sample_host fxrt::context)
+  fxrt_use_fast_allocator(reload_bench)  # measures what the browser does, with its allocator
 endif()

@@ -14,6 +14,11 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+# tcmalloc (libgoogle-perftools-dev) for the programs that hot-reload (the browser and its
+# benchmark): Boost.Wave and glslang allocate per token, and tcmalloc cuts the showcase's
+# load from 6.6 to 4.6 ms CPU (fxrt_parse_bench with and without LD_PRELOAD). Not for the
+# library (its users choose their allocator) nor for sanitizer builds (ASan owns malloc).
+pkg_check_modules(TCMALLOC IMPORTED_TARGET libtcmalloc_minimal)
 if(FXRT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -28,3 +28,12 @@ function(fxrt_add_test name)
     FXRT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
+
+# Links tcmalloc into an executable that hot-reloads effects (see FxrtDependencies.cmake),
+# when it was found and no sanitizer owns malloc; otherwise glibc's malloc stays.
+function(fxrt_use_fast_allocator target)
+  if(TARGET PkgConfig::TCMALLOC AND NOT FXRT_SANITIZE)
+    # --no-as-needed: the executable calls malloc through libc's symbols; keep the library.
+    target_link_libraries(${target} PRIVATE -Wl,--no-as-needed PkgConfig::TCMALLOC -Wl,--as-needed)
+  endif()
+endfunction()
