@@ -25,7 +25,9 @@
 namespace fxrt {
 
 struct WatchTiming {
-    std::chrono::milliseconds settle{4};      // quiet time after a save-ending event
+    // After a save-ending event little can follow (an editor's chmod at most, and a second
+    // batch only reloads from the caches), so the settle is short: it is reload latency.
+    std::chrono::milliseconds settle{1};      // quiet time after a save-ending event
     std::chrono::milliseconds debounce{60};   // quiet time after any other event
     std::chrono::milliseconds maxBatch{1000}; // report anyway when events never stop
 };
