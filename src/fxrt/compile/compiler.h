@@ -38,7 +38,7 @@ namespace fxrt {
 // that call it. Thread-safe; bounded (least recently used entries go first).
 class ShaderMemoryCache {
 public:
-    explicit ShaderMemoryCache(size_t maxEntries = 512);
+    explicit ShaderMemoryCache(size_t maxEntries = 128);  // a few versions of a large effect
     ~ShaderMemoryCache();
     ShaderMemoryCache(const ShaderMemoryCache&) = delete;
     ShaderMemoryCache& operator=(const ShaderMemoryCache&) = delete;

@@ -22,7 +22,7 @@ struct ShaderMemoryCache::Impl {
         std::list<std::string>::iterator place;  // in `order`
     };
     mutable std::mutex mutex;
-    size_t maxEntries = 512;
+    size_t maxEntries = 128;
     std::unordered_map<std::string, Entry> entries;
     std::list<std::string> order;  // most recently used first
 };
