@@ -6,8 +6,10 @@
 #   tools/test.sh --sanitize   build-asan/: clang, AddressSanitizer + UndefinedBehaviorSanitizer
 #                              (-O1, line tables, no benchmarks), all tests plus a short
 #                              smoke run of each libFuzzer target (label fuzz)
-#   CI=true tools/test.sh      both passes, one after the other (what .ci/run does); the
-#                              normal pass builds without debug info there
+#   CI=true tools/test.sh      the sanitizer pass only, benchmarks included (what .ci/run
+#                              does): one build runs the whole suite under ASan + UBSan, the
+#                              fuzz smoke and compiles everything; a second, plain build would
+#                              double CI's time for the same tests
 #   tools/test.sh -- ARGS...   extra arguments for ctest (e.g. -- -L unit, -- -R cli)
 #
 # Installs missing Debian packages first (tools/deps.sh, as root or via sudo). Exits
@@ -18,13 +20,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
 passes=(normal)
-[ "${CI:-}" = "true" ] && passes=(normal sanitize)
+[ "${CI:-}" = "true" ] && passes=(sanitize)
 ctest_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --sanitize) passes=(sanitize) ;;
     --) shift; ctest_args+=("$@"); break ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "tools/test.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
@@ -64,16 +66,13 @@ for pass in "${passes[@]}"; do
   case "$pass" in
     normal)
       args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON)
-      # CI reads no debug info and -g is a good part of the compile and link time.
-      [ "${CI:-}" = "true" ] && args+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG"
-                                      "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG")
       run_pass normal "$root/build" "${args[@]}" || status=1
       ;;
     sanitize)
       # clang: the same build then also links the libFuzzer targets (fuzz/), whose CTest
       # smoke runs fail the pass on a crash, a leak or a sanitizer report.
       args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON -DFXRT_SANITIZE=ON
-            -DFXRT_BUILD_BENCHMARKS=OFF
+            -DFXRT_BUILD_BENCHMARKS="$([ "${CI:-}" = "true" ] && echo ON || echo OFF)"
             "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
             "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
             -DFXRT_FUZZ=ON -DFXRT_FUZZ_SMOKE_SECONDS="${FXRT_FUZZ_SMOKE_SECONDS:-15}")
