@@ -45,6 +45,20 @@ TEST(EffectBuilder, MissingIncludeIsAnErrorAndStillADependency) {
     EXPECT_TRUE(dependsOn(out, dir.file("later.fxh"))) << "creating the missing include must trigger a reload";
 }
 
+// An in-place save caught between its truncate and its write is an empty file: it must not
+// replace the effect being drawn.
+TEST(EffectBuilder, AnEffectWithoutTechniquesIsAFailedBuild) {
+    TempDir dir;
+    for (const char* text : {"", "\n   \n", "float4 C = {1,0,0,1};\n"}) {
+        ASSERT_TRUE(test::writeFile(dir.file("empty.fx"), text));
+        BuildOutput out = buildEffect(dir.file("empty.fx"));
+        EXPECT_FALSE(out.effect) << "'" << text << "'";
+        ASSERT_TRUE(out.diagnostics.hasErrors());
+        EXPECT_NE(out.diagnostics.items().back().message.find("no techniques"), std::string::npos);
+        EXPECT_TRUE(dependsOn(out, dir.file("empty.fx"))) << "the rest of the save must still be seen";
+    }
+}
+
 TEST(EffectBuilder, HlslErrorKeepsItsLine) {
     TempDir dir;
     ASSERT_TRUE(test::writeFile(dir.file("bad.fx"),

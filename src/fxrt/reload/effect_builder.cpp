@@ -40,6 +40,13 @@ BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions&
         }
     }
     if (!loaded.effect || loaded.diagnostics.hasErrors()) return out;
+    // An empty (or technique-less) file is what an in-place save looks like between its
+    // truncate and its write: never let it replace the effect being drawn.
+    if (loaded.effect->techniques.empty()) {
+        out.diagnostics.error({effectPath, 1, 1}, "the effect has no techniques (a save still being written?); "
+                                                  "keeping the last good effect");
+        return out;
+    }
 
     start = std::chrono::steady_clock::now();
     CompileResult compiled = compileEffect(*loaded.effect, options.compile);

@@ -3,8 +3,9 @@
 // loadEffectFile (parse/load_effect.h) reads through a RecordingFileSystem, so the
 // returned dependencies are the effect, every include it read and every include path it
 // probed, plus the texture files its textures name (a texture edit reloads the effect).
-// A load or compile error is a failed build; warnings (e.g. a technique that cannot run
-// on GL) are passed along with a successful one.
+// A load or compile error is a failed build, and so is an effect with no technique (an
+// in-place save caught between truncate and write looks like one); warnings (e.g. a
+// technique that cannot run on GL) are passed along with a successful one.
 #pragma once
 
 #include "fxrt/compile/compiler.h"
