@@ -15,7 +15,9 @@
 //                recompiles the shaders that reach it and GL links that pass's program anew
 //                (cold whether Mesa's cache is on or off: the GLSL is new, for up to 9
 //                edits); every other pass shares the previous effect's linked program.
-// Like the browser, only the techniques the frame draws are compiled.
+//   cold-all     the end-of-file edit as every reload was before: all techniques compiled,
+//                no shader reused, every pass linked anew (the baseline, same run).
+// Otherwise, like the browser, only the techniques the frame draws are compiled.
 //
 // Printed per effect and edit (medians over the edits): total save->frame, and its parts:
 // detect (save -> build start: inotify + settle), parse, compile (glslang + SPIRV-Cross,
@@ -103,7 +105,9 @@ struct Row {
     int failed = 0;
 };
 
-enum class EditKind { EndOfFile, PixelShader };
+// Baseline: the end-of-file edit with every technique compiled, no shader reuse and no
+// program sharing: what every reload cost before those existed, measured in the same run.
+enum class EditKind { EndOfFile, PixelShader, Baseline };
 
 // The file defining `function` (the effect or one of the files beside it) and the offset of
 // the end of the line holding its body's opening brace; nullopt when it cannot be found.
@@ -160,7 +164,11 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     // As the browser does: compile only the techniques the frame draws.
     LiveEffect clear(device, clearFx);
     LiveEffectOptions liveOptions;
-    liveOptions.techniques = sample.techniquesDrawnFrom(which->file);
+    if (kind == EditKind::Baseline) {
+        liveOptions.reuseShaders = liveOptions.sharePrograms = false;  // and all techniques
+    } else {
+        liveOptions.techniques = sample.techniquesDrawnFrom(which->file);
+    }
     LiveEffect live(device, which->file, liveOptions);
     std::unique_ptr<LiveEffect> env;
     if (sample.environment && sample.environment->file != which->file) {
@@ -303,12 +311,15 @@ int child(int edits, const std::vector<std::string>& only) {
                 "faults", edits);
     for (const Case& c : cases) {
         if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
-        for (EditKind kind : {EditKind::EndOfFile, EditKind::PixelShader}) {
+        for (EditKind kind : {EditKind::Baseline, EditKind::EndOfFile, EditKind::PixelShader}) {
             Row r = runCase(c, root, edits, kind, *dev.device, *context, (src / "samples/browser/clear.fx").string());
             char shaders[32];
             std::snprintf(shaders, sizeof shaders, "%.0f+%.0f", median(r.compiled), median(r.reused));
             std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7.1f %9s %8.1f %7.0f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
-                        kind == EditKind::EndOfFile ? "end-of-file" : "pixel-shader", median(r.total), median(r.detect),
+                        kind == EditKind::Baseline    ? "cold-all"
+                        : kind == EditKind::EndOfFile ? "end-of-file"
+                                                      : "pixel-shader",
+                        median(r.total), median(r.detect),
                         median(r.parse), median(r.compile), shaders, median(r.glCreate), median(r.linked), median(r.firstFrame),
                         r.steadyFrame, median(r.share), median(r.faults),
                         r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");

@@ -39,14 +39,15 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
     : m_device(device),
       m_path(std::move(path)),
       m_selection(std::make_shared<TechniqueSelection>()),
-      m_shaderCache(std::make_shared<ShaderMemoryCache>()) {
+      m_shaderCache(options.reuseShaders ? std::make_shared<ShaderMemoryCache>() : nullptr) {
+    m_effectOptions.shareLinkedPrograms = options.sharePrograms;
     m_selection->techniques = normalized(std::move(options.techniques));
     EffectBuildOptions base;
     base.load.defines = options.defines;
     base.compile.cacheDir = options.compileCacheDir;
     BuildFunction build = [base = std::move(base), selection = m_selection, cache = m_shaderCache](const std::string& effectPath) {
         EffectBuildOptions build = base;
-        build.compile.memoryCache = cache.get();
+        build.compile.memoryCache = cache.get();  // null: none
         {
             std::lock_guard lock(selection->mutex);
             build.compile.techniques = selection->techniques;
@@ -107,7 +108,7 @@ bool LiveEffect::update() {
     m_generationSeen = snap.generation;
 
     auto start = std::chrono::steady_clock::now();
-    gl::EffectResult created = gl::Effect::create(m_device, *snap.effect);
+    gl::EffectResult created = gl::Effect::create(m_device, *snap.effect, m_effectOptions);
     double createMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m_diagnostics.append(created.diagnostics);
     if (!created.effect) {

@@ -32,6 +32,10 @@ struct LiveEffectOptions {
     // techniques of a large effect, a reload compiles and links only those; require()
     // changes the set.
     std::vector<std::string> techniques;
+    // Keep compiled shaders across reloads (ShaderMemoryCache) and share unchanged passes'
+    // linked programs with the previous effect; false = every reload starts cold.
+    bool reuseShaders = true;
+    bool sharePrograms = true;
     std::string compileCacheDir;  // "" = no compile cache (reload timings then are honest)
     WatchTiming timing;
     std::function<void()> onBuild;  // called on the reloader's thread after each build (wake the UI)
@@ -98,7 +102,8 @@ private:
     std::string m_path;
     std::shared_ptr<TechniqueSelection> m_selection;
     // Shaders an edit did not touch come back from here instead of glslang.
-    std::shared_ptr<ShaderMemoryCache> m_shaderCache;
+    std::shared_ptr<ShaderMemoryCache> m_shaderCache;  // null when !reuseShaders
+    gl::EffectOptions m_effectOptions;
     std::unique_ptr<Reloader> m_reloader;
     std::unique_ptr<gl::Effect> m_effect;
     uint64_t m_attemptsSeen = 0;

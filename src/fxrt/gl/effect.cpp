@@ -355,13 +355,13 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
                                               ce.shaders[si].glsl);
             for (const auto& block : ce.blocks) programKey += fmt::format("block {}={}\n", block.glslName, block.binding);
             for (const auto& sb : cp.samplers) programKey += fmt::format("sampler {}={}\n", sb.glslName, sb.textureUnit);
-            std::shared_ptr<Object> program = device.sharedProgram(programKey);
+            std::shared_ptr<Object> program = options.shareLinkedPrograms ? device.sharedProgram(programKey) : nullptr;
             if (program) {
                 ++result.programsReused;
             } else {
                 program = std::make_shared<Object>(device, ObjectKind::Program, gl.CreateProgram());
                 if (!linkProgram(*program, pass, pd, cp)) continue;
-                device.shareProgram(programKey, program);
+                if (options.shareLinkedPrograms) device.shareProgram(programKey, program);
                 ++result.programsLinked;
             }
             // Bindings by name as well as by layout qualifier, so both GLSL styles work.

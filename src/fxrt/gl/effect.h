@@ -42,6 +42,9 @@ struct EffectOptions {
     std::vector<std::string> assetDirs;
     bool allowPathsOutside = false;  // permit absolute paths and `..` escapes
     bool loadTextures = true;        // false: every file texture is the error texture
+    // Reuse a live effect's identical linked program (Device::sharedProgram); false links
+    // every pass anew (what a reload cost before sharing; benchmarks compare the two).
+    bool shareLinkedPrograms = true;
 };
 
 struct EffectResult {
