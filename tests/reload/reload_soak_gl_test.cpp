@@ -51,20 +51,6 @@ uint64_t residentBytes() {
     return resident * uint64_t(sysconf(_SC_PAGESIZE));
 }
 
-// Line 5 holds the colour; an invalid edit puts an undeclared name on line 8.
-std::string effectText(int colour, bool broken, bool include) {
-    return std::string(include ? "#include \"inc.fxh\"\n" : "// no include\n") +
-           "float4x4 WorldViewProjection : WORLDVIEWPROJECTION;\n"
-           "float4 VS(float3 p : POSITION) : POSITION { return mul(float4(p, 1), WorldViewProjection); }\n"
-           "// the colour the soak checks\n"
-           "float4 Colour = {" + std::to_string(colour) + ", 0, 0, 1};\n"
-           "float4 PS() : COLOR0\n"
-           "{\n" +
-           (broken ? "    return Colour * notDeclared;\n" : "    return Colour;\n") +
-           "}\n"
-           "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
-}
-
 double colourOf(const EffectDesc& desc) {
     uint32_t i = desc.findParameter("Colour");
     if (i == kNoIndex || !desc.parameters[i].defaultValue) return -1;
@@ -84,7 +70,7 @@ TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
     TempDir dir;
     const std::string fx = dir.file("soak.fx"), inc = dir.file("inc.fxh"), away = dir.file("soak.fx.renamed");
     ASSERT_TRUE(test::writeFile(inc, "float IncludedValue = 1;\n"));
-    ASSERT_TRUE(test::writeFile(fx, effectText(0, false, false)));
+    ASSERT_TRUE(test::writeFile(fx, test::soakEffectText(0, false, false)));
     ReloadOptions options;
     options.timing.settle = 1ms;
     options.timing.debounce = 8ms;
@@ -128,14 +114,14 @@ TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
             case 0:  // valid, with or without the include
             case 7:
                 ASSERT_TRUE(test::writeFile(inc, "float IncludedValue = 1;\n"));
-                ASSERT_TRUE(test::save(test::SavePattern::TempThenRename, fx, effectText(i, false, rng() % 2), 1ms));
+                ASSERT_TRUE(test::save(test::SavePattern::TempThenRename, fx, test::soakEffectText(i, false, rng() % 2), 1ms));
                 expectOk = true;
                 break;
             case 1:  // invalid HLSL
-                ASSERT_TRUE(test::save(test::SavePattern::TempThenRename, fx, effectText(i, true, false), 1ms));
+                ASSERT_TRUE(test::save(test::SavePattern::TempThenRename, fx, test::soakEffectText(i, true, false), 1ms));
                 break;
             case 2: {  // truncated inside the pixel shader's body (a half-written save)
-                std::string t = effectText(i, false, false);
+                std::string t = test::soakEffectText(i, false, false);
                 const size_t open = t.find("{\n    return"), close = t.find("}\n", open);
                 ASSERT_TRUE(test::save(test::SavePattern::TempThenRename, fx, t.substr(0, open + 1 + rng() % (close - open - 1)), 1ms));
                 break;
@@ -151,12 +137,12 @@ TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
                 std::filesystem::remove(fx);
                 break;
             case 5:  // renamed away (the effect's path no longer exists)
-                if (!std::filesystem::exists(fx)) ASSERT_TRUE(test::writeFile(fx, effectText(i, true, false)));
+                if (!std::filesystem::exists(fx)) ASSERT_TRUE(test::writeFile(fx, test::soakEffectText(i, true, false)));
                 std::filesystem::rename(fx, away);
                 break;
             case 6:  // the include removed
                 std::filesystem::remove(inc);
-                ASSERT_TRUE(test::save(test::SavePattern::TempThenRename, fx, effectText(i, false, true), 1ms));
+                ASSERT_TRUE(test::save(test::SavePattern::TempThenRename, fx, test::soakEffectText(i, false, true), 1ms));
                 break;
         }
         // Wait for a rebuild, then for quiet (no further attempt within 30 ms).

@@ -94,4 +94,19 @@ inline std::string readAll(const std::string& path) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// The soaks' effect: line 5 holds the colour; a broken version puts an undeclared name on
+// line 8; `include` adds an #include of inc.fxh on line 1.
+inline std::string soakEffectText(int colour, bool broken, bool include) {
+    return std::string(include ? "#include \"inc.fxh\"\n" : "// no include\n") +
+           "float4x4 WorldViewProjection : WORLDVIEWPROJECTION;\n"
+           "float4 VS(float3 p : POSITION) : POSITION { return mul(float4(p, 1), WorldViewProjection); }\n"
+           "// the colour the soak checks\n"
+           "float4 Colour = {" + std::to_string(colour) + ", 0, 0, 1};\n"
+           "float4 PS() : COLOR0\n"
+           "{\n" +
+           (broken ? "    return Colour * notDeclared;\n" : "    return Colour;\n") +
+           "}\n"
+           "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
+}
+
 }  // namespace fxrt::test
