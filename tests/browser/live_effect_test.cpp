@@ -15,12 +15,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string dump(const Diagnostics& d) {
-    std::string out;
-    for (const Diagnostic& x : d.items()) out += formatGcc(x) + "\n";
-    return out;
-}
-
 // Two techniques sharing a vertex shader; B's pixel shader is its own.
 constexpr const char* kEffect = R"(float4x4 WorldViewProjection : WORLDVIEWPROJECTION;
 float4 VS(float3 p : POSITION) : POSITION { return mul(float4(p, 1.0), WorldViewProjection); }
@@ -34,11 +28,11 @@ class LiveEffectTechniques : public ::testing::Test {
 protected:
     void SetUp() override {
         ContextResult ctx = createHeadlessContext(ContextKind::OSMesa, 64, 64);
-        if (!ctx.context) GTEST_SKIP() << "no headless GL context: " << dump(ctx.diagnostics);
+        if (!ctx.context) GTEST_SKIP() << "no headless GL context: " << formatGcc(ctx.diagnostics);
         m_context = std::move(ctx.context);
         GraphicsContext* context = m_context.get();
         gl::DeviceResult dev = gl::Device::create([context](const char* n) { return context->getProcAddress(n); });
-        ASSERT_TRUE(dev.device) << dump(dev.diagnostics);
+        ASSERT_TRUE(dev.device) << formatGcc(dev.diagnostics);
         m_device = std::move(dev.device);
         m_dir = std::filesystem::temp_directory_path() /
                 ("fxrt_live_effect_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
@@ -63,7 +57,7 @@ TEST_F(LiveEffectTechniques, CompilesWhatIsDrawnAndTheRestOnDemand) {
     options.techniques = {"A"};
     LiveEffect live(*m_device, m_path, options);
     ASSERT_TRUE(live.waitForAttempts(1, 60s));
-    ASSERT_NE(live.effect(), nullptr) << dump(live.diagnostics());
+    ASSERT_NE(live.effect(), nullptr) << formatGcc(live.diagnostics());
     EXPECT_TRUE(live.effect()->findTechnique("A")->compiled());
     EXPECT_TRUE(live.effect()->findTechnique("A")->runnable());
     ASSERT_NE(live.effect()->findTechnique("B"), nullptr) << "a technique not compiled is still listed";
@@ -72,7 +66,7 @@ TEST_F(LiveEffectTechniques, CompilesWhatIsDrawnAndTheRestOnDemand) {
 
     live.require({"A", "B"});
     ASSERT_TRUE(live.waitForAttempts(2, 60s));
-    ASSERT_EQ(live.swaps(), 2u) << dump(live.diagnostics());
+    ASSERT_EQ(live.swaps(), 2u) << formatGcc(live.diagnostics());
     EXPECT_TRUE(live.effect()->findTechnique("B")->compiled());
     EXPECT_TRUE(live.effect()->findTechnique("B")->runnable());
     EXPECT_EQ(live.lastSwap().attempt.shadersCompiled, 1u) << "only PSB is new";
@@ -81,8 +75,8 @@ TEST_F(LiveEffectTechniques, CompilesWhatIsDrawnAndTheRestOnDemand) {
     live.require({"Missing"});
     ASSERT_TRUE(live.waitForAttempts(3, 60s));
     EXPECT_TRUE(live.failing());
-    EXPECT_NE(dump(live.diagnostics()).find("technique 'Missing' is not in the effect"), std::string::npos)
-        << dump(live.diagnostics());
+    EXPECT_NE(formatGcc(live.diagnostics()).find("technique 'Missing' is not in the effect"), std::string::npos)
+        << formatGcc(live.diagnostics());
     ASSERT_NE(live.effect(), nullptr);
     EXPECT_TRUE(live.effect()->findTechnique("B")->runnable()) << "the last good effect keeps drawing";
 }

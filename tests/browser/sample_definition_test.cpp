@@ -12,19 +12,13 @@ namespace {
 
 const std::string kSamples = std::string(FXRT_SOURCE_DIR) + "/samples";
 
-std::string dump(const Diagnostics& d) {
-    std::string out;
-    for (const Diagnostic& x : d.items()) out += formatGcc(x) + "\n";
-    return out;
-}
-
 TEST(SampleDefinition, EveryShippedSampleLoads) {
     std::vector<std::string> files = listSampleFiles(kSamples);
     ASSERT_GE(files.size(), 2u) << "samples/*.json missing";
     for (const std::string& f : files) {
         SampleResult r = loadSampleFile(f);
-        EXPECT_TRUE(r.sample) << f << ":\n" << dump(r.diagnostics);
-        EXPECT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+        EXPECT_TRUE(r.sample) << f << ":\n" << formatGcc(r.diagnostics);
+        EXPECT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
         if (!r.sample) continue;
         const SampleEffect* e = r.sample->currentEffect();
         ASSERT_NE(e, nullptr) << f;
@@ -34,7 +28,7 @@ TEST(SampleDefinition, EveryShippedSampleLoads) {
 
 TEST(SampleDefinition, DualParaboloidIsTheShowcase) {
     SampleResult r = loadSampleFile(kSamples + "/dual_paraboloid.json");
-    ASSERT_TRUE(r.sample) << dump(r.diagnostics);
+    ASSERT_TRUE(r.sample) << formatGcc(r.diagnostics);
     const SampleDefinition& s = *r.sample;
     EXPECT_EQ(s.scene, SceneKind::Environment);
     EXPECT_EQ(s.mapping, EnvironmentMapping::Paraboloid);
@@ -49,7 +43,7 @@ TEST(SampleDefinition, DualParaboloidIsTheShowcase) {
 // What a reload of each file must compile: the showcase draws three techniques of its effect.
 TEST(SampleDefinition, TechniquesDrawnFromEachFile) {
     SampleResult r = loadSampleFile(kSamples + "/dual_paraboloid.json");
-    ASSERT_TRUE(r.sample) << dump(r.diagnostics);
+    ASSERT_TRUE(r.sample) << formatGcc(r.diagnostics);
     SampleDefinition s = *r.sample;
     const std::string paraboloid = s.currentEffect()->file;
     EXPECT_EQ(s.techniquesDrawnFrom(paraboloid),
@@ -79,14 +73,14 @@ TEST(SampleDefinition, UnknownKeyIsAnErrorAtItsLineWithASuggestion) {
         EXPECT_EQ(d.location.column, 3u);
         EXPECT_NE(d.message.find("camera"), std::string::npos) << d.message;
     }
-    EXPECT_TRUE(found) << dump(r.diagnostics);
+    EXPECT_TRUE(found) << formatGcc(r.diagnostics);
 }
 
 TEST(SampleDefinition, InvalidJsonIsPositioned) {
     SampleResult r = parseSample("{\n  \"name\": \"x\",\n  oops\n}\n", "/tmp/x.json");
     ASSERT_FALSE(r.sample);
     ASSERT_TRUE(r.diagnostics.hasErrors());
-    EXPECT_EQ(r.diagnostics.items()[0].location.line, 3u) << dump(r.diagnostics);
+    EXPECT_EQ(r.diagnostics.items()[0].location.line, 3u) << formatGcc(r.diagnostics);
 }
 
 TEST(SampleDefinition, MissingEffectFileIsAnError) {
@@ -102,7 +96,7 @@ TEST(SampleDefinition, ParametersAndCamera) {
                                      R"("}, "parameters": {"Tint": [0, 1, 0, 1], "SpecularPower": 8, "On": true},
                                      "camera": {"distance": 2.5, "yawDegrees": 90}})",
                                  "/tmp/x.json");
-    ASSERT_TRUE(r.sample) << dump(r.diagnostics);
+    ASSERT_TRUE(r.sample) << formatGcc(r.diagnostics);
     ASSERT_EQ(r.sample->parameters.size(), 3u);
     EXPECT_EQ(r.sample->parameters[0].name, "On");  // JSON objects are read sorted by key
     EXPECT_EQ(r.sample->parameters[0].numbers, std::vector<float>{1.0f});
@@ -114,7 +108,7 @@ TEST(SampleDefinition, ParametersAndCamera) {
 TEST(BrowserScript, ParsesCommands) {
     ScriptResult r = parseScript("# comment\nframes 3\nscreenshot a.png  # trailing\nset Tint 0 1 0 1\nwait-reload\nquit\n",
                                  "s.txt");
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     ASSERT_EQ(r.commands.size(), 5u);
     EXPECT_EQ(r.commands[0].op, ScriptOp::Frames);
     EXPECT_EQ(r.commands[0].numbers, std::vector<float>{3});
@@ -128,7 +122,7 @@ TEST(BrowserScript, ParsesCommands) {
 
 TEST(BrowserScript, MistakesArePositioned) {
     ScriptResult r = parseScript("frames 2\n  screnshot a.png\nframes x\ncopy a\n", "s.txt");
-    ASSERT_EQ(r.diagnostics.errorCount(), 3u) << dump(r.diagnostics);
+    ASSERT_EQ(r.diagnostics.errorCount(), 3u) << formatGcc(r.diagnostics);
     const auto& d = r.diagnostics.items();
     EXPECT_EQ(d[0].location.line, 2u);
     EXPECT_EQ(d[0].location.column, 3u);

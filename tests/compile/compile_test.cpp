@@ -53,12 +53,6 @@ std::string glslErrors(const CompiledShader& s) {
     return rc == 0 ? std::string() : text + "\n" + s.glsl;
 }
 
-std::string dump(const Diagnostics& d) {
-    std::string s;
-    for (const auto& item : d.items()) s += formatGcc(item) + "\n";
-    return s;
-}
-
 // A D3D9 effect: WVP + tint + an unused parameter, one 2D and one cube sampler.
 EffectDesc basicEffect() {
     EffectDesc e;
@@ -103,7 +97,7 @@ EffectDesc basicEffect() {
 
 TEST(Compile, BasicD3D9EffectReflection) {
     CompileResult r = compileEffect(basicEffect());
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     ASSERT_TRUE(r.effect);
     const CompiledEffect& e = *r.effect;
     ASSERT_EQ(e.techniques.size(), 1u);
@@ -197,7 +191,7 @@ TEST(Compile, VaryingLocationsFollowSemanticsNotDeclarationOrder) {
         "VSOut VS(float4 p : POSITION) { VSOut o; o.pos = p; o.a = p.xyz; o.c = p; o.b = p.xy; return o; }\n"
         "float4 PS(float2 b : TEXCOORD0, float4 c : COLOR0, float3 a : TEXCOORD1) : COLOR { return c + float4(a, b.x); }\n");
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     const CompiledPass& pass = r.effect->techniques[0].passes[0];
     const CompiledShader& vs = r.effect->shaders[pass.shaders[0]];
     const CompiledShader& ps = r.effect->shaders[pass.shaders[1]];
@@ -231,7 +225,7 @@ TEST(Compile, VaryingWidthsDifferingBetweenStagesStillLink) {
         "VSOut VS(float4 p : POSITION) { VSOut o; o.pos = p; o.uv = p; o.c = p.xy; return o; }\n"
         "float4 PS(float2 uv : TEXCOORD0, float4 c : COLOR0) : COLOR { return float4(uv, 0, 0) + c; }\n");
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     const CompiledPass& pass = r.effect->techniques[0].passes[0];
     const CompiledShader& ps = r.effect->shaders[pass.shaders[1]];
     const ShaderVarying* uv = findVarying(ps.inputs, "TEXCOORD0");
@@ -260,7 +254,7 @@ TEST(Compile, PixelInputNotWrittenByVertexShaderIsAnErrorAtThePass) {
             EXPECT_NE(d.message.find("'VS'"), std::string::npos) << d.message;
         }
     }
-    EXPECT_TRUE(found) << dump(r.diagnostics);
+    EXPECT_TRUE(found) << formatGcc(r.diagnostics);
     EXPECT_FALSE(r.effect->techniques[0].runnable);
 }
 
@@ -271,7 +265,7 @@ TEST(Compile, DeclaredButUnreadPixelInputNeedsNoWriter) {
         "void VS(float4 p : POSITION, out float4 oPos : POSITION, out float2 uv : TEXCOORD0) { oPos = p; uv = p.xy; }\n"
         "float4 PS(float2 uv : TEXCOORD0, float4 unused : TEXCOORD1) : COLOR { return float4(uv, 0, 1); }\n");
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     const CompiledShader& ps = r.effect->shaders[r.effect->techniques[0].passes[0].shaders[1]];
     const ShaderVarying* unused = findVarying(ps.inputs, "TEXCOORD1");
     ASSERT_TRUE(unused);
@@ -294,7 +288,7 @@ TEST(Compile, UniformArgumentsGetAGeneratedEntryPoint) {
     second.shaders[0].uniformArguments = {"0.5", "false"};
     e.techniques[0].passes.push_back(second);
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     const CompiledEffect& c = *r.effect;
     EXPECT_TRUE(c.techniques[0].runnable);
     EXPECT_EQ(c.shaders.size(), 3u);  // two VS variants, one PS
@@ -313,7 +307,7 @@ TEST(Compile, WrongUniformArgumentCountIsAnError) {
     CompileResult r = compileEffect(e);
     ASSERT_TRUE(r.diagnostics.hasErrors());
     EXPECT_EQ(r.diagnostics.items()[0].location, (SourceLocation{"fx.fx", 32, 9}));
-    EXPECT_NE(r.diagnostics.items()[0].message.find("uniform"), std::string::npos) << dump(r.diagnostics);
+    EXPECT_NE(r.diagnostics.items()[0].message.find("uniform"), std::string::npos) << formatGcc(r.diagnostics);
 }
 
 TEST(Compile, D3D10CBufferAndSeparateTextureSampler) {
@@ -348,7 +342,7 @@ TEST(Compile, D3D10CBufferAndSeparateTextureSampler) {
     e.samplers = {linear, point};
 
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     const CompiledEffect& c = *r.effect;
     ASSERT_EQ(c.blocks.size(), 2u);
     EXPECT_EQ(c.blocks[0].name, "$Global");
@@ -390,7 +384,7 @@ TEST(Compile, CBufferPackedTheHlslWayIsLaidOutStd140) {
         "float4 PS() : SV_Target { return float4(d, 0, 0) + f; }\n",
         "VS", "PS", "vs_4_0", "ps_4_0");
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     ASSERT_EQ(r.effect->blocks.size(), 1u);
     const ParameterBlockLayout& b = r.effect->blocks[0];
     EXPECT_EQ(b.name, "Constants");
@@ -419,7 +413,7 @@ TEST(Compile, GlslangErrorsMapToFileLineColumnThroughIncludes) {
     ASSERT_TRUE(r.diagnostics.hasErrors());
     const Diagnostic& first = r.diagnostics.items()[0];
     EXPECT_EQ(first.severity, Severity::Error);
-    EXPECT_EQ(first.location, (SourceLocation{"dir/common.fxh", 3, 16})) << dump(r.diagnostics);
+    EXPECT_EQ(first.location, (SourceLocation{"dir/common.fxh", 3, 16})) << formatGcc(r.diagnostics);
     EXPECT_EQ(first.message, "unknown variable 'undeclaredScale'");
     for (const auto& d : r.diagnostics.items()) {
         EXPECT_EQ(d.message.find("No code generated"), std::string::npos) << d.message;
@@ -436,9 +430,9 @@ TEST(Compile, ParseFailureColumnComesFromGlslang) {
     CompileResult r = compileEffect(e);
     ASSERT_TRUE(r.diagnostics.hasErrors());
     const Diagnostic& first = r.diagnostics.items()[0];
-    EXPECT_EQ(first.location.file, "x.fx") << dump(r.diagnostics);
-    EXPECT_EQ(first.location.line, 7u) << dump(r.diagnostics);
-    EXPECT_EQ(first.location.column, 56u) << dump(r.diagnostics);
+    EXPECT_EQ(first.location.file, "x.fx") << formatGcc(r.diagnostics);
+    EXPECT_EQ(first.location.line, 7u) << formatGcc(r.diagnostics);
+    EXPECT_EQ(first.location.column, 56u) << formatGcc(r.diagnostics);
     EXPECT_EQ(first.message, "Expected 'expression'");
 }
 
@@ -448,7 +442,7 @@ TEST(Compile, UnknownEntryPointSuggestsAFunction) {
         "float4 MainPS() : COLOR { return 1; }\n",
         "MainVs", "MainPS");
     CompileResult r = compileEffect(e);
-    ASSERT_EQ(r.diagnostics.errorCount(), 1u) << dump(r.diagnostics);
+    ASSERT_EQ(r.diagnostics.errorCount(), 1u) << formatGcc(r.diagnostics);
     const Diagnostic& d = r.diagnostics.items()[0];
     EXPECT_EQ(d.location, (SourceLocation{"fx.fx", 32, 9}));
     EXPECT_NE(d.message.find("'MainVs'"), std::string::npos) << d.message;
@@ -462,7 +456,7 @@ TEST(Compile, BadProfileIsAnError) {
         "float4 PS() : COLOR { return 1; }\n",
         "VS", "PS", "vs_2_0", "ps_9_9");
     CompileResult r = compileEffect(e);
-    ASSERT_EQ(r.diagnostics.errorCount(), 1u) << dump(r.diagnostics);
+    ASSERT_EQ(r.diagnostics.errorCount(), 1u) << formatGcc(r.diagnostics);
     EXPECT_EQ(r.diagnostics.items()[0].location.line, 33u);
     EXPECT_NE(r.diagnostics.items()[0].message.find("'ps_9_9'"), std::string::npos);
 
@@ -471,7 +465,7 @@ TEST(Compile, BadProfileIsAnError) {
         "float4 PS() : COLOR { return 1; }\n",
         "VS", "PS", "ps_2_0", "ps_2_0");
     CompileResult r2 = compileEffect(swapped);
-    ASSERT_EQ(r2.diagnostics.errorCount(), 1u) << dump(r2.diagnostics);
+    ASSERT_EQ(r2.diagnostics.errorCount(), 1u) << formatGcc(r2.diagnostics);
     EXPECT_NE(r2.diagnostics.items()[0].message.find("not a vertex shader profile"), std::string::npos);
 }
 
@@ -506,8 +500,8 @@ EffectDesc twoTechniques() {
 
 TEST(Compile, NotRunnableTechniquesWarnAndTheRestCompiles) {
     CompileResult r = compileEffect(twoTechniques());
-    EXPECT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
-    ASSERT_EQ(r.diagnostics.warningCount(), 3u) << dump(r.diagnostics);
+    EXPECT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
+    ASSERT_EQ(r.diagnostics.warningCount(), 3u) << formatGcc(r.diagnostics);
     const auto& w = r.diagnostics.items();
     EXPECT_EQ(w[0].location, (SourceLocation{"fx.fx", 41, 9}));
     EXPECT_EQ(w[0].message,
@@ -532,7 +526,7 @@ TEST(Compile, StrictTurnsNotRunnableIntoErrors) {
     CompileOptions options;
     options.strict = true;
     CompileResult r = compileEffect(twoTechniques(), options);
-    EXPECT_EQ(r.diagnostics.errorCount(), 3u) << dump(r.diagnostics);
+    EXPECT_EQ(r.diagnostics.errorCount(), 3u) << formatGcc(r.diagnostics);
     EXPECT_EQ(r.diagnostics.warningCount(), 0u);
     ASSERT_TRUE(r.effect);
     EXPECT_TRUE(r.effect->techniques[0].runnable);
@@ -549,7 +543,7 @@ TEST(Compile, SharedShadersCompileOnce) {
     t2.name = "T2";
     e.techniques.push_back(t2);
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     EXPECT_EQ(r.stats.shadersCompiled, 2u);
     EXPECT_EQ(r.effect->shaders.size(), 2u);
     for (const auto& t : r.effect->techniques)
@@ -563,7 +557,7 @@ TEST(Compile, SharedShadersCompileOnce) {
     alpha.renderState.alphaRef = 0.5f;
     e.techniques[0].passes.push_back(alpha);
     CompileResult r2 = compileEffect(e);
-    ASSERT_FALSE(r2.diagnostics.hasErrors()) << dump(r2.diagnostics);
+    ASSERT_FALSE(r2.diagnostics.hasErrors()) << formatGcc(r2.diagnostics);
     EXPECT_EQ(r2.stats.shadersCompiled, 3u);
     const CompiledPass& ap = r2.effect->techniques[0].passes[2];
     EXPECT_EQ(ap.shaders[0], 0u);  // the vertex shader is still shared
@@ -596,12 +590,12 @@ TEST(Compile, DiskCacheHitsOnSecondCompileAndMissesWhenTheShadersSourceChanges) 
     options.cacheDir = (dir.path / "cache").string();
 
     CompileResult cold = compileEffect(e, options);
-    ASSERT_FALSE(cold.diagnostics.hasErrors()) << dump(cold.diagnostics);
+    ASSERT_FALSE(cold.diagnostics.hasErrors()) << formatGcc(cold.diagnostics);
     EXPECT_EQ(cold.stats.shadersCompiled, 2u);
     EXPECT_EQ(cold.stats.shadersFromCache, 0u);
 
     CompileResult warm = compileEffect(e, options);
-    ASSERT_FALSE(warm.diagnostics.hasErrors()) << dump(warm.diagnostics);
+    ASSERT_FALSE(warm.diagnostics.hasErrors()) << formatGcc(warm.diagnostics);
     EXPECT_EQ(warm.stats.shadersCompiled, 0u);
     EXPECT_EQ(warm.stats.shadersFromCache, 2u);
     // Same result either way.
@@ -633,7 +627,7 @@ TEST(Compile, MemoryCacheRecompilesOnlyTheShadersAnEditReaches) {
     CompileOptions options;
     options.memoryCache = &cache;
     CompileResult first = compileEffect(e, options);
-    ASSERT_FALSE(first.diagnostics.hasErrors()) << dump(first.diagnostics);
+    ASSERT_FALSE(first.diagnostics.hasErrors()) << formatGcc(first.diagnostics);
     EXPECT_EQ(first.stats.shadersCompiled, 2u);
     EXPECT_EQ(cache.size(), 2u);
 
@@ -650,7 +644,7 @@ TEST(Compile, MemoryCacheRecompilesOnlyTheShadersAnEditReaches) {
     EffectDesc scaleEdit = e;
     scaleEdit.hlsl.text.replace(scaleEdit.hlsl.text.find("0.5"), 3, "0.25");
     CompileResult afterScale = compileEffect(scaleEdit, options);
-    ASSERT_FALSE(afterScale.diagnostics.hasErrors()) << dump(afterScale.diagnostics);
+    ASSERT_FALSE(afterScale.diagnostics.hasErrors()) << formatGcc(afterScale.diagnostics);
     EXPECT_EQ(afterScale.stats.shadersCompiled, 1u) << "only the pixel shader calls Scale";
     EXPECT_EQ(afterScale.stats.shadersFromMemory, 1u);
     EXPECT_NE(afterScale.effect->shaders[1].glsl.find("0.25"), std::string::npos) << afterScale.effect->shaders[1].glsl;
@@ -710,7 +704,7 @@ TEST(Compile, OnlyTheRequestedTechniquesCompile) {
     CompileOptions options;
     options.techniques = {"Second"};
     CompileResult r = compileEffect(e, options);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     EXPECT_EQ(r.stats.shadersCompiled, 2u);
     EXPECT_EQ(r.stats.techniquesSkipped, 4u);
     const CompiledEffect& c = *r.effect;
@@ -722,13 +716,13 @@ TEST(Compile, OnlyTheRequestedTechniquesCompile) {
     EXPECT_TRUE(c.techniques[4].compiled);
     EXPECT_TRUE(c.techniques[4].runnable);
     // Planning still checks every technique: the not-runnable ones still warn.
-    EXPECT_EQ(r.diagnostics.warningCount(), 3u) << dump(r.diagnostics);
+    EXPECT_EQ(r.diagnostics.warningCount(), 3u) << formatGcc(r.diagnostics);
 
     options.techniques = {"Secnd"};
     CompileResult unknown = compileEffect(e, options);
     ASSERT_TRUE(unknown.diagnostics.hasErrors());
-    EXPECT_NE(dump(unknown.diagnostics).find("technique 'Secnd' is not in the effect; did you mean 'Second'?"), std::string::npos)
-        << dump(unknown.diagnostics);
+    EXPECT_NE(formatGcc(unknown.diagnostics).find("technique 'Secnd' is not in the effect; did you mean 'Second'?"), std::string::npos)
+        << formatGcc(unknown.diagnostics);
 }
 
 TEST(Compile, CorruptCacheEntriesAreRecompiled) {
@@ -753,7 +747,7 @@ TEST(Compile, CorruptCacheEntriesAreRecompiled) {
     }
     EXPECT_EQ(corrupted, 2);
     CompileResult again = compileEffect(e, options);
-    ASSERT_FALSE(again.diagnostics.hasErrors()) << dump(again.diagnostics);
+    ASSERT_FALSE(again.diagnostics.hasErrors()) << formatGcc(again.diagnostics);
     EXPECT_EQ(again.stats.shadersCompiled, 2u);
     EXPECT_EQ(again.stats.shadersFromCache, 0u);
     EXPECT_EQ(again.effect->shaders[0].glsl, cold.effect->shaders[0].glsl);
@@ -769,8 +763,8 @@ TEST(Compile, RunsOnBackgroundThreads) {
     std::thread t2([&] { b = compileEffect(e); });
     t1.join();
     t2.join();
-    ASSERT_FALSE(a.diagnostics.hasErrors()) << dump(a.diagnostics);
-    ASSERT_FALSE(b.diagnostics.hasErrors()) << dump(b.diagnostics);
+    ASSERT_FALSE(a.diagnostics.hasErrors()) << formatGcc(a.diagnostics);
+    ASSERT_FALSE(b.diagnostics.hasErrors()) << formatGcc(b.diagnostics);
     EXPECT_EQ(a.effect->shaders[1].glsl, b.effect->shaders[1].glsl);
 }
 
@@ -794,7 +788,7 @@ TEST(Compile, GeometryShaderSitsBetweenVertexAndPixel) {
         "VS", "PS", "vs_4_0", "ps_4_0");
     e.techniques[0].passes[0].shaders.push_back(shader(ShaderStage::Geometry, "GS", "gs_4_0", 34, "fx.fx"));
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     const CompiledPass& pass = r.effect->techniques[0].passes[0];
     ASSERT_EQ(pass.shaders.size(), 3u);
     const CompiledShader& vs = r.effect->shaders[pass.shaders[0]];
@@ -832,7 +826,7 @@ TEST(Compile, TessellationStagesCompile) {
     shaders.push_back(shader(ShaderStage::Hull, "HS", "hs_5_0", 34, "fx.fx"));
     shaders.push_back(shader(ShaderStage::Domain, "DS", "ds_5_0", 35, "fx.fx"));
     CompileResult r = compileEffect(e);
-    ASSERT_FALSE(r.diagnostics.hasErrors()) << dump(r.diagnostics);
+    ASSERT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     const CompiledPass& pass = r.effect->techniques[0].passes[0];
     ASSERT_EQ(pass.shaders.size(), 4u);
     std::vector<ShaderStage> stages;

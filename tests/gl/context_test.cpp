@@ -20,11 +20,11 @@ TEST_F(GlTest, OsMesaContextIsGl45Core) {
 
 TEST(GlContext, EglSurfacelessContextRendersIntoAHostTarget) {
     auto r = createHeadlessContext(ContextKind::EGL, 32, 32);
-    if (!r.context) GTEST_SKIP() << "EGL unavailable: " << formatAll(r.diagnostics);
+    if (!r.context) GTEST_SKIP() << "EGL unavailable: " << formatGcc(r.diagnostics);
     EXPECT_EQ(r.context->kind(), ContextKind::EGL);
     EXPECT_FALSE(r.context->hasDefaultFramebuffer());
     auto d = gl::Device::create([&](const char* n) { return r.context->getProcAddress(n); });
-    ASSERT_TRUE(d.device) << formatAll(d.diagnostics);
+    ASSERT_TRUE(d.device) << formatGcc(d.diagnostics);
     gl::HostTarget target = gl::HostTarget::create(*d.device, 32, 32);
     const float color[4] = {0.0f, 1.0f, 0.0f, 1.0f};
     d.device->functions().ClearNamedFramebufferfv(target.framebuffer(), GL_COLOR, 0, color);
@@ -54,10 +54,10 @@ namespace {
 TEST(GlContext, WindowPresentFlipsOnce) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (run under xvfb-run -a to test the window context)";
     auto r = createGlfwWindowContext("fxrt test", 32, 32, false);
-    if (!r.context) GTEST_SKIP() << formatAll(r.diagnostics);
+    if (!r.context) GTEST_SKIP() << formatGcc(r.diagnostics);
     auto* window = static_cast<GlfwWindowContext*>(r.context.get());
     auto d = gl::Device::create([&](const char* n) { return window->getProcAddress(n); });
-    ASSERT_TRUE(d.device) << formatAll(d.diagnostics);
+    ASSERT_TRUE(d.device) << formatGcc(d.diagnostics);
     const gl::Functions& gl = d.device->functions();
     // (Declared after the device: destroyed before it, as the runtime requires.)
     gl::HostTarget frame = gl::HostTarget::create(*d.device, 32, 32);

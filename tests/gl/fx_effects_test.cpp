@@ -21,12 +21,12 @@ TEST_F(GlTest, ShippedEffectsLinkAndApply) {
         if (entry.path().extension() != ".fx") continue;
         SCOPED_TRACE(entry.path().string());
         LoadResult loaded = loadEffectFile(entry.path().string());
-        ASSERT_TRUE(loaded.effect) << formatAll(loaded.diagnostics);
+        ASSERT_TRUE(loaded.effect) << formatGcc(loaded.diagnostics);
         CompileResult compiled = compileEffect(*loaded.effect);
-        ASSERT_TRUE(compiled.effect) << formatAll(compiled.diagnostics);
+        ASSERT_TRUE(compiled.effect) << formatGcc(compiled.diagnostics);
         gl::EffectResult r = gl::Effect::create(device(), *compiled.effect);
         ASSERT_TRUE(r.effect);
-        EXPECT_FALSE(r.diagnostics.hasErrors()) << formatAll(r.diagnostics);
+        EXPECT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
         ++effects;
         for (uint32_t t = 0; t < r.effect->techniqueCount(); ++t) {
             gl::Technique& tech = r.effect->technique(t);
@@ -34,7 +34,7 @@ TEST_F(GlTest, ShippedEffectsLinkAndApply) {
             EXPECT_TRUE(tech.runnable()) << "technique " << tech.name() << " compiled but does not run on GL";
             for (uint32_t p = 0; p < tech.passCount(); ++p, ++passes)
                 EXPECT_TRUE(tech.pass(p).apply(frame)) << tech.name() << "/" << tech.pass(p).name() << ": "
-                                                       << formatAll(r.effect->diagnostics());
+                                                       << formatGcc(r.effect->diagnostics());
         }
     }
     EXPECT_GE(effects, 1);

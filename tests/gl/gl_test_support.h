@@ -21,12 +21,6 @@
 
 namespace fxrt::test {
 
-inline std::string formatAll(const Diagnostics& d) {
-    std::string s;
-    for (const auto& item : d.items()) s += formatGcc(item) + "\n";
-    return s;
-}
-
 inline ValueType floatType(uint8_t rows, uint8_t columns, uint32_t arraySize = 0) {
     ValueType t;
     t.base = BaseType::Float;
@@ -120,10 +114,10 @@ protected:
     void SetUp() override {
         if (!s_context) {
             auto r = createHeadlessContext(ContextKind::OSMesa, kSize, kSize);
-            if (!r.context) { s_skipReason = formatAll(r.diagnostics); GTEST_SKIP() << s_skipReason; }
+            if (!r.context) { s_skipReason = formatGcc(r.diagnostics); GTEST_SKIP() << s_skipReason; }
             s_context = std::move(r.context);
             auto d = gl::Device::create([](const char* n) { return s_context->getProcAddress(n); });
-            if (!d.device) { s_skipReason = formatAll(d.diagnostics); GTEST_SKIP() << s_skipReason; }
+            if (!d.device) { s_skipReason = formatGcc(d.diagnostics); GTEST_SKIP() << s_skipReason; }
             s_device = std::move(d.device);
         }
         if (!s_device) GTEST_SKIP() << s_skipReason;
@@ -144,11 +138,11 @@ protected:
     std::unique_ptr<gl::Effect> build(const EffectDesc& desc, const gl::EffectOptions& options = {},
                                       Diagnostics* effectDiagnostics = nullptr) {
         CompileResult compiled = compileEffect(desc);
-        EXPECT_FALSE(compiled.diagnostics.hasErrors()) << formatAll(compiled.diagnostics);
+        EXPECT_FALSE(compiled.diagnostics.hasErrors()) << formatGcc(compiled.diagnostics);
         if (!compiled.effect || compiled.diagnostics.hasErrors()) return nullptr;
         gl::EffectResult r = gl::Effect::create(device(), *compiled.effect, options);
         if (effectDiagnostics) *effectDiagnostics = r.diagnostics;
-        else EXPECT_TRUE(r.diagnostics.empty()) << formatAll(r.diagnostics);
+        else EXPECT_TRUE(r.diagnostics.empty()) << formatGcc(r.diagnostics);
         return std::move(r.effect);
     }
 

@@ -110,8 +110,8 @@ TEST_F(GlTest, DefaultsAnnotationsAndTypedSetGet) {
     EXPECT_FALSE(effect->set(effect->parameter("NoSuchParameter"), 1.0f));
     EXPECT_EQ(effect->get(color)->numbers, (std::vector<double>{1, 0, 0, 1})) << "a rejected set wrote the value";
     const Diagnostics d = effect->takeDiagnostics();
-    EXPECT_GE(d.errorCount(), 7u) << formatAll(d);
-    EXPECT_NE(formatAll(d).find("'Color'"), std::string::npos) << formatAll(d);
+    EXPECT_GE(d.errorCount(), 7u) << formatGcc(d);
+    EXPECT_NE(formatGcc(d).find("'Color'"), std::string::npos) << formatGcc(d);
     EXPECT_TRUE(effect->diagnostics().empty());
 
     EXPECT_TRUE(effect->set(effect->parameter("Count"), int32_t(7)));

@@ -51,8 +51,8 @@ TEST_F(GlTest, OrientationMarkersComeBackAtTheirCorners) {
     frame.target = &host;
 
     gl::Pass& toTarget = effect->findTechnique("ToTarget")->pass(0);
-    ASSERT_TRUE(toTarget.apply(frame)) << formatAll(effect->diagnostics());
-    ASSERT_TRUE(toTarget.draw(quad)) << formatAll(effect->diagnostics());
+    ASSERT_TRUE(toTarget.apply(frame)) << formatGcc(effect->diagnostics());
+    ASSERT_TRUE(toTarget.draw(quad)) << formatGcc(effect->diagnostics());
     uint32_t w = 0, h = 0;
     auto rt = effect->readRenderTarget("RT", 0, &w, &h);
     ASSERT_EQ(w, 32u);
@@ -63,7 +63,7 @@ TEST_F(GlTest, OrientationMarkersComeBackAtTheirCorners) {
     ASSERT_TRUE(toHost.apply(frame));
     ASSERT_TRUE(toHost.draw(quad));
     expectCorners(host.readRgba8(), kSize, "host target");
-    EXPECT_TRUE(effect->diagnostics().empty()) << formatAll(effect->diagnostics());
+    EXPECT_TRUE(effect->diagnostics().empty()) << formatGcc(effect->diagnostics());
 }
 
 // A triangle that is clockwise in the image (top-left, top-right, bottom) and its mirror.
@@ -168,9 +168,9 @@ TEST_F(GlTest, MulPosWvpMatchesGlmOnTheCpu) {
 TEST_F(GlTest, IdenticalPassesShareOneLinkedProgramAcrossEffects) {
     const uint64_t before = device().liveObjects(gl::ObjectKind::Program);
     CompileResult compiled = compileEffect(colorEffect());
-    ASSERT_TRUE(compiled.effect) << formatAll(compiled.diagnostics);
+    ASSERT_TRUE(compiled.effect) << formatGcc(compiled.diagnostics);
     gl::EffectResult a = gl::Effect::create(device(), *compiled.effect);
-    ASSERT_TRUE(a.effect) << formatAll(a.diagnostics);
+    ASSERT_TRUE(a.effect) << formatGcc(a.diagnostics);
     uint32_t passes = 0;
     for (uint32_t t = 0; t < a.effect->techniqueCount(); ++t) passes += a.effect->technique(t).passCount();
     ASSERT_EQ(passes, 5u);
@@ -179,7 +179,7 @@ TEST_F(GlTest, IdenticalPassesShareOneLinkedProgramAcrossEffects) {
     EXPECT_EQ(a.programsReused, passes - 1);
 
     gl::EffectResult b = gl::Effect::create(device(), *compiled.effect);
-    ASSERT_TRUE(b.effect) << formatAll(b.diagnostics);
+    ASSERT_TRUE(b.effect) << formatGcc(b.diagnostics);
     EXPECT_EQ(b.programsLinked, 0u);
     EXPECT_EQ(b.programsReused, passes);
     EXPECT_EQ(b.effect->technique(0).pass(0).program(), a.effect->technique(0).pass(0).program());
@@ -188,9 +188,9 @@ TEST_F(GlTest, IdenticalPassesShareOneLinkedProgramAcrossEffects) {
     EffectDesc changed = colorEffect();
     changed.hlsl.text.replace(changed.hlsl.text.find("return color;"), 13, "return color * 0.5;");
     CompileResult recompiled = compileEffect(changed);
-    ASSERT_TRUE(recompiled.effect) << formatAll(recompiled.diagnostics);
+    ASSERT_TRUE(recompiled.effect) << formatGcc(recompiled.diagnostics);
     gl::EffectResult c = gl::Effect::create(device(), *recompiled.effect);
-    ASSERT_TRUE(c.effect) << formatAll(c.diagnostics);
+    ASSERT_TRUE(c.effect) << formatGcc(c.diagnostics);
     EXPECT_EQ(c.programsLinked, 1u) << "a new pixel shader is a new program";
     EXPECT_NE(c.effect->technique(0).pass(0).program(), a.effect->technique(0).pass(0).program());
 

@@ -54,8 +54,8 @@ TEST_F(GlTest, ApplyBAfterASetsBsWholeState) {
     frame.target = &host;
     gl::Pass& a = effect->technique(0).pass(0);
     gl::Pass& b = effect->technique(1).pass(0);
-    ASSERT_TRUE(a.apply(frame)) << formatAll(effect->diagnostics());
-    ASSERT_TRUE(b.apply(frame)) << formatAll(effect->diagnostics());
+    ASSERT_TRUE(a.apply(frame)) << formatGcc(effect->diagnostics());
+    ASSERT_TRUE(b.apply(frame)) << formatGcc(effect->diagnostics());
 
     const gl::Functions& gl = glf();
     auto integer = [&](GLenum e) { GLint v = 0; gl.GetIntegerv(e, &v); return v; };

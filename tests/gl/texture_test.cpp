@@ -71,7 +71,7 @@ TEST_F(GlTest, MissingTextureIsADiagnosticAndTheErrorTexture) {
     auto effect = build(b.desc(), {}, &diags);
     ASSERT_TRUE(effect);
     ASSERT_FALSE(diags.empty()) << "a missing texture file must be reported";
-    EXPECT_NE(diags.items()[0].message.find("no_such_file.png"), std::string::npos) << formatAll(diags);
+    EXPECT_NE(diags.items()[0].message.find("no_such_file.png"), std::string::npos) << formatGcc(diags);
     EXPECT_EQ(diags.items()[0].location.line, 100u) << "the diagnostic points at the texture declaration";
     EXPECT_TRUE(effect->usesErrorTexture("Tex"));
     gl::HostTarget host = gl::HostTarget::create(device(), kSize, kSize);
@@ -99,7 +99,7 @@ TEST_F(GlTest, TexturePathOutsideTheSandboxIsRefused) {
     auto effect = build(b.desc(), {}, &diags);
     ASSERT_TRUE(effect);
     ASSERT_TRUE(diags.hasErrors());
-    EXPECT_NE(diags.items()[0].message.find("outside"), std::string::npos) << formatAll(diags);
+    EXPECT_NE(diags.items()[0].message.find("outside"), std::string::npos) << formatGcc(diags);
     EXPECT_TRUE(effect->usesErrorTexture("Tex"));
 }
 
@@ -149,7 +149,7 @@ TEST_F(GlTest, CubeFaceTargetReceivesOnlyItsFace) {
     ASSERT_TRUE(effect);
     gl::FrameContext frame;
     gl::Mesh mesh = quad(device());
-    ASSERT_TRUE(effect->technique(0).pass(0).apply(frame)) << formatAll(effect->diagnostics());
+    ASSERT_TRUE(effect->technique(0).pass(0).apply(frame)) << formatGcc(effect->diagnostics());
     ASSERT_TRUE(effect->technique(0).pass(0).draw(mesh));
     uint32_t w = 0, h = 0;
     const auto face3 = effect->readRenderTarget("Env", 3, &w, &h);
@@ -171,7 +171,7 @@ TEST_F(GlTest, MissingVertexSemanticIsNamed) {
     gl::FrameContext frame;
     ASSERT_TRUE(effect->technique(0).pass(0).apply(frame));
     EXPECT_FALSE(effect->technique(0).pass(0).draw(mesh));
-    const std::string text = formatAll(effect->diagnostics());
+    const std::string text = formatGcc(effect->diagnostics());
     EXPECT_NE(text.find("COLOR0"), std::string::npos) << text;
     EXPECT_NE(text.find("pass 'P'"), std::string::npos) << text;
 }
@@ -188,7 +188,7 @@ TEST_F(GlTest, DebugModeNamesThePassOnGlErrors) {
     gl::FrameContext frame;
     EXPECT_FALSE(effect->technique(0).pass(0).apply(frame));
     device().setDebug(false);
-    const std::string text = formatAll(effect->diagnostics());
+    const std::string text = formatGcc(effect->diagnostics());
     EXPECT_NE(text.find("pass 'Broken'"), std::string::npos) << text;
     EXPECT_NE(text.find("GL_INVALID_ENUM"), std::string::npos) << text;
 }

@@ -28,12 +28,6 @@ std::string readText(const fs::path& path) {
     return s.str();
 }
 
-std::string diagnosticsText(const Diagnostics& diagnostics) {
-    std::string s;
-    for (const auto& d : diagnostics.items()) s += formatGcc(d) + "\n";
-    return s;
-}
-
 // The front ends' promise for any input.
 void expectModelOrPositionedError(const LoadResult& r, const std::string& what) {
     if (r.effect) return;
@@ -82,7 +76,7 @@ TEST(FuzzRegression, EveryFixtureGivesAModelOrAPositionedError) {
             auto compiled = compileEffect(*r.effect);
             EXPECT_TRUE(compiled.effect || compiled.diagnostics.hasErrors()) << path;
             auto reloaded = parseJsonEffect(writeJsonEffect(*r.effect), path + ".json");
-            EXPECT_TRUE(reloaded.effect) << "written JSON does not load:\n" << diagnosticsText(reloaded.diagnostics);
+            EXPECT_TRUE(reloaded.effect) << "written JSON does not load:\n" << formatGcc(reloaded.diagnostics);
         }
     }
     EXPECT_GT(count, 0u);
@@ -138,7 +132,7 @@ TEST(FuzzRegression, MacroExpansionWorkCountsEveryNestingLevel) {
     LoadOptions options;
     Diagnostics fits;
     auto full = preprocess(text, "chain.fx", options, fits);
-    EXPECT_FALSE(fits.hasErrors()) << diagnosticsText(fits);
+    EXPECT_FALSE(fits.hasErrors()) << formatGcc(fits);
     EXPECT_EQ(full.tokens.size(), 1024u);
 
     options.limits.maxMacroExpansionWork = 1024;  // the output alone, without the levels above it

@@ -28,12 +28,6 @@ std::string readText(const fs::path& path) {
     return s.str();
 }
 
-std::string diagnosticsText(const Diagnostics& diagnostics) {
-    std::string s;
-    for (const auto& d : diagnostics.items()) s += formatGcc(d) + "\n";
-    return s;
-}
-
 std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& extension, bool recursive) {
     std::vector<fs::path> out;
     std::error_code ec;
@@ -55,8 +49,8 @@ fs::path effectsDir() { return fs::path(FXRT_SOURCE_DIR) / "effects"; }
 std::string roundTrip(const EffectDesc& fx, const std::string& jsonPath) {
     std::string json = writeJsonEffect(fx);
     auto loaded = parseJsonEffect(json, jsonPath);
-    if (!loaded.effect) return "the written JSON does not load:\n" + diagnosticsText(loaded.diagnostics);
-    if (loaded.diagnostics.warningCount() != 0) return "loading gave warnings:\n" + diagnosticsText(loaded.diagnostics);
+    if (!loaded.effect) return "the written JSON does not load:\n" + formatGcc(loaded.diagnostics);
+    if (loaded.diagnostics.warningCount() != 0) return "loading gave warnings:\n" + formatGcc(loaded.diagnostics);
     return test::describeDifference(fx, *loaded.effect);
 }
 
@@ -127,7 +121,7 @@ TEST(JsonFxRoundTrip, EveryShippedEffectGivesTheSameModelAndReflection) {
     for (const auto& path : effects) {
         SCOPED_TRACE(path.string());
         auto fx = loadEffectFile(path.string());
-        ASSERT_TRUE(fx.effect) << diagnosticsText(fx.diagnostics);
+        ASSERT_TRUE(fx.effect) << formatGcc(fx.diagnostics);
         fs::path jsonPath = path;
         jsonPath.replace_extension(".json");
         EXPECT_EQ(roundTrip(*fx.effect, jsonPath.string()), "");
@@ -137,7 +131,7 @@ TEST(JsonFxRoundTrip, EveryShippedEffectGivesTheSameModelAndReflection) {
         auto compiledFx = compileEffect(*fx.effect);
         auto compiledJson = compileEffect(*json.effect);
         EXPECT_EQ(compiledFx.diagnostics.errorCount(), compiledJson.diagnostics.errorCount())
-            << "fx:\n" << diagnosticsText(compiledFx.diagnostics) << "json:\n" << diagnosticsText(compiledJson.diagnostics);
+            << "fx:\n" << formatGcc(compiledFx.diagnostics) << "json:\n" << formatGcc(compiledJson.diagnostics);
         ASSERT_EQ(compiledFx.effect.has_value(), compiledJson.effect.has_value());
         if (compiledFx.effect) EXPECT_EQ(compareCompiled(*compiledFx.effect, *compiledJson.effect), "");
     }
@@ -150,7 +144,7 @@ TEST(JsonFxRoundTrip, ShippedJsonTwinsAreUpToDate) {
     for (const auto& path : effects) {
         SCOPED_TRACE(path.string());
         auto fx = loadEffectFile(path.string());
-        ASSERT_TRUE(fx.effect) << diagnosticsText(fx.diagnostics);
+        ASSERT_TRUE(fx.effect) << formatGcc(fx.diagnostics);
         std::string expected = writeJsonEffect(*fx.effect);
         fs::path twin = path;
         twin.replace_extension(".json");

@@ -26,7 +26,7 @@ TEST(Corpus, EveryEffectParsesOrFailsWithAPosition) {
             for (const auto& d : r.diagnostics.items())
                 EXPECT_TRUE(d.location.known() && !d.location.file.empty())
                     << entry.path() << ": unpositioned diagnostic: " << formatGcc(d);
-            ADD_FAILURE() << "corpus effect did not parse:\n" << test::describe(r.diagnostics);
+            ADD_FAILURE() << "corpus effect did not parse:\n" << formatGcc(r.diagnostics);
         }
     }
     std::printf("[ corpus   ] %d of %d effects parsed\n", parsed, total);

@@ -152,7 +152,7 @@ TEST(D3D10, StateBlocksFoldIntoThePass) {
 
 TEST(D3D10, StateBlockErrors) {
     LoadResult r = test::parseFx("BlendState B { BlendEnabel[0] = TRUE; SrcBlend = SRC_ALHPA; };\n");
-    ASSERT_EQ(r.diagnostics.errorCount(), 2u) << test::describe(r.diagnostics);
+    ASSERT_EQ(r.diagnostics.errorCount(), 2u) << formatGcc(r.diagnostics);
     EXPECT_EQ(formatGcc(r.diagnostics.items()[0]),
               "fx/test.fx:1:16: error: unknown BlendState state 'BlendEnabel'; did you mean 'BlendEnable'?");
     EXPECT_NE(r.diagnostics.items()[1].message.find("invalid value 'SRC_ALHPA' for state 'SrcBlend'"), std::string::npos);
@@ -162,7 +162,7 @@ TEST(D3D10, StateBlockErrors) {
         << test::firstError(call);
     LoadResult perTarget = test::parseFx(std::string(kCode) + "BlendState B2 { BlendEnable[1] = TRUE; };\n"
                                          "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetBlendState(B2, float4(0,0,0,0), 0xFFFFFFFF); } }\n");
-    ASSERT_TRUE(perTarget.effect) << test::describe(perTarget.diagnostics);
+    ASSERT_TRUE(perTarget.effect) << formatGcc(perTarget.diagnostics);
     ASSERT_EQ(perTarget.effect->techniques[0].passes[0].unsupported.size(), 1u);
     EXPECT_NE(perTarget.effect->techniques[0].passes[0].unsupported[0].reason.find("BlendEnable[1]"), std::string::npos);
 }

@@ -43,7 +43,7 @@ test::Pipeline run() {
 
 TEST(HlslText, EffectOnlySyntaxIsGone) {
     test::Pipeline p = run();
-    ASSERT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    ASSERT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     const std::string& h = p.hlsl;
     for (const char* gone : {"technique", "pass", "sampler_state", "UIName", "DiffuseTex", "Title", "\"demo\"",
                              "BlendState", "NoBlend", "BlendEnable", "vsMain", "compile", "MIN_MAG_MIP_LINEAR",
@@ -61,7 +61,7 @@ TEST(HlslText, EffectOnlySyntaxIsGone) {
 
 TEST(HlslText, TokensKeepLineAndColumnUnderLineDirectives) {
     test::Pipeline p = run();
-    ASSERT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    ASSERT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(test::checkTokenPlacement(p.source, p.hlsl), "");
     auto lines = test::linesByPosition(p.hlsl);
     // `PS` is written at line 14 column 8 of the effect.
@@ -84,7 +84,7 @@ TEST(HlslText, LoadEffectFillsHlslSourceFiles) {
     LoadOptions options;
     options.fileSystem = &fs;
     LoadResult r = loadEffectFile("fx/test.fx", options);
-    ASSERT_TRUE(r.effect) << test::describe(r.diagnostics);
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
     EXPECT_EQ(r.effect->hlsl.files, (std::vector<std::string>{"fx/test.fx", "fx/common.fxh"}));
     EXPECT_NE(r.effect->hlsl.text.find("float4 Shared()"), std::string::npos);
     EXPECT_EQ(r.effect->path, "fx/test.fx");
@@ -97,7 +97,7 @@ TEST(HlslText, MacroExpansionsGetLineDirectivesAndCallSitePositions) {
     test::Pipeline p = test::runPipeline(
         "#define REAL4 float4\n#define DECL(n) REAL4 n##Color : COLOR\nfloat4 F(\n  DECL(in)) : COLOR\n{ return inColor; }\n",
         "fx/m.fx", options);
-    ASSERT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    ASSERT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     auto lines = test::linesByPosition(p.hlsl);
     EXPECT_EQ(lineAt(lines, "fx/m.fx", 3), "float4 F(");
     // The expansion starts at the call's column on the call's line.

@@ -10,12 +10,6 @@
 
 namespace fxrt::test {
 
-inline std::string describe(const Diagnostics& diagnostics) {
-    std::string out;
-    for (const auto& d : diagnostics.items()) out += formatGcc(d) + "\n";
-    return out.empty() ? "(no diagnostics)" : out;
-}
-
 // Parses `text` as "fx/test.fx" with `fs` serving includes.
 inline LoadResult parseFx(const std::string& text, MemoryFileSystem* fs = nullptr, LoadOptions options = {}) {
     static MemoryFileSystem empty;
@@ -26,8 +20,8 @@ inline LoadResult parseFx(const std::string& text, MemoryFileSystem* fs = nullpt
 // Parses and requires success; the effect is returned (empty EffectDesc on failure).
 inline EffectDesc parseOk(const std::string& text, MemoryFileSystem* fs = nullptr, LoadOptions options = {}) {
     LoadResult r = parseFx(text, fs, options);
-    EXPECT_TRUE(r.effect.has_value()) << describe(r.diagnostics);
-    EXPECT_FALSE(r.diagnostics.hasErrors()) << describe(r.diagnostics);
+    EXPECT_TRUE(r.effect.has_value()) << formatGcc(r.diagnostics);
+    EXPECT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
     return r.effect ? *r.effect : EffectDesc{};
 }
 

@@ -29,19 +29,19 @@ Pre run(const std::string& text, MemoryFileSystem* fs = nullptr, LoadOptions opt
 
 TEST(Preprocessor, ObjectAndFunctionMacrosExpand) {
     Pre p = run("#define N 4\n#define MUL(a, b) ((a) * (b))\nfloat x[N] = MUL(2, N);\n");
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "float x [ 4 ] = ( ( 2 ) * ( 4 ) ) ;");
 }
 
 TEST(Preprocessor, TokenPastingAndStringizing) {
     Pre p = run("#define DECL(n, i) float n##i; string n##Name = #n;\nDECL(Light, 0)\n");
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "float Light0 ; string LightName = \"Light\" ;");
 }
 
 TEST(Preprocessor, MultiLineDefine) {
     Pre p = run("#define BODY(x) \\\n  float x; \\\n  float x##2;\nBODY(a)\nint after;\n");
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "float a ; float a2 ; int after ;");
     // `after` is on line 5 of the file, right where it was written.
     const Token& after = p.source.tokens[p.source.tokens.size() - 2];
@@ -67,7 +67,7 @@ TEST(Preprocessor, ConditionalsAndOptionDefines) {
     options.defines = {"QUALITY=2", "USE_FOG"};
     Pre p = run("#if QUALITY > 1\nint hi;\n#else\nint lo;\n#endif\n#ifdef USE_FOG\nint fog;\n#endif\n#ifdef __cplusplus\nint cpp;\n#endif\n",
                 nullptr, options);
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "int hi ; int fog ;");
 }
 
@@ -79,7 +79,7 @@ TEST(Preprocessor, IncludeRelativeToTheIncludingFileThenIncludeDirs) {
     LoadOptions options;
     options.includeDirs = {"shared"};
     Pre p = run("#include \"sub/a.fxh\"\n#include \"c.fxh\"\nint main_;\n", &fs, options);
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "int b ; int a ; int c ; int main_ ;");
     std::vector<std::string> files = {"fx/main.fx", "fx/sub/a.fxh", "fx/sub/b.fxh", "shared/c.fxh"};
     EXPECT_EQ(p.source.files, files);
@@ -95,7 +95,7 @@ TEST(Preprocessor, IncludeGuardsAndPragmaOnceIncludeOnce) {
     fs.set("fx/g.fxh", "#ifndef G_FXH\n#define G_FXH\nint g;\n#endif\n");
     fs.set("fx/o.fxh", "#pragma once\nint o;\n");
     Pre p = run("#include \"g.fxh\"\n#include \"g.fxh\"\n#include \"o.fxh\"\n#include \"o.fxh\"\n", &fs);
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "int g ; int o ;");
 }
 
@@ -104,7 +104,7 @@ TEST(Preprocessor, GuardedMutualIncludesAreNoCycle) {
     fs.set("fx/a.fxh", "#ifndef A\n#define A\n#include \"b.fxh\"\nint a;\n#endif\n");
     fs.set("fx/b.fxh", "#ifndef B\n#define B\n#include \"a.fxh\"\nint b;\n#endif\n");
     Pre p = run("#include \"a.fxh\"\n", &fs);
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "int b ; int a ;");
 }
 
@@ -134,7 +134,7 @@ TEST(Preprocessor, IncludeDepthLimit) {
     Pre p = run("#include \"d0.fxh\"\n", &fs, options);
     ASSERT_TRUE(p.diagnostics.hasErrors());
     EXPECT_NE(p.diagnostics.items()[0].message.find("nested too deeply (limit 3)"), std::string::npos)
-        << test::describe(p.diagnostics);
+        << formatGcc(p.diagnostics);
 }
 
 TEST(Preprocessor, SandboxRefusesEscapesAndAbsolutePaths) {
@@ -153,14 +153,14 @@ TEST(Preprocessor, SandboxRefusesEscapesAndAbsolutePaths) {
     LoadOptions allow;
     allow.allowPathsOutside = true;
     Pre allowed = run("#include \"../secret.fxh\"\n#include \"/etc/abs.fxh\"\n", &fs, allow);
-    EXPECT_FALSE(allowed.diagnostics.hasErrors()) << test::describe(allowed.diagnostics);
+    EXPECT_FALSE(allowed.diagnostics.hasErrors()) << formatGcc(allowed.diagnostics);
     EXPECT_EQ(allowed.words(), "int secret ; int abs ;");
 
     // A configured include folder outside the effect's folder is allowed.
     LoadOptions dirs;
     dirs.includeDirs = {"."};
     Pre viaDir = run("#include \"secret.fxh\"\n", &fs, dirs);
-    EXPECT_FALSE(viaDir.diagnostics.hasErrors()) << test::describe(viaDir.diagnostics);
+    EXPECT_FALSE(viaDir.diagnostics.hasErrors()) << formatGcc(viaDir.diagnostics);
 }
 
 TEST(Preprocessor, ErrorDirectiveIsPositioned) {
@@ -174,8 +174,8 @@ TEST(Preprocessor, ErrorDirectiveIsPositioned) {
 
 TEST(Preprocessor, WarningDirectiveKeepsEveryTokenOnce) {
     Pre p = run("int a;\n#warning careful\nint b;\n");
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
-    ASSERT_EQ(p.diagnostics.warningCount(), 1u) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
+    ASSERT_EQ(p.diagnostics.warningCount(), 1u) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.diagnostics.items()[0].location.line, 2u);
     EXPECT_EQ(p.diagnostics.items()[0].message, "#warning careful");
     EXPECT_EQ(p.words(), "int a ; int b ;");
@@ -183,12 +183,12 @@ TEST(Preprocessor, WarningDirectiveKeepsEveryTokenOnce) {
 
 TEST(Preprocessor, MissingFinalNewlineLosesAndRepeatsNothing) {
     Pre p = run("float4 f() { return 0; }");
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "float4 f ( ) { return 0 ; }");
     MemoryFileSystem fs;
     fs.set("fx/n.fxh", "int n; }");
     Pre inc = run("#include \"n.fxh\"\nint m;\n", &fs);
-    EXPECT_FALSE(inc.diagnostics.hasErrors()) << test::describe(inc.diagnostics);
+    EXPECT_FALSE(inc.diagnostics.hasErrors()) << formatGcc(inc.diagnostics);
     EXPECT_EQ(inc.words(), "int n ; } int m ;");
 }
 
@@ -211,10 +211,10 @@ TEST(Preprocessor, BackslashIncludePaths) {
     MemoryFileSystem fs;
     fs.set("fx/sub/w.fxh", "int w;\n");
     Pre p = run("#include \"sub\\\\w.fxh\"\n", &fs);
-    EXPECT_FALSE(p.diagnostics.hasErrors()) << test::describe(p.diagnostics);
+    EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     EXPECT_EQ(p.words(), "int w ;");
     Pre single = run("#include \"sub\\w.fxh\"\n", &fs);  // as Windows effects write it
-    EXPECT_FALSE(single.diagnostics.hasErrors()) << test::describe(single.diagnostics);
+    EXPECT_FALSE(single.diagnostics.hasErrors()) << formatGcc(single.diagnostics);
     EXPECT_EQ(single.words(), "int w ;");
 }
 

@@ -18,7 +18,7 @@ LoadResult withStates(const std::string& states, const std::string& globals = ""
 
 PassDesc passWith(const std::string& states, const std::string& globals = "") {
     LoadResult r = withStates(states, globals);
-    EXPECT_TRUE(r.effect) << states << "\n" << test::describe(r.diagnostics);
+    EXPECT_TRUE(r.effect) << states << "\n" << formatGcc(r.diagnostics);
     if (!r.effect || r.effect->techniques.empty() || r.effect->techniques[0].passes.empty()) return {};
     return r.effect->techniques[0].passes[0];
 }
@@ -103,8 +103,8 @@ TEST(RenderStates, FixedFunctionStatesBecomeUnsupportedEntries) {
     LoadResult r = withStates("Lighting = false;\nTexture[0] = <Tex>;\nColorOp[0] = SelectArg1;\nFogEnable = false;\n"
                               "VertexShaderConstant[0] = <M>;\nMinFilter[0] = Linear;\nSampler[0] = (S);",
                               "texture Tex; float4x4 M;\n");
-    ASSERT_TRUE(r.effect) << test::describe(r.diagnostics);
-    EXPECT_TRUE(r.diagnostics.empty()) << test::describe(r.diagnostics);
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
+    EXPECT_TRUE(r.diagnostics.empty()) << formatGcc(r.diagnostics);
     const PassDesc& pass = r.effect->techniques[0].passes[0];
     ASSERT_EQ(pass.unsupported.size(), 7u);
     EXPECT_NE(pass.unsupported[0].reason.find("'Lighting'"), std::string::npos) << pass.unsupported[0].reason;
@@ -158,7 +158,7 @@ TEST(Shaders, CompileNullAsmAndShaderArrays) {
                                  "technique C { pass P0 { VertexShader = (vsArray[CurNum]); PixelShader = compile ps_2_0 PS(); } }\n"
                                  "technique D { pass P0 { VertexShader = vsOne; PixelShader = asm { ps_2_0 mov oC0, c0 }; } }\n"
                                  "technique E { pass P0 { Lighting = true; } }\n");
-    ASSERT_TRUE(r.effect) << test::describe(r.diagnostics);
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
     const auto& t = r.effect->techniques;
     ASSERT_EQ(t.size(), 5u);
     const ShaderDesc* vs = t[0].passes[0].shader(ShaderStage::Vertex);
@@ -246,7 +246,7 @@ TEST(SamplerStates, UnknownTextureSuggests) {
 
 TEST(SamplerStates, UnknownStateAndBadValue) {
     LoadResult r = test::parseFx("sampler2D S = sampler_state {\n  MinFiltr = Linear;\n  AddressU = Wrapp;\n};\n");
-    ASSERT_EQ(r.diagnostics.errorCount(), 2u) << test::describe(r.diagnostics);
+    ASSERT_EQ(r.diagnostics.errorCount(), 2u) << formatGcc(r.diagnostics);
     EXPECT_EQ(formatGcc(r.diagnostics.items()[0]),
               "fx/test.fx:2:3: error: unknown sampler state 'MinFiltr'; did you mean 'MinFilter'?");
     EXPECT_EQ(formatGcc(r.diagnostics.items()[1]),

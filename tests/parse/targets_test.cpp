@@ -85,7 +85,7 @@ TEST(Script, TargetsAndClears) {
         "\"RenderColorTarget0=FrontMap; RenderDepthStencilTarget=DepthMap; ClearSetColor=ClearColor; "
         "ClearSetDepth=ClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;\"",
         &r);
-    ASSERT_TRUE(r.effect) << test::describe(r.diagnostics);
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
     ASSERT_TRUE(p.targets);
     ASSERT_EQ(p.targets->colorTargets.size(), 1u);
     EXPECT_EQ(p.targets->colorTargets[0].texture, 0u);

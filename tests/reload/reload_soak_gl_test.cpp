@@ -38,12 +38,6 @@ constexpr bool kAddressSanitizer = false;
 constexpr bool kAddressSanitizer = false;
 #endif
 
-std::string formatAll(const Diagnostics& diagnostics) {
-    std::string s;
-    for (const Diagnostic& d : diagnostics.items()) s += formatGcc(d) + "\n";
-    return s;
-}
-
 uint64_t residentBytes() {
     std::ifstream statm("/proc/self/statm");
     uint64_t size = 0, resident = 0;
@@ -61,9 +55,9 @@ TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
     int edits = kAddressSanitizer ? 200 : 1000;
     if (const char* env = std::getenv("FXRT_GL_SOAK_EDITS")) edits = std::max(1, std::atoi(env));
     auto context = createHeadlessContext(ContextKind::OSMesa, 16, 16);
-    if (!context.context) GTEST_SKIP() << formatAll(context.diagnostics);
+    if (!context.context) GTEST_SKIP() << formatGcc(context.diagnostics);
     auto created = gl::Device::create([&](const char* n) { return context.context->getProcAddress(n); });
-    ASSERT_TRUE(created.device) << formatAll(created.diagnostics);
+    ASSERT_TRUE(created.device) << formatGcc(created.diagnostics);
     gl::Device& device = *created.device;
     const uint64_t objectsWithoutEffect = device.liveObjects();
 
@@ -84,8 +78,8 @@ TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
     auto swapIfNew = [&](const ReloadSnapshot& s) {
         if (s.generation == liveGeneration || !s.effect) return;
         gl::EffectResult r = gl::Effect::create(device, *s.effect);
-        ASSERT_TRUE(r.effect) << formatAll(r.diagnostics);
-        EXPECT_FALSE(r.diagnostics.hasErrors()) << formatAll(r.diagnostics);
+        ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
+        EXPECT_FALSE(r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
         live = std::move(r.effect);  // the old effect's GL objects go here
         liveGeneration = s.generation;
         // No draw: with one draw per new effect (llvmpipe JIT-compiles at the first draw)
@@ -153,7 +147,7 @@ TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
             seen = reloader.attempts();
         }
         ReloadSnapshot s = reloader.snapshot();
-        ASSERT_EQ(s.last.succeeded, expectOk) << "edit " << i << " kind " << kind << ": " << formatAll(s.last.diagnostics);
+        ASSERT_EQ(s.last.succeeded, expectOk) << "edit " << i << " kind " << kind << ": " << formatGcc(s.last.diagnostics);
         if (expectOk) {
             lastGood = i;
             const uint64_t generationBefore = liveGeneration;

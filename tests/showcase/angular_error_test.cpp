@@ -29,9 +29,9 @@ protected:
                         ParaboloidLookup lookup) {
         testing::useEnvironmentSphere(*s_renderer, makeDirectionSphere(50.0f, slices, stacks));
         s_renderer->setReflectorWorld(testing::tiltedReflector());
-        EXPECT_TRUE(generate()) << testing::describe(s_renderer->takeDiagnostics());
+        EXPECT_TRUE(generate()) << formatGcc(s_renderer->takeDiagnostics());
         ProbeImage p = s_renderer->probe(method, lookup, ProbeKind::Error, 1024, 1024);
-        EXPECT_EQ(p.rgba.size(), 1024u * 1024u * 4u) << testing::describe(s_renderer->takeDiagnostics());
+        EXPECT_EQ(p.rgba.size(), 1024u * 1024u * 4u) << formatGcc(s_renderer->takeDiagnostics());
         return errorReport(p.rgba, p.width, p.height);
     }
     static ShowcaseRenderer* s_renderer;

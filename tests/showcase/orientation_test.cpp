@@ -46,7 +46,7 @@ ShowcaseRenderer* ShowcaseOrientation::s_renderer = nullptr;
 TEST_F(ShowcaseOrientation, ParaboloidMapsHoldEachMarkerAtThePredictedTexel) {
     ASSERT_TRUE(s_renderer);
     ShowcaseRenderer& r = *s_renderer;
-    ASSERT_TRUE(r.generateParaboloid(ParaboloidGeneration::Seed)) << testing::describe(r.takeDiagnostics());
+    ASSERT_TRUE(r.generateParaboloid(ParaboloidGeneration::Seed)) << formatGcc(r.takeDiagnostics());
     Image front = r.mapImage(Method::Paraboloid, "FrontMap"), back = r.mapImage(Method::Paraboloid, "BackMap");
     ASSERT_EQ(front.width(), 256u);
     const glm::mat4 basis = paraboloidBasis(tiltedReflector());
@@ -69,7 +69,7 @@ TEST_F(ShowcaseOrientation, CubeFacesHoldEachMarkerAtThePredictedTexel) {
     ShowcaseRenderer& r = *s_renderer;
     const glm::mat4 basis = paraboloidBasis(tiltedReflector());
     for (CubeGeneration g : {CubeGeneration::SixPass, CubeGeneration::Layered}) {
-        ASSERT_TRUE(r.generateCube(g)) << testing::describe(r.takeDiagnostics());
+        ASSERT_TRUE(r.generateCube(g)) << formatGcc(r.takeDiagnostics());
         for (const auto& m : orientationMarkers()) {
             glm::vec3 d = glm::vec3(basis * glm::vec4(m.direction, 0.0f));
             CubeCoords c = cubeCoords(d);
@@ -101,8 +101,8 @@ TEST_F(ShowcaseOrientation, EveryMarkerComesBackThroughTheReflectorWithEveryMeth
         glm::vec3 up = std::abs(m.direction.y) > 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
         r.setCamera(lookAt(eye, glm::vec3(0.0f), up), perspectiveD3D(0.7f, 1.0f, 0.05f, 200.0f), eye);
         for (const Case& c : cases) {
-            ASSERT_TRUE(c.generate()) << c.name << "\n" << testing::describe(r.takeDiagnostics());
-            ASSERT_TRUE(r.drawFrame(c.method, c.lookup)) << c.name << "\n" << testing::describe(r.takeDiagnostics());
+            ASSERT_TRUE(c.generate()) << c.name << "\n" << formatGcc(r.takeDiagnostics());
+            ASSERT_TRUE(r.drawFrame(c.method, c.lookup)) << c.name << "\n" << formatGcc(r.takeDiagnostics());
             Image frame = r.frameImage();
             EXPECT_EQ(classify(frame, 48, 48), m.name) << c.name << ": looking from " << m.name;
         }

@@ -22,9 +22,9 @@ protected:
         s_renderer = nullptr;
     }
     SeamReport measure(ParaboloidGeneration g, ParaboloidLookup lookup) {
-        EXPECT_TRUE(s_renderer->generateParaboloid(g)) << testing::describe(s_renderer->takeDiagnostics());
+        EXPECT_TRUE(s_renderer->generateParaboloid(g)) << formatGcc(s_renderer->takeDiagnostics());
         ProbeImage p = s_renderer->probe(Method::Paraboloid, lookup, ProbeKind::Luminance, 1024, 2048);
-        EXPECT_EQ(p.rgba.size(), 1024u * 2048u * 4u) << testing::describe(s_renderer->takeDiagnostics());
+        EXPECT_EQ(p.rgba.size(), 1024u * 2048u * 4u) << formatGcc(s_renderer->takeDiagnostics());
         return seamReport(p.rgba, p.width, p.height);
     }
     static ShowcaseRenderer* s_renderer;

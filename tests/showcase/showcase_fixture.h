@@ -15,12 +15,6 @@
 
 namespace fxrt::showcase::testing {
 
-inline std::string describe(const Diagnostics& d) {
-    std::string s;
-    for (const auto& x : d.items()) s += formatGcc(x) + "\n";
-    return s;
-}
-
 inline std::unique_ptr<ShowcaseRenderer> makeRenderer(bool floatMaps, uint32_t n = 512, uint32_t m = 256,
                                                       uint32_t width = 256, uint32_t height = 256) {
     RendererOptions o;
@@ -32,7 +26,7 @@ inline std::unique_ptr<ShowcaseRenderer> makeRenderer(bool floatMaps, uint32_t n
     o.floatMaps = floatMaps;
     Diagnostics d;
     auto r = ShowcaseRenderer::create(o, d);
-    EXPECT_TRUE(r) << "showcase renderer could not start:\n" << describe(d);
+    EXPECT_TRUE(r) << "showcase renderer could not start:\n" << formatGcc(d);
     return r;
 }
 

@@ -56,6 +56,12 @@ std::string formatGcc(const Diagnostic& d) {
     return fmt::format("{}: {}: {}", where, toString(d.severity), d.message);
 }
 
+std::string formatGcc(const Diagnostics& diagnostics) {
+    std::string out;
+    for (const Diagnostic& d : diagnostics.items()) out += formatGcc(d) + "\n";
+    return out;
+}
+
 static char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {

@@ -57,6 +57,8 @@ private:
 
 // "path:line:col: error: message" (line/col omitted when unknown), no trailing newline.
 std::string formatGcc(const Diagnostic& diagnostic);
+// Every diagnostic in that form, one line each (each ending in '\n'); "" when none.
+std::string formatGcc(const Diagnostics& diagnostics);
 
 // "Did you mean" support: the candidate closest to `word` by case-insensitive edit
 // distance, or empty when none is close enough to be a plausible typo.
