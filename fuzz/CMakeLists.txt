@@ -10,7 +10,11 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(FXRT_FUZZ_SANITIZERS "address,undefined")
-set(FXRT_FUZZ_SMOKE_SECONDS 20 CACHE STRING "How long each CTest fuzz smoke run lasts")
+# The CTest smoke runs are deterministic: a fixed seed and a fixed number of executions per
+# target (not a wall-clock budget), so a commit that passes here passes in CI, and a finding
+# reproduces with the same command. Open-ended exploration is tools/fuzz.sh's job.
+set(FXRT_FUZZ_SMOKE_SEED 1 CACHE STRING "libFuzzer -seed of the CTest fuzz smoke runs")
+set(FXRT_FUZZ_SMOKE_SCALE 1 CACHE STRING "Multiplies every target's smoke execution count")
 
 # UBSan's vptr check needs RTTI of every polymorphic class it meets; Debian builds glslang
 # with -fno-rtti (no typeinfo for glslang::TShader), so that one check is left out.
@@ -26,7 +30,7 @@ foreach(module IN LISTS fxrt_modules)
 endforeach()
 
 function(fxrt_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "DICT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DICT;SMOKE_RUNS" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   target_compile_options(${name} PRIVATE
@@ -42,9 +46,14 @@ function(fxrt_add_fuzzer name)
     if(ARG_DICT)
       set(dict_args "-dict=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DICT}")
     endif()
+    math(EXPR runs "${ARG_SMOKE_RUNS} * ${FXRT_FUZZ_SMOKE_SCALE}")
+    # The scratch corpus starts empty each run, as in a clean clone, so the run is the same
+    # here and in CI (-reload=0: no timed re-reads of the corpus folders).
     add_test(NAME ${name}_smoke
-      COMMAND ${name} -max_total_time=${FXRT_FUZZ_SMOKE_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=65536
-              -print_final_stats=1 -artifact_prefix=${findings}/ ${dict_args} "${scratch}" ${FXRT_FUZZ_SEED_DIRS})
+      COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\"" smoke "${scratch}"
+              $<TARGET_FILE:${name}> -seed=${FXRT_FUZZ_SMOKE_SEED} -runs=${runs} -reload=0 -timeout=10
+              -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix=${findings}/ ${dict_args}
+              "${scratch}" ${FXRT_FUZZ_SEED_DIRS})
     set_tests_properties(${name}_smoke PROPERTIES LABELS "fuzz" TIMEOUT 300)
   endif()
 endfunction()
@@ -71,8 +80,10 @@ foreach(root IN LISTS seed_roots)
 endforeach()
 set(FXRT_FUZZ_SEED_DIRS "${seed_dir}")
 
-fxrt_add_fuzzer(fuzz_fx_parser SOURCES fuzz_fx_parser.cpp DEPS fxrt::parse DICT fx.dict)
-fxrt_add_fuzzer(fuzz_json_loader SOURCES fuzz_json_loader.cpp DEPS fxrt::parse DICT json.dict)
+# SMOKE_RUNS: about 15 s of each target on this 2-core machine under ASan.
+fxrt_add_fuzzer(fuzz_fx_parser SOURCES fuzz_fx_parser.cpp DEPS fxrt::parse DICT fx.dict SMOKE_RUNS 1200)
+fxrt_add_fuzzer(fuzz_json_loader SOURCES fuzz_json_loader.cpp DEPS fxrt::parse DICT json.dict SMOKE_RUNS 5000)
 if(TARGET fxrt_compile)
-  fxrt_add_fuzzer(fuzz_check_pipeline SOURCES fuzz_check_pipeline.cpp DEPS fxrt::parse fxrt::compile DICT fx.dict)
+  fxrt_add_fuzzer(fuzz_check_pipeline SOURCES fuzz_check_pipeline.cpp DEPS fxrt::parse fxrt::compile DICT fx.dict
+                  SMOKE_RUNS 900)
 endif()

@@ -5,7 +5,7 @@
 #   tools/test.sh              build/ (RelWithDebInfo), all tests
 #   tools/test.sh --sanitize   build-asan/: clang, AddressSanitizer + UndefinedBehaviorSanitizer
 #                              (-O1, line tables, no benchmarks), all tests plus a short
-#                              smoke run of each libFuzzer target (label fuzz)
+#                              deterministic smoke run of each libFuzzer target (label fuzz)
 #   CI=true tools/test.sh      the sanitizer pass only, benchmarks included (what .ci/run
 #                              does): one build runs the whole suite under ASan + UBSan, the
 #                              fuzz smoke and compiles everything; a second, plain build would
@@ -75,7 +75,7 @@ for pass in "${passes[@]}"; do
             -DFXRT_BUILD_BENCHMARKS="$([ "${CI:-}" = "true" ] && echo ON || echo OFF)"
             "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
             "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
-            -DFXRT_FUZZ=ON -DFXRT_FUZZ_SMOKE_SECONDS="${FXRT_FUZZ_SMOKE_SECONDS:-15}")
+            -DFXRT_FUZZ=ON -DFXRT_FUZZ_SMOKE_SEED="${FXRT_FUZZ_SMOKE_SEED:-1}")
       if [ ! -f "$root/build-asan/CMakeCache.txt" ]; then
         export CC=clang CXX=clang++
       elif ! grep -q '^CMAKE_CXX_COMPILER:FILEPATH=.*clang' "$root/build-asan/CMakeCache.txt"; then

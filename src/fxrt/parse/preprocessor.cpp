@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <unordered_map>
+#include <vector>
 
 #include <boost/wave.hpp>
 #include <boost/wave/cpplexer/cpp_lex_iterator.hpp>
@@ -16,6 +17,60 @@ namespace fxrt {
 namespace {
 
 namespace wave = boost::wave;
+
+// Wave (Boost 1.74) does arithmetic on a null iterator when a `#pragma` has nothing after
+// it on its line: undefined behaviour, found by the fuzzer. An empty pragma does nothing,
+// so one space after the name gives Wave a non-empty argument without moving any token the
+// user wrote. Line splices and block comments count as C's translation phases say.
+std::string padEmptyPragmas(std::string text) {
+    const size_t n = text.size();
+    auto skipSplices = [&](size_t p) {
+        for (;;) {
+            if (p + 1 < n && text[p] == '\\' && text[p + 1] == '\n') p += 2;
+            else if (p + 2 < n && text[p] == '\\' && text[p + 1] == '\r' && text[p + 2] == '\n') p += 3;
+            else return p;
+        }
+    };
+    auto skipBlanks = [&](size_t p) {
+        for (;;) {
+            p = skipSplices(p);
+            if (p < n && (text[p] == ' ' || text[p] == '\t' || text[p] == '\f' || text[p] == '\v')) {
+                ++p;
+            } else if (p + 1 < n && text[p] == '/' && text[p + 1] == '*') {
+                size_t close = text.find("*/", p + 2);
+                p = close == std::string::npos ? n : close + 2;
+            } else {
+                return p;
+            }
+        }
+    };
+    // Positions right after a directive named exactly `pragma` that ends its line.
+    std::vector<size_t> pads;
+    for (size_t lineStart = 0; lineStart < n;) {
+        size_t p = skipBlanks(lineStart);
+        if (p < n && text[p] == '#') {
+            p = skipBlanks(p + 1);
+            std::string_view name = "pragma";
+            size_t matched = 0;
+            while (matched < name.size() && p < n && text[p] == name[matched]) {
+                p = ++matched < name.size() ? skipSplices(p + 1) : p + 1;
+            }
+            size_t after = skipSplices(p);
+            if (matched == name.size() && (after == n || text[after] == '\n' || text[after] == '\r')) pads.push_back(p);
+        }
+        size_t eol = text.find('\n', p < n ? p : n);
+        lineStart = eol == std::string::npos ? n : eol + 1;
+    }
+    if (pads.empty()) return text;
+    std::string padded;
+    padded.reserve(n + pads.size());
+    size_t copied = 0;
+    for (size_t at : pads) {
+        padded.append(text, copied, at - copied).push_back(' ');
+        copied = at;
+    }
+    return padded.append(text, copied, std::string::npos);
+}
 
 struct Position {
     uint32_t line = 0, column = 0;
@@ -136,7 +191,7 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
                                                    filePath, text->size(), options.limits.maxFileBytes);
                     return false;
                 }
-                s.contents.emplace(candidate, std::move(*text));
+                s.contents.emplace(candidate, padEmptyPragmas(std::move(*text)));
             } else if (!s.sandbox->allows(candidate)) {
                 refused = true;
                 continue;
@@ -322,7 +377,7 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
         return source;
     }
     // Wave wants the input to end with a newline.
-    std::string input(text);
+    std::string input = padEmptyPragmas(std::string(text));
     if (input.empty() || input.back() != '\n') input += '\n';
 
     auto locationOf = [&](const std::string& waveFile, size_t line, size_t column) -> SourceLocation {
