@@ -17,6 +17,8 @@
 
 namespace fxrt {
 
+class PreprocessMemo;
+
 struct LoadLimits {
     uint64_t maxFileBytes = 16u << 20;     // one source file
     uint32_t maxIncludeDepth = 32;
@@ -43,6 +45,9 @@ struct LoadOptions {
     bool allowPathsOutside = false;        // permit absolute paths and `..` escapes
     LoadLimits limits;
     FileSystem* fileSystem = nullptr;      // nullptr: the disk
+    // Hot reload: the previous preprocessing of this effect, so an edit of a few lines of
+    // code is spliced in instead of re-running Wave over everything (parse/preprocess_memo.h).
+    PreprocessMemo* preprocessMemo = nullptr;
 };
 
 struct LoadResult {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include <boost/wave.hpp>
@@ -12,8 +14,39 @@
 #include <fmt/format.h>
 
 #include "fxrt/parse/path_sandbox.h"
+#include "fxrt/parse/preprocess_memo.h"
 
 namespace fxrt {
+
+// What a clean full run saw, for the next run to check against (parse/preprocess_memo.h).
+struct PreprocessMemo::Entry {
+    std::string path, optionsKey;
+    struct FileOp {
+        bool read = false;  // readFile(path) (its text is in `texts`), else exists(path) == found
+        std::string path;
+        bool found = false;
+    };
+    std::vector<FileOp> fileOps;            // in the order the run made them
+    std::vector<std::string> texts;         // per source.files index: the text as read
+    std::vector<uint32_t> includeCount;     // per source.files index: #includes that resolved to it
+    std::unordered_set<std::string> macroNames;
+    struct Call {
+        uint32_t file, firstLine, lastLine;  // a function-like macro call, `(` ... `)` included
+    };
+    std::vector<Call> calls;
+    PreprocessedSource source;
+    std::map<std::string, std::string> rawIncludes;  // while recording: path -> text as read
+};
+
+PreprocessMemo::PreprocessMemo() = default;
+PreprocessMemo::~PreprocessMemo() = default;
+const PreprocessMemo::Stats& PreprocessMemo::stats() const { return stats_; }
+
+struct PreprocessMemoAccess {
+    static std::unique_ptr<PreprocessMemo::Entry>& entry(PreprocessMemo& m) { return m.entry_; }
+    static PreprocessMemo::Stats& stats(PreprocessMemo& m) { return m.stats_; }
+};
+
 namespace {
 
 namespace wave = boost::wave;
@@ -99,6 +132,7 @@ struct WaveState {
     uint32_t expansionDepth = 0;   // macros being expanded, the outermost one included
     Token outermostCall;           // where the outermost one was used, for the limit diagnostic
     std::string outermostName;
+    PreprocessMemo::Entry* record = nullptr;  // what a PreprocessMemo keeps of this run, if any
 
     uint32_t fileIndex(const std::string& path) {
         auto& files = source->files;
@@ -179,13 +213,17 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
         for (const auto& folder : folders) {
             std::string candidate = PathSandbox::join(folder, filePath);
             if (!s.contents.count(candidate)) {
-                if (!s.fileSystem->exists(candidate)) continue;
+                bool found = s.fileSystem->exists(candidate);
+                if (s.record) s.record->fileOps.push_back({false, candidate, found});
+                if (!found) continue;
                 if (!s.sandbox->allows(candidate)) {
                     refused = true;
                     continue;
                 }
                 auto text = s.fileSystem->readFile(candidate);
+                if (s.record) s.record->fileOps.push_back({true, candidate, bool(text)});
                 if (!text) continue;
+                if (s.record) s.record->rawIncludes[candidate] = *text;
                 if (text->size() > options.limits.maxFileBytes) {
                     s.includeFailure = fmt::format("include file \"{}\" is {} bytes, more than the limit of {}",
                                                    filePath, text->size(), options.limits.maxFileBytes);
@@ -198,6 +236,10 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
             }
             s.lastLocated = s.fileIndex(candidate);
             s.waveNames[candidate] = s.lastLocated;
+            if (s.record) {
+                if (s.record->includeCount.size() <= s.lastLocated) s.record->includeCount.resize(s.lastLocated + 1);
+                ++s.record->includeCount[s.lastLocated];
+            }
             dirPath = candidate;
             nativeName = candidate;
             return true;
@@ -232,9 +274,27 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
     template <typename ContextT, typename TokenT, typename ContainerT, typename IteratorT>
     bool expanding_function_like_macro(ContextT const&, TokenT const&, std::vector<TokenT> const&,
                                        ContainerT const&, TokenT const& call, std::vector<ContainerT> const&,
-                                       IteratorT const&, IteratorT const&) {
+                                       IteratorT const& seqStart, IteratorT const& seqEnd) {
+        if (state->record) recordCall(call, seqStart, seqEnd);
         enterExpansion(call);
         return false;
+    }
+
+    template <typename ContextT, typename TokenT, typename ParametersT, typename DefinitionT>
+    void defined_macro(ContextT const&, TokenT const& name, bool, ParametersT const&, DefinitionT const&, bool) {
+        if (state->record) state->record->macroNames.insert(name.get_value().c_str());
+    }
+
+    // The lines a call spans, `(` to `)`: an edit there changes the call's arguments.
+    template <typename TokenT, typename IteratorT>
+    void recordCall(TokenT const& call, IteratorT const& seqStart, IteratorT const& seqEnd) {
+        const auto& pos = call.get_position();
+        std::string waveFile(pos.get_file().c_str(), pos.get_file().size());
+        auto named = state->waveNames.find(waveFile);
+        uint32_t file = named != state->waveNames.end() ? named->second : state->stack.back().file;
+        uint32_t first = uint32_t(pos.get_line()), last = first;
+        for (IteratorT i = seqStart; i != seqEnd; ++i) last = std::max(last, uint32_t((*i).get_position().get_line()));
+        state->record->calls.push_back({file, first, last});
     }
 
     // Wave's cost is the tokens it copies: each replacement list, and each rescanned result
@@ -288,6 +348,13 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
         open.cursor = p;
     }
 };
+
+// C99 rather than C++: HLSL headers shared with C++ test __cplusplus, which C++ mode
+// predefines (and Wave will not #undef), and C++'s `and`/`or` tokens do not exist.
+const wave::language_support kLanguage = wave::language_support(
+    wave::support_c99 | wave::support_option_variadics | wave::support_option_long_long |
+    wave::support_option_emit_pragma_directives | wave::support_option_include_guard_detection |
+    wave::support_option_no_character_validation);
 
 using WaveToken = wave::cpplexer::lex_token<>;
 using LexIterator = wave::cpplexer::lex_iterator<WaveToken>;
@@ -355,8 +422,10 @@ uint32_t directiveColumn(const SourceLocation& where, const WaveState& state, st
 
 }  // namespace
 
-PreprocessedSource preprocess(std::string_view text, const std::string& path, const LoadOptions& options,
-                              Diagnostics& diagnostics) {
+namespace {
+
+PreprocessedSource preprocessWithWave(std::string_view text, const std::string& path, const LoadOptions& options,
+                                      Diagnostics& diagnostics, PreprocessMemo::Entry* record) {
     PreprocessedSource source;
     source.files.push_back(path);
     DiskFileSystem disk;
@@ -370,6 +439,7 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
     state.source = &source;
     state.stack.push_back({0, {}});
     state.waveNames[path] = 0;
+    state.record = record;
 
     if (text.size() > options.limits.maxFileBytes) {
         diagnostics.error({path, 0, 0}, fmt::format("file is {} bytes, more than the limit of {}", text.size(),
@@ -392,12 +462,7 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
     uint64_t tokenCount = 0;
     try {
         Context ctx(input.begin(), input.end(), path.c_str(), hooks);
-        ctx.set_language(wave::language_support(
-            // C99 rather than C++: HLSL headers shared with C++ test __cplusplus, which C++ mode
-            // predefines (and Wave will not #undef), and C++'s `and`/`or` tokens do not exist.
-            wave::support_c99 | wave::support_option_variadics | wave::support_option_long_long |
-            wave::support_option_emit_pragma_directives | wave::support_option_include_guard_detection |
-            wave::support_option_no_character_validation | wave::support_option_emit_contnewlines * 0));
+        ctx.set_language(kLanguage);
         ctx.set_max_include_nesting_depth(options.limits.maxIncludeDepth + 4);
         for (const auto& define : options.defines) ctx.add_macro_definition(define);
 
@@ -517,11 +582,304 @@ PreprocessedSource preprocess(std::string_view text, const std::string& path, co
                 break;
             }
         }
+        if (record) {
+            for (auto name = ctx.macro_names_begin(); name != ctx.macro_names_end(); ++name)
+                record->macroNames.insert((*name).c_str());
+        }
     } catch (wave::cpp_exception const& e) {
         diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
     } catch (std::exception const& e) {
         diagnostics.error({path, 0, 0}, fmt::format("preprocessor failed: {}", e.what()));
     }
+    return source;
+}
+
+// ---- incremental preprocessing (parse/preprocess_memo.h) ----
+
+std::string optionsKey(const std::string& path, const LoadOptions& options) {
+    std::string key = path;
+    for (const auto& d : options.defines) key += "\n-D" + d;
+    for (const auto& i : options.includeDirs) key += "\n-I" + i;
+    const LoadLimits& l = options.limits;
+    key += fmt::format("\n{} {} {} {} {}", options.allowPathsOutside, l.maxFileBytes, l.maxIncludeDepth,
+                       l.maxMacroExpansionTokens, l.maxMacroExpansionWork);
+    return key;
+}
+
+// Wave's lexer alone over whole lines of one file: the tokens a full run would give them
+// when they are outside any macro call and directive. False when Wave would not lex them
+// as plain tokens (an unknown character, an unterminated literal).
+bool lexPlainLines(std::string_view lines, uint32_t file, uint32_t firstLine, std::vector<Token>& out) {
+    std::string text(lines);
+    if (text.empty() || text.back() != '\n') text += '\n';
+    try {
+        LexIterator it(text.begin(), text.end(), WaveToken::position_type("span", firstLine, 1), kLanguage);
+        for (LexIterator end; it != end; ++it) {
+            wave::token_id id = wave::token_id(*it);
+            if (IS_CATEGORY(id, wave::EOFTokenType)) break;
+            if (isSpace(id)) continue;
+            if (BASE_TOKEN(id) == wave::T_UNKNOWN || IS_CATEGORY(id, wave::PPTokenType)) return false;
+            Token token;
+            token.kind = kindOf(id);
+            token.text = (*it).get_value().c_str();
+            token.file = file;
+            token.line = uint32_t((*it).get_position().get_line());
+            token.column = uint32_t((*it).get_position().get_column());
+            // As the token loop does: `1.5h` is one half literal, not `1.5` and `h`.
+            if (token.kind == TokenKind::Identifier && (token.text == "h" || token.text == "H") && !out.empty()) {
+                Token& prev = out.back();
+                if (prev.kind == TokenKind::Number && prev.line == token.line &&
+                    prev.column + prev.text.size() == token.column && prev.text.find_first_of("xX") == std::string::npos) {
+                    prev.text += token.text;
+                    continue;
+                }
+            }
+            out.push_back(std::move(token));
+        }
+    } catch (std::exception const&) {
+        return false;
+    }
+    return true;
+}
+
+bool inBlockComment(std::string_view text, size_t end) {
+    enum { Code, Line, Block, String, Char } state = Code;
+    for (size_t i = 0; i < end; ++i) {
+        char c = text[i], next = i + 1 < end ? text[i + 1] : '\0';
+        switch (state) {
+        case Code:
+            if (c == '/' && next == '/') state = Line, ++i;
+            else if (c == '/' && next == '*') state = Block, ++i;
+            else if (c == '"') state = String;
+            else if (c == '\'') state = Char;
+            break;
+        case Line:
+            if (c == '\n' && (i == 0 || text[i - 1] != '\\')) state = Code;
+            break;
+        case Block:
+            if (c == '*' && next == '/') state = Code, ++i;
+            break;
+        case String:
+        case Char:
+            if (c == '\\') ++i;
+            else if (c == (state == String ? '"' : '\'') || c == '\n') state = Code;
+            break;
+        }
+    }
+    return state == Block || state == String || state == Char;
+}
+
+// Text that could be a directive, a splice, a comment boundary or a trigraph/digraph '#'.
+const char* unsafeText(std::string_view lines) {
+    if (lines.find('#') != std::string_view::npos) return "a directive";
+    if (lines.find('\\') != std::string_view::npos) return "a backslash";
+    if (lines.find("/*") != std::string_view::npos || lines.find("*/") != std::string_view::npos) return "a block comment";
+    if (lines.find("??") != std::string_view::npos || lines.find("%:") != std::string_view::npos) return "a trigraph or digraph";
+    return nullptr;
+}
+
+bool isMacroLike(const Token& t, const PreprocessMemo::Entry& e) {
+    return t.kind == TokenKind::Identifier &&
+           (e.macroNames.count(t.text) || t.text.rfind("__", 0) == 0 || t.text == "_Pragma" || t.text == "defined");
+}
+
+size_t countLines(std::string_view text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+
+// Splices the one edited file's changed lines into e.source; false (with the reason) when
+// only a full run can say what they mean.
+bool spliceEdit(PreprocessMemo::Entry& e, uint32_t file, const std::string& now, std::string& reason) {
+    const std::string& was = e.texts[file];
+    size_t prefix = 0;
+    while (prefix < was.size() && prefix < now.size() && was[prefix] == now[prefix]) ++prefix;
+    size_t suffix = 0;
+    const size_t maxSuffix = std::min(was.size(), now.size()) - prefix;
+    while (suffix < maxSuffix && was[was.size() - 1 - suffix] == now[now.size() - 1 - suffix]) ++suffix;
+    // Whole lines: from the start of the first changed line to the end of the last one.
+    size_t start = prefix;
+    while (start > 0 && was[start - 1] != '\n') --start;
+    size_t wasEnd = was.size() - suffix, nowEnd = now.size() - suffix;
+    bool aligned = (wasEnd == start || was[wasEnd - 1] == '\n') && (nowEnd == start || now[nowEnd - 1] == '\n');
+    if (!aligned) {
+        size_t newline = was.find('\n', wasEnd);  // inside the common suffix
+        size_t extend = (newline == std::string::npos ? was.size() : newline + 1) - wasEnd;
+        wasEnd += extend;
+        nowEnd += extend;
+    }
+    std::string_view wasLines(was.data() + start, wasEnd - start), nowLines(now.data() + start, nowEnd - start);
+    for (std::string_view lines : {wasLines, nowLines}) {
+        if (const char* what = unsafeText(lines)) return reason = fmt::format("the edit has {}", what), false;
+    }
+    if (inBlockComment(was, start)) return reason = "the edit is inside a comment or literal", false;
+
+    const uint32_t firstLine = uint32_t(1 + countLines(std::string_view(was).substr(0, start)));
+    const uint32_t wasLineCount = uint32_t(countLines(wasLines) + (!wasLines.empty() && wasLines.back() != '\n'));
+    const uint32_t afterLine = firstLine + wasLineCount;  // first line after the edit, in the old text
+    const int64_t delta = int64_t(countLines(nowLines)) - int64_t(countLines(wasLines));
+    if (delta != 0) {
+        for (const auto& text : e.texts)
+            if (text.find("__LINE__") != std::string::npos) return reason = "lines moved and __LINE__ is used", false;
+    }
+
+    std::vector<Token> wasTokens, nowTokens;
+    if (!lexPlainLines(wasLines, file, firstLine, wasTokens) || !lexPlainLines(nowLines, file, firstLine, nowTokens))
+        return reason = "the edited lines do not lex as plain tokens", false;
+    for (const auto* tokens : {&wasTokens, &nowTokens})
+        for (const Token& t : *tokens)
+            if (isMacroLike(t, e)) return reason = fmt::format("the edit uses the macro name '{}'", t.text), false;
+    for (const auto& call : e.calls) {
+        if (call.file == file && call.firstLine <= afterLine && call.lastLine + 1 >= firstLine)
+            return reason = "the edit touches a macro call's lines", false;
+    }
+
+    // Where the old lines' tokens are in the stream: one run, equal to a plain lexing.
+    std::vector<Token>& tokens = e.source.tokens;
+    size_t begin = tokens.size(), end = 0, found = 0;
+    std::optional<size_t> before, after;  // the file's last token before the edit, first after it
+    for (size_t i = 0; i < tokens.size(); ++i) {
+        const Token& t = tokens[i];
+        if (t.file != file) continue;
+        if (t.line < firstLine) {
+            before = i;
+        } else if (t.line >= afterLine) {
+            if (!after) after = i;
+        } else {
+            begin = std::min(begin, i);
+            end = i + 1;
+            ++found;
+        }
+    }
+    if (found != wasTokens.size() || (found && end - begin != found))
+        return reason = "the old lines' tokens are not plain text of the file", false;
+    for (size_t i = 0; i < found; ++i) {
+        const Token& t = tokens[begin + i];
+        const Token& w = wasTokens[i];
+        if (t.generated || t.kind != w.kind || t.text != w.text || t.line != w.line || t.column != w.column)
+            return reason = "the old lines' tokens are not plain text of the file", false;
+    }
+    if (!found) {
+        // Lines without tokens: the new ones go between the neighbours, which must be next to
+        // each other with no directive (an #include, an #if) between them.
+        if (before && after && *after != *before + 1) return reason = "the edit is next to an include", false;
+        if (!before && !after) return reason = "the file has no tokens", false;
+        size_t from = 0, to = was.size();
+        auto lineStart = [&](uint32_t line) {
+            size_t pos = 0;
+            for (uint32_t l = 1; l < line && pos != std::string::npos; ++l) {
+                pos = was.find('\n', pos);
+                if (pos != std::string::npos) ++pos;
+            }
+            return pos == std::string::npos ? was.size() : pos;
+        };
+        if (before) from = lineStart(tokens[*before].line);
+        if (after) to = std::min(was.size(), lineStart(tokens[*after].line + 1));
+        std::string_view around(was.data() + from, to - from);
+        if (around.find('#') != std::string_view::npos || around.find("%:") != std::string_view::npos ||
+            around.find("??") != std::string_view::npos)
+            return reason = "a directive is next to the edit", false;
+        begin = end = before ? *before + 1 : *after;
+    }
+    if (begin > 0 && (tokens[begin - 1].generated || isMacroLike(tokens[begin - 1], e)))
+        return reason = "the edit follows a macro use", false;
+    if (end < tokens.size() && tokens[end].generated) return reason = "the edit precedes a macro use", false;
+
+    if (delta != 0) {
+        // The file's later lines moved (its macro-produced tokens sit at their calls in it).
+        for (size_t i = 0; i < tokens.size(); ++i)
+            if ((i < begin || i >= end) && tokens[i].file == file && tokens[i].line >= afterLine)
+                tokens[i].line = uint32_t(int64_t(tokens[i].line) + delta);
+        for (auto& call : e.calls)
+            if (call.file == file && call.firstLine >= afterLine) {
+                call.firstLine = uint32_t(int64_t(call.firstLine) + delta);
+                call.lastLine = uint32_t(int64_t(call.lastLine) + delta);
+            }
+    }
+    tokens.erase(tokens.begin() + begin, tokens.begin() + end);
+    tokens.insert(tokens.begin() + begin, std::make_move_iterator(nowTokens.begin()), std::make_move_iterator(nowTokens.end()));
+    e.texts[file] = now;
+    return true;
+}
+
+// The memo's tokens for this text, when every file read is as before but for one edit that
+// can be spliced in; nullopt (with the reason) when a full run is needed.
+std::optional<PreprocessedSource> preprocessFromMemo(PreprocessMemo::Entry& e, std::string_view text,
+                                                     const std::string& path, const LoadOptions& options,
+                                                     std::string& reason) {
+    if (e.path != path || e.optionsKey != optionsKey(path, options)) return reason = "another effect or other options", std::nullopt;
+    if (text.size() > options.limits.maxFileBytes) return reason = "the file is over the size limit", std::nullopt;
+    DiskFileSystem disk;
+    FileSystem& fs = options.fileSystem ? *options.fileSystem : disk;
+    std::optional<uint32_t> changed;
+    std::string changedText;
+    auto compare = [&](uint32_t file, std::string_view now) {
+        if (now == e.texts[file]) return true;
+        if (changed) return false;
+        changed = file;
+        changedText = now;
+        return true;
+    };
+    if (!compare(0, text)) return reason = "more than one file changed", std::nullopt;
+    // Every probe and read again, in order: the dependencies a full run would record.
+    for (const auto& op : e.fileOps) {
+        if (!op.read) {
+            if (fs.exists(op.path) != op.found) return reason = "an include search found other files", std::nullopt;
+            continue;
+        }
+        auto now = fs.readFile(op.path);
+        auto index = std::find(e.source.files.begin(), e.source.files.end(), op.path);
+        if (!now || now->size() > options.limits.maxFileBytes || index == e.source.files.end())
+            return reason = fmt::format("include {} cannot be read as before", op.path), std::nullopt;
+        if (!compare(uint32_t(index - e.source.files.begin()), *now)) return reason = "more than one file changed", std::nullopt;
+    }
+    if (changed) {
+        uint32_t file = *changed;
+        if (file > 0 && (file >= e.includeCount.size() || e.includeCount[file] != 1))
+            return reason = "the edited file is included more than once", std::nullopt;
+        if (!spliceEdit(e, file, changedText, reason)) return std::nullopt;
+        if (e.source.tokens.size() > options.limits.maxMacroExpansionTokens) return reason = "over the token limit", std::nullopt;
+    }
+    return e.source;
+}
+
+}  // namespace
+
+PreprocessedSource preprocess(std::string_view text, const std::string& path, const LoadOptions& options,
+                              Diagnostics& diagnostics) {
+    PreprocessMemo* memo = options.preprocessMemo;
+    if (!memo) return preprocessWithWave(text, path, options, diagnostics, nullptr);
+
+    auto& entry = PreprocessMemoAccess::entry(*memo);
+    auto& stats = PreprocessMemoAccess::stats(*memo);
+    std::string reason = "no earlier run";
+    if (entry) {
+        if (auto source = preprocessFromMemo(*entry, text, path, options, reason)) {
+            ++stats.incrementalRuns;
+            stats.lastFullRunReason.clear();
+            return std::move(*source);
+        }
+        entry.reset();  // a failed splice may have been half done
+    }
+    ++stats.fullRuns;
+    stats.lastFullRunReason = reason;
+    auto record = std::make_unique<PreprocessMemo::Entry>();
+    Diagnostics local;
+    PreprocessedSource source = preprocessWithWave(text, path, options, local, record.get());
+    // Only a clean run is kept: a later splice could not reproduce warnings.
+    if (local.items().empty()) {
+        record->path = path;
+        record->optionsKey = optionsKey(path, options);
+        record->texts.resize(source.files.size());
+        record->texts[0] = std::string(text);
+        for (size_t i = 1; i < source.files.size(); ++i) {
+            auto raw = record->rawIncludes.find(source.files[i]);
+            if (raw == record->rawIncludes.end()) return source;  // not read by us: do not keep it
+            record->texts[i] = raw->second;
+        }
+        record->rawIncludes.clear();
+        record->includeCount.resize(source.files.size());
+        record->source = source;
+        entry = std::move(record);
+    }
+    diagnostics.append(local);
     return source;
 }
 
