@@ -16,11 +16,13 @@
 //                (cold whether Mesa's cache is on or off: the GLSL is new, for up to 9
 //                edits); every other pass shares the previous effect's linked program.
 //   cold-all     the end-of-file edit as every reload was before: all techniques compiled,
-//                no shader reused, every pass linked anew (the baseline, same run).
+//                no shader reused, every pass linked anew, Boost.Wave over every file
+//                (no PreprocessMemo) — the baseline, same run.
 // Otherwise, like the browser, only the techniques the frame draws are compiled.
 //
 // Printed per effect and edit (medians over the edits): total save->frame, and its parts:
-// detect (save -> build start: inotify + settle), parse, compile (glslang + SPIRV-Cross,
+// detect (save -> build start: inotify + settle), parse (and how many edits were spliced
+// into the last preprocessing instead of a full Wave run), compile (glslang + SPIRV-Cross,
 // with the shaders compiled / reused), GL create (gl::Effect::create: GL compile + link +
 // resources; programs linked: the rest are shared with the previous effect's identical
 // passes), first frame (incl. llvmpipe's lazy shader JIT), a steady frame for
@@ -101,6 +103,7 @@ struct Case {
 
 struct Row {
     std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults, compiled, reused, linked;
+    int spliced = 0;  // edits whose preprocessing was spliced in (PreprocessMemo), not a full Wave run
     double steadyFrame = 0;
     int failed = 0;
 };
@@ -166,6 +169,7 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     LiveEffectOptions liveOptions;
     if (kind == EditKind::Baseline) {
         liveOptions.reuseShaders = liveOptions.sharePrograms = false;  // and all techniques
+        liveOptions.incrementalPreprocess = false;
     } else {
         liveOptions.techniques = sample.techniquesDrawnFrom(which->file);
     }
@@ -257,6 +261,7 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
         row.total.push_back(total);
         row.detect.push_back(ms(s.attempt.buildStart - saved));
         row.parse.push_back(s.attempt.loadMilliseconds);
+        row.spliced += s.attempt.preprocessSpliced;
         row.compile.push_back(s.attempt.compileMilliseconds);
         row.glCreate.push_back(s.glCreateMilliseconds);
         row.firstFrame.push_back(first);
@@ -306,27 +311,30 @@ int child(int edits, const std::vector<std::string>& only) {
          "sphereMapCoords(R)) * 1.000%d;"},
         {"basic_lit.fx", "basic_lit", std::nullopt, "* SpecularIntensity;", "* SpecularIntensity * 1.000%d;"},
     };
-    std::printf("%-36s %-12s %7s %7s %7s %7s %9s %8s %7s %8s %7s %7s %7s  (ms, medians of %d edits)\n", "effect",
-                "edit", "total", "detect", "parse", "compile", "shaders", "GLcreate", "linked", "1stframe", "steady", "fxrt",
-                "faults", edits);
+    std::printf("%-36s %-12s %7s %7s %7s %7s %7s %9s %8s %7s %8s %7s %7s %7s  (ms, medians of %d edits)\n", "effect",
+                "edit", "total", "detect", "parse", "spliced", "compile", "shaders", "GLcreate", "linked", "1stframe", "steady",
+                "fxrt", "faults", edits);
     for (const Case& c : cases) {
         if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
         for (EditKind kind : {EditKind::Baseline, EditKind::EndOfFile, EditKind::PixelShader}) {
             Row r = runCase(c, root, edits, kind, *dev.device, *context, (src / "samples/browser/clear.fx").string());
             char shaders[32];
             std::snprintf(shaders, sizeof shaders, "%.0f+%.0f", median(r.compiled), median(r.reused));
-            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7.1f %9s %8.1f %7.0f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
+            char spliced[32];
+            std::snprintf(spliced, sizeof spliced, "%d/%zu", r.spliced, r.total.size());
+            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7s %7.1f %9s %8.1f %7.0f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
                         kind == EditKind::Baseline    ? "cold-all"
                         : kind == EditKind::EndOfFile ? "end-of-file"
                                                       : "pixel-shader",
                         median(r.total), median(r.detect),
-                        median(r.parse), median(r.compile), shaders, median(r.glCreate), median(r.linked), median(r.firstFrame),
+                        median(r.parse), spliced, median(r.compile), shaders, median(r.glCreate), median(r.linked), median(r.firstFrame),
                         r.steadyFrame, median(r.share), median(r.faults),
                         r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");
             std::fflush(stdout);
         }
     }
-    std::printf("(shaders: compiled by glslang + reused from the in-memory cache; linked: GL programs compiled and linked,\n"
+    std::printf("(spliced: edits whose preprocessing was spliced into the last one instead of a full Boost.Wave run;\n"
+                " shaders: compiled by glslang + reused from the in-memory cache; linked: GL programs compiled and linked,\n"
                 " the others shared with the previous effect's identical passes; per reload)\n");
     dev.device.reset();
     ctx.context.reset();

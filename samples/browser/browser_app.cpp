@@ -367,8 +367,9 @@ void BrowserApp::drawUi() {
     const SwapTiming& swap = m_live->lastSwap();
     if (m_live->swaps() > 1 && swap.frameDrawn) {
         ImGui::Text("Reload %.1f ms save->frame", swap.saveToFrameMilliseconds);
-        ImGui::TextDisabled("  detect %.1f  parse %.1f  compile %.1f  GL %.1f ms", swap.attempt.detectMilliseconds(),
-                            swap.attempt.loadMilliseconds, swap.attempt.compileMilliseconds, swap.glCreateMilliseconds);
+        ImGui::TextDisabled("  detect %.1f  parse %.1f%s  compile %.1f  GL %.1f ms", swap.attempt.detectMilliseconds(),
+                            swap.attempt.loadMilliseconds, swap.attempt.preprocessSpliced ? " (spliced)" : "",
+                            swap.attempt.compileMilliseconds, swap.glCreateMilliseconds);
         ImGui::TextDisabled("  shaders compiled %u, reused %u; GL programs linked %u, reused %u", swap.attempt.shadersCompiled,
                             swap.attempt.shadersReused, swap.programsLinked, swap.programsReused);
     } else {
@@ -541,6 +542,7 @@ void BrowserApp::writeStatus(const std::string& path) {
     status["lastSwap"] = {{"saveToFrameMs", swap.saveToFrameMilliseconds},
                           {"detectMs", swap.attempt.detectMilliseconds()},
                           {"loadMs", swap.attempt.loadMilliseconds},
+                          {"preprocessSpliced", swap.attempt.preprocessSpliced},
                           {"compileMs", swap.attempt.compileMilliseconds},
                           {"shadersCompiled", swap.attempt.shadersCompiled},
                           {"shadersReused", swap.attempt.shadersReused},

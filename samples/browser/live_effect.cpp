@@ -39,15 +39,18 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
     : m_device(device),
       m_path(std::move(path)),
       m_selection(std::make_shared<TechniqueSelection>()),
-      m_shaderCache(options.reuseShaders ? std::make_shared<ShaderMemoryCache>() : nullptr) {
+      m_shaderCache(options.reuseShaders ? std::make_shared<ShaderMemoryCache>() : nullptr),
+      m_preprocessMemo(options.incrementalPreprocess ? std::make_shared<PreprocessMemo>() : nullptr) {
     m_effectOptions.shareLinkedPrograms = options.sharePrograms;
     m_selection->techniques = normalized(std::move(options.techniques));
     EffectBuildOptions base;
     base.load.defines = options.defines;
     base.compile.cacheDir = options.compileCacheDir;
-    BuildFunction build = [base = std::move(base), selection = m_selection, cache = m_shaderCache](const std::string& effectPath) {
+    BuildFunction build = [base = std::move(base), selection = m_selection, cache = m_shaderCache,
+                           memo = m_preprocessMemo](const std::string& effectPath) {
         EffectBuildOptions build = base;
         build.compile.memoryCache = cache.get();  // null: none
+        build.load.preprocessMemo = memo.get();   // null: none
         {
             std::lock_guard lock(selection->mutex);
             build.compile.techniques = selection->techniques;

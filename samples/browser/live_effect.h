@@ -21,6 +21,7 @@
 
 #include "fxrt/gl/device.h"
 #include "fxrt/gl/effect.h"
+#include "fxrt/parse/preprocess_memo.h"
 #include "fxrt/reload/effect_builder.h"
 #include "fxrt/reload/reloader.h"
 
@@ -36,6 +37,9 @@ struct LiveEffectOptions {
     // linked programs with the previous effect; false = every reload starts cold.
     bool reuseShaders = true;
     bool sharePrograms = true;
+    // Splice an edit of plain shader lines into the last preprocessing instead of running
+    // Boost.Wave over every file again (PreprocessMemo); false = a full run each reload.
+    bool incrementalPreprocess = true;
     std::string compileCacheDir;  // "" = no compile cache (reload timings then are honest)
     WatchTiming timing;
     std::function<void()> onBuild;  // called on the reloader's thread after each build (wake the UI)
@@ -103,6 +107,8 @@ private:
     std::shared_ptr<TechniqueSelection> m_selection;
     // Shaders an edit did not touch come back from here instead of glslang.
     std::shared_ptr<ShaderMemoryCache> m_shaderCache;  // null when !reuseShaders
+    // The last preprocessing, for the next edit to be spliced into; used on the reloader's thread only.
+    std::shared_ptr<PreprocessMemo> m_preprocessMemo;  // null when !incrementalPreprocess
     gl::EffectOptions m_effectOptions;
     std::unique_ptr<Reloader> m_reloader;
     std::unique_ptr<gl::Effect> m_effect;

@@ -81,5 +81,32 @@ TEST_F(LiveEffectTechniques, CompilesWhatIsDrawnAndTheRestOnDemand) {
     EXPECT_TRUE(live.effect()->findTechnique("B")->runnable()) << "the last good effect keeps drawing";
 }
 
+// An edit of a shader line is spliced into the last preprocessing (no Boost.Wave run over
+// the file), recompiles only the pixel shader it changed, and a directive added runs Wave.
+TEST_F(LiveEffectTechniques, AShaderLineEditIsSplicedAndADirectiveIsNot) {
+    LiveEffect live(*m_device, m_path, LiveEffectOptions{});
+    ASSERT_TRUE(live.waitForAttempts(1, 60s));
+    ASSERT_NE(live.effect(), nullptr) << formatGcc(live.diagnostics());
+    EXPECT_FALSE(live.lastSwap().attempt.preprocessSpliced) << "the first build is a full run";
+
+    auto save = [&](const std::string& text) {
+        std::string temp = m_path + ".tmp";
+        std::ofstream(temp) << text;
+        std::filesystem::rename(temp, m_path);
+    };
+    std::string edited = kEffect;
+    edited.replace(edited.find("float4(0, 1, 0, 1)"), 18, "float4(0, 0, 1, 1)");
+    save(edited);
+    ASSERT_TRUE(live.waitForAttempts(2, 60s));
+    ASSERT_EQ(live.swaps(), 2u) << formatGcc(live.diagnostics());
+    EXPECT_TRUE(live.lastSwap().attempt.preprocessSpliced);
+    EXPECT_EQ(live.lastSwap().attempt.shadersCompiled, 1u) << "only PSB changed";
+
+    save("#define BLUE float4(0, 0, 1, 1)\n" + edited);
+    ASSERT_TRUE(live.waitForAttempts(3, 60s));
+    ASSERT_EQ(live.swaps(), 3u) << formatGcc(live.diagnostics());
+    EXPECT_FALSE(live.lastSwap().attempt.preprocessSpliced) << "a new directive needs a full run";
+}
+
 }  // namespace
 }  // namespace fxrt::samples

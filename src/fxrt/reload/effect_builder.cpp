@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "fxrt/parse/load_effect.h"
+#include "fxrt/parse/preprocess_memo.h"
 
 namespace fxrt {
 
@@ -22,9 +23,11 @@ BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions&
     LoadOptions load = options.load;
     load.fileSystem = &recorder;
 
+    const uint64_t splicedBefore = load.preprocessMemo ? load.preprocessMemo->stats().incrementalRuns : 0;
     auto start = std::chrono::steady_clock::now();
     LoadResult loaded = loadEffectFile(effectPath, load);
     out.loadMilliseconds = millisecondsSince(start);
+    out.preprocessSpliced = load.preprocessMemo && load.preprocessMemo->stats().incrementalRuns != splicedBefore;
     out.diagnostics.append(loaded.diagnostics);
     out.dependencies = recorder.dependencies();
 

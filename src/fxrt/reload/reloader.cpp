@@ -98,6 +98,7 @@ void Reloader::attempt(std::vector<std::string> changed, bool forced, ReloadCloc
     report.compileMilliseconds = output.compileMilliseconds;
     report.shadersCompiled = output.shadersCompiled;
     report.shadersReused = output.shadersReused;
+    report.preprocessSpliced = output.preprocessSpliced;
     // A build that returns no effect must say why; one that says nothing gets a message
     // here so the overlay never shows a silent failure.
     report.succeeded = output.effect != nullptr && !output.diagnostics.hasErrors();

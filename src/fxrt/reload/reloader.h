@@ -40,6 +40,7 @@ struct BuildOutput {
     double compileMilliseconds = 0.0;              // glslang + SPIRV-Cross
     uint32_t shadersCompiled = 0;                  // went through glslang
     uint32_t shadersReused = 0;                    // from a shader cache (memory or disk)
+    bool preprocessSpliced = false;                // the edit was spliced into the last preprocessing
 };
 
 using BuildFunction = std::function<BuildOutput(const std::string& effectPath)>;
@@ -61,6 +62,7 @@ struct ReloadAttempt {
     double compileMilliseconds = 0.0;
     uint32_t shadersCompiled = 0;
     uint32_t shadersReused = 0;
+    bool preprocessSpliced = false;  // BuildOutput::preprocessSpliced
 
     double detectMilliseconds() const;  // first event -> build start (debounce included)
     double buildMilliseconds() const;   // build start -> build end
