@@ -1,5 +1,5 @@
-# libFuzzer targets (-DFXRT_FUZZ=ON, clang only): the .fx parser, the JSON loader and the
-# whole check pipeline. tools/fuzz.sh builds them in build-fuzz/ and runs each for a bounded
+# libFuzzer targets (-DFXRT_FUZZ=ON, clang only): the .fx parser, the JSON loader, the
+# whole check pipeline, and incremental preprocessing against a full run (differential). tools/fuzz.sh builds them in build-fuzz/ and runs each for a bounded
 # time over a seed corpus; with FXRT_FUZZ on, CTest gets a short smoke run of each.
 #
 # The fxrt modules are instrumented for coverage (-fsanitize=fuzzer-no-link) and built with
@@ -83,6 +83,7 @@ set(FXRT_FUZZ_SEED_DIRS "${seed_dir}")
 # SMOKE_RUNS: about 15 s of each target on this 2-core machine under ASan.
 fxrt_add_fuzzer(fuzz_fx_parser SOURCES fuzz_fx_parser.cpp DEPS fxrt::parse DICT fx.dict SMOKE_RUNS 1200)
 fxrt_add_fuzzer(fuzz_json_loader SOURCES fuzz_json_loader.cpp DEPS fxrt::parse DICT json.dict SMOKE_RUNS 5000)
+fxrt_add_fuzzer(fuzz_preprocess_memo SOURCES fuzz_preprocess_memo.cpp DEPS fxrt::parse DICT fx.dict SMOKE_RUNS 600)
 if(TARGET fxrt_compile)
   fxrt_add_fuzzer(fuzz_check_pipeline SOURCES fuzz_check_pipeline.cpp DEPS fxrt::parse fxrt::compile DICT fx.dict
                   SMOKE_RUNS 900)

@@ -3,7 +3,7 @@
 # bounded time over a seed corpus (effects/, the test fixtures, ../shared/corpus/fx) copied
 # to a temporary folder, then prints the executions each target ran.
 #
-#   tools/fuzz.sh [seconds-per-target] [target...]     (default 60 s, all three targets)
+#   tools/fuzz.sh [seconds-per-target] [target...]     (default 60 s, all four targets)
 #
 # A crash, hang or sanitizer report leaves its input in build-fuzz/findings/<target>/;
 # turn each into a regression fixture under tests/fixtures/fuzz/ (tests/json runs them;
@@ -15,7 +15,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(fuzz_fx_parser fuzz_json_loader fuzz_check_pipeline)
+[ ${#targets[@]} -eq 0 ] && targets=(fuzz_fx_parser fuzz_json_loader fuzz_check_pipeline fuzz_preprocess_memo)
 build="${FXRT_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="${FXRT_FUZZ_BUILD_JOBS:-2}"
 

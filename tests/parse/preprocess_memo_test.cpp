@@ -250,6 +250,10 @@ TEST(PreprocessMemo, EditsThatChangeMeaningElsewhereRunWaveAgain) {
         {"a comment opened", head + "float h;\nfloat i;\n", head + "float h; /*\nfloat i; */\n"},
         {"__LINE__ with lines moved", head + "float j = __LINE__;\nfloat k;\n", head + "\nfloat j = __LINE__;\nfloat k;\n"},
         {"a function-like macro name before a new (", head + "float l = TWICE\n;\n", head + "float l = TWICE\n(3.0);\n"},
+        {"a lone carriage return ends a line for Wave", head + "float m;\r\rfloat n;\nfloat o;\n",
+         head + "float m;\r\rfloat n;\nfloat o2;\n"},
+        {"a NUL character", head + "float p;\nfloat q;\n" + std::string(1, '\0') + "float r;\n",
+         head + "float p;\nfloat q;\n" + std::string(1, '\0') + "float r;\nfloat s;\n"},
     };
     for (const auto& c : cases) {
         Workspace w;
@@ -259,6 +263,26 @@ TEST(PreprocessMemo, EditsThatChangeMeaningElsewhereRunWaveAgain) {
         w.files.set(w.mainPath, c.after);
         w.expectSameAsFullRun(std::string(c.name) + ": after");
     }
+}
+
+// Inputs fuzz_preprocess_memo found (tests/fixtures/memo/): the saved text, a line "@@@@",
+// then the next save.
+TEST(PreprocessMemo, FuzzFindingsGiveWhatAFullRunGives) {
+    fs::path dir = fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/memo";
+    size_t count = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        std::string text = readText(entry.path());
+        size_t split = text.find("\n@@@@\n");
+        ASSERT_NE(split, std::string::npos) << entry.path() << " has no @@@@ line";
+        Workspace w;
+        w.mainPath = "fx/main.fx";
+        w.files.set(w.mainPath, text.substr(0, split + 1));
+        w.expectSameAsFullRun(entry.path().string() + ": saved");
+        w.files.set(w.mainPath, text.substr(split + 6));
+        w.expectSameAsFullRun(entry.path().string() + ": next save");
+        ++count;
+    }
+    EXPECT_GT(count, 0u);
 }
 
 TEST(PreprocessMemo, AnIncludeEditIsSplicedAndReadsStayTheSame) {

@@ -585,6 +585,8 @@ PreprocessedSource preprocessWithWave(std::string_view text, const std::string& 
         if (record) {
             for (auto name = ctx.macro_names_begin(); name != ctx.macro_names_end(); ++name)
                 record->macroNames.insert((*name).c_str());
+            // An option's macro the effect #undefs is in neither list: name it from the option.
+            for (const auto& define : options.defines) record->macroNames.insert(define.substr(0, define.find_first_of("=(")));
         }
     } catch (wave::cpp_exception const& e) {
         diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
@@ -689,6 +691,12 @@ size_t countLines(std::string_view text) { return size_t(std::count(text.begin()
 // only a full run can say what they mean.
 bool spliceEdit(PreprocessMemo::Entry& e, uint32_t file, const std::string& now, std::string& reason) {
     const std::string& was = e.texts[file];
+    // Lines are counted by '\n' here; Wave also ends a line at a lone '\r' and may stop at a NUL.
+    for (const std::string* text : {&was, &now}) {
+        for (size_t cr = text->find('\r'); cr != std::string::npos; cr = text->find('\r', cr + 1))
+            if (cr + 1 == text->size() || (*text)[cr + 1] != '\n') return reason = "the file has a lone carriage return", false;
+        if (text->find('\0') != std::string::npos) return reason = "the file has a NUL character", false;
+    }
     size_t prefix = 0;
     while (prefix < was.size() && prefix < now.size() && was[prefix] == now[prefix]) ++prefix;
     size_t suffix = 0;
