@@ -101,7 +101,7 @@ TEST(CompileShippedEffects, AllCompile) {
 
 // Real effect files (not in the repo): compile never crashes, every diagnostic has a position.
 TEST(CompileCorpus, NeverCrashesAndPositionsEveryMessage) {
-    fs::path dir = "/work/shared/corpus/fx";
+    fs::path dir = fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
     if (!fs::exists(dir)) GTEST_SKIP() << "no corpus at " << dir;
     int files = 0, runnable = 0, techniques = 0;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
