@@ -201,17 +201,19 @@ TEST(Preprocessor, PragmasStayOneToken) {
 
 // A `#pragma` with nothing after it is a no-op; Boost.Wave used to do undefined pointer
 // arithmetic on it (a fuzzer finding, tests/fixtures/fuzz/empty_pragma.fx runs it under
-// the sanitizers). Every spelling comes through as a pragma token, in an included file too,
+// the sanitizers). Every spelling comes through as a pragma token, in an included file too
+// (`%:` and `??=` are hashes to Wave, and so is one after a comment that ends on its line),
 // and the tokens around it keep their lines and columns.
 TEST(Preprocessor, EmptyPragmasAreNoOpsInEverySpelling) {
     MemoryFileSystem fs;
     fs.set("fx/p.fxh", "#pragma\nint inc;\n");
-    Pre p = run("#pragma\n  #  pragma\n#/**/pragma\r\n#pra\\\ngma\n/*\n*/ #pragma\n#include \"p.fxh\"\nfloat x;\n#pragma", &fs);
+    Pre p = run("#pragma\n  #  pragma\n#/**/pragma\r\n#pra\\\ngma\n/*\n*/ #pragma\n#include \"p.fxh\"\nfloat x;\n"
+                "%:pragma\n??=pragma\nfloat y; /*\n*/ #pragma\n#pragma", &fs);
     EXPECT_FALSE(p.diagnostics.hasErrors()) << formatGcc(p.diagnostics);
     std::vector<std::string> pragmas;
     for (const auto& t : p.source.tokens)
         if (t.kind == TokenKind::Pragma) pragmas.push_back(t.text);
-    EXPECT_EQ(pragmas.size(), 7u) << p.words();
+    EXPECT_EQ(pragmas.size(), 10u) << p.words();
     EXPECT_EQ(p.words().find("inc ;") != std::string::npos, true) << p.words();
     const Token* x = nullptr;
     for (const auto& t : p.source.tokens)

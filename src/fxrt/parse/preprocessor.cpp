@@ -54,7 +54,9 @@ namespace wave = boost::wave;
 // Wave (Boost 1.74) does arithmetic on a null iterator when a `#pragma` has nothing after
 // it on its line: undefined behaviour, found by the fuzzer. An empty pragma does nothing,
 // so one space after the name gives Wave a non-empty argument without moving any token the
-// user wrote. Line splices and block comments count as C's translation phases say.
+// user wrote. Wave takes `#`, `%:` and `??=` for the hash, and sees a directive even after a
+// block comment that ends on the line, so every hash followed by `pragma` and the end of
+// the line is padded, wherever it is (a space at the end of a line changes nothing else).
 std::string padEmptyPragmas(std::string text) {
     const size_t n = text.size();
     auto skipSplices = [&](size_t p) {
@@ -77,24 +79,35 @@ std::string padEmptyPragmas(std::string text) {
             }
         }
     };
-    // Positions right after a directive named exactly `pragma` that ends its line.
-    std::vector<size_t> pads;
-    for (size_t lineStart = 0; lineStart < n;) {
-        size_t p = skipBlanks(lineStart);
-        if (p < n && text[p] == '#') {
-            p = skipBlanks(p + 1);
-            std::string_view name = "pragma";
-            size_t matched = 0;
-            while (matched < name.size() && p < n && text[p] == name[matched]) {
-                p = ++matched < name.size() ? skipSplices(p + 1) : p + 1;
-            }
-            size_t after = skipSplices(p);
-            if (matched == name.size() && (after == n || text[after] == '\n' || text[after] == '\r')) pads.push_back(p);
+    // The end of a hash at p (`#`, `%:`, `??=`, splices allowed inside), or npos.
+    auto hashEnd = [&](size_t p) -> size_t {
+        if (text[p] == '#') return p + 1;
+        if (text[p] == '%') {
+            size_t q = skipSplices(p + 1);
+            return q < n && text[q] == ':' ? q + 1 : std::string::npos;
         }
-        size_t eol = text.find('\n', p < n ? p : n);
-        lineStart = eol == std::string::npos ? n : eol + 1;
+        if (text[p] == '?' && p + 2 < n && text[p + 1] == '?' && text[p + 2] == '=') return p + 3;
+        return std::string::npos;
+    };
+    // Positions right after a hash + `pragma` that ends its line.
+    std::vector<size_t> pads;
+    for (size_t at = text.find_first_of("#%?"); at != std::string::npos; at = text.find_first_of("#%?", at + 1)) {
+        size_t p = hashEnd(at);
+        if (p == std::string::npos) continue;
+        p = skipBlanks(p);
+        std::string_view name = "pragma";
+        size_t matched = 0;
+        while (matched < name.size() && p < n && text[p] == name[matched]) {
+            p = ++matched < name.size() ? skipSplices(p + 1) : p + 1;
+        }
+        size_t after = skipSplices(p);
+        if (matched == name.size() && (after == n || text[after] == '\n' || text[after] == '\r') &&
+            (pads.empty() || pads.back() != p))
+            pads.push_back(p);
     }
     if (pads.empty()) return text;
+    std::sort(pads.begin(), pads.end());
+    pads.erase(std::unique(pads.begin(), pads.end()), pads.end());
     std::string padded;
     padded.reserve(n + pads.size());
     size_t copied = 0;
