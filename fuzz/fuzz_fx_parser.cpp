@@ -10,25 +10,18 @@
 
 #include "fxrt/core/file_system.h"
 #include "fxrt/parse/load_effect.h"
+#include "fx_fuzz_inputs.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static fxrt::MemoryFileSystem fs = [] {
         fxrt::MemoryFileSystem m;
-        m.set("fuzz/common.fxh", "#ifndef COMMON\n#define COMMON\nfloat4x4 WVP : WorldViewProjection;\n"
-                                 "#define SCALE(x) ((x) * 2)\n#endif\n");
+        fxrt::fuzz::addFxIncludes(m);
         m.set("fuzz/self.fxh", "#include \"self.fxh\"\n");
-        m.set("fuzz/include/lib.fxh", "float LibValue = 1;\n");
         return m;
     }();
     static const fxrt::LoadOptions options = [] {
-        fxrt::LoadOptions o;
-        o.fileSystem = &fs;
-        o.includeDirs = {"fuzz/include"};
-        o.defines = {"FUZZ=1"};
+        fxrt::LoadOptions o = fxrt::fuzz::fxLoadOptions(fs);
         o.limits.maxFileBytes = 1u << 20;
-        // Below the defaults so a macro bomb the fuzzer builds costs milliseconds, not 0.3 s.
-        o.limits.maxMacroExpansionTokens = 1u << 14;
-        o.limits.maxMacroExpansionWork = 1u << 16;
         o.limits.maxRenderTargetBytes = 64u << 20;
         return o;
     }();

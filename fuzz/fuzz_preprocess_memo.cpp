@@ -13,6 +13,7 @@
 #include "fxrt/parse/load_options.h"
 #include "fxrt/parse/preprocess_memo.h"
 #include "fxrt/parse/preprocessor.h"
+#include "fx_fuzz_inputs.h"
 
 namespace {
 
@@ -40,16 +41,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         next = saved.substr(0, end) + saved.substr(start, end - start) + saved.substr(end);
     }
 
-    fxrt::MemoryFileSystem fs;
-    fs.set("fuzz/common.fxh", "#ifndef COMMON\n#define COMMON\nfloat4x4 WVP : WorldViewProjection;\n"
-                              "#define SCALE(x) ((x) * 2)\n#endif\n");
-    fs.set("fuzz/include/lib.fxh", "float LibValue = 1;\n");
-    fxrt::LoadOptions options;
-    options.fileSystem = &fs;
-    options.includeDirs = {"fuzz/include"};
-    options.defines = {"FUZZ=1"};
-    options.limits.maxMacroExpansionTokens = 1u << 14;
-    options.limits.maxMacroExpansionWork = 1u << 16;
+    static fxrt::MemoryFileSystem fs = [] {
+        fxrt::MemoryFileSystem m;
+        fxrt::fuzz::addFxIncludes(m);
+        return m;
+    }();
+    static const fxrt::LoadOptions options = fxrt::fuzz::fxLoadOptions(fs);
 
     fxrt::PreprocessMemo memo;
     fxrt::LoadOptions withMemo = options;
@@ -64,9 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (got.tokens.size() != want.tokens.size()) mismatch("token counts");
     for (size_t i = 0; i < got.tokens.size(); ++i) {
         const fxrt::Token &a = got.tokens[i], &b = want.tokens[i];
-        if (a.text != b.text || a.kind != b.kind || a.file != b.file || a.line != b.line || a.column != b.column ||
-            a.generated != b.generated)
-        {
+        if (a != b) {
             std::string context;
             for (size_t j = i >= 4 ? i - 4 : 0; j < std::min(got.tokens.size(), i + 4); ++j)
                 context += "\n  memo '" + got.tokens[j].text + "' " + std::to_string(got.tokens[j].line) + ":" +

@@ -30,8 +30,7 @@ std::string difference(const PreprocessedSource& got, const PreprocessedSource& 
     size_t n = std::min(got.tokens.size(), want.tokens.size());
     for (size_t i = 0; i < n; ++i) {
         const Token &a = got.tokens[i], &b = want.tokens[i];
-        if (a.text != b.text || a.kind != b.kind || a.file != b.file || a.line != b.line || a.column != b.column ||
-            a.generated != b.generated)
+        if (a != b)
             return fmt::format("token {}: memo {} but Wave {}", i, describe(a, got), describe(b, want));
     }
     if (got.tokens.size() != want.tokens.size())

@@ -101,9 +101,7 @@ std::string padEmptyPragmas(std::string text) {
             p = ++matched < name.size() ? skipSplices(p + 1) : p + 1;
         }
         size_t after = skipSplices(p);
-        if (matched == name.size() && (after == n || text[after] == '\n' || text[after] == '\r') &&
-            (pads.empty() || pads.back() != p))
-            pads.push_back(p);
+        if (matched == name.size() && (after == n || text[after] == '\n' || text[after] == '\r')) pads.push_back(p);
     }
     if (pads.empty()) return text;
     std::sort(pads.begin(), pads.end());

@@ -26,6 +26,8 @@ struct Token {
     bool generated = false;
     // Effect-only syntax: left out of the HLSL text (replaced by spaces).
     bool removed = false;
+
+    bool operator==(const Token&) const = default;
 };
 
 struct PreprocessedSource {
