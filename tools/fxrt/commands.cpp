@@ -8,8 +8,11 @@ std::vector<OptionSpec> loadOptionSpecs() {
     return {
         {"include-dir", 'I', true, "DIR", "also search DIR for #include files (repeatable)"},
         {"define", 'D', true, "NAME[=VALUE]", "predefine a preprocessor macro (repeatable)"},
+        {"root", 0, true, "DIR",
+         "the sandbox root: #include, code and texture paths must stay inside DIR (default: the current "
+         "directory when the effect lies inside it, else the effect's folder)"},
         {"allow-outside-paths", 0, false, "",
-         "let #include and texture paths leave the effect's folder and the -I folders"},
+         "let #include and texture paths leave the sandbox root and the -I folders"},
     };
 }
 
@@ -18,6 +21,7 @@ LoadOptions loadOptionsFrom(const ParsedArgs& args) {
     options.includeDirs = args.all("include-dir");
     options.defines = args.all("define");
     options.allowPathsOutside = args.has("allow-outside-paths");
+    if (auto root = args.value("root")) options.root = *root;
     return options;
 }
 

@@ -136,6 +136,7 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     gl::Device& device = *m_impl->device;
     gl::EffectOptions effectOptions;
     effectOptions.assetDirs = request.loadOptions.assetDirs;
+    effectOptions.root = request.loadOptions.root;
     effectOptions.allowPathsOutside = request.loadOptions.allowPathsOutside;
     gl::EffectResult created = gl::Effect::create(device, *compiled.effect, effectOptions);
     d.append(created.diagnostics);

@@ -17,6 +17,10 @@ public:
     // The whole file, or nullopt when it cannot be read.
     virtual std::optional<std::string> readFile(const std::string& path) = 0;
     virtual bool exists(const std::string& path) = 0;
+    // The existing file whose path equals `path` when ASCII letter case is ignored, for
+    // Windows-authored effects (`#include "shader/Math.fxh"` for `Shader/math.fxh`); nullopt
+    // when there is none. The default finds none.
+    virtual std::optional<std::string> findIgnoringCase(const std::string& path);
 };
 
 // The real disk.
@@ -24,6 +28,7 @@ class DiskFileSystem final : public FileSystem {
 public:
     std::optional<std::string> readFile(const std::string& path) override;
     bool exists(const std::string& path) override;
+    std::optional<std::string> findIgnoringCase(const std::string& path) override;
 };
 
 // Files held in memory, keyed by path (for tests and for editors' unsaved buffers).
@@ -32,6 +37,7 @@ public:
     void set(std::string path, std::string contents) { m_files[std::move(path)] = std::move(contents); }
     std::optional<std::string> readFile(const std::string& path) override;
     bool exists(const std::string& path) override { return m_files.count(path) != 0; }
+    std::optional<std::string> findIgnoringCase(const std::string& path) override;
 
 private:
     std::map<std::string, std::string> m_files;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "fxrt/core/path_sandbox.h"
 #include "fxrt/gl/effect_impl.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
@@ -51,11 +52,6 @@ FormatInfo glFormat(PixelFormat f) {
         case PixelFormat::Depth32F: return {GL_DEPTH_COMPONENT32F, true};
     }
     return {GL_RGBA8, false};
-}
-
-bool isInside(const fs::path& path, const fs::path& dir) {
-    auto [a, b] = std::mismatch(dir.begin(), dir.end(), path.begin(), path.end());
-    return a == dir.end() || (std::next(a) == dir.end() && a->empty());
 }
 
 std::string programLog(const Functions& gl, GLuint program) {
@@ -197,8 +193,8 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
     }
 
     const fs::path effectDir = desc.path.empty() ? fs::current_path() : fs::absolute(fs::path(desc.path)).parent_path();
-    std::vector<fs::path> allowedDirs{fs::weakly_canonical(effectDir)};
-    for (const auto& d : options.assetDirs) allowedDirs.push_back(fs::weakly_canonical(fs::absolute(d)));
+    const PathSandbox sandbox(desc.path.empty() ? (effectDir / "effect").string() : desc.path, options.root,
+                              options.assetDirs, options.allowPathsOutside);
 
     impl.textures.resize(desc.textures.size());
     for (size_t i = 0; i < desc.textures.size(); ++i) {
@@ -237,12 +233,10 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
             for (const auto& d : options.assetDirs)
                 if (fs::exists(fs::path(d) / file)) { resolved = fs::path(d) / file; break; }
         resolved = fs::weakly_canonical(fs::absolute(resolved));
-        bool allowed = options.allowPathsOutside;
-        for (const auto& d : allowedDirs) allowed = allowed || isInside(resolved, d);
-        if (!allowed) {
-            diags.error(td.location, fmt::format("texture '{}': '{}' is outside the effect's folder and the asset folders "
+        if (!sandbox.allows(resolved.string())) {
+            diags.error(td.location, fmt::format("texture '{}': '{}' is outside the sandbox root ({}) and the asset folders "
                                                  "(allow it explicitly to load it); using the error texture",
-                                                 td.name, td.resourceFile));
+                                                 td.name, td.resourceFile, sandbox.root()));
             slot.error = true;
             continue;
         }

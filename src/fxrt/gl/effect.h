@@ -40,7 +40,8 @@ class Device;
 struct EffectOptions {
     // Folders besides the effect file's own where texture files may live.
     std::vector<std::string> assetDirs;
-    bool allowPathsOutside = false;  // permit absolute paths and `..` escapes
+    std::string root;                // the sandbox root ("": as LoadOptions::root, core/path_sandbox.h)
+    bool allowPathsOutside = false;  // permit absolute paths and escapes from the root
     bool loadTextures = true;        // false: every file texture is the error texture
     // Reuse a live effect's identical linked program (Device::sharedProgram); false links
     // every pass anew (what a reload cost before sharing; benchmarks compare the two).

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "fxrt/parse/fx_states.h"
-#include "fxrt/parse/path_sandbox.h"
+#include "fxrt/core/path_sandbox.h"
 
 namespace fxrt {
 namespace {
@@ -1317,13 +1317,13 @@ private:
         if (m_options.allowPathsOutside) return;
         bool outside = PathSandbox::isAbsolute(file);
         if (!outside) {
-            PathSandbox sandbox(m_effect.path.empty() ? m_source.files[0] : m_effect.path, m_options.assetDirs, false);
+            PathSandbox sandbox(m_effect.path.empty() ? m_source.files[0] : m_effect.path, m_options.root, m_options.assetDirs, false);
             std::string folder = PathSandbox::folderOf(m_source.files[0]);
             outside = !sandbox.allows(PathSandbox::join(folder, file));
         }
         if (outside)
-            m_diagnostics.error(where, fmt::format("texture file \"{}\" is outside the effect's folder and the asset "
-                                                   "folders (allowPathsOutside is off)", file));
+            m_diagnostics.error(where, fmt::format("texture file \"{}\" is outside the sandbox root and the asset "
+                                                   "folders (allowPathsOutside is off; --root DIR moves the root)", file));
     }
 
     // ---- samplers -----------------------------------------------------------------------

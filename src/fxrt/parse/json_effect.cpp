@@ -4,6 +4,8 @@
 // test checks the schema's enum lists and that written effects validate against it).
 #include "fxrt/parse/json_effect.h"
 
+#include "fxrt/core/path_sandbox.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -980,19 +982,21 @@ private:
         std::vector<fs::path> dirs;
         dirs.push_back(fs::path(m_path).parent_path());
         for (const auto& d : m_options.includeDirs) dirs.emplace_back(d);
+        const PathSandbox sandbox(m_path, m_options.root, m_options.includeDirs, m_options.allowPathsOutside);
         bool escaped = false;
         for (const auto& dir : dirs) {
-            fs::path base = dir.lexically_normal();
-            fs::path full = (dir / requested).lexically_normal();
-            fs::path inside = full.lexically_relative(base.empty() ? fs::path(".") : base);
-            if (!m_options.allowPathsOutside && (inside.empty() || *inside.begin() == "..")) {
+            const std::string full = (dir / requested).lexically_normal().string();
+            if (!m_fileSystem->exists(full)) continue;
+            // Resolves symlinks: a link inside the folder that points outside is an escape.
+            if (!sandbox.allows(full)) {
                 escaped = true;
                 continue;
             }
-            if (m_fileSystem->exists(full.string())) return full.string();
+            return full;
         }
         if (escaped)
-            error(where, fmt::format("\"{}\" leaves the effect's folder (LoadOptions::allowPathsOutside permits it)", file));
+            error(where, fmt::format("\"{}\" is outside the sandbox root ({}) and the include folders "
+                                     "(LoadOptions::allowPathsOutside permits it)", file, sandbox.root()));
         else
             error(where, fmt::format("cannot find HLSL file \"{}\" next to the effect or in the include folders", file));
         return std::nullopt;

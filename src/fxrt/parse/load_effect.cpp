@@ -14,6 +14,8 @@ static bool endsWithIgnoreCase(std::string_view s, std::string_view suffix) {
 }
 
 LoadResult parseFxEffect(std::string_view text, const std::string& path, const LoadOptions& options) {
+    // Windows editors start files with a UTF-8 byte order mark; it is not part of the code.
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
     LoadResult result;
     EffectDesc effect;
     effect.path = path;

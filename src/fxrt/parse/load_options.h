@@ -1,7 +1,7 @@
 // fxrt parse: what a front end may read, and the limits it enforces.
 //
 // Effect files are untrusted input (they are shared and downloaded): includes and texture
-// paths resolve only inside the effect's own folder and the configured folders unless
+// paths resolve only inside the sandbox root and the configured folders unless
 // allowPathsOutside is set, and every size that could exhaust memory has a limit that
 // produces a diagnostic instead.
 #pragma once
@@ -42,7 +42,11 @@ struct LoadOptions {
     std::vector<std::string> includeDirs;  // searched after the including file's folder
     std::vector<std::string> assetDirs;    // where texture files may live, besides the effect's folder
     std::vector<std::string> defines;      // "NAME" or "NAME=VALUE"
-    bool allowPathsOutside = false;        // permit absolute paths and `..` escapes
+    // The sandbox root: includes, code files and textures must end inside it (or the effect's
+    // folder, includeDirs, assetDirs). Empty: the current directory when the effect lies
+    // inside it, else the effect's folder (core/path_sandbox.h).
+    std::string root;
+    bool allowPathsOutside = false;        // permit absolute paths and escapes from the root
     LoadLimits limits;
     FileSystem* fileSystem = nullptr;      // nullptr: the disk
     // Hot reload: the previous preprocessing of this effect, so an edit of a few lines of

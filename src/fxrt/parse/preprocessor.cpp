@@ -13,7 +13,7 @@
 #include <boost/wave/cpplexer/cpp_lex_token.hpp>
 #include <fmt/format.h>
 
-#include "fxrt/parse/path_sandbox.h"
+#include "fxrt/core/path_sandbox.h"
 #include "fxrt/parse/preprocess_memo.h"
 
 namespace fxrt {
@@ -57,6 +57,18 @@ namespace wave = boost::wave;
 // user wrote. Wave takes `#`, `%:` and `??=` for the hash, and sees a directive even after a
 // block comment that ends on the line, so every hash followed by `pragma` and the end of
 // the line is padded, wherever it is (a space at the end of a line changes nothing else).
+std::string padEmptyPragmas(std::string text);
+
+// What every source file goes through before Wave reads it: a UTF-8 byte order mark (Windows
+// editors write one) is dropped, empty pragmas are padded, and a last line without its
+// newline gets one (Wave refuses a directive or a `//` comment that ends the file).
+std::string prepareSourceText(std::string text) {
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+    text = padEmptyPragmas(std::move(text));
+    if (!text.empty() && text.back() != '\n') text += '\n';
+    return text;
+}
+
 std::string padEmptyPragmas(std::string text) {
     const size_t n = text.size();
     auto skipSplices = [&](size_t p) {
@@ -137,6 +149,11 @@ struct WaveState {
     std::vector<Open> stack;       // the include stack, [0] the effect
     uint32_t lastLocated = 0;      // file found by the last locate_include_file
     std::string includeFailure;    // why the last include failed (message for the diagnostic)
+    struct CaseMismatch {
+        uint32_t includingFile, fromLine;  // where to look for the #include line
+        std::string written, real;
+    };
+    std::vector<CaseMismatch> caseWarnings;  // includes found only by ignoring letter case
     bool haveCallSite = false;     // the outermost macro call being expanded
     Token callSite;
     uint64_t expansionWork = 0;    // tokens macro expansions produced, counted at every level
@@ -209,59 +226,90 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
                 s.includeFailure = fmt::format("includes nested too deeply (limit {})", options.limits.maxIncludeDepth);
             return false;
         }
+        const std::string asWritten = filePath;
         // Effects written on Windows spell folders with backslashes.
         std::replace(filePath.begin(), filePath.end(), '\\', '/');
         if (PathSandbox::isAbsolute(filePath) && !options.allowPathsOutside) {
             s.includeFailure = fmt::format(
-                "include path \"{}\" is absolute; effects may only include files inside their folder and the "
-                "include folders (allowPathsOutside is off)", filePath);
+                "include path \"{}\" is absolute; effects may only include files inside the sandbox root ({}) and "
+                "the include folders (allowPathsOutside is off)", filePath, s.sandbox->root());
             return false;
         }
+        // fxc's order: the including file's folder, the top-level effect's folder, then -I.
         std::vector<std::string> folders;
-        folders.push_back(PathSandbox::folderOf(s.source->files[s.stack.back().file]));
-        for (const auto& dir : options.includeDirs) folders.push_back(dir);
+        auto addFolder = [&](std::string folder) {
+            if (std::find(folders.begin(), folders.end(), folder) == folders.end()) folders.push_back(std::move(folder));
+        };
+        addFolder(PathSandbox::folderOf(s.source->files[s.stack.back().file]));
+        addFolder(PathSandbox::folderOf(s.source->files[0]));
+        for (const auto& dir : options.includeDirs) addFolder(dir);
         bool refused = false;
-        for (const auto& folder : folders) {
-            std::string candidate = PathSandbox::join(folder, filePath);
-            if (!s.contents.count(candidate)) {
-                bool found = s.fileSystem->exists(candidate);
-                if (s.record) s.record->fileOps.push_back({false, candidate, found});
-                if (!found) continue;
-                if (!s.sandbox->allows(candidate)) {
-                    refused = true;
-                    continue;
+        // The first pass takes exact names; the second, names that differ only in letter case
+        // (Windows file systems ignore case, and effects written there rely on it).
+        for (int pass = 0; pass < 2; ++pass) {
+            for (const auto& folder : folders) {
+                std::string candidate = PathSandbox::join(folder, filePath);
+                if (pass == 1) {
+                    auto real = s.fileSystem->findIgnoringCase(candidate);
+                    if (s.record) s.record->fileOps.push_back({false, candidate, false});
+                    if (!real) continue;
+                    if (!s.sandbox->allows(*real)) {
+                        refused = true;
+                        continue;
+                    }
+                    s.caseWarnings.push_back({s.stack.back().file, s.stack.back().cursor.line, asWritten, *real});
+                    candidate = *real;
                 }
-                auto text = s.fileSystem->readFile(candidate);
-                if (s.record) s.record->fileOps.push_back({true, candidate, bool(text)});
-                if (!text) continue;
-                if (s.record) s.record->rawIncludes[candidate] = *text;
-                if (text->size() > options.limits.maxFileBytes) {
-                    s.includeFailure = fmt::format("include file \"{}\" is {} bytes, more than the limit of {}",
-                                                   filePath, text->size(), options.limits.maxFileBytes);
-                    return false;
+                switch (open(candidate, filePath)) {
+                    case Found::Yes:
+                        dirPath = candidate;
+                        nativeName = candidate;
+                        return true;
+                    case Found::Refused: refused = true; break;
+                    case Found::TooLarge: return false;
+                    case Found::No: break;
                 }
-                s.contents.emplace(candidate, padEmptyPragmas(std::move(*text)));
-            } else if (!s.sandbox->allows(candidate)) {
-                refused = true;
-                continue;
             }
-            s.lastLocated = s.fileIndex(candidate);
-            s.waveNames[candidate] = s.lastLocated;
-            if (s.record) {
-                if (s.record->includeCount.size() <= s.lastLocated) s.record->includeCount.resize(s.lastLocated + 1);
-                ++s.record->includeCount[s.lastLocated];
-            }
-            dirPath = candidate;
-            nativeName = candidate;
-            return true;
         }
         if (refused)
             s.includeFailure = fmt::format(
-                "include file \"{}\" is outside the effect's folder and the include folders "
-                "(allowPathsOutside is off)", filePath);
+                "include file \"{}\" is outside the sandbox root ({}) and the include folders (allowPathsOutside is "
+                "off; --root DIR moves the root)", filePath, s.sandbox->root());
         else
-            s.includeFailure = fmt::format("cannot open include file \"{}\"", filePath);
+            s.includeFailure = fmt::format("cannot open include file \"{}\" (searched {})", filePath, fmt::join(folders, ", "));
         return false;
+    }
+
+    enum class Found { Yes, No, Refused, TooLarge };
+    // Reads `candidate` once (later includes of it reuse the text) when the sandbox allows it.
+    Found open(const std::string& candidate, const std::string& asWritten) {
+        WaveState& s = *state;
+        const LoadOptions& options = *s.options;
+        if (!s.contents.count(candidate)) {
+            bool found = s.fileSystem->exists(candidate);
+            if (s.record) s.record->fileOps.push_back({false, candidate, found});
+            if (!found) return Found::No;
+            if (!s.sandbox->allows(candidate)) return Found::Refused;
+            auto text = s.fileSystem->readFile(candidate);
+            if (s.record) s.record->fileOps.push_back({true, candidate, bool(text)});
+            if (!text) return Found::No;
+            if (s.record) s.record->rawIncludes[candidate] = *text;
+            if (text->size() > options.limits.maxFileBytes) {
+                s.includeFailure = fmt::format("include file \"{}\" is {} bytes, more than the limit of {}", asWritten,
+                                               text->size(), options.limits.maxFileBytes);
+                return Found::TooLarge;
+            }
+            s.contents.emplace(candidate, prepareSourceText(std::move(*text)));
+        } else if (!s.sandbox->allows(candidate)) {
+            return Found::Refused;
+        }
+        s.lastLocated = s.fileIndex(candidate);
+        s.waveNames[candidate] = s.lastLocated;
+        if (s.record) {
+            if (s.record->includeCount.size() <= s.lastLocated) s.record->includeCount.resize(s.lastLocated + 1);
+            ++s.record->includeCount[s.lastLocated];
+        }
+        return Found::Yes;
     }
 
     template <typename ContextT>
@@ -412,6 +460,25 @@ std::string waveMessage(std::string text, int code) {
     return text;
 }
 
+// The `#include` line naming `written` at or after line `fromLine` of `text` (the hooks learn
+// of an include without its position).
+SourceLocation includeLineOf(std::string_view text, const std::string& file, uint32_t fromLine,
+                             const std::string& written) {
+    size_t pos = 0;
+    uint32_t line = 1;
+    for (; pos < text.size(); ++line) {
+        size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view l = text.substr(pos, end - pos);
+        size_t hash = l.find_first_not_of(" \t");
+        if (line >= fromLine && hash != std::string_view::npos && l[hash] == '#' &&
+            l.find("include") != std::string_view::npos && l.find(written) != std::string_view::npos)
+            return {file, line, uint32_t(hash + 1)};
+        pos = end + 1;
+    }
+    return {file, std::max(fromLine, 1u), 1};
+}
+
 // Wave places directive errors at column 0; the user wants the '#'.
 uint32_t directiveColumn(const SourceLocation& where, const WaveState& state, std::string_view mainText) {
     std::string_view text = mainText;
@@ -441,7 +508,7 @@ PreprocessedSource preprocessWithWave(std::string_view text, const std::string& 
     source.files.push_back(path);
     DiskFileSystem disk;
     std::vector<std::string> folders = options.includeDirs;
-    PathSandbox sandbox(path, folders, options.allowPathsOutside);
+    PathSandbox sandbox(path, options.root, folders, options.allowPathsOutside);
 
     WaveState state;
     state.options = &options;
@@ -457,9 +524,8 @@ PreprocessedSource preprocessWithWave(std::string_view text, const std::string& 
                                                     options.limits.maxFileBytes));
         return source;
     }
-    // Wave wants the input to end with a newline.
-    std::string input = padEmptyPragmas(std::string(text));
-    if (input.empty() || input.back() != '\n') input += '\n';
+    std::string input = prepareSourceText(std::string(text));
+    if (input.empty()) input += '\n';
 
     auto locationOf = [&](const std::string& waveFile, size_t line, size_t column) -> SourceLocation {
         auto named = state.waveNames.find(waveFile);
@@ -593,6 +659,18 @@ PreprocessedSource preprocessWithWave(std::string_view text, const std::string& 
                 break;
             }
         }
+        for (const auto& mismatch : state.caseWarnings) {
+            const std::string& including = source.files[mismatch.includingFile];
+            std::string_view within = input;
+            if (mismatch.includingFile != 0) {
+                auto it = state.contents.find(including);
+                within = it == state.contents.end() ? std::string_view() : std::string_view(it->second);
+            }
+            diagnostics.warning(includeLineOf(within, including, mismatch.fromLine, mismatch.written),
+                                fmt::format("include \"{}\" found as \"{}\" only by ignoring letter case (the file "
+                                            "system here tells case apart; rename the file or fix the #include)",
+                                            mismatch.written, mismatch.real));
+        }
         if (record) {
             for (auto name = ctx.macro_names_begin(); name != ctx.macro_names_end(); ++name)
                 record->macroNames.insert((*name).c_str());
@@ -613,6 +691,7 @@ std::string optionsKey(const std::string& path, const LoadOptions& options) {
     std::string key = path;
     for (const auto& d : options.defines) key += "\n-D" + d;
     for (const auto& i : options.includeDirs) key += "\n-I" + i;
+    key += "\n-root" + options.root;
     const LoadLimits& l = options.limits;
     key += fmt::format("\n{} {} {} {} {}", options.allowPathsOutside, l.maxFileBytes, l.maxIncludeDepth,
                        l.maxMacroExpansionTokens, l.maxMacroExpansionWork);

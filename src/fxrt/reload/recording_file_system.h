@@ -35,6 +35,8 @@ public:
 
     std::optional<std::string> readFile(const std::string& path) override;
     bool exists(const std::string& path) override;
+    // The spelling found is recorded when it is read.
+    std::optional<std::string> findIgnoringCase(const std::string& path) override { return m_inner.findIgnoringCase(path); }
 
     // Every path asked about, in first-asked order (paths as the loader spelled them).
     std::vector<FileDependency> dependencies() const;
