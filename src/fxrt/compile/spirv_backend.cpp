@@ -196,6 +196,8 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         struct Unwritten { uint32_t input; uint32_t location; std::string semantic; };
         std::vector<Unwritten> unwritten;
         std::vector<WidthFix> widths;  // D3D lets a stage read fewer/more components than written
+        struct SystemValue { uint32_t id; uint32_t location; ValueType type; std::string expr; };
+        std::vector<SystemValue> systemValues;  // inputs GL has as built-ins of another shape
         auto active = compiler.get_active_interface_variables();
 
         auto semanticOf = [&](uint32_t id) {
@@ -276,6 +278,20 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                 compiler.unset_decoration(r.id, spv::DecorationLocation);
                 compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInFragCoord);
                 edits[r.id].builtIn = spv::BuiltInFragCoord;
+                continue;
+            }
+            // D3D9's pixel-shader system values of any width: VPOS (the pixel position; the
+            // float4 form is FragCoord above) and VFACE (> 0 on front faces, < 0 on back faces).
+            if (stage == ShaderStage::Pixel && (sem == "VPOS0" || sem == "VFACE0") && type.array.empty() &&
+                type.columns == 1 && type.basetype == SPIRType::Float) {
+                static const char* swizzles[] = {"", ".x", ".xy", ".xyz", ""};
+                std::string expr = sem == "VFACE0" ? "(gl_FrontFacing ? 1.0 : -1.0)"
+                                                   : std::string("gl_FragCoord") + swizzles[std::min(type.vecsize, 4u)];
+                if (sem == "VFACE0" && type.vecsize > 1) expr = "vec" + std::to_string(type.vecsize) + expr;
+                compiler.set_decoration(r.id, spv::DecorationLocation, unusedLocation);
+                edits[r.id].location = unusedLocation;
+                systemValues.push_back({r.id, unusedLocation, toValueType(type), expr});
+                unusedLocation += 1;
                 continue;
             }
             const InterfaceVariable* source = nullptr;
@@ -379,6 +395,9 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         }
         // D3D10 Texture + SamplerState: GL has only combined samplers; one unit per used pair.
         if (!res.separate_images.empty()) {
+            // Texture.Load() (texelFetch) uses an image with no sampler; GL still needs a
+            // combined sampler for it, whose filtering texelFetch ignores.
+            if (uint32_t dummy = compiler.build_dummy_sampler_for_combined_images()) compiler.set_name(dummy, "fxrtTexelFetch");
             compiler.build_combined_image_samplers();
             uint32_t extra = request.plan->nextFreeUnit;
             for (const auto& c : compiler.get_combined_image_samplers()) {
@@ -403,6 +422,12 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         for (size_t i = 0; i < outputIds.size(); ++i) out.outputs[i].name = compiler.get_name(outputIds[i]);
         for (size_t i = 0; i < inputIds.size(); ++i) out.inputs[i].name = compiler.get_name(inputIds[i]);
         for (const auto& w : widths) fixInputWidth(glsl, out.inputs[w.input].name, w.location, w.mine, w.producer);
+        for (const auto& v : systemValues) {
+            const std::string name = compiler.get_name(v.id);
+            std::string decl = "layout(location = " + std::to_string(v.location) + ") in " + glslType(v.type) + " " + name + ";";
+            size_t at = glsl.find(decl);
+            if (at != std::string::npos) glsl.replace(at, decl.size(), "#define " + name + " " + v.expr);
+        }
         for (const auto& u : unwritten) {
             const InterfaceVariable& in = out.inputs[u.input];
             if (in.type.arraySize != 0 || in.type.isMatrix()) continue;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "fxrt/parse/constant_intrinsics.h"
 #include "fxrt/parse/fx_states.h"
 #include "fxrt/core/path_sandbox.h"
 
@@ -473,6 +474,7 @@ private:
                 i += 2;
                 return evalList(i, e, ")", out, why);
             }
+            if (isConstantIntrinsic(t.text) && tokIs(i + 1, e, "(")) return evalIntrinsicCall(i, e, out, why);
             auto c = m_constants.find(t.text);
             if (c != m_constants.end()) {
                 out = c->second;
@@ -486,6 +488,34 @@ private:
         why = fmt::format("unexpected {} in a constant", describe(t));
         m_whyToken = i;
         return false;
+    }
+    // `name(a, b, ...)` with `i` at the name: each argument evaluated on its own.
+    bool evalIntrinsicCall(size_t& i, size_t e, Constant& out, std::string& why) {
+        const size_t nameAt = i;
+        const std::string& name = m_tokens[i].text;
+        i += 2;
+        std::vector<std::vector<double>> args;
+        while (!tokIs(i, e, ")")) {
+            Constant arg;
+            if (!evalOr(i, e, arg, why)) return false;
+            if (arg.isString) {
+                why = fmt::format("a string passed to '{}'", name);
+                return false;
+            }
+            args.push_back(std::move(arg.values));
+            if (tokIs(i, e, ",")) ++i;
+            else if (!tokIs(i, e, ")")) {
+                why = fmt::format("expected ',' or ')' in the call of '{}'", name);
+                m_whyToken = i;
+                return false;
+            }
+        }
+        ++i;
+        if (!evaluateIntrinsic(name, args, out.values, why)) {
+            m_whyToken = nameAt;
+            return false;
+        }
+        return true;
     }
     static std::string unquote(const std::string& s) {
         std::string out;
@@ -606,7 +636,21 @@ private:
         // D3D9 effect keywords are case-insensitive (XNA writes `Texture`, `Sampler`).
         for (auto [name, kind] : textures9) {
             if (equalsIgnoreCase(w, name) && !(w[0] == 'T' && w.size() > 7)) {
+                const size_t keyword = m_pos;
                 next();
+                // `texture2D tex;` read with `tex.SampleLevel(...)` is a D3D10 texture object in
+                // the lower-case spelling fxc also takes: glslang needs the D3D10 spelling.
+                if (kind != TextureKind::Unspecified && isIdent() && usedAsObject(peek().text)) {
+                    for (auto [name10, kind10] : textures10)
+                        if (kind10 == kind) {
+                            m_tokens[keyword].text = std::string(name10);
+                            break;
+                        }
+                    out.kind = DeclKind::Texture10;
+                    out.type = ValueType{BaseType::Texture};
+                    out.type.textureKind = kind;
+                    return true;
+                }
                 out.kind = DeclKind::Texture9;
                 out.type = ValueType{BaseType::Texture};
                 out.type.textureKind = kind;
@@ -862,6 +906,26 @@ private:
         m_pos = skipBalanced(m_pos);
     }
 
+    // glslang folds no `static const` into an array size (`float W[Radius + 1]` fails), so an
+    // evaluated size is written as its number, at the first token's column (the rest become
+    // spaces, so every column after it stays).
+    void foldToNumber(size_t b, size_t e, uint64_t value) {
+        if (e == b + 1 && m_tokens[b].kind == TokenKind::Number) return;
+        if (b >= e || m_tokens[b].generated) return;
+        m_tokens[b].kind = TokenKind::Number;
+        m_tokens[b].text = std::to_string(value);
+        for (size_t k = b + 1; k < e; ++k) m_tokens[k].removed = true;
+    }
+
+    // `name.Method(` anywhere in the effect: the name is used as a D3D10 object.
+    bool usedAsObject(const std::string& name) const {
+        for (size_t i = 0; i + 3 < m_tokens.size(); ++i)
+            if (m_tokens[i].text == name && m_tokens[i].kind == TokenKind::Identifier && m_tokens[i + 1].text == "." &&
+                m_tokens[i + 2].kind == TokenKind::Identifier && m_tokens[i + 3].text == "(")
+                return true;
+        return false;
+    }
+
     uint32_t parseArraySize(const Token& nameToken) {
         // `[N]` (N a constant expression); `[]` is sized by the initializer (returns 0).
         uint32_t total = 1;
@@ -885,6 +949,7 @@ private:
                                         m_limits.maxArraySize));
             total *= uint32_t(c.values[0]);
             any = true;
+            foldToNumber(b, e, uint64_t(c.values[0]));
             m_pos = e;
             expect("]", "after the array size");
         }
@@ -1493,6 +1558,9 @@ private:
                         else if (equalsIgnoreCase(w, "BLUE")) mask |= 4;
                         else if (equalsIgnoreCase(w, "ALPHA")) mask |= 8;
                         else if (equalsIgnoreCase(w, "ALL")) mask |= 15;
+                        // MonoGame's effect compiler takes a bool: every channel on or off.
+                        else if (equalsIgnoreCase(w, "TRUE")) mask |= 15;
+                        else if (equalsIgnoreCase(w, "FALSE") || equalsIgnoreCase(w, "NONE")) mask |= 0;
                         else ok = false;
                     } else if (t.kind == TokenKind::Number) {
                         double n;
@@ -1503,7 +1571,7 @@ private:
                     }
                 }
                 if (!ok) {
-                    badValue(kind, b, e, stateToken, "RED, GREEN, BLUE, ALPHA combined with '|', or 0..15");
+                    badValue(kind, b, e, stateToken, "RED, GREEN, BLUE, ALPHA, ALL or NONE combined with '|', TRUE, FALSE or 0..15");
                     return {Decode::Bad, v};
                 }
                 v.u = mask;
