@@ -1,13 +1,19 @@
 // `fxrt check` over every .fx of the shared corpus of real-world effect files: it must never
-// crash, must explain every failure with a positioned diagnostic, and must pass >= 80%.
+// crash, must explain every failure with a positioned diagnostic, and must pass >= 94%
+// (measured 95.6%: 87 of 91; the rate only ever goes up). The corpus root is the sandbox
+// root (`--root`), as a user checking files of the project they are in has it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <regex>
+#include <string>
+#include <vector>
 
+#include "../corpus_host_defines.h"
 #include "run_process.h"
 
 namespace fs = std::filesystem;
@@ -27,8 +33,11 @@ TEST(CliCorpus, CheckPassesMostRealEffectsAndExplainsTheRest) {
     const std::regex positioned(R"((^|\n)[^\n:]+:[0-9]+:[0-9]+: error: )");
     size_t passed = 0;
     for (const auto& f : files) {
-        ProcessResult r = runFxrt({"check", f.string()});
-        const std::string name = fs::relative(f, corpus).string();
+        const std::string name = fs::relative(f, corpus).generic_string();
+        std::vector<std::string> args = {"check", f.string(), "--root", corpus.string()};
+        if (auto d = corpusHostDefines().find(name); d != corpusHostDefines().end())
+            for (const auto& define : d->second) args.push_back("-D" + define);
+        ProcessResult r = runFxrt(args);
         ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1)
             << name << ": exit " << r.exitCode << " signal " << r.signal << " (a crash)\n" << r.err;
         if (r.exitCode == 0) {
@@ -43,5 +52,5 @@ TEST(CliCorpus, CheckPassesMostRealEffectsAndExplainsTheRest) {
     const double rate = 100.0 * double(passed) / double(files.size());
     std::printf("corpus: %zu of %zu effects pass fxrt check (%.1f%%)\n", passed, files.size(), rate);
     RecordProperty("passRate", std::to_string(rate));
-    EXPECT_GE(rate, 80.0) << passed << " of " << files.size() << " corpus effects pass";
+    EXPECT_GE(rate, 94.0) << passed << " of " << files.size() << " corpus effects pass";
 }

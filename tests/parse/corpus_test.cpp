@@ -2,6 +2,7 @@
 // diagnostic (never a crash, never an error without file:line).
 #include <filesystem>
 
+#include "../corpus_host_defines.h"
 #include "hlsl_text_util.h"
 #include "parse_test_util.h"
 
@@ -16,7 +17,12 @@ TEST(Corpus, EveryEffectParsesOrFailsWithAPosition) {
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
         if (!entry.is_regular_file() || entry.path().extension() != ".fx") continue;
         ++total;
-        LoadResult r = loadEffectFile(entry.path().string());
+        LoadOptions options;
+        options.root = root.string();  // the corpus keeps each project's layout (`#include "../x.fxh"`)
+        if (auto d = corpusHostDefines().find(fs::relative(entry.path(), root).generic_string());
+            d != corpusHostDefines().end())
+            options.defines = d->second;
+        LoadResult r = loadEffectFile(entry.path().string(), options);
         if (r.effect) {
             ++parsed;
             EXPECT_FALSE(r.effect->hlsl.text.empty()) << entry.path();
@@ -48,7 +54,9 @@ TEST(Corpus, KeptTokensStayAtTheirPositionsInTheHlsl) {
         if (!entry.is_regular_file() || entry.path().extension() != ".fx") continue;
         auto text = disk.readFile(entry.path().string());
         ASSERT_TRUE(text);
-        test::Pipeline p = test::runPipeline(*text, entry.path().string(), {});
+        LoadOptions options;
+        options.root = root.string();
+        test::Pipeline p = test::runPipeline(*text, entry.path().string(), options);
         if (p.diagnostics.hasErrors()) continue;  // reported by the test above
         EXPECT_EQ(test::checkTokenPlacement(p.source, p.hlsl), "") << entry.path();
     }

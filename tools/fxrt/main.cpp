@@ -5,7 +5,13 @@
 // is reported as an internal error with exit code 3 instead of an abort.
 #include <fmt/format.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
@@ -38,6 +44,40 @@ void printMainHelp(std::FILE* out) {
 void printCommandHelp(const Command& c) {
     std::printf("usage: %s\n\n%s\noptions:\n%s  -h, --help  show this help\n", c.usage.c_str(), c.details.c_str(),
                 formatOptions(c.options).c_str());
+}
+
+// Effects are untrusted and glslang has crashed on valid HLSL before: the command runs in
+// a forked child, so a crash in any library ends in a positioned diagnostic and exit 3
+// instead of a signal (fork costs well under a millisecond; FXRT_IN_PROCESS=1 skips it,
+// e.g. under a debugger). The child writes straight to our stdout and stderr.
+int runIsolated(const Command& command, const ParsedArgs& parsed) {
+    std::fflush(nullptr);
+    const pid_t child = fork();
+    if (child < 0) return command.run(parsed);  // no process to spare: run here
+    if (child == 0) {
+        int code = kExitInternal;
+        try {
+            code = command.run(parsed);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "fxrt: internal error: %s\n", e.what());
+        } catch (...) {
+            std::fprintf(stderr, "fxrt: internal error\n");
+        }
+        std::fflush(nullptr);
+        std::_Exit(code);
+    }
+    int status = 0;
+    while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFEXITED(status)) return WEXITSTATUS(status);
+    const int signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    // Name the input: the effect (or manifest) the command was given.
+    std::string input = parsed.positionals.empty() ? std::string("<command line>") : parsed.positionals.front();
+    std::fprintf(stderr,
+                 "%s:1:1: error: 'fxrt %s' crashed (signal %d, %s) while processing this input; this is a bug "
+                 "in fxrt or a library it uses (glslang, SPIRV-Cross, Mesa): please report it with the file\n",
+                 input.c_str(), command.name.c_str(), signal, strsignal(signal));
+    return kExitInternal;
 }
 
 int run(const std::vector<std::string>& args) {
@@ -80,7 +120,8 @@ int run(const std::vector<std::string>& args) {
         return kExitOk;
     }
     if (!parsed.error.empty()) return usageError(command->name, parsed.error);
-    return command->run(parsed);
+    if (command->name == "bench" || std::getenv("FXRT_IN_PROCESS")) return command->run(parsed);
+    return runIsolated(*command, parsed);
 }
 
 }  // namespace

@@ -165,7 +165,8 @@ void EffectCompiler::planBindings() {
 }
 
 std::string EffectCompiler::wrapperFor(const ShaderDesc& shader, const detail::HlslFunction& fn) {
-    std::string key = fn.name + "(" + joined(shader.uniformArguments) + ")";
+    std::string key = fn.name + "(" + joined(shader.uniformArguments) + ")" + std::to_string(fn.parameters.size());
+    for (const auto& p : fn.parameters) key += "\n" + p.text;
     if (auto it = m_wrapperNames.find(key); it != m_wrapperNames.end()) return it->second;
     std::string name = "fxrtEntry_" + fn.name + "_" + std::to_string(m_wrapperNames.size());
     std::string params, args;
@@ -246,7 +247,21 @@ void EffectCompiler::planPasses() {
                     shaderError = true;
                     continue;
                 }
-                const detail::HlslFunction* fn = m_scan.findFunction(s->entryPoint);
+                // HLSL overloads entry points: take the overload whose uniform parameters fit
+                // the arguments the pass gives (fxc does the same).
+                const detail::HlslFunction* fn = nullptr;
+                size_t overloads = 0;
+                for (const auto& candidate : m_scan.functions) {
+                    if (candidate.name != s->entryPoint) continue;
+                    ++overloads;
+                    auto fits = [&](const detail::HlslFunction& f) {
+                        size_t all = 0, required = 0;
+                        for (const auto& p : f.parameters)
+                            if (p.isUniform) ++all, required += p.defaultValue.empty() ? 1 : 0;
+                        return s->uniformArguments.size() <= all && s->uniformArguments.size() >= required;
+                    };
+                    if (!fn || (!fits(*fn) && fits(candidate))) fn = &candidate;
+                }
                 if (!fn) {
                     std::string hint = closestMatch(s->entryPoint, functionViews);
                     diags().error(s->location, "entry point '" + s->entryPoint + "' is not a function of the effect" +
@@ -278,11 +293,31 @@ void EffectCompiler::planPasses() {
                                                               "', which has an array member (glslang cannot compile that)");
                         continue;
                     }
+                    // An input primitive of a struct with clip distances: glslang crashes.
+                    for (const auto& param : fn->parameters) {
+                        if (param.text.find("Stream") != std::string::npos) continue;
+                        for (const auto& st : m_scan.structsWithClipDistances) {
+                            const size_t at = param.text.find(st);
+                            const bool word = at != std::string::npos &&
+                                              (at == 0 || !std::isalnum(static_cast<unsigned char>(param.text[at - 1]))) &&
+                                              (at + st.size() == param.text.size() ||
+                                               !std::isalnum(static_cast<unsigned char>(param.text[at + st.size()])));
+                            if (word) bad = st;
+                        }
+                    }
+                    if (!bad.empty()) {
+                        notRunnable(plan, t, s->location, "geometry shader '" + s->entryPoint + "' reads struct '" + bad +
+                                                              "' with SV_ClipDistance/SV_CullDistance as its input "
+                                                              "(glslang 12 crashes compiling that)");
+                        continue;
+                    }
                 }
                 StageJob job;
                 job.desc = s;
                 job.profile = *profile;
-                job.glslangEntry = uniforms > 0 ? wrapperFor(*s, *fn) : fn->name;
+                // An overloaded entry point is called from a wrapper: glslang picks an entry
+                // point by name alone, a call by its argument types.
+                job.glslangEntry = uniforms > 0 || overloads > 1 ? wrapperFor(*s, *fn) : fn->name;
                 plan.stages.push_back(job);
             }
             if (shaderError) {

@@ -152,6 +152,15 @@ HlslScan scanHlsl(std::string_view text) {
         if (t.kind == TokKind::Ident && t.text == "struct" && i + 2 < toks.size() && toks[i + 1].kind == TokKind::Ident &&
             isPunct(toks[i + 2], '{')) {
             size_t close = matchClose(toks, i + 2, '{', '}');
+            for (size_t k = i + 3; k + 1 < close; ++k) {
+                if (!isPunct(toks[k], ':') || toks[k + 1].kind != TokKind::Ident) continue;
+                std::string semantic(toks[k + 1].text);
+                for (char& c : semantic) c = char(std::toupper(static_cast<unsigned char>(c)));
+                if (semantic.rfind("SV_CLIPDISTANCE", 0) == 0 || semantic.rfind("SV_CULLDISTANCE", 0) == 0) {
+                    scan.structsWithClipDistances.emplace_back(toks[i + 1].text);
+                    break;
+                }
+            }
             int nest = 0;
             for (size_t k = i + 3; k < close; ++k) {
                 if (isPunct(toks[k], '{') || isPunct(toks[k], '(')) ++nest;

@@ -47,6 +47,9 @@ struct HlslScan {
     // Structs with an array member (`float3 n[6] : SIXNORMS;`): glslang 12 crashes appending one
     // to a geometry shader stream, so the compiler must not hand such a shader to it.
     std::vector<std::string> structsWithArrays;
+    // Structs with an SV_ClipDistance/SV_CullDistance member: glslang 12 crashes (SIGSEGV)
+    // compiling a geometry shader that takes one as its input.
+    std::vector<std::string> structsWithClipDistances;
 
     // Names called outside any function body (global initialisers, struct methods, prototypes).
     std::vector<std::string> topLevelCalls;

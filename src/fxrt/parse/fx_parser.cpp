@@ -9,6 +9,7 @@
 
 #include "fxrt/parse/constant_intrinsics.h"
 #include "fxrt/parse/fx_states.h"
+#include "fxrt/parse/hlsl_compat.h"
 #include "fxrt/core/path_sandbox.h"
 
 namespace fxrt {
@@ -903,7 +904,9 @@ private:
             return;
         }
         if (atEnd()) fail(peek(), "expected a function body");
+        const size_t body = m_pos;
         m_pos = skipBalanced(m_pos);
+        hoistLeakedLoopVariables(m_tokens, body, m_pos);
     }
 
     // glslang folds no `static const` into an array size (`float W[Radius + 1]` fails), so an
@@ -1434,6 +1437,25 @@ private:
             }
             DecodedValue v;
             auto result = decode(spec->kind, b, e, nameToken);
+            if (result.first == Decode::FromParameter) {
+                // `MinFilter = <g_Filter>;` (the DXSDK's ConfigSystem): the parameter's default
+                // value, said so, since the sampler is built once and not re-evaluated.
+                const std::string parameter = m_lastParameter;
+                const ParameterDesc* p = nullptr;
+                for (const auto& candidate : m_effect.parameters)
+                    if (candidate.name == parameter) p = &candidate;
+                if (p && p->defaultValue && p->defaultValue->numbers.size() == 1) {
+                    m_constants[parameter] = Constant{p->defaultValue->numbers, {}, false};
+                    result = decode(spec->kind, b, e, nameToken);
+                    m_constants.erase(parameter);
+                    if (result.first == Decode::Ok)
+                        m_diagnostics.warning(loc(nameToken),
+                                              fmt::format("sampler state '{}' of '{}' takes the default value of "
+                                                          "parameter '{}' ({}); setting '{}' later does not change it",
+                                                          nameToken.text, s.name, parameter,
+                                                          p->defaultValue->numbers[0], parameter));
+                }
+            }
             if (result.first == Decode::Ok) {
                 v = result.second;
                 if (spec->apply) spec->apply(s, v);
@@ -1442,8 +1464,9 @@ private:
                 if (spec->kind == StateValueKind::D3D10Filter && v.comparison && !s.comparisonFunc)
                     s.comparisonFunc = CompareFunc::Never;
             } else if (result.first == Decode::FromParameter) {
-                error(nameToken, fmt::format("sampler state '{}' of '{}' is set from a parameter; only constants are supported",
-                                             nameToken.text, s.name));
+                error(nameToken, fmt::format("sampler state '{}' of '{}' is set from parameter '{}', which has no "
+                                             "numeric default value; only constants and parameter defaults are supported",
+                                             nameToken.text, s.name, m_lastParameter));
             }
         }
         next();  // }
@@ -1489,7 +1512,7 @@ private:
             case StateValueKind::StencilOp: case StateValueKind::Cull: case StateValueKind::Fill:
             case StateValueKind::Filter: case StateValueKind::Address: case StateValueKind::D3D10Cull:
             case StateValueKind::DepthWriteMask: {
-                if (j - i == 1 && at(i).kind == TokenKind::Identifier) {
+                if (j - i == 1 && at(i).kind == TokenKind::Identifier && !m_constants.count(at(i).text)) {
                     int index = decodeEnumName(kind, at(i).text);
                     if (index >= 0) {
                         v.e = index;
