@@ -12,10 +12,22 @@ inline const std::map<std::string, std::vector<std::string>>& corpusHostDefines(
         // "The values for NUM_CLUSTERS and NUM_PCA are defined by the app" (the DXSDK sample
         // passes its PRT compression settings).
         {"walbourn__directx-sdk-legacy-samples/Direct3D/IrradianceVolume/PRT.fx", {"NUM_CLUSTERS=1", "NUM_PCA=24"}},
-        // The sample sets MAX_INSTANCES from its instance buffer size.
-        {"walbourn__directx-sdk-legacy-samples/Direct3D10/DeferredParticles/DeferredParticles.fx", {"MAX_INSTANCES=200"}},
+        // The sample sets MAX_INSTANCES and MAX_GLOWLIGHTS from its buffer sizes.
+        {"walbourn__directx-sdk-legacy-samples/Direct3D10/DeferredParticles/DeferredParticles.fx",
+         {"MAX_INSTANCES=200", "MAX_GLOWLIGHTS=8"}},
         // MonoGame's test passes /D MACRO_DEFINE_TEST=3 (the file guards a deliberate error with it).
         {"MonoGame__MonoGame/Tests/Assets/Effects/DefinesTest.fx", {"MACRO_DEFINE_TEST=3"}},
     };
     return defines;
+}
+
+// Corpus files that fxc rejects as well: they test a toolchain's own diagnostics. They must
+// fail with a positioned error, and count as failures in the pass rate.
+inline const std::map<std::string, std::string>& corpusExpectedFailures() {
+    static const std::map<std::string, std::string> failures = {
+        {"MonoGame__MonoGame/Tests/Assets/Effects/PreprocessorTest.fx",
+         "`#if foo(TEST)` with foo undefined is `#if 0(TEST)`, a syntax error in any C preprocessor; MonoGame's test "
+         "checks where the message points"},
+    };
+    return failures;
 }

@@ -121,6 +121,19 @@ TEST_F(Cli, CheckAcceptsAValidEffect) {
     EXPECT_NE(r.out.find("OK"), std::string::npos) << r.out;
 }
 
+// A crash anywhere under a command (glslang has crashed on valid HLSL) is a positioned
+// diagnostic naming the input and exit 3, never a signal: the command runs in a child.
+TEST_F(Cli, ACrashWhileCheckingIsADiagnosticAndExitThree) {
+    const std::string fx = write("good.fx", kGoodEffect);
+    ::setenv("FXRT_TEST_CRASH_CHILD", "1", 1);
+    ProcessResult r = runFxrt({"check", fx});
+    ::unsetenv("FXRT_TEST_CRASH_CHILD");
+    EXPECT_EQ(r.signal, 0) << describe(r);
+    EXPECT_EQ(r.exitCode, 3) << describe(r);
+    // SIGSEGV, or SIGABRT where AddressSanitizer reports the SEGV first.
+    EXPECT_NE(r.err.find(fx + ":1:1: error: 'fxrt check' crashed (signal "), std::string::npos) << describe(r);
+}
+
 // --technique compiles a subset: the rest is listed as not compiled, a wrong name is an error.
 TEST_F(Cli, CheckTechniqueCompilesOnlyThoseNamed) {
     const std::string fx = std::string(FXRT_SOURCE_DIR) + "/effects/dual_paraboloid_environment_map.fx";

@@ -32,7 +32,8 @@ TEST(Corpus, EveryEffectParsesOrFailsWithAPosition) {
             for (const auto& d : r.diagnostics.items())
                 EXPECT_TRUE(d.location.known() && !d.location.file.empty())
                     << entry.path() << ": unpositioned diagnostic: " << formatGcc(d);
-            ADD_FAILURE() << "corpus effect did not parse:\n" << formatGcc(r.diagnostics);
+            if (!corpusExpectedFailures().count(fs::relative(entry.path(), root).generic_string()))
+                ADD_FAILURE() << "corpus effect did not parse:\n" << formatGcc(r.diagnostics);
         }
     }
     std::printf("[ corpus   ] %d of %d effects parsed\n", parsed, total);

@@ -190,8 +190,8 @@ TEST(Textures, D3D9DeclarationsAndResourceNames) {
 
 TEST(Textures, ResourcePathsOutsideTheSandboxAreRefused) {
     EXPECT_EQ(test::firstError(test::parseFx("texture T < string ResourceName = \"../../etc/passwd\"; >;")),
-              "fx/test.fx:1:20: error: texture file \"../../etc/passwd\" is outside the effect's folder and the asset "
-              "folders (allowPathsOutside is off)");
+              "fx/test.fx:1:20: error: texture file \"../../etc/passwd\" is outside the sandbox root and the asset "
+              "folders (allowPathsOutside is off; --root DIR moves the root)");
     EXPECT_NE(test::firstError(test::parseFx("texture T < string ResourceName = \"/abs.png\"; >;")).find("outside"),
               std::string::npos);
     LoadOptions options;

@@ -141,11 +141,13 @@ TEST(Preprocessor, SandboxRefusesEscapesAndAbsolutePaths) {
     MemoryFileSystem fs;
     fs.set("secret.fxh", "int secret;\n");
     fs.set("/etc/abs.fxh", "int abs;\n");
-    Pre escape = run("#include \"../secret.fxh\"\n", &fs);
+    LoadOptions rooted;
+    rooted.root = "fx";  // the default root is the current directory, which holds secret.fxh
+    Pre escape = run("#include \"../secret.fxh\"\n", &fs, rooted);
     ASSERT_TRUE(escape.diagnostics.hasErrors());
     EXPECT_EQ(formatGcc(escape.diagnostics.items()[0]),
-              "fx/main.fx:1:1: error: include file \"../secret.fxh\" is outside the effect's folder and the include "
-              "folders (allowPathsOutside is off)");
+              "fx/main.fx:1:1: error: include file \"../secret.fxh\" is outside the sandbox root and the include "
+              "folders (allowPathsOutside is off; --root DIR moves the root)");
     Pre absolute = run("#include \"/etc/abs.fxh\"\n", &fs);
     ASSERT_TRUE(absolute.diagnostics.hasErrors());
     EXPECT_NE(absolute.diagnostics.items()[0].message.find("is absolute"), std::string::npos);
@@ -158,6 +160,7 @@ TEST(Preprocessor, SandboxRefusesEscapesAndAbsolutePaths) {
 
     // A configured include folder outside the effect's folder is allowed.
     LoadOptions dirs;
+    dirs.root = "fx";
     dirs.includeDirs = {"."};
     Pre viaDir = run("#include \"secret.fxh\"\n", &fs, dirs);
     EXPECT_FALSE(viaDir.diagnostics.hasErrors()) << formatGcc(viaDir.diagnostics);

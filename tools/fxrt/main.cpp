@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -56,6 +57,8 @@ int runIsolated(const Command& command, const ParsedArgs& parsed) {
     if (child < 0) return command.run(parsed);  // no process to spare: run here
     if (child == 0) {
         int code = kExitInternal;
+        // The CLI tests prove the parent's side with a real signal.
+        if (std::getenv("FXRT_TEST_CRASH_CHILD")) std::raise(SIGSEGV);
         try {
             code = command.run(parsed);
         } catch (const std::exception& e) {

@@ -286,7 +286,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                 type.columns == 1 && type.basetype == SPIRType::Float) {
                 static const char* swizzles[] = {"", ".x", ".xy", ".xyz", ""};
                 std::string expr = sem == "VFACE0" ? "(gl_FrontFacing ? 1.0 : -1.0)"
-                                                   : std::string("gl_FragCoord") + swizzles[std::min(type.vecsize, 4u)];
+                                                   : std::string("(gl_FragCoord") + swizzles[std::min(type.vecsize, 4u)] + ")";
                 if (sem == "VFACE0" && type.vecsize > 1) expr = "vec" + std::to_string(type.vecsize) + expr;
                 compiler.set_decoration(r.id, spv::DecorationLocation, unusedLocation);
                 edits[r.id].location = unusedLocation;

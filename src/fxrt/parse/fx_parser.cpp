@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -921,13 +922,17 @@ private:
     }
 
     // `name.Method(` anywhere in the effect: the name is used as a D3D10 object.
-    bool usedAsObject(const std::string& name) const {
-        for (size_t i = 0; i + 3 < m_tokens.size(); ++i)
-            if (m_tokens[i].text == name && m_tokens[i].kind == TokenKind::Identifier && m_tokens[i + 1].text == "." &&
-                m_tokens[i + 2].kind == TokenKind::Identifier && m_tokens[i + 3].text == "(")
-                return true;
-        return false;
+    bool usedAsObject(const std::string& name) {
+        if (!m_objectNames) {  // one pass over the effect, the first time it is asked
+            m_objectNames.emplace();
+            for (size_t i = 0; i + 3 < m_tokens.size(); ++i)
+                if (m_tokens[i].kind == TokenKind::Identifier && m_tokens[i + 1].text == "." &&
+                    m_tokens[i + 2].kind == TokenKind::Identifier && m_tokens[i + 3].text == "(")
+                    m_objectNames->insert(m_tokens[i].text);
+        }
+        return m_objectNames->count(name) != 0;
     }
+    std::optional<std::set<std::string>> m_objectNames;  // names written as `name.Method(`
 
     uint32_t parseArraySize(const Token& nameToken) {
         // `[N]` (N a constant expression); `[]` is sized by the initializer (returns 0).
@@ -1444,7 +1449,8 @@ private:
                 const ParameterDesc* p = nullptr;
                 for (const auto& candidate : m_effect.parameters)
                     if (candidate.name == parameter) p = &candidate;
-                if (p && p->defaultValue && p->defaultValue->numbers.size() == 1) {
+                if (p && p->defaultValue && p->defaultValue->numbers.size() == 1 &&
+                    std::fabs(p->defaultValue->numbers[0]) < 1e9) {
                     m_constants[parameter] = Constant{p->defaultValue->numbers, {}, false};
                     result = decode(spec->kind, b, e, nameToken);
                     m_constants.erase(parameter);

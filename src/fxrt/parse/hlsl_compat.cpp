@@ -67,11 +67,16 @@ bool declares(const Token& before) {
 
 void hoistLeakedLoopVariables(std::vector<Token>& t, size_t body, size_t end) {
     const Statements s(t, end);
+    // Bounded work on hostile input: so many loops in one function, or uses so far after a
+    // loop, are not real shaders.
+    constexpr size_t kMaxLoops = 1024, kMaxLookAhead = 1u << 15;
+    size_t loops = 0;
     for (size_t k = body + 1; k + 4 < end; ++k) {
         if (!(s.is(k, "for") && s.is(k + 1, "(") && isIdentifier(t[k + 2]) && isIdentifier(t[k + 3]) &&
               (s.is(k + 4, "=") || s.is(k + 4, ";"))))
             continue;
         if (t[k].generated || t[k + 2].generated || t[k + 3].generated || t[k + 2].text == "const") continue;
+        if (++loops > kMaxLoops) return;
         // One declarator only: `int i = 0, j = 0` cannot lose its type.
         bool single = true;
         for (size_t j = k + 4; j < end && !s.is(j, ";"); ++j) {
@@ -96,7 +101,8 @@ void hoistLeakedLoopVariables(std::vector<Token>& t, size_t body, size_t end) {
         const std::string& name = t[k + 3].text;
         bool leaks = false;
         int depth = 0;
-        for (size_t j = s.statementEnd(k); j < end && !leaks; ++j) {
+        const size_t after = s.statementEnd(k);
+        for (size_t j = after; j < end && j - after < kMaxLookAhead && !leaks; ++j) {
             if (s.is(j, "{")) ++depth;
             else if (s.is(j, "}") && --depth < 0) break;  // the loop's block ends
             else if (isIdentifier(t[j]) && t[j].text == name) {

@@ -231,8 +231,8 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
         std::replace(filePath.begin(), filePath.end(), '\\', '/');
         if (PathSandbox::isAbsolute(filePath) && !options.allowPathsOutside) {
             s.includeFailure = fmt::format(
-                "include path \"{}\" is absolute; effects may only include files inside the sandbox root ({}) and "
-                "the include folders (allowPathsOutside is off)", filePath, s.sandbox->root());
+                "include path \"{}\" is absolute; effects may only include files inside the sandbox root and "
+                "the include folders (allowPathsOutside is off)", filePath);
             return false;
         }
         // fxc's order: the including file's folder, the top-level effect's folder, then -I.
@@ -273,10 +273,10 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
         }
         if (refused)
             s.includeFailure = fmt::format(
-                "include file \"{}\" is outside the sandbox root ({}) and the include folders (allowPathsOutside is "
-                "off; --root DIR moves the root)", filePath, s.sandbox->root());
+                "include file \"{}\" is outside the sandbox root and the include folders (allowPathsOutside is "
+                "off; --root DIR moves the root)", filePath);
         else
-            s.includeFailure = fmt::format("cannot open include file \"{}\" (searched {})", filePath, fmt::join(folders, ", "));
+            s.includeFailure = fmt::format("cannot open include file \"{}\"", filePath);
         return false;
     }
 
