@@ -228,11 +228,12 @@ TEST(JsonEffect, HlslFileOutsideTheEffectsFolderNeedsPermission) {
     fs.set("/abs/x.hlsl", "float y;");
     LoadOptions options;
     options.fileSystem = &fs;
+    options.root = "fx";  // the default root, the current directory, would hold secret.hlsl
     auto escape = parseJsonEffect(R"({"hlsl": {"file": "../secret.hlsl"}})", "fx/a.json", options);
     EXPECT_FALSE(escape.effect);
-    EXPECT_EQ(firstError(escape),
-              "fx/a.json:1:19: error: \"../secret.hlsl\" leaves the effect's folder (LoadOptions::allowPathsOutside "
-              "permits it)");
+    EXPECT_NE(firstError(escape).find("fx/a.json:1:19: error: \"../secret.hlsl\" is outside the sandbox root ("),
+              std::string::npos)
+        << firstError(escape);
     auto absolute = parseJsonEffect(R"({"hlsl": {"file": "/abs/x.hlsl"}})", "fx/a.json", options);
     EXPECT_FALSE(absolute.effect);
     EXPECT_NE(firstError(absolute).find("fx/a.json:1:19: error: absolute path \"/abs/x.hlsl\" is not allowed"),
