@@ -134,6 +134,7 @@ private:
     std::string m_wrappers;
     std::map<std::string, std::string> m_wrapperNames;  // entry + args -> wrapper function
     std::vector<std::vector<PassPlan>> m_passPlans;     // [technique][pass]
+    std::string m_code;  // the effect's HLSL as glslang gets it (hlsl_scan.h: withoutUniformParameterQualifiers)
     std::string m_unit;
     std::string m_unitHeader;  // sampler declarations and the #line that starts the effect's text
     std::map<std::string, std::string> m_prunedUnits;  // entry point -> unitFor()
@@ -355,7 +356,7 @@ std::string EffectCompiler::buildUnit() {
     }
     unit += "#line 1 \"" + m_mainFile + "\"\n";
     m_unitHeader = unit;
-    unit += m_desc.hlsl.text;
+    unit += m_code;
     unit += "\n";
     unit += m_wrappers;
     return unit;
@@ -363,7 +364,7 @@ std::string EffectCompiler::buildUnit() {
 
 const std::string& EffectCompiler::unitFor(const std::string& entryPoint) {
     auto& slot = m_prunedUnits[entryPoint];
-    if (slot.empty()) slot = m_unitHeader + detail::keepReachable(m_desc.hlsl.text, m_scan, entryPoint) + "\n" + m_wrappers;
+    if (slot.empty()) slot = m_unitHeader + detail::keepReachable(m_code, m_scan, entryPoint) + "\n" + m_wrappers;
     return slot;
 }
 
@@ -538,6 +539,7 @@ void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std
 void EffectCompiler::run() {
     m_mainFile = !m_desc.hlsl.files.empty() ? m_desc.hlsl.files.front() : (!m_desc.path.empty() ? m_desc.path : "<effect>");
     m_scan = detail::scanHlsl(m_desc.hlsl.text);
+    m_code = detail::withoutUniformParameterQualifiers(m_desc.hlsl.text, m_scan);
     planBindings();
     planPasses();
     m_unit = buildUnit();

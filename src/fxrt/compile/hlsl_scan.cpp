@@ -337,4 +337,36 @@ std::string keepReachable(std::string_view text, const HlslScan& scan, std::stri
     return out;
 }
 
+std::string withoutUniformParameterQualifiers(std::string_view text, const HlslScan& scan) {
+    std::string out(text);
+    auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    for (const auto& f : scan.functions) {
+        bool any = false;
+        for (const auto& p : f.parameters) any = any || p.isUniform;
+        if (!any || f.end > out.size() || f.begin >= f.end) continue;
+        // The parameter list: the first `(` after the function's name.
+        size_t open = std::string::npos;
+        for (size_t at = out.find(f.name, f.begin); at != std::string::npos && at < f.end; at = out.find(f.name, at + 1)) {
+            if ((at > 0 && isWordChar(out[at - 1])) || (at + f.name.size() < out.size() && isWordChar(out[at + f.name.size()])))
+                continue;
+            size_t k = at + f.name.size();
+            while (k < f.end && std::isspace(static_cast<unsigned char>(out[k]))) ++k;
+            if (k < f.end && out[k] == '(') {
+                open = k;
+                break;
+            }
+        }
+        if (open == std::string::npos) continue;
+        int depth = 0;
+        for (size_t k = open; k < f.end; ++k) {
+            if (out[k] == '(') ++depth;
+            else if (out[k] == ')' && --depth == 0) break;
+            if (out.compare(k, 7, "uniform") == 0 && !isWordChar(out[k - 1]) &&
+                (k + 7 >= out.size() || !isWordChar(out[k + 7])))
+                out.replace(k, 7, 7, ' ');
+        }
+    }
+    return out;
+}
+
 }  // namespace fxrt::detail

@@ -67,4 +67,10 @@ HlslScan scanHlsl(std::string_view text);
 // is also what the shader's output depends on (the cache key).
 std::string keepReachable(std::string_view text, const HlslScan& scan, std::string_view entryPoint);
 
+// `text` with the `uniform` qualifier of every function parameter replaced by spaces. fxc
+// lets a function assign its uniform parameter (a copy, as every parameter is), glslang
+// refuses; the compiler passes uniform arguments through a wrapper anyway. Same length, so
+// every offset of `scan` and every column stays.
+std::string withoutUniformParameterQualifiers(std::string_view text, const HlslScan& scan);
+
 }  // namespace fxrt::detail

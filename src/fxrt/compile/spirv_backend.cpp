@@ -362,6 +362,11 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                 const SPIRType& mt = compiler.get_type(type.member_types[i]);
                 BlockMember m;
                 m.name = compiler.get_member_name(r.base_type_id, i);
+                // A global the code assigns was renamed by the front end (parse/hlsl_compat.h):
+                // the host knows it by the user's name.
+                constexpr std::string_view suffix = HlslSource::kUniformCopySuffix;
+                if (m.name.size() > suffix.size() && m.name.compare(m.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+                    m.name.resize(m.name.size() - suffix.size());
                 m.type = toValueType(mt);
                 m.offset = compiler.type_struct_member_offset(type, i);
                 m.size = static_cast<uint32_t>(compiler.get_declared_struct_member_size(type, i));

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fxrt/compile/shader_artifact.h"
+#include "fxrt/model/effect_desc.h"
 #include "fxrt/model/enums.h"
 
 namespace fxrt::detail {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fxrt/core/diagnostic.h"
@@ -203,6 +204,10 @@ struct TechniqueDesc {
 // positions kept: `#line N "file"` directives plus original columns, so a glslang message at
 // (line, col) of this text is a position in the user's file.
 struct HlslSource {
+    // A parameter the HLSL assigns (fxc allows it, glslang does not) is declared in `text`
+    // as `NAME` + this suffix, the uniform, plus `static T NAME = NAME_fxrtUniform;`, the copy
+    // the code uses; reflected names drop the suffix again.
+    static constexpr std::string_view kUniformCopySuffix = "_fxrtUniform";
     std::string text;
     // Every file that went into the text (the effect file first, then includes), for the
     // compile cache key and the hot-reload watcher.

@@ -163,6 +163,7 @@ public:
         } catch (SyntaxError&) {
             return false;
         }
+        copyAssignedGlobals();
         resolveSamplerTextures();
         resolveScripts();
         return true;
@@ -860,6 +861,7 @@ private:
             return;
         }
         TypeRef type;
+        const size_t typeBegin = m_pos;
         if (!parseType(type)) {
             if (isIdent() && isIdent(1)) {
                 next();  // a type we do not model (HLSL will judge it)
@@ -881,8 +883,19 @@ private:
         }
         bool removeWhole = type.kind == DeclKind::Texture9 || type.kind == DeclKind::Sampler9 ||
                            type.kind == DeclKind::String || type.kind == DeclKind::Shader;
+        const size_t typeEnd = m_pos;
+        // Numeric globals the code may assign (fxc allows it): kept to copy into statics.
+        const bool copyable = (type.kind == DeclKind::Numeric || type.kind == DeclKind::Struct) && cbuffer.empty() && !mods.isStatic && !mods.isConst &&
+                              !mods.isGroupShared;
+        std::vector<std::string> declared;
         for (;;) {
+            const size_t nameIndex = m_pos;
             parseDeclarator(type, mods, cbuffer);
+            if (copyable) {
+                m_uniformCopies[at(nameIndex).text] = {nameIndex, typeBegin, typeEnd, 0};
+                m_copyableNames.insert(at(nameIndex).text);
+                declared.push_back(at(nameIndex).text);
+            }
             if (is(",")) {
                 next();
                 continue;
@@ -890,7 +903,42 @@ private:
             break;
         }
         expect(";", "after a declaration");
+        for (const auto& name : declared) m_uniformCopies[name].statementEnd = m_pos - 1;
         if (removeWhole) remove(start, m_pos);
+    }
+
+    // A global the code assigns keeps its uniform under another name and the code reads a
+    // static copy of it (parse/hlsl_compat.h).
+    struct UniformCopy {
+        size_t nameIndex, typeBegin, typeEnd, statementEnd;
+    };
+    std::map<std::string, UniformCopy> m_uniformCopies;
+    std::set<std::string> m_copyableNames, m_assignedGlobals;
+
+    std::string tokenText(size_t b, size_t e) const {
+        std::string out;
+        for (size_t k = b; k < e && k < m_tokens.size(); ++k)
+            if (!m_tokens[k].removed) out += (out.empty() ? "" : " ") + m_tokens[k].text;
+        return out;
+    }
+
+    void copyAssignedGlobals() {
+        for (const auto& name : m_assignedGlobals) {
+            auto c = m_uniformCopies.find(name);
+            if (c == m_uniformCopies.end() || c->second.statementEnd == 0) continue;
+            const UniformCopy& u = c->second;
+            size_t k = u.nameIndex + 1;
+            while (k < m_tokens.size() && m_tokens[k].text == "[") {
+                size_t close = skipBalanced(k);
+                k = close;
+            }
+            const std::string arrays = tokenText(u.nameIndex + 1, k);
+            const std::string uniform = name + std::string(HlslSource::kUniformCopySuffix);
+            m_tokens[u.nameIndex].text = uniform;
+            Token& end = m_tokens[u.statementEnd];
+            end.text += " static " + tokenText(u.typeBegin, u.typeEnd) + " " + name + arrays + " = " + uniform + ";";
+            end.generated = true;
+        }
     }
 
     void skipFunction() {
@@ -908,6 +956,9 @@ private:
         const size_t body = m_pos;
         m_pos = skipBalanced(m_pos);
         hoistLeakedLoopVariables(m_tokens, body, m_pos);
+        expandArrayCasts(m_tokens, body, m_pos);
+        groupFlatInitializers(m_tokens, body, m_pos);
+        findAssignedGlobals(m_tokens, body, m_pos, m_copyableNames, m_assignedGlobals);
     }
 
     // glslang folds no `static const` into an array size (`float W[Radius + 1]` fails), so an
@@ -1006,6 +1057,8 @@ private:
                 if (!isParameter && type.kind == DeclKind::Numeric) {
                     // static/const globals stay HLSL; their values serve later constant expressions.
                     if (haveValue && !value.isString) m_constants[nameToken.text] = value;
+                    if (hasInit && &nameToken > &m_tokens.front())
+                        groupFlatInitializers(m_tokens, size_t(&nameToken - &m_tokens.front()) - 1, initEnd);
                     declareGlobal(nameToken);
                     break;
                 }

@@ -1,5 +1,6 @@
 #include "fxrt/parse/hlsl_compat.h"
 
+#include <cstdlib>
 #include <string_view>
 
 namespace fxrt {
@@ -116,6 +117,137 @@ void hoistLeakedLoopVariables(std::vector<Token>& t, size_t body, size_t end) {
         first.text = t[k + 2].text + " " + name + "; " + first.text;
         first.generated = true;  // its line is no longer laid out column for column
         t[k + 2].removed = true;
+    }
+}
+
+void findAssignedGlobals(const std::vector<Token>& t, size_t body, size_t end, const std::set<std::string>& globals,
+                         std::set<std::string>& written) {
+    if (globals.empty()) return;
+    const Statements s(t, end);
+    // The parameter list before the body declares names too: `float4 VS(float Scale)`.
+    size_t from = body;
+    if (from > 0 && s.is(from - 1, ")")) {
+        int depth = 0;
+        for (size_t j = from - 1; j > 0; --j) {
+            if (s.is(j, ")")) ++depth;
+            else if (s.is(j, "(") && --depth == 0) {
+                from = j;
+                break;
+            }
+        }
+    }
+    std::set<std::string> shadowed;
+    for (size_t j = from + 1; j < end; ++j)
+        if (isIdentifier(t[j]) && globals.count(t[j].text) && declares(t[j - 1]) && !s.is(j - 1, "."))
+            shadowed.insert(t[j].text);
+    static const std::string_view assignments[] = {"=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "|=", "^="};
+    for (size_t j = body + 1; j < end; ++j) {
+        if (!isIdentifier(t[j]) || !globals.count(t[j].text) || shadowed.count(t[j].text) || s.is(j - 1, ".")) continue;
+        if (s.is(j - 1, "++") || s.is(j - 1, "--")) {
+            written.insert(t[j].text);
+            continue;
+        }
+        size_t k = j + 1;
+        for (;;) {  // selectors: g[i], g.x, g[i].yz
+            if (s.is(k, "[")) k = s.group(k);
+            else if (s.is(k, ".") && k + 1 < end && isIdentifier(t[k + 1])) k += 2;
+            else break;
+        }
+        bool assigned = s.is(k, "++") || s.is(k, "--");
+        for (auto op : assignments) assigned = assigned || (k < end && t[k].kind == TokenKind::Punct && t[k].text == op);
+        if (assigned) written.insert(t[j].text);
+    }
+}
+
+void expandArrayCasts(std::vector<Token>& t, size_t body, size_t end) {
+    const Statements s(t, end);
+    static const std::set<std::string_view> scalars = {"int", "uint", "float", "half", "double", "bool", "min16float",
+                                                        "min10float", "min16int", "min12int", "min16uint", "dword"};
+    for (size_t k = body + 1; k + 5 < end; ++k) {
+        // `= ( T [ N ] ) E` after an array declarator `name[...]`.
+        if (!(s.is(k, "(") && s.is(k - 1, "=") && s.is(k - 2, "]") && isIdentifier(t[k + 1]) &&
+              scalars.count(t[k + 1].text) && s.is(k + 2, "[") && t[k + 3].kind == TokenKind::Number && s.is(k + 4, "]") &&
+              s.is(k + 5, ")")))
+            continue;
+        const long count = std::strtol(t[k + 3].text.c_str(), nullptr, 0);
+        if (count < 1 || count > 16) continue;  // vector and matrix sizes only
+        // E: a postfix expression (a name or a parenthesised group, then .member, [i], (args)).
+        size_t e = k + 6;
+        if (s.is(e, "(")) e = s.group(e);
+        else if (e < end && isIdentifier(t[e])) ++e;
+        else continue;
+        for (;;) {
+            if (s.is(e, "[") || s.is(e, "(")) e = s.group(e);
+            else if (s.is(e, ".") && e + 1 < end && isIdentifier(t[e + 1])) e += 2;
+            else break;
+        }
+        bool plain = true;
+        std::string operand;
+        for (size_t j = k + 6; j < e; ++j) {
+            plain = plain && !t[j].generated;
+            operand += (j == k + 6 ? "" : " ") + t[j].text;
+        }
+        if (!plain) continue;
+        std::string list = "{";
+        for (long i = 0; i < count; ++i)
+            list += (i ? ", (" : "(") + t[k + 1].text + ")(" + operand + ")[" + std::to_string(i) + "]";
+        list += "}";
+        t[k].text = list;
+        t[k].generated = true;  // its line is no longer laid out column for column
+        for (size_t j = k + 1; j < e; ++j) t[j].removed = true;
+        k = e - 1;
+    }
+}
+
+namespace {
+
+// Components of a vector or matrix type name (`float4` 4, `half3x3` 9); 0 for anything else.
+size_t componentsOf(std::string_view type) {
+    static const std::string_view bases[] = {"float", "half", "double", "int", "uint", "bool", "min16float", "dword"};
+    for (auto base : bases) {
+        if (type.substr(0, base.size()) != base) continue;
+        std::string_view dims = type.substr(base.size());
+        auto digit = [](char c) { return c >= '1' && c <= '4'; };
+        if (dims.size() == 1 && digit(dims[0])) return size_t(dims[0] - '0');
+        if (dims.size() == 3 && digit(dims[0]) && dims[1] == 'x' && digit(dims[2]))
+            return size_t(dims[0] - '0') * size_t(dims[2] - '0');
+    }
+    return 0;
+}
+
+}  // namespace
+
+void groupFlatInitializers(std::vector<Token>& t, size_t begin, size_t end) {
+    const Statements s(t, end);
+    for (size_t k = begin; k + 6 < end; ++k) {
+        if (!(isIdentifier(t[k]) && isIdentifier(t[k + 1]) && s.is(k + 2, "[") && t[k + 3].kind == TokenKind::Number &&
+              s.is(k + 4, "]") && s.is(k + 5, "=") && s.is(k + 6, "{")))
+            continue;
+        const size_t components = componentsOf(t[k].text);
+        const long count = std::strtol(t[k + 3].text.c_str(), nullptr, 0);
+        if (components < 2 || count < 1) continue;
+        // The elements at the list's top level; any nested list or constructor is left alone.
+        const size_t open = k + 6, close = s.group(open) - 1;
+        std::vector<std::pair<size_t, size_t>> elements;  // [first, last] token of each
+        bool flat = close < end && s.is(close, "}");
+        size_t first = open + 1;
+        for (size_t j = open + 1; flat && j <= close; ++j) {
+            if (s.is(j, "{")) flat = false;
+            else if (s.is(j, "(") || s.is(j, "[")) j = s.group(j) - 1;
+            else if (s.is(j, ",") || j == close) {
+                if (j > first) elements.push_back({first, j - 1});
+                first = j + 1;
+            }
+        }
+        if (!flat || elements.size() != size_t(count) * components) continue;
+        for (size_t e = 0; e < elements.size(); e += components) {
+            Token& a = t[elements[e].first];
+            Token& b = t[elements[e + components - 1].second];
+            a.text = t[k].text + "(" + a.text;
+            b.text += ")";
+            a.generated = b.generated = true;  // the line is no longer laid out column for column
+        }
+        k = close;
     }
 }
 

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstddef>
+#include <set>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "fxrt/parse/token.h"
@@ -17,5 +20,26 @@ namespace fxrt {
 // declaration moves in front of the loop (`int i; for (i = 0; ...)`). `body` is the
 // function's `{`, `end` one past its `}`.
 void hoistLeakedLoopVariables(std::vector<Token>& tokens, size_t body, size_t end);
+
+// fxc takes a flat initializer list for an array of vectors or matrices
+// (`float4 K[3] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2};`); glslang wants one value per element.
+// Each run of components is wrapped in its constructor (`float4(0, 0, 0, 0), ...`). Applies
+// to every `T name[N] = {` in [begin, end).
+void groupFlatInitializers(std::vector<Token>& tokens, size_t begin, size_t end);
+
+// fxc casts a vector to an array (`int I[4] = (int[4])In.BlendIndices;`, the DXSDK's skinning
+// samples); glslang has no array casts. In an array declaration's initializer the cast is
+// written out as an initializer list: `{(int)(In.BlendIndices)[0], ..., (int)(...)[3]}`.
+void expandArrayCasts(std::vector<Token>& tokens, size_t body, size_t end);
+
+// fxc (D3D9 and compatibility mode) lets shader code assign a non-static global: the
+// assignment changes a per-invocation copy that starts as the host's value. glslang makes
+// every such global a uniform and refuses. Names of `globals` that the function body
+// [body, end) assigns (`g = ...`, `g.x += ...`, `g[i]++`) are added to `written`, unless the
+// body declares its own variable of that name.
+void findAssignedGlobals(const std::vector<Token>& tokens, size_t body, size_t end,
+                         const std::set<std::string>& globals, std::set<std::string>& written);
+
+// Such a global's uniform is renamed with HlslSource::kUniformCopySuffix (model/effect_desc.h).
 
 }  // namespace fxrt
