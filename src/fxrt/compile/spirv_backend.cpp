@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <map>
 #include <unordered_map>
 
 #ifndef FXRT_SPIRV_CROSS_VERSION
@@ -170,6 +171,10 @@ void fixInputWidth(std::string& glsl, const std::string& name, uint32_t location
 std::string normaliseSemantic(std::string_view semantic) {
     std::string s(semantic);
     for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    // D3D9's interpolation modifiers (`TEXCOORD0_centroid`) name the same varying.
+    for (std::string_view modifier : {"_CENTROID", "_SAMPLE"})
+        if (s.size() > modifier.size() && s.compare(s.size() - modifier.size(), modifier.size(), modifier) == 0)
+            s.resize(s.size() - modifier.size());
     if (s.empty() || !std::isdigit(static_cast<unsigned char>(s.back()))) s += '0';
     return s;
 }
@@ -197,6 +202,9 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         std::vector<Unwritten> unwritten;
         std::vector<WidthFix> widths;  // D3D lets a stage read fewer/more components than written
         struct SystemValue { uint32_t id; uint32_t location; ValueType type; std::string expr; };
+        // Array inputs read element by element from separate producer outputs (UINT32_MAX: unwritten).
+        struct SplitArray { uint32_t id; std::vector<uint32_t> locations; ValueType type; uint32_t count; };
+        std::vector<SplitArray> splitArrays;
         std::vector<SystemValue> systemValues;  // inputs GL has as built-ins of another shape
         auto active = compiler.get_active_interface_variables();
 
@@ -215,11 +223,18 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         // Outputs: fragment targets by index, POSITION -> gl_Position, other varyings packed in
         // declaration order (the consumer takes its locations from this list).
         uint32_t nextLocation = 0;
+        std::map<std::string, uint32_t> outputSemanticUses;
         for (const auto& r : byLocation(res.stage_outputs)) {
             std::string sem = semanticOf(r.id);
             const SPIRType& type = compiler.get_type(r.type_id);
             std::string stem;
             uint32_t index = semanticIndex(sem, stem);
+            // glslang splits an array member (`float2 T[4] : TEXCOORD1`) into one output per
+            // element, all with the array's semantic; D3D gives element i TEXCOORD(1 + i).
+            if (uint32_t seen = outputSemanticUses[sem]++; seen > 0 && stage != ShaderStage::Pixel) {
+                index += seen;
+                sem = stem + std::to_string(index);
+            }
             bool patch = compiler.has_decoration(r.id, spv::DecorationPatch);
             bool arrayed = stage == ShaderStage::Hull && !patch;
             if (stage == ShaderStage::Pixel) {
@@ -298,6 +313,28 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             if (request.producerOutputs)
                 for (const auto& o : *request.producerOutputs)
                     if (o.semantic == sem) source = &o;
+            // An array input whose elements the producer wrote one by one (TEXCOORD1..N).
+            if (source && !arrayed && type.array.size() == 1 && source->type.arraySize == 0 && !patch &&
+                type.columns == 1 && request.producerOutputs) {
+                std::string stem;
+                const uint32_t first = semanticIndex(sem, stem);
+                SplitArray split{r.id, {}, toValueType(type), uint32_t(type.array[0])};
+                split.type.arraySize = 0;
+                for (uint32_t i = 0; i < split.count; ++i) {
+                    const std::string element = stem + std::to_string(first + i);
+                    const InterfaceVariable* o = nullptr;
+                    for (const auto& candidate : *request.producerOutputs)
+                        if (candidate.semantic == element) o = &candidate;
+                    split.locations.push_back(o ? o->location : UINT32_MAX);
+                }
+                compiler.set_decoration(r.id, spv::DecorationLocation, source->location);
+                edits[r.id].location = source->location;
+                splitArrays.push_back(std::move(split));
+                out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), source->location,
+                                      locationCount(type, arrayed), patch});
+                inputIds.push_back(r.id);
+                continue;
+            }
             uint32_t loc = 0;
             if (source) loc = source->location;
             else {
@@ -427,6 +464,26 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         for (size_t i = 0; i < outputIds.size(); ++i) out.outputs[i].name = compiler.get_name(outputIds[i]);
         for (size_t i = 0; i < inputIds.size(); ++i) out.inputs[i].name = compiler.get_name(inputIds[i]);
         for (const auto& w : widths) fixInputWidth(glsl, out.inputs[w.input].name, w.location, w.mine, w.producer);
+        for (const auto& a : splitArrays) {
+            const std::string name = compiler.get_name(a.id), type = glslType(a.type);
+            const std::string decl = "layout(location = " + std::to_string(a.locations.front()) + ") in " + type + " " +
+                                     name + "[" + std::to_string(a.count) + "];";
+            size_t at = glsl.find(decl);
+            const size_t body = glsl.find("void main()\n{\n");
+            if (at == std::string::npos || body == std::string::npos || body < at) continue;
+            std::string elements, gather = "    " + name + " = " + type + "[" + std::to_string(a.count) + "](";
+            for (uint32_t i = 0; i < a.count; ++i) {
+                const std::string element = name + "_fxrtElement" + std::to_string(i);
+                if (a.locations[i] == UINT32_MAX) {
+                    gather += std::string(i ? ", " : "") + type + "(0)";  // not written by the previous stage
+                    continue;
+                }
+                elements += "layout(location = " + std::to_string(a.locations[i]) + ") in " + type + " " + element + ";\n";
+                gather += (i ? ", " : "") + element;
+            }
+            glsl.insert(body + std::string("void main()\n{\n").size(), gather + ");\n");
+            glsl.replace(at, decl.size(), elements + type + " " + name + "[" + std::to_string(a.count) + "];");
+        }
         for (const auto& v : systemValues) {
             const std::string name = compiler.get_name(v.id);
             std::string decl = "layout(location = " + std::to_string(v.location) + ") in " + glslType(v.type) + " " + name + ";";

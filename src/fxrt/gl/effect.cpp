@@ -50,6 +50,14 @@ FormatInfo glFormat(PixelFormat f) {
         case PixelFormat::Depth16: return {GL_DEPTH_COMPONENT16, true};
         case PixelFormat::Depth24Stencil8: return {GL_DEPTH24_STENCIL8, true};
         case PixelFormat::Depth32F: return {GL_DEPTH_COMPONENT32F, true};
+        case PixelFormat::R8: return {GL_R8, false};
+        case PixelFormat::RG8: return {GL_RG8, false};
+        case PixelFormat::R16: return {GL_R16, false};
+        case PixelFormat::RG16: return {GL_RG16, false};
+        case PixelFormat::RGBA16: return {GL_RGBA16, false};
+        case PixelFormat::RGB10A2: return {GL_RGB10_A2, false};
+        case PixelFormat::R16F: return {GL_R16F, false};
+        case PixelFormat::RG11B10F: return {GL_R11F_G11F_B10F, false};
     }
     return {GL_RGBA8, false};
 }

@@ -21,7 +21,7 @@ FXRT_ENUM_NAMES(BaseType, "Bool", "Int", "UInt", "Half", "Float", "Double", "Str
 FXRT_ENUM_NAMES(TextureKind, "Unspecified", "Texture1D", "Texture2D", "Texture3D", "TextureCube", "Texture2DArray")
 FXRT_ENUM_NAMES(RenderTargetKind, "Color", "DepthStencil")
 FXRT_ENUM_NAMES(PixelFormat, "RGBA8", "RGBA8_SRGB", "RGBA16F", "RGBA32F", "R32F", "RG16F", "RG32F", "Depth16",
-                "Depth24Stencil8", "Depth32F")
+                "Depth24Stencil8", "Depth32F", "R8", "RG8", "R16", "RG16", "RGBA16", "RGB10A2", "R16F", "RG11B10F")
 FXRT_ENUM_NAMES(Filter, "None", "Point", "Linear", "Anisotropic")
 FXRT_ENUM_NAMES(AddressMode, "Wrap", "Mirror", "Clamp", "Border", "MirrorOnce")
 FXRT_ENUM_NAMES(CompareFunc, "Never", "Less", "Equal", "LessEqual", "Greater", "NotEqual", "GreaterEqual", "Always")

@@ -16,7 +16,10 @@ namespace fxrt {
 enum class BaseType : uint8_t { Bool, Int, UInt, Half, Float, Double, String, Texture, Sampler, Struct };
 enum class TextureKind : uint8_t { Unspecified, Texture1D, Texture2D, Texture3D, TextureCube, Texture2DArray };
 enum class RenderTargetKind : uint8_t { Color, DepthStencil };
-enum class PixelFormat : uint8_t { RGBA8, RGBA8_SRGB, RGBA16F, RGBA32F, R32F, RG16F, RG32F, Depth16, Depth24Stencil8, Depth32F };
+enum class PixelFormat : uint8_t {
+    RGBA8, RGBA8_SRGB, RGBA16F, RGBA32F, R32F, RG16F, RG32F, Depth16, Depth24Stencil8, Depth32F,
+    R8, RG8, R16, RG16, RGBA16, RGB10A2, R16F, RG11B10F
+};
 enum class Filter : uint8_t { None, Point, Linear, Anisotropic };
 enum class AddressMode : uint8_t { Wrap, Mirror, Clamp, Border, MirrorOnce };
 enum class CompareFunc : uint8_t { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "fxrt/model/pixel_formats.h"
 #include "fxrt/parse/constant_intrinsics.h"
 #include "fxrt/parse/fx_states.h"
 #include "fxrt/parse/hlsl_compat.h"
@@ -1341,19 +1342,16 @@ private:
         rt.kind = color ? RenderTargetKind::Color : RenderTargetKind::DepthStencil;
         rt.format = color ? PixelFormat::RGBA8 : PixelFormat::Depth24Stencil8;
         if (const Annotation* f = stringAnnotation(t.annotations, "Format")) {
-            auto format = pixelFormat(f->value.text);
+            auto format = pixelFormatFromName(f->value.text);
             if (!format) {
-                std::vector<std::string_view> names = {"A8R8G8B8", "X8R8G8B8", "A16B16G16R16F", "A32B32G32R32F",
-                                                       "R32F", "G16R16F", "G32R32F", "D24S8", "D24X8", "D32F", "D16"};
-                for (auto n : enumNames<PixelFormat>()) names.push_back(n);
+                const std::vector<std::string_view>& names = supportedFormatNames();
                 std::string near = closestMatch(f->value.text, names);
                 m_diagnostics.error(f->location,
                                     fmt::format("unknown render target format \"{}\"{}; expected one of {}", f->value.text,
                                                 near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near),
                                                 joinNames(names)));
             } else {
-                bool isDepth = *format == PixelFormat::Depth16 || *format == PixelFormat::Depth24Stencil8 ||
-                               *format == PixelFormat::Depth32F;
+                bool isDepth = isDepthFormat(*format);
                 if (isDepth != depth)
                     m_diagnostics.error(f->location, fmt::format("format \"{}\" is a {} format but '{}' is a {} target",
                                                                  f->value.text, isDepth ? "depth" : "colour", t.name,
@@ -1409,35 +1407,9 @@ private:
                 break;
             }
         }
-        if (!rt.sizeFromViewport && rt.width && rt.height) {
-            static const uint32_t bytesPerPixel[] = {4, 4, 8, 16, 4, 4, 8, 2, 4, 4};
-            uint64_t bytes = uint64_t(rt.width) * rt.height * rt.layers * bytesPerPixel[size_t(rt.format)];
-            if (rt.mipLevels != 1) bytes = bytes * 4 / 3;
-            m_renderTargetBytes += bytes;
-            if (m_renderTargetBytes > m_limits.maxRenderTargetBytes)
-                error(nameToken, fmt::format("render targets need {} bytes with '{}', more than the limit of {}",
-                                             m_renderTargetBytes, t.name, m_limits.maxRenderTargetBytes));
-        }
-        t.renderTarget = rt;
+        t.renderTarget = rt;  // sizes against the byte budget: finishEffect
     }
 
-    static std::optional<PixelFormat> pixelFormat(std::string_view name) {
-        std::string_view n = name;
-        if (startsWithIgnoreCase(n, "D3DFMT_")) n = n.substr(7);
-        static const std::pair<std::string_view, PixelFormat> aliases[] = {
-            {"A8R8G8B8", PixelFormat::RGBA8},        {"X8R8G8B8", PixelFormat::RGBA8},
-            {"A8B8G8R8", PixelFormat::RGBA8},        {"X8B8G8R8", PixelFormat::RGBA8},
-            {"A16B16G16R16F", PixelFormat::RGBA16F}, {"A32B32G32R32F", PixelFormat::RGBA32F},
-            {"R32F", PixelFormat::R32F},             {"G16R16F", PixelFormat::RG16F},
-            {"G32R32F", PixelFormat::RG32F},         {"D24S8", PixelFormat::Depth24Stencil8},
-            {"D24X8", PixelFormat::Depth24Stencil8}, {"D32F", PixelFormat::Depth32F},
-            {"D32F_LOCKABLE", PixelFormat::Depth32F}, {"D32", PixelFormat::Depth32F},
-            {"D16", PixelFormat::Depth16},
-        };
-        for (auto [alias, format] : aliases)
-            if (equalsIgnoreCase(alias, n)) return format;
-        return enumFromString<PixelFormat>(n);
-    }
 
     void checkAssetPath(const std::string& file, const SourceLocation& where) {
         if (m_options.allowPathsOutside) return;
@@ -2286,7 +2258,13 @@ private:
 
     std::optional<std::vector<double>> scriptParameter(const PendingScript& pending, const std::string& name, size_t want) {
         uint32_t index = m_effect.findParameter(name);
-        if (index == kNoIndex) {
+        std::vector<double> v;
+        if (index != kNoIndex) {
+            const ParameterDesc& p = m_effect.parameters[index];
+            if (p.defaultValue) v = p.defaultValue->numbers;
+        } else if (auto c = m_constants.find(name); c != m_constants.end() && !c->second.isString) {
+            v = c->second.values;  // `const float4 ClearColor = ...;`: a constant, not a parameter
+        } else {
             std::vector<std::string_view> names;
             for (const auto& p : m_effect.parameters) names.push_back(p.name);
             std::string near = closestMatch(name, names);
@@ -2294,8 +2272,6 @@ private:
                                              near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
             return std::nullopt;
         }
-        const ParameterDesc& p = m_effect.parameters[index];
-        std::vector<double> v = p.defaultValue ? p.defaultValue->numbers : std::vector<double>{};
         if (v.empty()) v.assign(want, 0.0);
         if (want == 4 && v.size() == 3) v.push_back(1.0);
         if (v.size() < want) {
@@ -2324,7 +2300,6 @@ private:
     std::map<std::string, StateBlock> m_stateBlocks;
     std::vector<PendingTexture> m_pendingTextures;
     std::vector<PendingScript> m_pendingScripts;
-    uint64_t m_renderTargetBytes = 0;
 };
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include "fxrt/parse/json_effect.h"
 
 #include "fxrt/core/path_sandbox.h"
+#include "fxrt/model/pixel_formats.h"
+#include "fxrt/parse/finish_effect.h"
 
 #include <algorithm>
 #include <charconv>
@@ -166,22 +168,6 @@ std::string joinNames(const std::vector<std::string_view>& names) {
         out += names[i];
     }
     return out;
-}
-
-bool isDepthFormat(PixelFormat f) {
-    return f == PixelFormat::Depth16 || f == PixelFormat::Depth24Stencil8 || f == PixelFormat::Depth32F;
-}
-
-uint64_t bytesPerTexel(PixelFormat f) {
-    switch (f) {
-        case PixelFormat::RGBA8: case PixelFormat::RGBA8_SRGB: case PixelFormat::R32F: case PixelFormat::RG16F:
-        case PixelFormat::Depth24Stencil8: case PixelFormat::Depth32F:
-            return 4;
-        case PixelFormat::RGBA16F: case PixelFormat::RG32F: return 8;
-        case PixelFormat::RGBA32F: return 16;
-        case PixelFormat::Depth16: return 2;
-    }
-    return 16;
 }
 
 bool isIdentifier(std::string_view s) {
@@ -619,14 +605,7 @@ private:
             if (*mips == 0) error(node.find("mipLevels")->value.position, "\"mipLevels\" must be at least 1");
             else rt.mipLevels = *mips;
         }
-        uint64_t bytes = uint64_t(rt.width) * rt.height * rt.layers * bytesPerTexel(rt.format);
-        m_renderTargetBytes += bytes;
-        if (m_renderTargetBytes > m_limits.maxRenderTargetBytes) {
-            error(node.position, fmt::format("render targets need {} bytes together, over the limit of {}",
-                                             m_renderTargetBytes, m_limits.maxRenderTargetBytes));
-            return std::nullopt;
-        }
-        return rt;
+        return rt;  // sizes against the byte budget: finishEffect
     }
 
     std::vector<std::string_view> textureNames(const EffectDesc& effect) const {
@@ -1008,7 +987,6 @@ private:
     Diagnostics& m_diagnostics;
     DiskFileSystem m_disk;
     FileSystem* m_fileSystem = nullptr;
-    uint64_t m_renderTargetBytes = 0;
     bool m_failed = false;
 };
 
@@ -1533,6 +1511,10 @@ LoadResult parseJsonEffect(std::string_view text, const std::string& path, const
     LoadResult result;
     JsonEffectLoader loader(path, options, result.diagnostics);
     result.effect = loader.load(text);
+    if (result.effect) {
+        finishEffect(*result.effect, options, result.diagnostics);
+        if (result.diagnostics.hasErrors()) result.effect.reset();
+    }
     return result;
 }
 

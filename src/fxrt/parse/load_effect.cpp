@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "fxrt/parse/finish_effect.h"
 #include "fxrt/parse/fx_parser.h"
 #include "fxrt/parse/hlsl_writer.h"
 #include "fxrt/parse/json_effect.h"
@@ -23,6 +24,7 @@ LoadResult parseFxEffect(std::string_view text, const std::string& path, const L
     PreprocessedSource source = preprocess(text, path, options, result.diagnostics);
     if (result.diagnostics.hasErrors()) return result;
     parseEffectTokens(source, options, effect, result.diagnostics);
+    finishEffect(effect, options, result.diagnostics);
     effect.hlsl.text = writeHlsl(source);
     effect.hlsl.files = source.files;
     if (!result.diagnostics.hasErrors()) result.effect = std::move(effect);
