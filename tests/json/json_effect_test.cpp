@@ -369,7 +369,8 @@ TEST(JsonEffectErrors, LimitsProduceDiagnostics) {
     options.limits.maxRenderTargetBytes = 1000;
     auto bytes = parseJsonEffect(R"({"textures": [{"name": "T", "renderTarget": {"format": "RGBA8", "size": [16, 16]}}]})",
                                  "l.json", options);
-    EXPECT_EQ(firstError(bytes), "l.json:1:45: error: render targets need 1024 bytes together, over the limit of 1000");
+    EXPECT_EQ(firstError(bytes),
+              "l.json:1:15: error: render targets need 1024 bytes with 'T', more than the limit of 1000 (maxRenderTargetBytes)");
 
     options = {};
     options.limits.maxFileBytes = 4;

@@ -135,6 +135,8 @@ private:
     std::map<std::string, std::string> m_wrapperNames;  // entry + args -> wrapper function
     std::vector<std::vector<PassPlan>> m_passPlans;     // [technique][pass]
     std::string m_code;  // the effect's HLSL as glslang gets it (hlsl_scan.h: withoutUniformParameterQualifiers)
+    std::vector<detail::DeferredInitializer> m_deferred;  // run by every entry wrapper first
+    std::string m_prologue;                               // ... as HLSL lines
     std::string m_unit;
     std::string m_unitHeader;  // sampler declarations and the #line that starts the effect's text
     std::map<std::string, std::string> m_prunedUnits;  // entry point -> unitFor()
@@ -191,7 +193,8 @@ std::string EffectCompiler::wrapperFor(const ShaderDesc& shader, const detail::H
                                 (shader.location.file.empty() ? m_mainFile : shader.location.file) + "\"\n";
     m_wrappers += lineDirective;
     m_wrappers += fn.attributes + (fn.attributes.empty() ? "" : " ") + fn.returnType + " " + name + "(" + params + ")" +
-                  (fn.semantic.empty() ? "" : " : " + fn.semantic) + " {" + (fn.returnType == "void" ? "" : " return") + "\n";
+                  (fn.semantic.empty() ? "" : " : " + fn.semantic) + " {\n" + m_prologue + lineDirective +
+                  (fn.returnType == "void" ? "" : " return") + "\n";
     // The call sits where the pass wrote it (entry name at the shader's column), so a message
     // about an argument points into the pass's `compile` statement.
     m_wrappers += lineDirective;
@@ -318,7 +321,7 @@ void EffectCompiler::planPasses() {
                 job.profile = *profile;
                 // An overloaded entry point is called from a wrapper: glslang picks an entry
                 // point by name alone, a call by its argument types.
-                job.glslangEntry = uniforms > 0 || overloads > 1 ? wrapperFor(*s, *fn) : fn->name;
+                job.glslangEntry = uniforms > 0 || overloads > 1 || !m_deferred.empty() ? wrapperFor(*s, *fn) : fn->name;
                 plan.stages.push_back(job);
             }
             if (shaderError) {
@@ -540,6 +543,11 @@ void EffectCompiler::run() {
     m_mainFile = !m_desc.hlsl.files.empty() ? m_desc.hlsl.files.front() : (!m_desc.path.empty() ? m_desc.path : "<effect>");
     m_scan = detail::scanHlsl(m_desc.hlsl.text);
     m_code = detail::withoutUniformParameterQualifiers(m_desc.hlsl.text, m_scan);
+    m_deferred = detail::deferCallingInitializers(m_code, m_scan);
+    for (const auto& d : m_deferred) {
+        m_prologue += "#line " + std::to_string(d.line) + " \"" + (d.file.empty() ? m_mainFile : d.file) + "\"\n";
+        m_prologue += std::string(d.column > 1 ? d.column - 1 : 0, ' ') + d.assignment + "\n";
+    }
     planBindings();
     planPasses();
     m_unit = buildUnit();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdlib>
 
 namespace fxrt::detail {
 namespace {
@@ -365,6 +366,99 @@ std::string withoutUniformParameterQualifiers(std::string_view text, const HlslS
                 (k + 7 >= out.size() || !isWordChar(out[k + 7])))
                 out.replace(k, 7, 7, ' ');
         }
+    }
+    return out;
+}
+
+namespace {
+
+// The user's file, line and column of byte `offset` of `code`, from its `#line N "file"` lines.
+DeferredInitializer locate(std::string_view code, size_t offset) {
+    DeferredInitializer where;
+    uint32_t line = 1;
+    size_t lineStart = 0;
+    for (size_t i = 0; i < offset && i < code.size(); ++i) {
+        if (code[i] != '\n') continue;
+        ++line;
+        lineStart = i + 1;
+        if (code.compare(lineStart, 6, "#line ") == 0) {
+            const size_t end = code.find('\n', lineStart);
+            std::string_view directive = code.substr(lineStart, end == std::string_view::npos ? code.npos : end - lineStart);
+            const size_t quote = directive.find('"');
+            where.file = quote == std::string_view::npos
+                             ? where.file
+                             : std::string(directive.substr(quote + 1, directive.rfind('"') - quote - 1));
+            line = uint32_t(std::strtoul(std::string(directive.substr(6)).c_str(), nullptr, 10)) - 1;
+        }
+    }
+    where.line = line;
+    where.column = uint32_t(offset - lineStart + 1);
+    return where;
+}
+
+}  // namespace
+
+std::vector<DeferredInitializer> deferCallingInitializers(std::string& code, const HlslScan& scan) {
+    std::vector<DeferredInitializer> out;
+    if (scan.functions.empty()) return out;
+    const std::string original = code;  // offsets stay valid: every edit keeps the length
+    std::vector<Token> toks = tokenize(original);
+    auto isUserFunction = [&](std::string_view name) {
+        for (const auto& f : scan.functions)
+            if (f.name == name) return true;
+        return false;
+    };
+    auto blank = [&](size_t from, size_t to) {
+        for (size_t i = from; i < to && i < code.size(); ++i)
+            if (code[i] != '\n') code[i] = ' ';
+    };
+    int depth = 0;
+    bool statementStart = true;
+    for (size_t i = 0; i < toks.size(); ++i) {
+        const Token& t = toks[i];
+        if (isPunct(t, '{')) { ++depth; statementStart = false; continue; }
+        if (isPunct(t, '}')) { if (depth > 0) --depth; statementStart = depth == 0; continue; }
+        if (depth != 0) continue;
+        if (isPunct(t, ';')) { statementStart = true; continue; }
+        const bool starts = statementStart;
+        statementStart = false;
+        if (!starts || t.kind != TokKind::Ident || (t.text != "static" && t.text != "const")) continue;
+        // `static [const] T name = expr;` with one declarator and no array.
+        size_t eq = i, end = i;
+        int nest = 0;
+        bool simple = true;
+        for (size_t k = i; k < toks.size(); ++k) {
+            if (isPunct(toks[k], '(') || isPunct(toks[k], '[') || isPunct(toks[k], '{')) ++nest;
+            else if (isPunct(toks[k], ')') || isPunct(toks[k], ']') || isPunct(toks[k], '}')) --nest;
+            if (nest < 0) { simple = false; break; }
+            if (nest == 0 && isPunct(toks[k], ';')) { end = k; break; }
+            if (nest == 0 && isPunct(toks[k], '=') && eq == i) eq = k;
+            else if (nest == 0 && isPunct(toks[k], ',') && eq != i) simple = false;
+            else if (eq == i && (isPunct(toks[k], '[') || isPunct(toks[k], '('))) simple = false;
+        }
+        if (!simple || eq == i || end == i || eq + 1 >= end || toks[eq - 1].kind != TokKind::Ident) {
+            i = std::max(i, end);
+            continue;
+        }
+        bool calls = false;
+        for (size_t k = eq + 1; k + 1 < end; ++k)
+            calls = calls || (toks[k].kind == TokKind::Ident && isPunct(toks[k + 1], '(') && isUserFunction(toks[k].text));
+        bool isStatic = false;
+        for (size_t k = i; k < eq; ++k) isStatic = isStatic || toks[k].text == "static";
+        if (!calls || !isStatic) {
+            i = end;
+            continue;
+        }
+        DeferredInitializer d = locate(original, toks[eq - 1].offset);
+        std::string expr(original.substr(toks[eq + 1].offset, toks[end].offset - toks[eq + 1].offset));
+        for (char& c : expr)
+            if (c == '\n' || c == '\r') c = ' ';
+        d.assignment = std::string(toks[eq - 1].text) + " = " + expr + ";";
+        for (size_t k = i; k < eq; ++k)
+            if (toks[k].text == "const") blank(toks[k].offset, toks[k].offset + toks[k].text.size());
+        blank(toks[eq].offset, toks[end].offset);
+        out.push_back(std::move(d));
+        i = end;
     }
     return out;
 }

@@ -67,6 +67,18 @@ HlslScan scanHlsl(std::string_view text);
 // is also what the shader's output depends on (the cache key).
 std::string keepReachable(std::string_view text, const HlslScan& scan, std::string_view entryPoint);
 
+// A global `static` variable initialised by a call to a user function (`static const float K
+// = Helper(0.5);`) crashes glslang 12 (SIGSEGV) once an entry point reads it. D3D runs such
+// initializers before the entry point, so the compiler does exactly that: the initializer is
+// blanked out of `code` (same length, columns kept, `const` dropped) and returned as an
+// assignment for every entry point's wrapper to run first, in declaration order.
+struct DeferredInitializer {
+    std::string assignment;  // "K = Helper(0.5);"
+    std::string file;        // where the initializer was written (from the #line directives)
+    uint32_t line = 0, column = 0;
+};
+std::vector<DeferredInitializer> deferCallingInitializers(std::string& code, const HlslScan& scan);
+
 // `text` with the `uniform` qualifier of every function parameter replaced by spaces. fxc
 // lets a function assign its uniform parameter (a copy, as every parameter is), glslang
 // refuses; the compiler passes uniform arguments through a wrapper anyway. Same length, so

@@ -936,6 +936,7 @@ private:
             const std::string arrays = tokenText(u.nameIndex + 1, k);
             const std::string uniform = name + std::string(HlslSource::kUniformCopySuffix);
             m_tokens[u.nameIndex].text = uniform;
+            m_tokens[u.nameIndex].generated = true;  // its line is no longer laid out column for column
             Token& end = m_tokens[u.statementEnd];
             end.text += " static " + tokenText(u.typeBegin, u.typeEnd) + " " + name + arrays + " = " + uniform + ";";
             end.generated = true;
