@@ -1,7 +1,9 @@
 // `fxrt render` and `fxrt test` end to end on a headless OSMesa context (label gl).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
@@ -132,4 +134,35 @@ TEST_F(CliGl, TestManifestMistakesArePositioned) {
     EXPECT_EQ(r.exitCode, 1) << describe(r);
     EXPECT_NE(r.err.find("bad.json:3:4: error: unknown key 'tolerence'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("did you mean 'tolerance'"), std::string::npos) << r.err;
+}
+
+// HLSL that fxc accepts and glslang needs rewritten renders with fxc's meaning
+// (tests/fixtures/compat/render: each effect draws one known colour on the full-screen quad).
+TEST_F(CliGl, RewrittenHlslRendersWithFxcsMeaning) {
+    const fs::path dir = fs::path(FXRT_SOURCE_DIR) / "tests" / "fixtures" / "compat" / "render";
+    struct Case {
+        const char* effect;
+        std::vector<std::string> extra;
+        std::array<float, 3> rgb;
+    };
+    const Case cases[] = {
+        {"global_write.fx", {}, {0.5f, 0, 0}},
+        {"global_write.fx", {"--set", "Scale=0.5"}, {1, 0, 0}},  // the host still sets it by name
+        {"static_init_call.fx", {}, {0, 0.5f, 0}},
+        {"array_varyings.fx", {}, {0, 0, 0.75f}},
+        {"casts_and_lists.fx", {}, {1, 0.5f, 0}},
+    };
+    int n = 0;
+    for (const auto& c : cases) {
+        const std::string out = (m_dir / (std::to_string(n++) + ".png")).string();
+        std::vector<std::string> args = {"render", (dir / c.effect).string(), "--scene", "fullscreen", "--size", "8x8",
+                                         "--frames", "0", "-o", out};
+        args.insert(args.end(), c.extra.begin(), c.extra.end());
+        ProcessResult r = runFxrt(args);
+        ASSERT_EQ(r.exitCode, 0) << c.effect << "\n" << describe(r);
+        fxrt::ImageReadResult image = fxrt::readImageFile(out);
+        ASSERT_TRUE(image.image.has_value()) << out;
+        const auto p = image.image->pixel(4, 4);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k], c.rgb[k], 0.01f) << c.effect << " channel " << k << " (" << out << ")";
+    }
 }

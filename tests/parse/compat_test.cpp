@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "fxrt/core/path_sandbox.h"
+#include "fxrt/parse/json_effect.h"
 #include "fxrt/parse/preprocessor.h"
 #include "parse_test_util.h"
 
@@ -164,6 +165,49 @@ TEST(States, SamplerStateFromAParameterTakesItsDefaultAndSaysSo) {
     LoadResult none = test::parseFx("int g_Filter;\ntexture T;\nsampler S = sampler_state { MinFilter = <g_Filter>; };\n");
     EXPECT_NE(test::firstError(none).find("is set from parameter 'g_Filter', which has no numeric default"), std::string::npos)
         << test::firstError(none);
+}
+
+TEST(Formats, D3D9AndDxgiNamesMapToTheNearestGlFormat) {
+    EffectDesc e = test::parseOk(
+        "texture A : RENDERCOLORTARGET < int2 Dimensions = {4, 4}; string Format = \"A16B16G16R16\"; >;\n"
+        "texture B : RENDERCOLORTARGET < int2 Dimensions = {4, 4}; string Format = \"D3DFMT_L8\"; >;\n"
+        "texture C : RENDERDEPTHSTENCILTARGET < int2 Dimensions = {4, 4}; string Format = \"D24S8_SHADOWMAP\"; >;\n"
+        "texture D : RENDERCOLORTARGET < int2 Dimensions = {4, 4}; string Format = \"DXGI_FORMAT_R16G16B16A16_FLOAT\"; >;\n"
+        "texture E : RENDERCOLORTARGET < int2 Dimensions = {4, 4}; string Format = \"a2b10g10r10\"; >;\n"
+        "texture F : RENDERCOLORTARGET < int2 Dimensions = {4, 4}; string Format = \"R11G11B10_FLOAT\"; >;\n");
+    ASSERT_EQ(e.textures.size(), 6u);
+    const PixelFormat want[] = {PixelFormat::RGBA16, PixelFormat::R8, PixelFormat::Depth24Stencil8,
+                                PixelFormat::RGBA16F, PixelFormat::RGB10A2, PixelFormat::RG11B10F};
+    for (size_t i = 0; i < 6; ++i) {
+        ASSERT_TRUE(e.textures[i].renderTarget) << i;
+        EXPECT_EQ(e.textures[i].renderTarget->format, want[i]) << e.textures[i].name;
+    }
+    LoadResult bad = test::parseFx("texture A : RENDERCOLORTARGET < int2 Dimensions = {4, 4}; string Format = \"V8U8\"; >;");
+    EXPECT_NE(test::firstError(bad).find("unknown render target format \"V8U8\""), std::string::npos) << test::firstError(bad);
+    EXPECT_NE(test::firstError(bad).find("A16B16G16R16F, R32F"), std::string::npos) << "lists what is supported";
+}
+
+TEST(Formats, BothFrontEndsHoldRenderTargetsToOneBudget) {
+    LoadOptions options;
+    options.limits.maxRenderTargetBytes = 1000;
+    LoadResult fx = test::parseFx("texture T : RENDERCOLORTARGET < int2 Dimensions = {16, 16}; >;", nullptr, options);
+    LoadResult json = parseJsonEffect(R"({"textures": [{"name": "T", "renderTarget": {"format": "RGBA8", "size": [16, 16]}}]})",
+                                      "fx/test.json", options);
+    const std::string rule = "render targets need 1024 bytes with 'T', more than the limit of 1000";
+    EXPECT_NE(test::firstError(fx).find(rule), std::string::npos) << test::firstError(fx);
+    EXPECT_NE(test::firstError(json).find(rule), std::string::npos) << test::firstError(json);
+}
+
+TEST(Scripts, ClearValuesMayNameConstGlobals) {
+    EffectDesc e = test::parseOk(
+        "const float4 ClearColor = {0.25, 0.5, 0.75, 1};\nconst float ClearDepth = 1.0;\n"
+        "float4 V(float4 p : POSITION) : POSITION { return p; }\n"
+        "technique T { pass P < string Script = \"RenderColorTarget0=; ClearSetColor=ClearColor; ClearSetDepth=ClearDepth;"
+        " Clear=Color; Clear=Depth; Draw=Geometry;\"; > { VertexShader = compile vs_3_0 V(); } }\n");
+    ASSERT_EQ(e.techniques.size(), 1u);
+    const auto& targets = e.techniques[0].passes[0].targets;
+    ASSERT_TRUE(targets && targets->clearColor);
+    EXPECT_EQ((*targets->clearColor)[2], 0.75f);
 }
 
 }  // namespace
