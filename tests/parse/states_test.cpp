@@ -134,11 +134,21 @@ TEST(RenderStates, BadValueListsTheValidOnes) {
     EXPECT_NE(test::firstError(mask).find("RED, GREEN, BLUE, ALPHA"), std::string::npos) << test::firstError(mask);
 }
 
-TEST(RenderStates, StateFromAParameterIsUnsupported) {
+// A state set from a parameter takes the parameter's default (the state is built once), with
+// a warning; a parameter without a default leaves the pass unsupported.
+TEST(RenderStates, StateFromAParameterTakesItsDefaultOrIsUnsupported) {
     PassDesc pass = passWith("CullMode = <gCull>;\nAlphaRef = (gRef);", "int gCull = 1;\nint gRef;\n");
-    ASSERT_EQ(pass.unsupported.size(), 2u);
-    EXPECT_NE(pass.unsupported[0].reason.find("parameter 'gCull'"), std::string::npos) << pass.unsupported[0].reason;
-    EXPECT_FALSE(pass.renderState.cullMode);
+    ASSERT_EQ(pass.unsupported.size(), 1u);
+    EXPECT_NE(pass.unsupported[0].reason.find("parameter 'gRef', which has no numeric default"), std::string::npos)
+        << pass.unsupported[0].reason;
+    ASSERT_TRUE(pass.renderState.cullMode);
+    EXPECT_EQ(*pass.renderState.cullMode, CullMode::None);  // D3DCULL_NONE = 1
+    LoadResult r = test::parseFx("int gCull = 1;\ntechnique T { pass P { CullMode = <gCull>; } }\n");
+    bool warned = false;
+    for (const auto& d : r.diagnostics.items())
+        warned = warned || formatGcc(d).find("fx/test.fx:2:24: warning: state 'CullMode' of pass 'P' takes the default "
+                                             "value of parameter 'gCull' (1)") != std::string::npos;
+    EXPECT_TRUE(warned) << formatGcc(r.diagnostics);
 }
 
 TEST(RenderStates, StaticConstantsCanBeStateValues) {
@@ -175,10 +185,14 @@ TEST(Shaders, CompileNullAsmAndShaderArrays) {
     EXPECT_EQ(chosen->uniformArguments, (std::vector<std::string>{"2", "false"}));
     EXPECT_TRUE(t[1].passes[0].unsupported.empty());
 
-    ASSERT_EQ(t[2].passes[0].unsupported.size(), 1u);
-    EXPECT_NE(t[2].passes[0].unsupported[0].reason.find("array 'vsArray' by the run-time index 'CurNum'"),
+    // An index from a parameter takes its default (CurNum = 1), with a warning.
+    EXPECT_TRUE(t[2].passes[0].unsupported.empty());
+    ASSERT_TRUE(t[2].passes[0].shader(ShaderStage::Vertex));
+    EXPECT_EQ(t[2].passes[0].shader(ShaderStage::Vertex)->uniformArguments, (std::vector<std::string>{"2", "false"}));
+    EXPECT_NE(formatGcc(r.diagnostics).find("the shader chosen from 'vsArray' takes the default value of parameter "
+                                            "'CurNum' (1)"),
               std::string::npos)
-        << t[2].passes[0].unsupported[0].reason;
+        << formatGcc(r.diagnostics);
 
     EXPECT_EQ(t[3].passes[0].shader(ShaderStage::Vertex)->entryPoint, "VS");
     EXPECT_EQ(t[3].passes[0].shader(ShaderStage::Pixel)->kind, ShaderSourceKind::Asm);

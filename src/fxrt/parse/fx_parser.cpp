@@ -24,6 +24,7 @@ struct Constant {
     std::vector<double> values;
     std::string text;
     bool isString = false;
+    size_t arraySize = 0;  // a constant array (`static const int Indices[4] = ...`) can be indexed
 };
 
 enum class DeclKind : uint8_t {
@@ -483,6 +484,27 @@ private:
             if (c != m_constants.end()) {
                 out = c->second;
                 ++i;
+                if (tokIs(i, e, "[") && c->second.arraySize > 0 && !c->second.isString) {
+                    // `Indices[ShaderIndex]`: one element of a constant array.
+                    ++i;
+                    Constant index;
+                    if (!evalOr(i, e, index, why)) return false;
+                    if (!tokIs(i, e, "]") || index.values.size() != 1) {
+                        why = "expected one index and ']'";
+                        m_whyToken = i;
+                        return false;
+                    }
+                    ++i;
+                    const size_t width = c->second.values.size() / c->second.arraySize;
+                    const double k = index.values[0];
+                    if (!(k >= 0 && k < double(c->second.arraySize)) || k != std::floor(k) || width == 0) {
+                        why = fmt::format("index {} is outside '{}' ({} elements)", k, t.text, c->second.arraySize);
+                        return false;
+                    }
+                    out.values.assign(c->second.values.begin() + size_t(k) * width,
+                                      c->second.values.begin() + (size_t(k) + 1) * width);
+                    out.arraySize = 0;
+                }
                 return true;
             }
             why = fmt::format("'{}' is not a constant", t.text);
@@ -1058,7 +1080,10 @@ private:
                 bool haveValue = hasInit && evaluate(initStart + 1, initEnd, value, why);
                 if (!isParameter && type.kind == DeclKind::Numeric) {
                     // static/const globals stay HLSL; their values serve later constant expressions.
-                    if (haveValue && !value.isString) m_constants[nameToken.text] = value;
+                    if (haveValue && !value.isString) {
+                        if (vt.arraySize > 0 && value.values.size() % vt.arraySize == 0) value.arraySize = vt.arraySize;
+                        m_constants[nameToken.text] = value;
+                    }
                     if (hasInit && &nameToken > &m_tokens.front())
                         groupFlatInitializers(m_tokens, size_t(&nameToken - &m_tokens.front()) - 1, initEnd);
                     declareGlobal(nameToken);
@@ -1467,27 +1492,8 @@ private:
                 continue;
             }
             DecodedValue v;
-            auto result = decode(spec->kind, b, e, nameToken);
-            if (result.first == Decode::FromParameter) {
-                // `MinFilter = <g_Filter>;` (the DXSDK's ConfigSystem): the parameter's default
-                // value, said so, since the sampler is built once and not re-evaluated.
-                const std::string parameter = m_lastParameter;
-                const ParameterDesc* p = nullptr;
-                for (const auto& candidate : m_effect.parameters)
-                    if (candidate.name == parameter) p = &candidate;
-                if (p && p->defaultValue && p->defaultValue->numbers.size() == 1 &&
-                    std::fabs(p->defaultValue->numbers[0]) < 1e9) {
-                    m_constants[parameter] = Constant{p->defaultValue->numbers, {}, false};
-                    result = decode(spec->kind, b, e, nameToken);
-                    m_constants.erase(parameter);
-                    if (result.first == Decode::Ok)
-                        m_diagnostics.warning(loc(nameToken),
-                                              fmt::format("sampler state '{}' of '{}' takes the default value of "
-                                                          "parameter '{}' ({}); setting '{}' later does not change it",
-                                                          nameToken.text, s.name, parameter,
-                                                          p->defaultValue->numbers[0], parameter));
-                }
-            }
+            auto result = decodeState(spec->kind, b, e, nameToken,
+                                      fmt::format("sampler state '{}' of '{}'", nameToken.text, s.name));
             if (result.first == Decode::Ok) {
                 v = result.second;
                 if (spec->apply) spec->apply(s, v);
@@ -1506,6 +1512,56 @@ private:
 
     // ---- state values -------------------------------------------------------------------
     enum class Decode { Ok, FromParameter, Bad };
+
+    // Runs `f` with the parameters that [b, e) names taken as constants of their default
+    // values (`AlphaBlendEnable = <UseAlpha>;`, `MinFilter = <g_Filter>;`, `VSArray[Index]`):
+    // effect states are built once, so a state from a parameter is its default, said in a
+    // warning at `where`. Parameters without a numeric default stay parameters.
+    template <class F>
+    auto withParameterDefaults(size_t b, size_t e, const Token& where, const std::string& what, F f) {
+        std::vector<std::string> injected;
+        for (size_t k = b; k < e; ++k) {
+            if (at(k).kind != TokenKind::Identifier || !isParameterName(at(k).text)) continue;
+            const uint32_t index = m_effect.findParameter(at(k).text);
+            if (index == kNoIndex) continue;
+            const ParameterDesc& p = m_effect.parameters[index];
+            if (!p.defaultValue || p.defaultValue->numbers.empty()) continue;
+            bool finite = true;
+            for (double v : p.defaultValue->numbers) finite = finite && std::fabs(v) < 1e9;
+            if (!finite || m_constants.count(p.name)) continue;
+            // An array parameter (XNA's `int VSIndices[32]`) can be indexed like a constant array.
+            const size_t elements = p.type.arraySize;
+            m_constants[p.name] = Constant{p.defaultValue->numbers, {}, false,
+                                           elements > 0 && p.defaultValue->numbers.size() % elements == 0 ? elements : 0};
+            injected.push_back(p.name);
+        }
+        auto result = f();
+        for (const auto& name : injected) m_constants.erase(name);
+        if (!injected.empty() && resultOk(result)) {
+            std::string names, values;
+            for (const auto& name : injected) {
+                const auto& numbers = m_effect.parameters[m_effect.findParameter(name)].defaultValue->numbers;
+                names += (names.empty() ? "'" : ", '") + name + "'";
+                std::string list;
+                for (size_t k = 0; k < numbers.size() && k < 8; ++k) list += (k ? ", " : "") + fmt::format("{}", numbers[k]);
+                if (numbers.size() > 8) list += ", ...";
+                values += (values.empty() ? "" : "; ") + list;
+            }
+            m_diagnostics.warning(loc(where), fmt::format("{} takes the default value of parameter {} ({}); setting it "
+                                                          "later does not change it",
+                                                          what, names, values));
+        }
+        return result;
+    }
+    static bool resultOk(const std::pair<Decode, DecodedValue>& r) { return r.first == Decode::Ok; }
+    static bool resultOk(bool ok) { return ok; }
+
+    std::pair<Decode, DecodedValue> decodeState(StateValueKind kind, size_t b, size_t e, const Token& stateToken,
+                                                const std::string& what) {
+        auto result = decode(kind, b, e, stateToken);
+        if (result.first != Decode::FromParameter) return result;
+        return withParameterDefaults(b, e, stateToken, what, [&] { return decode(kind, b, e, stateToken); });
+    }
 
     bool isParameterName(const std::string& name) const {
         return m_globals.count(name) != 0 && !m_constants.count(name);
@@ -1578,7 +1634,7 @@ private:
                 return {Decode::Bad, v};
             }
             case StateValueKind::Bool: {
-                if (j - i == 1 && at(i).kind == TokenKind::Identifier) {
+                if (j - i == 1 && at(i).kind == TokenKind::Identifier && !m_constants.count(at(i).text)) {
                     std::string_view w = at(i).text;
                     if (startsWithIgnoreCase(w, "D3DZB_")) w = w.substr(6);
                     if (equalsIgnoreCase(w, "true")) v.b = true;
@@ -1722,10 +1778,12 @@ private:
                                               near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
                 continue;
             }
-            auto [result, v] = decode(spec->kind, b, e, stateToken);
+            auto [result, v] = decodeState(spec->kind, b, e, stateToken,
+                                           fmt::format("state '{}' of '{}'", stateToken.text, nameToken.text));
             if (result == Decode::FromParameter) {
-                error(stateToken, fmt::format("state '{}' of '{}' is set from a parameter; only constants are supported",
-                                              stateToken.text, nameToken.text));
+                error(stateToken, fmt::format("state '{}' of '{}' is set from parameter '{}', which has no numeric "
+                                              "default; only constants and parameter defaults are supported",
+                                              stateToken.text, nameToken.text, m_lastParameter));
                 continue;
             }
             if (result != Decode::Ok) continue;
@@ -1836,8 +1894,13 @@ private:
             Constant c;
             std::string why;
             size_t close = skipBalanced(i + 1) - 1;
-            if (evaluate(i + 2, close, c, why) && c.values.size() == 1 && c.values[0] >= 0 &&
-                c.values[0] < var.elements.size()) {
+            auto pick = [&] {
+                return evaluate(i + 2, close, c, why) && c.values.size() == 1 && c.values[0] >= 0 &&
+                       c.values[0] < var.elements.size() && c.values[0] == std::floor(c.values[0]);
+            };
+            // XNA's stock effects and the DXSDK's MultiAnimation pick by a parameter.
+            if (pick() || withParameterDefaults(i + 2, close, at(i), fmt::format("the shader chosen from '{}'", at(i).text),
+                                                pick)) {
                 ShaderValue chosen = var.elements[size_t(c.values[0])];
                 chosen.desc.stage = stage;
                 return chosen;
@@ -1976,12 +2039,13 @@ private:
             return;
         }
         if (const RenderStateSpec* spec = findRenderState(nameToken.text); spec && indexText.empty()) {
-            auto [result, v] = decode(spec->kind, b, e, nameToken);
+            auto [result, v] = decodeState(spec->kind, b, e, nameToken,
+                                           fmt::format("state '{}' of pass '{}'", stateName, pass.name));
             if (result == Decode::Ok) spec->apply(pass.renderState, v);
             else if (result == Decode::FromParameter)
                 pass.unsupported.push_back(
-                    {loc(nameToken), fmt::format("state '{}' is set from parameter '{}' (run-time state expressions are "
-                                                 "not supported)", stateName, m_lastParameter)});
+                    {loc(nameToken), fmt::format("state '{}' is set from parameter '{}', which has no numeric default "
+                                                 "(run-time state expressions are not supported)", stateName, m_lastParameter)});
             return;
         }
         if (isFixedFunctionState(nameToken.text)) {
@@ -2062,7 +2126,8 @@ private:
             needArgs(1, 3);
             fold(block(StateBlock::Blend), StateBlock::Blend);
             if (args.size() >= 2) {
-                auto [result, v] = decode(StateValueKind::Color, args[1].first, args[1].second, nameToken);
+                auto [result, v] = decodeState(StateValueKind::Color, args[1].first, args[1].second, nameToken,
+                                               "the blend factor of SetBlendState");
                 if (result == Decode::Ok) pass.renderState.blendFactor = v.color;
                 else if (result == Decode::FromParameter)
                     pass.unsupported.push_back({loc(nameToken), fmt::format("blend factor set from parameter '{}'", m_lastParameter)});
@@ -2078,7 +2143,8 @@ private:
             needArgs(1, 2);
             fold(block(StateBlock::DepthStencil), StateBlock::DepthStencil);
             if (args.size() == 2) {
-                auto [result, v] = decode(StateValueKind::UInt, args[1].first, args[1].second, nameToken);
+                auto [result, v] = decodeState(StateValueKind::UInt, args[1].first, args[1].second, nameToken,
+                                               "the stencil reference of SetDepthStencilState");
                 if (result == Decode::Ok) pass.renderState.stencilRef = v.u;
                 else if (result == Decode::FromParameter)
                     pass.unsupported.push_back({loc(nameToken), fmt::format("stencil reference set from parameter '{}'", m_lastParameter)});
