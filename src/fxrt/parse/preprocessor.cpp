@@ -62,8 +62,38 @@ std::string padEmptyPragmas(std::string text);
 // What every source file goes through before Wave reads it: a UTF-8 byte order mark (Windows
 // editors write one) is dropped, empty pragmas are padded, and a last line without its
 // newline gets one (Wave refuses a directive or a `//` comment that ends the file).
+bool isValidUtf8(std::string_view s) {
+    for (size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        if (n == 0 || i + n > s.size()) return false;
+        for (size_t k = 1; k < n; ++k)
+            if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+        i += n;
+    }
+    return true;
+}
+
+// MikuMikuEffect files are Shift-JIS, whose double-byte characters may end in 0x5C, the
+// backslash: in a `//` comment that ends a line it would splice the next line into the
+// comment, in a string it escapes the next byte. fxc on a Japanese system reads them as
+// characters; here the trail byte becomes 0x40 (another character of the same width), so
+// no byte moves. Only in text that is not UTF-8, where 0x5C never follows a lead byte.
+void neutraliseShiftJisBackslashes(std::string& text) {
+    if (isValidUtf8(text)) return;
+    for (size_t i = 0; i + 1 < text.size(); ++i) {
+        const auto lead = static_cast<unsigned char>(text[i]);
+        if (!((lead >= 0x81 && lead <= 0x9F) || (lead >= 0xE0 && lead <= 0xFC))) continue;
+        const auto trail = static_cast<unsigned char>(text[i + 1]);
+        if (trail < 0x40 || trail == 0x7F || trail > 0xFC) continue;
+        if (trail == 0x5C) text[i + 1] = 0x40;
+        ++i;  // the pair is one character
+    }
+}
+
 std::string prepareSourceText(std::string text) {
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+    neutraliseShiftJisBackslashes(text);
     text = padEmptyPragmas(std::move(text));
     if (!text.empty() && text.back() != '\n') text += '\n';
     return text;
