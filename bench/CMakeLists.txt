@@ -37,3 +37,8 @@ if(TARGET fxrt_sample_host AND TARGET fxrt_context)
   fxrt_add_bench(reload_bench SOURCES reload_bench.cpp DEPS fxrt_sample_host fxrt::context)
   fxrt_use_fast_allocator(reload_bench)  # measures what the browser does, with its allocator
 endif()
+
+# corpus: `fxrt check` throughput over ../shared/corpus/fx, cold and cached (issue: real-world effects).
+if(TARGET fxrt_parse AND TARGET fxrt_compile)
+  fxrt_add_bench(corpus_check_bench SOURCES corpus_check_bench.cpp DEPS fxrt::compile fxrt::parse)
+endif()

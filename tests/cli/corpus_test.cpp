@@ -1,6 +1,6 @@
 // `fxrt check` over every .fx of the shared corpus of real-world effect files: it must never
-// crash, must explain every failure with a positioned diagnostic, and must pass >= 94%
-// (measured 95.6%: 87 of 91; the rate only ever goes up). The corpus root is the sandbox
+// crash, must explain every failure with a positioned diagnostic, and must pass >= 97%
+// (measured 98.9%: 90 of 91; the rate only ever goes up). The corpus root is the sandbox
 // root (`--root`), as a user checking files of the project they are in has it.
 #include <gtest/gtest.h>
 
@@ -52,5 +52,5 @@ TEST(CliCorpus, CheckPassesMostRealEffectsAndExplainsTheRest) {
     const double rate = 100.0 * double(passed) / double(files.size());
     std::printf("corpus: %zu of %zu effects pass fxrt check (%.1f%%)\n", passed, files.size(), rate);
     RecordProperty("passRate", std::to_string(rate));
-    EXPECT_GE(rate, 94.0) << passed << " of " << files.size() << " corpus effects pass";
+    EXPECT_GE(rate, 97.0) << passed << " of " << files.size() << " corpus effects pass";
 }

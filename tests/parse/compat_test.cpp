@@ -210,5 +210,24 @@ TEST(Scripts, ClearValuesMayNameConstGlobals) {
     EXPECT_EQ((*targets->clearColor)[2], 0.75f);
 }
 
+// The NVIDIA shader library (FX Composer) writes sampler states the OpenGL/CgFX way.
+TEST(States, FxComposerSamplerStatesInOpenGlSpelling) {
+    LoadResult r = test::parseFx("texture T;\nsampler2D S = sampler_state { Texture = <T>; MinFilter = LinearMipMapLinear;\n"
+                                 "  MagFilter = Nearest; WrapS = Repeat; WrapT = ClampToEdge; WrapR = MirroredRepeat; };\n"
+                                 "sampler2D N = sampler_state { Texture = <T>; MinFilter = Nearest; WrapS = ClampToBorder; };\n");
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
+    ASSERT_EQ(r.effect->samplers.size(), 2u);
+    const SamplerDesc& s = r.effect->samplers[0];
+    EXPECT_EQ(s.minFilter, Filter::Linear);
+    EXPECT_EQ(s.mipFilter, Filter::Linear);
+    EXPECT_EQ(s.magFilter, Filter::Point);
+    EXPECT_EQ(s.addressU, AddressMode::Wrap);
+    EXPECT_EQ(s.addressV, AddressMode::Clamp);
+    EXPECT_EQ(s.addressW, AddressMode::Mirror);
+    EXPECT_EQ(r.effect->samplers[1].minFilter, Filter::Point);
+    EXPECT_EQ(r.effect->samplers[1].mipFilter, Filter::None);  // GL_NEAREST: no mip mapping
+    EXPECT_EQ(r.effect->samplers[1].addressU, AddressMode::Border);
+}
+
 }  // namespace
 }  // namespace fxrt

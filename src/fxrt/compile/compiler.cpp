@@ -319,6 +319,10 @@ void EffectCompiler::planPasses() {
                 StageJob job;
                 job.desc = s;
                 job.profile = *profile;
+                // An SM4+ pass of an effect written with D3D9 samplers (tex2D on sampler_state
+                // samplers, no D3D10 texture objects: FX Composer's technique10s) needs glslang's
+                // D3D9 sampler semantics too.
+                if (!job.profile.dx9 && !m_scan.samplerUses.empty() && m_scan.samplePairs.empty()) job.profile.dx9 = true;
                 // An overloaded entry point is called from a wrapper: glslang picks an entry
                 // point by name alone, a call by its argument types.
                 job.glslangEntry = uniforms > 0 || overloads > 1 || !m_deferred.empty() ? wrapperFor(*s, *fn) : fn->name;

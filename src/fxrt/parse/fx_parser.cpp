@@ -1606,6 +1606,14 @@ private:
                         v.e = index;
                         return {Decode::Ok, v};
                     }
+                    Filter filter;
+                    std::optional<Filter> mip;
+                    if (kind == StateValueKind::Filter && decodeGlFilter(at(i).text, filter, mip)) {
+                        v.e = int(filter);
+                        v.setsMipFilter = mip.has_value();
+                        if (mip) v.mipFilter = *mip;
+                        return {Decode::Ok, v};
+                    }
                 } else {
                     Constant c;
                     std::string why;

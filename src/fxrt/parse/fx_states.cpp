@@ -56,13 +56,18 @@ const RenderStateSpec kRenderStates[] = {
 
 const SamplerStateSpec kSamplerStates[] = {
     {"Texture", K::Texture, nullptr},
-    SS("MinFilter", Filter, s.minFilter = Filter(v.e)),
+    SS("MinFilter", Filter, (s.minFilter = Filter(v.e), v.setsMipFilter ? void(s.mipFilter = v.mipFilter) : void())),
     SS("MagFilter", Filter, s.magFilter = Filter(v.e)),
     SS("MipFilter", Filter, s.mipFilter = Filter(v.e)),
     SS("Filter", D3D10Filter, (s.minFilter = v.minFilter, s.magFilter = v.magFilter, s.mipFilter = v.mipFilter)),
     SS("AddressU", Address, s.addressU = AddressMode(v.e)),
     SS("AddressV", Address, s.addressV = AddressMode(v.e)),
     SS("AddressW", Address, s.addressW = AddressMode(v.e)),
+    // FX Composer / CgFX spell the address modes the OpenGL way.
+    SS("WrapS", Address, s.addressU = AddressMode(v.e)),
+    SS("WrapT", Address, s.addressV = AddressMode(v.e)),
+    SS("WrapR", Address, s.addressW = AddressMode(v.e)),
+    SS("LODBias", Float, s.mipLodBias = float(v.number)),
     SS("BorderColor", Color, s.borderColor = v.color),
     SS("MaxAnisotropy", UInt, s.maxAnisotropy = v.u),
     SS("MipLODBias", Float, s.mipLodBias = float(v.number)),
@@ -279,7 +284,38 @@ int decodeEnumName(StateValueKind kind, std::string_view spelling) {
         if (sameSpelling(s, "INV_SRC1_COLOR") || sameSpelling(s, "SRC1_COLOR")) return -1;
     }
     if (kind == K::Compare && sameSpelling(s, "NOT_EQUAL")) return int(CompareFunc::NotEqual);
+    if (kind == K::Address) {  // OpenGL's names (FX Composer's WrapS/WrapT/WrapR)
+        static const std::pair<std::string_view, AddressMode> gl[] = {
+            {"Repeat", AddressMode::Wrap},          {"ClampToEdge", AddressMode::Clamp},
+            {"ClampToBorder", AddressMode::Border}, {"MirroredRepeat", AddressMode::Mirror},
+            {"MirrorClampToEdge", AddressMode::MirrorOnce},
+        };
+        for (auto [name, mode] : gl)
+            if (sameSpelling(name, s)) return int(mode);
+    }
     return -1;
+}
+
+bool decodeGlFilter(std::string_view spelling, Filter& filter, std::optional<Filter>& mip) {
+    struct Gl {
+        std::string_view name;
+        Filter filter;
+        std::optional<Filter> mip;
+    };
+    static const Gl names[] = {
+        {"Nearest", Filter::Point, Filter::None},
+        {"NearestMipMapNearest", Filter::Point, Filter::Point},
+        {"LinearMipMapNearest", Filter::Linear, Filter::Point},
+        {"NearestMipMapLinear", Filter::Point, Filter::Linear},
+        {"LinearMipMapLinear", Filter::Linear, Filter::Linear},
+    };
+    for (const auto& n : names)
+        if (sameSpelling(n.name, spelling)) {
+            filter = n.filter;
+            mip = n.mip;
+            return true;
+        }
+    return false;
 }
 
 int decodeEnumNumber(StateValueKind kind, int64_t n) {

@@ -32,6 +32,9 @@ struct DecodedValue {
     // D3D10Filter: the three filters and whether it is a comparison filter
     Filter minFilter = Filter::Point, magFilter = Filter::Point, mipFilter = Filter::Point;
     bool comparison = false;
+    // Filter: an OpenGL-style name (FX Composer/CgFX `MinFilter = LinearMipMapLinear`) that
+    // sets the mip filter too.
+    bool setsMipFilter = false;
 };
 
 // D3D10 state blocks are collected first and folded into a pass on Set*State().
@@ -78,6 +81,10 @@ std::vector<std::string_view> blockStateNames(StateBlock::Kind kind);
 
 // Enum spelling -> index in the model enum for the value kind (Compare, Blend, ...), or -1.
 int decodeEnumName(StateValueKind kind, std::string_view spelling);
+// FX Composer and CgFX write sampler filters the OpenGL way (`LinearMipMapLinear`,
+// `Nearest`): the min filter, and the mip filter when the name has one (GL_NEAREST and
+// GL_LINEAR mean no mip mapping).
+bool decodeGlFilter(std::string_view spelling, Filter& filter, std::optional<Filter>& mip);
 // D3D's numeric value (D3DCMP_LESS = 2, ...) -> index, or -1.
 int decodeEnumNumber(StateValueKind kind, int64_t number);
 // The spellings listed in "expected one of" messages.
