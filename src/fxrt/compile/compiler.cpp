@@ -356,6 +356,13 @@ std::string EffectCompiler::buildUnit() {
     std::string unit = "// fxrt: D3D9 sampler declarations (the effect declares them with sampler_state)\n";
     for (const auto& s : m_desc.samplers) {
         if (s.d3d10SamplerState) continue;
+        // Declared with D3D9's `sampler` keyword but passed to Texture.Sample() (XNA's SM4
+        // macros): a D3D10 sampler state.
+        if (std::any_of(m_scan.samplePairs.begin(), m_scan.samplePairs.end(),
+                        [&](const auto& pair) { return pair.second == s.name; })) {
+            unit += "SamplerState " + s.name + ";\n";
+            continue;
+        }
         TextureKind kind = s.kind;
         if (kind == TextureKind::Unspecified && s.texture < m_desc.textures.size()) kind = m_desc.textures[s.texture].kind;
         if (kind == TextureKind::Unspecified) kind = m_scan.usedKind(s.name);

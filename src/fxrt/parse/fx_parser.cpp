@@ -788,6 +788,29 @@ private:
             remove(start, m_pos);
             return;
         }
+        if (isWord("fxgroup") && isIdent(1)) {
+            // FX11 groups techniques (`fxgroup g0 { technique11 T { ... } }`); the model has one
+            // list, in file order.
+            size_t start = m_pos;
+            next();
+            next();
+            if (is("<")) {
+                std::vector<Annotation> ignored;
+                parseAnnotations(ignored, at(start + 1).text);
+            }
+            if (!is("{")) fail(peek(), fmt::format("expected '{{' after fxgroup '{}'", at(start + 1).text));
+            next();
+            while (!atEnd() && !is("}")) {
+                if (is(";")) next();
+                else if (isWord("technique") || isWord("technique10") || isWord("technique11")) parseTechnique();
+                else fail(peek(), fmt::format("expected a technique in fxgroup '{}', found {}", at(start + 1).text,
+                                              describe(peek())));
+            }
+            if (atEnd()) fail(at(start), fmt::format("unterminated fxgroup '{}'", at(start + 1).text));
+            next();
+            remove(start, m_pos);
+            return;
+        }
         if (is("struct") && isIdent(1) && is("{", 2)) {
             next();
             m_structs.insert(next().text);
@@ -1050,9 +1073,18 @@ private:
         while (is(":")) {
             next();
             if (is("register") || is("packoffset")) {
+                const size_t colon = m_pos - 1;
                 next();
                 if (!is("(")) fail(peek(), "expected '(' after register/packoffset");
+                const size_t open = m_pos;
                 m_pos = skipBalanced(m_pos);
+                // `register(vs, c0)` binds per shader profile (XNA's macros): fxrt assigns
+                // bindings itself and glslang warns about every one of them.
+                for (size_t k = open + 1; k + 1 < m_pos; ++k)
+                    if (at(k).text == ",") {
+                        remove(colon, m_pos);
+                        break;
+                    }
             } else {
                 semantic = expectIdent("a semantic").text;
             }
