@@ -30,6 +30,6 @@ if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
   # and are committed; this renders and compares (tolerances), never hashes.
   add_test(NAME golden.ShippedEffects
     COMMAND fxrt_cli test "${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json"
-            --out "${CMAKE_CURRENT_BINARY_DIR}/golden-output")
+            --out "${CMAKE_CURRENT_BINARY_DIR}/golden-output" --root "${PROJECT_SOURCE_DIR}")
   set_tests_properties(golden.ShippedEffects PROPERTIES LABELS gl TIMEOUT 300)
 endif()

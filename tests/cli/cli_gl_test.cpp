@@ -96,25 +96,25 @@ TEST_F(CliGl, TestCommandCreatesGoldensPassesThenCatchesAChange) {
     const std::string manifest = (m_dir / "manifest.json").string();
     const std::string out = (m_dir / "out").string();
 
-    ProcessResult missing = runFxrt({"test", manifest, "--out", out});
+    ProcessResult missing = runFxrt({"test", manifest, "--root", FXRT_SOURCE_DIR, "--out", out});
     EXPECT_EQ(missing.exitCode, 1) << "no goldens yet\n" << describe(missing);
     EXPECT_NE(missing.out.find("--update-goldens"), std::string::npos) << missing.out;
 
-    ProcessResult update = runFxrt({"test", manifest, "--update-goldens", "--out", out});
+    ProcessResult update = runFxrt({"test", manifest, "--root", FXRT_SOURCE_DIR, "--update-goldens", "--out", out});
     ASSERT_EQ(update.exitCode, 0) << describe(update);
     ASSERT_TRUE(fs::exists(m_dir / "goldens" / "lit-sphere.png"));
 
-    ProcessResult pass = runFxrt({"test", manifest, "--out", out});
+    ProcessResult pass = runFxrt({"test", manifest, "--root", FXRT_SOURCE_DIR, "--out", out});
     EXPECT_EQ(pass.exitCode, 0) << describe(pass);
     EXPECT_NE(pass.out.find("2 passed, 0 failed"), std::string::npos) << pass.out;
 
-    ProcessResult filtered = runFxrt({"test", manifest, "--filter", "*cube", "--out", out});
+    ProcessResult filtered = runFxrt({"test", manifest, "--root", FXRT_SOURCE_DIR, "--filter", "*cube", "--out", out});
     EXPECT_EQ(filtered.exitCode, 0) << describe(filtered);
     EXPECT_NE(filtered.out.find("1 passed, 0 failed"), std::string::npos) << filtered.out;
-    EXPECT_EQ(runFxrt({"test", manifest, "--filter", "nomatch", "--out", out}).exitCode, 1);
+    EXPECT_EQ(runFxrt({"test", manifest, "--root", FXRT_SOURCE_DIR, "--filter", "nomatch", "--out", out}).exitCode, 1);
 
     writeManifest("[0, 0, 1, 1]");  // the sphere is now blue: its golden must not match
-    ProcessResult fail = runFxrt({"test", manifest, "--out", out});
+    ProcessResult fail = runFxrt({"test", manifest, "--root", FXRT_SOURCE_DIR, "--out", out});
     EXPECT_EQ(fail.exitCode, 1) << describe(fail);
     EXPECT_NE(fail.out.find("FAIL lit-sphere"), std::string::npos) << fail.out;
     EXPECT_NE(fail.out.find("1 passed, 1 failed"), std::string::npos) << fail.out;

@@ -63,7 +63,7 @@ TEST(RenderTargets, FormatsAndLimits) {
     LoadOptions options;
     options.limits.maxTextureDimension = 1024;
     EXPECT_EQ(test::firstError(test::parseFx("texture Big : RENDERCOLORTARGET < int2 Dimensions = {2048, 16}; >;", nullptr, options)),
-              "fx/test.fx:1:9: error: render target 'Big' is 2048x16; each side must be 1..1024");
+              "fx/test.fx:1:9: error: render target 'Big' is 2048x16; each side must be a whole number 1..1024");
     options = {};
     options.limits.maxRenderTargetBytes = 1000;
     EXPECT_NE(test::firstError(test::parseFx("texture A : RENDERCOLORTARGET < int2 Dimensions = {16, 16}; >;", nullptr, options))

@@ -4,8 +4,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "commands.h"
+#include "fxrt/core/output_policy.h"
 #include "fxrt/image/image_io.h"
 #include "pipeline.h"
 #include "reflection_json.h"
@@ -51,18 +53,31 @@ int runCompile(const ParsedArgs& args) {
     Diagnostics writeDiagnostics;
     size_t written = 0;
     auto write = [&](const fs::path& path, std::string_view bytes) {
+        if (auto refusal = outputRefusal(path.string(), effect.desc.hlsl.files)) {  // never onto the effect or an include
+            writeDiagnostics.error({path.string(), 0, 0}, *refusal);
+            return;
+        }
         if (writeFileAtomically(path.string(), bytes, writeDiagnostics)) {
             std::printf("%s\n", path.c_str());
             ++written;
         }
     };
+    // safeName() maps "a b" and "a_b" to one name: later ones get -2, -3 ... so none is overwritten.
+    std::set<std::string> bases;
     for (const auto& technique : effect.techniques) {
         for (const auto& pass : technique.passes) {
             for (uint32_t index : pass.shaders) {
                 if (index >= effect.shaders.size()) continue;
                 const CompiledShader& shader = effect.shaders[index];
-                const std::string base =
+                const std::string wanted =
                     fmt::format("{}.{}.{}", safeName(technique.name), safeName(pass.name), stageName(shader.stage));
+                std::string base = wanted;
+                for (int n = 2; !bases.insert(base).second; ++n)
+                    base = fmt::format("{}.{}-{}.{}", safeName(technique.name), safeName(pass.name), n, stageName(shader.stage));
+                if (base != wanted)
+                    std::fprintf(stderr, "fxrt compile: technique '%s' pass '%s' writes %s.* (%s.* is taken by another "
+                                         "technique or pass)\n",
+                                 technique.name.c_str(), pass.name.c_str(), base.c_str(), wanted.c_str());
                 write(fs::path(*outDir) / (base + ".glsl"), shader.glsl);
                 write(fs::path(*outDir) / (base + ".spv"),
                       std::string_view(reinterpret_cast<const char*>(shader.spirv.data()),

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "fxrt/core/output_policy.h"
 #include "fxrt/image/image_io.h"
 #include "fxrt/parse/json_effect.h"
 #include "fxrt/parse/load_effect.h"
@@ -37,6 +38,10 @@ int runConvert(const ParsedArgs& args) {
     reporter.report(loaded.diagnostics);
     if (!loaded.effect || loaded.diagnostics.hasErrors()) {
         std::fprintf(stderr, "fxrt convert: nothing written (the input has errors)\n");
+        return kExitError;
+    }
+    if (auto refusal = outputRefusal(*out, loaded.effect->hlsl.files)) {  // an include is an input too
+        reporter.report(Diagnostic{Severity::Error, {*out, 0, 0}, *refusal});
         return kExitError;
     }
     Diagnostics writeDiagnostics;

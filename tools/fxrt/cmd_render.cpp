@@ -5,17 +5,29 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "fxrt/core/output_policy.h"
 #include "fxrt/image/image_io.h"
 #include "render_session.h"
 
 namespace fxrt::cli {
 
 std::optional<std::pair<uint32_t, uint32_t>> parseSize(const std::string& text) {
-    unsigned w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return std::nullopt;
-    if (w == 0 || h == 0 || w > 16384 || h > 16384) return std::nullopt;
-    return std::make_pair(uint32_t(w), uint32_t(h));
+    // Digits only, range-checked before any conversion (sscanf's %u wraps 4294967297 to 1).
+    const size_t x = text.find_first_of("xX");
+    auto number = [](std::string_view digits) -> std::optional<uint32_t> {
+        if (digits.empty() || digits.size() > 5) return std::nullopt;
+        uint32_t v = 0;
+        for (char c : digits) {
+            if (c < '0' || c > '9') return std::nullopt;
+            v = v * 10 + uint32_t(c - '0');
+        }
+        return v;
+    };
+    if (x == std::string::npos) return std::nullopt;
+    auto w = number(std::string_view(text).substr(0, x));
+    auto h = number(std::string_view(text).substr(x + 1));
+    if (!w || !h || *w == 0 || *h == 0 || *w > 16384 || *h > 16384) return std::nullopt;
+    return std::make_pair(*w, *h);
 }
 
 std::optional<ContextKind> parseContextKind(const std::string& text) {
@@ -34,6 +46,7 @@ int runRender(const ParsedArgs& args) {
     request.loadOptions = loadOptionsFrom(args);
     request.technique = args.value("technique").value_or("");
     request.scene = args.value("scene").value_or("sphere");
+    request.allowMissingTextures = args.has("allow-missing-textures");
     if (auto size = args.value("size")) {
         auto parsed = parseSize(*size);
         if (!parsed) return usageError("render", fmt::format("--size must be WxH (1..16384 each), not '{}'", *size));
@@ -78,6 +91,10 @@ int runRender(const ParsedArgs& args) {
     RenderOutput result = session->render(request);
     reporter.report(result.diagnostics);
     if (!result.image) return kExitError;
+    if (auto refusal = outputRefusal(*out, result.inputs)) {
+        reporter.report(Diagnostic{Severity::Error, {*out, 0, 0}, *refusal + "; nothing written"});
+        return kExitError;
+    }
     Diagnostics written;
     if (!writePngFile(*result.image, *out, written)) {
         reporter.report(written);
@@ -92,6 +109,9 @@ int runRender(const ParsedArgs& args) {
     else
         std::printf("frame time: first frame %.2f ms (includes llvmpipe shader JIT)\n", result.firstFrameMs);
     std::printf("wrote %s\n", out->c_str());
+    // The image is written either way (it shows the error texture); errors such as a missing
+    // texture still fail the command.
+    if (result.diagnostics.hasErrors()) return kExitError;
     return kExitOk;
 }
 

@@ -9,6 +9,8 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "fxrt/core/output_policy.h"
+#include "fxrt/core/path_sandbox.h"
 #include "fxrt/image/html_report.h"
 #include "fxrt/image/image_compare.h"
 #include "fxrt/image/image_io.h"
@@ -49,7 +51,8 @@ int runTest(const ParsedArgs& args) {
     const fs::path outDir = args.value("out").value_or("fxrt-test-output");
 
     DiagnosticReporter reporter(DiagnosticsFormat::Gcc);
-    TestManifest manifest = loadTestManifest(args.positionals[0]);
+    const LoadOptions loadOptions = loadOptionsFrom(args);
+    TestManifest manifest = loadTestManifest(args.positionals[0], {loadOptions.root, loadOptions.allowPathsOutside});
     reporter.report(manifest.diagnostics);
     if (manifest.diagnostics.hasErrors()) return kExitError;
 
@@ -85,7 +88,12 @@ int runTest(const ParsedArgs& args) {
             rc.message = why;
             std::printf("FAIL %s: %s\n", tc->name.c_str(), why.c_str());
         };
-        RenderOutput r = session->render(tc->request);
+        RenderRequest request = tc->request;
+        request.loadOptions.includeDirs = loadOptions.includeDirs;
+        request.loadOptions.defines = loadOptions.defines;
+        request.loadOptions.allowPathsOutside = loadOptions.allowPathsOutside;
+        request.loadOptions.root = loadOptions.root.empty() ? PathSandbox::defaultRoot(args.positionals[0]) : loadOptions.root;
+        RenderOutput r = session->render(request);
         reporter.report(r.diagnostics);
         if (!r.image) {
             rc.goldenPath = fs::exists(tc->goldenPath) ? tc->goldenPath : "";
@@ -95,8 +103,29 @@ int runTest(const ParsedArgs& args) {
         }
         const std::string base = safeFileName(tc->name);
         const std::string actualPath = (outDir / (base + ".actual.png")).string();
+        std::vector<std::string> inputs = r.inputs;
+        inputs.push_back(args.positionals[0]);
+        if (auto refusal = outputRefusal(update ? tc->goldenPath : actualPath, inputs)) {
+            fail(*refusal + "; nothing written");
+            report.push_back(rc);
+            continue;
+        }
+        if (PathSandbox::resolved(actualPath) == PathSandbox::resolved(tc->goldenPath)) {
+            fail(fmt::format("golden {} is where the actual image goes; name another golden or --out", tc->goldenPath));
+            report.push_back(rc);
+            continue;
+        }
         Diagnostics io;
         if (writePngFile(*r.image, actualPath, io)) rc.actualPath = actualPath;
+        if (r.diagnostics.hasErrors()) {
+            // Drawn, but wrong (an error texture, ...): never a pass, never a golden.
+            rc.goldenPath = fs::exists(tc->goldenPath) ? tc->goldenPath : "";
+            fail(update ? "the render had errors (diagnostics above); no golden written"
+                        : "the render had errors (diagnostics above)");
+            reporter.report(io);
+            report.push_back(rc);
+            continue;
+        }
 
         if (update) {
             fs::create_directories(fs::path(tc->goldenPath).parent_path(), ec);

@@ -90,21 +90,27 @@ const std::vector<Command>& allCommands() {
                {"size", 0, true, "WxH", "image size (default 256x256)"},
                {"set", 0, true, "NAME=VALUE", "set a parameter (repeatable)"},
                {"texture", 0, true, "NAME=PATH", "bind an image file to a texture or sampler (repeatable)"},
+               {"allow-missing-textures", 0, false, "",
+                "a texture whose file cannot be used draws the error texture without failing (exit 0)"},
                {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"},
                {"frames", 0, true, "N", "frames timed after the first (default 10)"}},
               loadOptionSpecs()),
          runRender},
         {"test", "render golden-image test cases and compare them with tolerances",
-         "fxrt test MANIFEST [--update-goldens] [--filter PATTERN] [--out DIR] [--context osmesa|egl]",
+         "fxrt test MANIFEST [--update-goldens] [--filter PATTERN] [--out DIR] [--context osmesa|egl] [-I DIR] [-D NAME[=V]] [--root DIR]",
          "Renders every case of the JSON manifest (paths relative to it), compares it with its\n"
          "golden PNG (max channel difference, share of pixels over it, minimum PSNR), prints one\n"
          "line per case and 'N passed, N failed'. Writes DIR/<case>.actual.png for every case,\n"
          "DIR/<case>.diff.png for each failure and DIR/report.html (golden, actual, diff side by\n"
-         "side). Exit 1 when any case fails. --update-goldens rewrites the goldens instead.\n",
-         {{"update-goldens", 0, false, "", "write each rendered image as its golden"},
-          {"filter", 0, true, "PATTERN", "only cases whose name matches (glob, or substring)"},
-          {"out", 'o', true, "DIR", "where actual/diff images and report.html go (default fxrt-test-output)"},
-          {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"}},
+         "side). Exit 1 when any case fails, also when its render had an error such as a texture\n"
+         "file that cannot be used (a case's \"allowMissingTextures\": true accepts that).\n"
+         "--update-goldens rewrites the goldens instead, never from a render with errors, and\n"
+         "only inside the manifest's folder. -I, -D and --root apply to every case.\n",
+         with({{"update-goldens", 0, false, "", "write each rendered image as its golden"},
+               {"filter", 0, true, "PATTERN", "only cases whose name matches (glob, or substring)"},
+               {"out", 'o', true, "DIR", "where actual/diff images and report.html go (default fxrt-test-output)"},
+               {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"}},
+              loadOptionSpecs()),
          runTest},
         {"bench", "measure the dual paraboloid showcase (runs fxrt-showcase)",
          "fxrt bench --out DIR [--size WxH] [--frames K] [--paraboloid N] [--cube M] [--egl]",

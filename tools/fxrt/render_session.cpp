@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include <glm/glm.hpp>
@@ -125,8 +126,16 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
         return out;
     }
 
+    out.inputs.push_back(request.effectPath);
+    for (const auto& t : request.textures) out.inputs.push_back(t.path);
     LoadResult loaded = loadEffectFile(request.effectPath, request.loadOptions);
     d.append(loaded.diagnostics);
+    if (loaded.effect) {
+        out.inputs.insert(out.inputs.end(), loaded.effect->hlsl.files.begin(), loaded.effect->hlsl.files.end());
+        const std::filesystem::path dir = std::filesystem::path(request.effectPath).parent_path();
+        for (const auto& t : loaded.effect->textures)
+            if (!t.resourceFile.empty()) out.inputs.push_back((dir / t.resourceFile).string());
+    }
     if (!loaded.effect || loaded.diagnostics.hasErrors()) return out;
     CompileResult compiled = compileEffect(*loaded.effect);
     d.append(compiled.diagnostics);
@@ -262,6 +271,14 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     }
     std::memcpy(image.bytes().data(), pixels.data(), pixels.size());
     out.image = std::move(image);
+    for (uint32_t t : effect.texturesMissingTheirFile()) {
+        const TextureDesc& td = effect.desc().textures[t];
+        out.missingTextures.push_back(td.name);
+        if (!request.allowMissingTextures)
+            d.error(td.location, fmt::format("texture '{}' was drawn with the error texture (its file could not be used, "
+                                             "see above); --allow-missing-textures accepts that",
+                                             td.name));
+    }
     return out;
 }
 

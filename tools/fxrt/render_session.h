@@ -41,6 +41,7 @@ struct CameraSpec {
 };
 
 struct RenderRequest {
+    bool allowMissingTextures = false;  // a texture file that cannot be used is then no error
     std::string effectPath;
     LoadOptions loadOptions;
     std::string technique;  // "" = the first runnable technique
@@ -55,6 +56,13 @@ struct RenderRequest {
 
 struct RenderOutput {
     std::optional<Image> image;  // present when the frame was drawn without errors
+    // Textures drawn with the error texture because their file could not be used: an error
+    // each in `diagnostics` (unless RenderRequest::allowMissingTextures), and the image is
+    // still there so a person sees what is wrong.
+    std::vector<std::string> missingTextures;
+    // Every file the render read (the effect, its includes, texture files), so the caller
+    // never writes its output onto one of them (core/output_policy.h).
+    std::vector<std::string> inputs;
     Diagnostics diagnostics;
     std::string technique;        // the technique drawn
     double firstFrameMs = 0.0;    // includes llvmpipe's shader JIT on first use

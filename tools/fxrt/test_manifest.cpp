@@ -1,5 +1,7 @@
 #include "test_manifest.h"
 
+#include "fxrt/core/path_sandbox.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -170,8 +172,11 @@ private:
 
 }  // namespace
 
-TestManifest parseTestManifest(const std::string& text, const std::string& path) {
+TestManifest parseTestManifest(const std::string& text, const std::string& path, const ManifestPaths& paths) {
     TestManifest manifest;
+    const PathSandbox inputs(path, paths.root, {}, paths.allowPathsOutside);
+    const PathSandbox goldens(path, PathSandbox::folderOf(path).empty() ? "." : PathSandbox::folderOf(path), {},
+                              paths.allowPathsOutside);
     Diagnostics& d = manifest.diagnostics;
     json::ParseResult parsed = json::parse(text);
     if (!parsed.root) {
@@ -198,7 +203,8 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path)
             r.error(c.position, "each case is an object");
             continue;
         }
-        r.checkKeys(c, {"name", "effect", "technique", "scene", "camera", "size", "params", "textures", "golden", "tolerance"},
+        r.checkKeys(c, {"name", "effect", "technique", "scene", "camera", "size", "params", "textures", "golden", "tolerance",
+                        "allowMissingTextures"},
                     "a case");
         TestCase tc;
         tc.location = r.at(c.position);
@@ -220,6 +226,22 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path)
         std::string file;
         if (r.string(effect->value, "\"effect\"", file)) tc.request.effectPath = r.resolve(file); else ok = false;
         if (r.string(golden->value, "\"golden\"", file)) tc.goldenPath = r.resolve(file); else ok = false;
+        if (ok && !inputs.allows(tc.request.effectPath)) {
+            r.error(effect->value.position, fmt::format("effect '{}' is outside the sandbox root ({}); --root DIR moves "
+                                                        "it, --allow-outside-paths lifts it", file, inputs.root()));
+            ok = false;
+        }
+        if (ok && !goldens.allows(tc.goldenPath)) {
+            r.error(golden->value.position, fmt::format("golden '{}' is outside the manifest's folder; --update-goldens "
+                                                        "writes goldens only there (--allow-outside-paths lifts it)",
+                                                        file));
+            ok = false;
+        }
+        if (ok && (PathSandbox::resolved(tc.goldenPath) == PathSandbox::resolved(tc.request.effectPath) ||
+                   PathSandbox::resolved(tc.goldenPath) == PathSandbox::resolved(path))) {
+            r.error(golden->value.position, fmt::format("golden '{}' is the case's effect or the manifest itself", file));
+            ok = false;
+        }
         if (const auto* m = c.find("technique")) ok = r.string(m->value, "\"technique\"", tc.request.technique) && ok;
         if (const auto* m = c.find("scene")) ok = r.string(m->value, "\"scene\"", tc.request.scene) && ok;
         if (const auto* m = c.find("size")) {
@@ -240,6 +262,16 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path)
         if (const auto* m = c.find("camera")) r.camera(m->value, tc.request.camera);
         if (const auto* m = c.find("params")) r.parameters(m->value, tc.request.parameters);
         if (const auto* m = c.find("textures")) r.textures(m->value, tc.request.textures);
+        for (const auto& t : tc.request.textures) {
+            if (!inputs.allows(t.path))
+                d.error(t.location, fmt::format("texture '{}' is outside the sandbox root ({})", t.path, inputs.root()));
+            else if (PathSandbox::resolved(t.path) == PathSandbox::resolved(tc.goldenPath))
+                d.error(t.location, fmt::format("texture '{}' is the case's golden", t.path));
+        }
+        if (const auto* m = c.find("allowMissingTextures")) {
+            if (m->value.kind == json::Kind::Bool) tc.request.allowMissingTextures = m->value.boolean;
+            else r.error(m->value.position, "\"allowMissingTextures\" must be true or false");
+        }
         if (const auto* m = c.find("tolerance")) r.tolerance(m->value, tc.tolerance);
         if (d.errorCount() != errorsBefore) ok = false;
         if (ok) manifest.cases.push_back(std::move(tc));
@@ -247,7 +279,7 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path)
     return manifest;
 }
 
-TestManifest loadTestManifest(const std::string& path) {
+TestManifest loadTestManifest(const std::string& path, const ManifestPaths& paths) {
     DiskFileSystem disk;
     auto text = disk.readFile(path);
     if (!text) {
@@ -255,7 +287,7 @@ TestManifest loadTestManifest(const std::string& path) {
         m.diagnostics.error({path, 0, 0}, "cannot read test manifest (missing or unreadable)");
         return m;
     }
-    return parseTestManifest(*text, path);
+    return parseTestManifest(*text, path, paths);
 }
 
 }  // namespace fxrt::cli

@@ -33,7 +33,15 @@ struct TestManifest {
     Diagnostics diagnostics;
 };
 
-TestManifest parseTestManifest(const std::string& text, const std::string& path);
-TestManifest loadTestManifest(const std::string& path);
+// `paths`: the sandbox for what the manifest names (PathSandbox: `root`, `allowPathsOutside`):
+// effects and textures must lie inside the root, goldens inside the manifest's own folder
+// (a golden is written by --update-goldens), and no golden may be an effect, a texture or
+// the manifest itself.
+struct ManifestPaths {
+    std::string root;  // "" = the default root (core/path_sandbox.h) for the manifest
+    bool allowPathsOutside = false;
+};
+TestManifest parseTestManifest(const std::string& text, const std::string& path, const ManifestPaths& paths = {});
+TestManifest loadTestManifest(const std::string& path, const ManifestPaths& paths = {});
 
 }  // namespace fxrt::cli

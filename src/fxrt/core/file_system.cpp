@@ -28,6 +28,20 @@ bool DiskFileSystem::exists(const std::string& path) {
 
 std::optional<std::string> FileSystem::findIgnoringCase(const std::string&) { return std::nullopt; }
 
+std::optional<uint64_t> FileSystem::fileSize(const std::string& path) {
+    auto text = readFile(path);
+    if (!text) return std::nullopt;
+    return text->size();
+}
+
+std::optional<uint64_t> DiskFileSystem::fileSize(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) return std::nullopt;
+    return uint64_t(size);
+}
+
 std::optional<std::string> DiskFileSystem::findIgnoringCase(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code ec;

@@ -5,6 +5,7 @@
 // sandbox (include/asset folders only, see parse/load_options.h) lives in one place.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,6 +18,10 @@ public:
     // The whole file, or nullopt when it cannot be read.
     virtual std::optional<std::string> readFile(const std::string& path) = 0;
     virtual bool exists(const std::string& path) = 0;
+    // The size in bytes of a regular file, without reading it (nullopt: not a regular file,
+    // or not known). Checked against a limit before readFile so a huge or sparse file is
+    // never read whole. The default reads the file.
+    virtual std::optional<uint64_t> fileSize(const std::string& path);
     // The existing file whose path equals `path` when ASCII letter case is ignored, for
     // Windows-authored effects (`#include "shader/Math.fxh"` for `Shader/math.fxh`); nullopt
     // when there is none. The default finds none.
@@ -29,6 +34,7 @@ public:
     std::optional<std::string> readFile(const std::string& path) override;
     bool exists(const std::string& path) override;
     std::optional<std::string> findIgnoringCase(const std::string& path) override;
+    std::optional<uint64_t> fileSize(const std::string& path) override;
 };
 
 // Files held in memory, keyed by path (for tests and for editors' unsaved buffers).

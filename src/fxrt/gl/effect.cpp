@@ -8,6 +8,7 @@
 #include <map>
 
 #include "fxrt/core/path_sandbox.h"
+#include "fxrt/model/pixel_formats.h"
 #include "fxrt/gl/effect_impl.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
@@ -98,8 +99,19 @@ void Effect::Impl::createRenderTarget(Device& device, TextureSlot& slot) {
     passFramebuffers.clear();  // attachments changed
 }
 
-void Effect::Impl::sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport) {
-    if (viewport == renderTargetViewport) return;
+bool Effect::Impl::sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport, std::string& error) {
+    if (viewport == renderTargetViewport) return true;
+    // Every target at this viewport, layers and mips included, before any is created: a
+    // ViewportRatio target with a large ArraySize is as costly as a fixed one.
+    uint64_t total = 0;
+    for (const auto& t : desc.textures)
+        if (t.renderTarget) total += renderTargetBytes(*t.renderTarget, viewport.x, viewport.y);
+    if (total > renderTargetBudget) {
+        error = fmt::format("the effect's render targets need {} bytes at a {}x{} viewport, more than the limit of {} "
+                            "(EffectOptions::maxRenderTargetBytes)",
+                            total, viewport.x, viewport.y, renderTargetBudget);
+        return false;
+    }
     renderTargetViewport = viewport;
     for (size_t i = 0; i < desc.textures.size(); ++i) {
         const auto& rt = desc.textures[i].renderTarget;
@@ -112,6 +124,7 @@ void Effect::Impl::sizeRenderTargets(Device& device, const EffectDesc& desc, glm
         slot.height = h;
         createRenderTarget(device, slot);
     }
+    return true;
 }
 
 GLuint Effect::Impl::framebufferFor(Device& device, const EffectDesc& desc, uint32_t set, const PassTargets& targets,
@@ -156,6 +169,7 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
     std::unique_ptr<Effect> effect(new Effect(device, compiled));
     effect->m_impl = std::make_unique<Impl>();
     Impl& impl = *effect->m_impl;
+    impl.renderTargetBudget = options.maxRenderTargetBytes;
     const EffectDesc& desc = effect->m_compiled.desc;
     const CompiledEffect& ce = effect->m_compiled;
     const Functions& gl = device.functions();
@@ -246,13 +260,15 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
                                                  "(allow it explicitly to load it); using the error texture",
                                                  td.name, td.resourceFile, sandbox.root()));
             slot.error = true;
+            slot.fileFailed = true;
             continue;
         }
         if (!options.loadTextures) { slot.error = true; continue; }
-        LoadedTexture lt = loadTextureFile(device, resolved.string(), slot.kind);
+        LoadedTexture lt = loadTextureFile(device, resolved.string(), slot.kind, &sandbox);
         if (!lt.texture) {
             diags.warning(td.location, fmt::format("texture '{}': {}; using the error texture", td.name, lt.error));
             slot.error = true;
+            slot.fileFailed = true;
             continue;
         }
         slot.own = std::move(lt.texture);
@@ -523,6 +539,15 @@ static uint32_t textureIndexFor(const EffectDesc& desc, std::string_view name) {
         if (s != kNoIndex) t = desc.samplers[s].texture;
     }
     return t;
+}
+
+std::vector<uint32_t> Effect::texturesMissingTheirFile() const {
+    std::vector<uint32_t> missing;
+    for (size_t i = 0; i < m_impl->textures.size(); ++i) {
+        const TextureSlot& slot = m_impl->textures[i];
+        if (slot.fileFailed && !slot.host && !slot.hostFile) missing.push_back(uint32_t(i));
+    }
+    return missing;
 }
 
 bool Effect::setTexture(std::string_view name, const std::string& path) {

@@ -42,6 +42,8 @@ struct EffectOptions {
     std::vector<std::string> assetDirs;
     std::string root;                // the sandbox root ("": as LoadOptions::root, core/path_sandbox.h)
     bool allowPathsOutside = false;  // permit absolute paths and escapes from the root
+    // All render targets together, viewport-sized ones at the viewport they are drawn at.
+    uint64_t maxRenderTargetBytes = 1ull << 30;
     bool loadTextures = true;        // false: every file texture is the error texture
     // Reuse a live effect's identical linked program (Device::sharedProgram); false links
     // every pass anew (what a reload cost before sharing; benchmarks compare the two).
@@ -104,6 +106,10 @@ public:
     // `name` is a texture (or a sampler, meaning its texture). From a file (absolute, or
     // relative to the effect file; the host is trusted, no sandbox):
     bool setTexture(std::string_view name, const std::string& path);
+    // Textures whose file (as the effect names it) could not be used and draw with the error
+    // texture: missing, unreadable, refused by the sandbox or the size limits. Hosts that
+    // must not pass such a frame off as correct (fxrt render, fxrt test) check it.
+    std::vector<uint32_t> texturesMissingTheirFile() const;  // indices into desc().textures
     // A host-owned GL texture (not deleted by the effect); 0 restores the effect's own.
     bool setTexture(std::string_view name, uint32_t glTexture);
     // The GL texture a texture slot currently samples (file, render target, host, error).

@@ -18,6 +18,7 @@ struct TextureSlot {
     std::string hostPath;
     uint32_t host = 0;   // host-owned GL texture
     bool error = false;  // falls back to the error texture
+    bool fileFailed = false;  // ... because the file the effect names could not be used
     TextureKind kind = TextureKind::Texture2D;
     // Render targets.
     bool renderTarget = false;
@@ -45,7 +46,10 @@ struct Effect::Impl {
     std::vector<std::vector<float>> semanticScratch;
 
     // (Re)creates viewport-ratio targets for this viewport; drops stale FBOs.
-    void sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport);
+    // Creates the viewport-sized targets for `viewport`; false (and `error`) when every
+    // target together would pass EffectOptions::maxRenderTargetBytes at that size.
+    bool sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport, std::string& error);
+    uint64_t renderTargetBudget = 1ull << 30;
     void createRenderTarget(Device& device, TextureSlot& slot);
     GLuint framebufferFor(Device& device, const EffectDesc& desc, uint32_t set, const PassTargets& targets,
                           Diagnostics& diagnostics, const std::string& where);

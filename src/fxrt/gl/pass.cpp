@@ -28,7 +28,10 @@ bool Pass::apply(const FrameContext& frame) {
     const uint32_t hostWidth = frame.target ? frame.target->width() : device.defaultFramebufferWidth();
     const uint32_t hostHeight = frame.target ? frame.target->height() : device.defaultFramebufferHeight();
     const glm::uvec2 viewport = frame.viewportSize.x && frame.viewportSize.y ? frame.viewportSize : glm::uvec2(hostWidth, hostHeight);
-    impl.sizeRenderTargets(device, effect.desc(), viewport);
+    if (std::string error; !impl.sizeRenderTargets(device, effect.desc(), viewport, error)) {
+        reportOnce(effect.m_diagnostics, Severity::Error, m_desc->location, fmt::format("{}: {}", where(), error));
+        return false;
+    }
 
     // Render target + viewport.
     GLuint fbo = frame.target ? frame.target->framebuffer() : 0;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -21,11 +23,57 @@ struct Image {
     size_t texelSize() const { return hdr ? 16 : 4; }
 };
 
-bool readImage(const std::string& path, Image& image, std::string& error) {
+bool readImage(const std::string& path, Image& image, std::string& error, const TextureFileLimits& limits) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    // stat first: a FIFO or device would block or never end, a huge file is refused unread.
+    if (!fs::is_regular_file(path, ec)) {
+        error = fs::exists(path, ec) ? "'" + path + "' is not a regular file" : "cannot load image '" + path + "': can't fopen";
+        return false;
+    }
+    const uint64_t size = fs::file_size(path, ec);
+    if (ec || size > limits.maxFileBytes) {
+        error = "image '" + path + "' is " + std::to_string(size) + " bytes, more than the limit of " +
+                std::to_string(limits.maxFileBytes);
+        return false;
+    }
+    std::vector<unsigned char> file(size);
+    {
+        std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"), std::fclose);
+        if (!in || std::fread(file.data(), 1, file.size(), in.get()) != file.size()) {
+            error = "cannot read image '" + path + "'";
+            return false;
+        }
+    }
+    if (file.size() > uint64_t(INT32_MAX)) {
+        error = "image '" + path + "' is too large";
+        return false;
+    }
+    const int length = int(file.size());
     int w = 0, h = 0, n = 0;
-    image.hdr = stbi_is_hdr(path.c_str()) != 0;
-    void* data = image.hdr ? static_cast<void*>(stbi_loadf(path.c_str(), &w, &h, &n, 4))
-                           : static_cast<void*>(stbi_load(path.c_str(), &w, &h, &n, 4));
+    if (!stbi_info_from_memory(file.data(), length, &w, &h, &n)) {
+        const char* why = stbi_failure_reason();
+        error = "cannot load image '" + path + "': " + (why ? why : "unknown format");
+        return false;
+    }
+    image.hdr = stbi_is_hdr_from_memory(file.data(), length) != 0;
+    // The header's claims, before any texel is allocated.
+    const uint64_t texels = uint64_t(w) * uint64_t(h);
+    const uint64_t decoded = texels * (image.hdr ? 16 : 4);
+    if (w <= 0 || h <= 0 || uint32_t(w) > limits.maxDimension || uint32_t(h) > limits.maxDimension ||
+        texels > limits.maxTexels) {
+        error = "image '" + path + "' declares " + std::to_string(w) + "x" + std::to_string(h) +
+                " texels, more than the limit (" + std::to_string(limits.maxDimension) + " a side, " +
+                std::to_string(limits.maxTexels) + " in all)";
+        return false;
+    }
+    if (decoded > (uint64_t(length) + 4096) * limits.maxExpansion) {
+        error = "image '" + path + "' declares " + std::to_string(w) + "x" + std::to_string(h) + " texels in " +
+                std::to_string(length) + " bytes: more than any compression holds (a truncated or forged header)";
+        return false;
+    }
+    void* data = image.hdr ? static_cast<void*>(stbi_loadf_from_memory(file.data(), length, &w, &h, &n, 4))
+                           : static_cast<void*>(stbi_load_from_memory(file.data(), length, &w, &h, &n, 4));
     if (!data) {
         const char* why = stbi_failure_reason();
         error = "cannot load image '" + path + "': " + (why ? why : "unknown error");
@@ -33,8 +81,8 @@ bool readImage(const std::string& path, Image& image, std::string& error) {
     }
     image.width = w;
     image.height = h;
-    const size_t size = size_t(w) * h * image.texelSize();
-    image.bytes.assign(static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
+    const size_t bytes = size_t(w) * h * image.texelSize();
+    image.bytes.assign(static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + bytes);
     stbi_image_free(data);
     return true;
 }
@@ -54,7 +102,8 @@ int mipCount(int w, int h) { return 1 + int(std::floor(std::log2(std::max(1, std
 
 }  // namespace
 
-LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKind kind) {
+LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKind kind, const PathSandbox* sandbox,
+                              const TextureFileLimits& limits) {
     const Functions& gl = device.functions();
     LoadedTexture result;
     if (kind != TextureKind::TextureCube) {
@@ -63,7 +112,7 @@ LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKi
             return result;
         }
         Image image;
-        if (!readImage(path, image, result.error)) return result;
+        if (!readImage(path, image, result.error, limits)) return result;
         result.kind = TextureKind::Texture2D;
         result.width = uint32_t(image.width);
         result.height = uint32_t(image.height);
@@ -84,7 +133,7 @@ LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKi
     namespace fs = std::filesystem;
     Image single;
     std::string singleError;
-    if (fs::exists(path) && readImage(path, single, singleError)) {
+    if (fs::exists(path) && readImage(path, single, singleError, limits)) {
         hdr = single.hdr;
         const int w = single.width, h = single.height;
         if (w == 6 * h) {
@@ -113,14 +162,25 @@ LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKi
         for (int f = 0; f < 6; ++f) {
             std::string facePath = stem + "_" + longNames[f] + ext;
             if (!fs::exists(facePath)) facePath = stem + "_" + shortNames[f] + ext;
+            // The face files go through the same sandbox as the named file (a face may be a
+            // symlink to anywhere).
+            if (sandbox && fs::exists(facePath) && !sandbox->allows(facePath)) {
+                result.error = "cube face '" + facePath + "' is outside the sandbox root and the asset folders";
+                return result;
+            }
             Image face;
-            if (!readImage(facePath, face, result.error)) {
+            if (!readImage(facePath, face, result.error, limits)) {
                 if (!singleError.empty()) result.error = singleError;
                 else result.error = "cube map '" + path + "' not found, nor its six face files (" + stem + "_posx" + ext + " ...)";
                 return result;
             }
             if (face.width != face.height || (size && face.width != size)) {
                 result.error = "cube face '" + facePath + "' must be square and the same size as the others";
+                return result;
+            }
+            if (f > 0 && face.hdr != hdr) {
+                result.error = "cube face '" + facePath + "' is " + (face.hdr ? "an HDR" : "an 8-bit") +
+                               " image and the faces before it are not: all six must be HDR or all 8-bit";
                 return result;
             }
             size = face.width;

@@ -4,11 +4,14 @@
 // upper-left origin keeps it so). Cube maps come from one file in a 6:1 horizontal strip,
 // 1:6 vertical strip (faces +X,-X,+Y,-Y,+Z,-Z) or a 4:3 horizontal cross, or from six files
 // `<stem>_posx<ext>` ... `_negz` (also `_px`...`_nz`) next to the named one. Mipmaps are
-// generated. Failures return a message; the caller substitutes the error texture.
+// generated. Failures return a message; the caller substitutes the error texture. Only
+// regular files are read, and each is checked against TextureFileLimits before decoding.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
+#include "fxrt/core/path_sandbox.h"
 #include "fxrt/gl/gl_object.h"
 #include "fxrt/model/enums.h"
 
@@ -23,6 +26,21 @@ struct LoadedTexture {
     std::string error;  // non-empty on failure (texture then empty)
 };
 
-LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKind kind);
+// What an image file may cost before it is decoded. Effect files are untrusted: a small PNG
+// or TGA header can declare 20000 x 20000 texels (stb would allocate gigabytes and pad the
+// missing data), and a texture path can name a FIFO (reading it would block forever).
+struct TextureFileLimits {
+    uint64_t maxFileBytes = 256ull << 20;
+    uint32_t maxDimension = 16384;
+    uint64_t maxTexels = 64ull << 20;  // 8192 x 8192
+    // Decoded bytes per byte of file: deflate tops out near 1032:1, so more means the file
+    // declares texels it does not hold.
+    uint64_t maxExpansion = 1100;
+};
+
+// `sandbox`, when given, must allow every file read (the named one and the six face files
+// a cube may fall back to), after resolving symlinks.
+LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKind kind,
+                              const PathSandbox* sandbox = nullptr, const TextureFileLimits& limits = {});
 
 }  // namespace fxrt::gl

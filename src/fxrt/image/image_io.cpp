@@ -1,5 +1,7 @@
 #include "fxrt/image/image_io.h"
 
+#include "fxrt/core/output_policy.h"
+
 #include <fmt/format.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -104,19 +106,26 @@ bool writeFileAtomically(const std::string& path, std::string_view contents, Dia
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     // A unique name beside the target: rename() is atomic only within one filesystem.
     std::random_device rd;
+    if (auto refusal = outputRefusal(path)) {
+        diagnostics.error(fileLocation(path), *refusal);
+        return false;
+    }
     const fs::path temp = dir / fmt::format(".{}.{}-{:08x}.tmp", target.filename().string(), getpid(), rd());
     FILE* f = std::fopen(temp.c_str(), "wb");
     if (!f) {
         diagnostics.error(fileLocation(path), fmt::format("cannot create file: {}", std::strerror(errno)));
         return false;
     }
-    const bool written = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
+    const bool written = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() && std::fflush(f) == 0;
     const int writeErrno = errno;
     const bool closed = std::fclose(f) == 0;
+    // A full disk often shows only when the buffer is flushed or closed: keep that errno.
+    const int closeErrno = errno;
     if (!written || !closed) {
         std::error_code ignored;
         fs::remove(temp, ignored);
-        diagnostics.error(fileLocation(path), fmt::format("cannot write file: {}", std::strerror(writeErrno)));
+        diagnostics.error(fileLocation(path),
+                          fmt::format("cannot write file: {}", std::strerror(!written ? writeErrno : closeErrno)));
         return false;
     }
     if (std::rename(temp.c_str(), target.c_str()) != 0) {

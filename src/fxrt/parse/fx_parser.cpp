@@ -1418,17 +1418,20 @@ private:
                     rt.format = *format;
             }
         }
+        std::string written;  // the size as the file gives it, for the message
         if (const Annotation* d = numberAnnotation(t.annotations, "Dimensions")) {
             if (d->value.numbers.size() < 2) {
                 m_diagnostics.error(d->location, "Dimensions needs two values (width, height)");
             } else {
-                rt.width = uint32_t(std::max(0.0, d->value.numbers[0]));
-                rt.height = uint32_t(std::max(0.0, d->value.numbers[1]));
+                rt.width = dimension(d->value.numbers[0]);
+                rt.height = dimension(d->value.numbers[1]);
+                written = fmt::format("{}x{}", d->value.numbers[0], d->value.numbers[1]);
             }
         } else if (const Annotation* w = numberAnnotation(t.annotations, "Width")) {
-            rt.width = uint32_t(std::max(0.0, w->value.numbers[0]));
+            rt.width = dimension(w->value.numbers[0]);
             const Annotation* h = numberAnnotation(t.annotations, "Height");
-            rt.height = h ? uint32_t(std::max(0.0, h->value.numbers[0])) : rt.width;
+            rt.height = h ? dimension(h->value.numbers[0]) : rt.width;
+            written = fmt::format("{}x{}", w->value.numbers[0], h ? h->value.numbers[0] : w->value.numbers[0]);
         } else {
             rt.sizeFromViewport = true;
             if (const Annotation* r = numberAnnotation(t.annotations, "ViewportRatio")) {
@@ -1442,8 +1445,8 @@ private:
         if (!rt.sizeFromViewport) {
             if (rt.width == 0 || rt.height == 0 || rt.width > m_limits.maxTextureDimension ||
                 rt.height > m_limits.maxTextureDimension)
-                error(nameToken, fmt::format("render target '{}' is {}x{}; each side must be 1..{}", t.name, rt.width,
-                                             rt.height, m_limits.maxTextureDimension));
+                error(nameToken, fmt::format("render target '{}' is {}; each side must be a whole number 1..{}", t.name,
+                                             written.empty() ? "0x0" : written, m_limits.maxTextureDimension));
         }
         if (t.kind == TextureKind::TextureCube) rt.layers = 6;
         if (const Annotation* a = numberAnnotation(t.annotations, "ArraySize")) {
@@ -1468,6 +1471,13 @@ private:
         t.renderTarget = rt;  // sizes against the byte budget: finishEffect
     }
 
+
+    // A render-target side as written, range-checked as a double before the conversion (a
+    // side past the limit, negative, fractional or NaN becomes 0, which the size check reports).
+    uint32_t dimension(double v) const {
+        if (!(v >= 1 && v <= double(m_limits.maxTextureDimension)) || v != std::floor(v)) return 0;
+        return uint32_t(v);
+    }
 
     void checkAssetPath(const std::string& file, const SourceLocation& where) {
         if (m_options.allowPathsOutside) return;
@@ -2279,7 +2289,14 @@ private:
                 } else if (equalsIgnoreCase(key, "ClearSetDepth")) {
                     if (auto v = scriptParameter(pending, value, 1)) setDepth = float((*v)[0]);
                 } else if (equalsIgnoreCase(key, "ClearSetStencil")) {
-                    if (auto v = scriptParameter(pending, value, 1)) setStencil = uint32_t((*v)[0]);
+                    if (auto v = scriptParameter(pending, value, 1)) {
+                        const double stencil = (*v)[0];
+                        if (!(stencil >= 0 && stencil <= 255) || stencil != std::floor(stencil))
+                            scriptError(pending, fmt::format("ClearSetStencil '{}' is {}; a stencil value is 0..255", value,
+                                                             stencil));
+                        else
+                            setStencil = uint32_t(stencil);
+                    }
                 } else if (equalsIgnoreCase(key, "Clear")) {
                     any = true;
                     if (equalsIgnoreCase(value, "Color")) clearColor = true;

@@ -34,6 +34,13 @@ LoadResult parseFxEffect(std::string_view text, const std::string& path, const L
 LoadResult loadEffectFile(const std::string& path, const LoadOptions& options) {
     DiskFileSystem disk;
     FileSystem& fs = options.fileSystem ? *options.fileSystem : disk;
+    // The size first: a 2 GB (or sparse) file is refused without being read.
+    if (auto size = fs.fileSize(path); size && *size > options.limits.maxFileBytes) {
+        LoadResult result;
+        result.diagnostics.error({path, 0, 0}, fmt::format("file is {} bytes, more than the limit of {}", *size,
+                                                           options.limits.maxFileBytes));
+        return result;
+    }
     auto text = fs.readFile(path);
     if (!text) {
         LoadResult result;

@@ -22,6 +22,9 @@ class PreprocessMemo;
 struct LoadLimits {
     uint64_t maxFileBytes = 16u << 20;     // one source file
     uint32_t maxIncludeDepth = 32;
+    // #include directives processed in one load (a file included again counts again), so a
+    // fan-out (a file that includes the next 16 times, 7 levels deep) stops early.
+    uint32_t maxIncludeOpenings = 20000;
     uint32_t maxNestingDepth = 256;        // braces/parentheses in effect syntax
     uint32_t maxTechniques = 1024;
     uint32_t maxPassesPerTechnique = 256;

@@ -179,6 +179,7 @@ struct WaveState {
     std::vector<Open> stack;       // the include stack, [0] the effect
     uint32_t lastLocated = 0;      // file found by the last locate_include_file
     std::string includeFailure;    // why the last include failed (message for the diagnostic)
+    uint64_t includesOpened = 0;   // files read for #include, counted against maxIncludeOpenings
     struct CaseMismatch {
         uint32_t includingFile, fromLine;  // where to look for the #include line
         std::string written, real;
@@ -320,6 +321,11 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
             if (s.record) s.record->fileOps.push_back({false, candidate, found});
             if (!found) return Found::No;
             if (!s.sandbox->allows(candidate)) return Found::Refused;
+            if (auto size = s.fileSystem->fileSize(candidate); size && *size > options.limits.maxFileBytes) {
+                s.includeFailure = fmt::format("include file \"{}\" is {} bytes, more than the limit of {}", asWritten,
+                                               *size, options.limits.maxFileBytes);
+                return Found::TooLarge;
+            }
             auto text = s.fileSystem->readFile(candidate);
             if (s.record) s.record->fileOps.push_back({true, candidate, bool(text)});
             if (!text) return Found::No;
@@ -332,6 +338,13 @@ struct Hooks : wave::context_policies::default_preprocessing_hooks {
             s.contents.emplace(candidate, prepareSourceText(std::move(*text)));
         } else if (!s.sandbox->allows(candidate)) {
             return Found::Refused;
+        }
+        // Every #include processed counts, cached text or not: a few small files that include
+        // each other 16 times a level are a fan-out bomb without any new file.
+        if (++s.includesOpened > options.limits.maxIncludeOpenings) {
+            s.includeFailure = fmt::format("more than {} #include directives processed (limit maxIncludeOpenings)",
+                                           options.limits.maxIncludeOpenings);
+            return Found::TooLarge;
         }
         s.lastLocated = s.fileIndex(candidate);
         s.waveNames[candidate] = s.lastLocated;
@@ -725,6 +738,7 @@ std::string optionsKey(const std::string& path, const LoadOptions& options) {
     const LoadLimits& l = options.limits;
     key += fmt::format("\n{} {} {} {} {}", options.allowPathsOutside, l.maxFileBytes, l.maxIncludeDepth,
                        l.maxMacroExpansionTokens, l.maxMacroExpansionWork);
+    key += fmt::format(" {}", l.maxIncludeOpenings);
     return key;
 }
 

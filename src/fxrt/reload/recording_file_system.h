@@ -37,6 +37,7 @@ public:
     bool exists(const std::string& path) override;
     // The spelling found is recorded when it is read.
     std::optional<std::string> findIgnoringCase(const std::string& path) override { return m_inner.findIgnoringCase(path); }
+    std::optional<uint64_t> fileSize(const std::string& path) override { return m_inner.fileSize(path); }
 
     // Every path asked about, in first-asked order (paths as the loader spelled them).
     std::vector<FileDependency> dependencies() const;
