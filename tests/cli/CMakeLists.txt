@@ -20,7 +20,7 @@ add_dependencies(fxrt_cli_corpus_tests fxrt_cli)
 # render/test on a headless context, and the project's own golden images.
 if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
   fxrt_add_test(fxrt_cli_gl_tests
-    SOURCES cli_gl_test.cpp run_process.cpp
+    SOURCES cli_gl_test.cpp hostile_cli_test.cpp run_process.cpp
     DEPS fxrt::image
     LABELS gl)
   target_compile_definitions(fxrt_cli_gl_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
