@@ -30,7 +30,10 @@ foreach(module IN LISTS fxrt_modules)
 endforeach()
 
 function(fxrt_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "DICT;SMOKE_RUNS" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DICT;SMOKE_RUNS" "SOURCES;DEPS;SEED_DIRS" ${ARGN})
+  if(NOT ARG_SEED_DIRS)
+    set(ARG_SEED_DIRS ${FXRT_FUZZ_SEED_DIRS})
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   target_compile_options(${name} PRIVATE
@@ -53,7 +56,7 @@ function(fxrt_add_fuzzer name)
       COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\"" smoke "${scratch}"
               $<TARGET_FILE:${name}> -seed=${FXRT_FUZZ_SMOKE_SEED} -runs=${runs} -reload=0 -timeout=10
               -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix=${findings}/ ${dict_args}
-              "${scratch}" ${FXRT_FUZZ_SEED_DIRS})
+              "${scratch}" ${ARG_SEED_DIRS})
     set_tests_properties(${name}_smoke PROPERTIES LABELS "fuzz" TIMEOUT 300)
   endif()
 endfunction()
@@ -87,4 +90,16 @@ fxrt_add_fuzzer(fuzz_preprocess_memo SOURCES fuzz_preprocess_memo.cpp DEPS fxrt:
 if(TARGET fxrt_compile)
   fxrt_add_fuzzer(fuzz_check_pipeline SOURCES fuzz_check_pipeline.cpp DEPS fxrt::parse fxrt::compile DICT fx.dict
                   SMOKE_RUNS 900)
+endif()
+# Untrusted images (goldens, textures) and test manifests: seeded with the shipped goldens
+# and the manifest beside them.
+if(TARGET fxrt_image)
+  fxrt_add_fuzzer(fuzz_image_reader SOURCES fuzz_image_reader.cpp DEPS fxrt::image SMOKE_RUNS 3000
+                  SEED_DIRS "${PROJECT_SOURCE_DIR}/tests/cli/golden")
+endif()
+if(TARGET fxrt_cli)
+  fxrt_add_fuzzer(fuzz_test_manifest SOURCES fuzz_test_manifest.cpp "${PROJECT_SOURCE_DIR}/tools/fxrt/test_manifest.cpp"
+                  DEPS fxrt::parse fxrt::image fxrt::context fmt::fmt DICT json.dict SMOKE_RUNS 3000
+                  SEED_DIRS "${PROJECT_SOURCE_DIR}/tests/cli/golden")
+  target_include_directories(fuzz_test_manifest PRIVATE "${PROJECT_SOURCE_DIR}/tools/fxrt")
 endif()

@@ -50,7 +50,21 @@ ImageReadResult readImageFromMemory(std::string_view bytes, const std::string& n
                                              options.maxDimension));
         return result;
     }
-    if (stbi_is_hdr_from_memory(data, length)) {
+    const bool hdr = stbi_is_hdr_from_memory(data, length) != 0;
+    const uint64_t texels = uint64_t(w) * uint64_t(h);
+    if (texels > options.maxTexels) {
+        result.diagnostics.error(fileLocation(name), fmt::format("image is {}x{}: more than the limit of {} texels", w, h,
+                                                                 options.maxTexels));
+        return result;
+    }
+    if (texels * (hdr ? 16 : 4) > (uint64_t(length) + 4096) * options.maxExpansion) {
+        result.diagnostics.error(fileLocation(name),
+                                 fmt::format("image declares {}x{} texels in {} bytes: more than any compression holds "
+                                             "(a truncated or forged header)",
+                                             w, h, length));
+        return result;
+    }
+    if (hdr) {
         std::unique_ptr<float, void (*)(void*)> pixels(stbi_loadf_from_memory(data, length, &w, &h, &channels, 4),
                                                        stbi_image_free);
         if (!pixels) {
@@ -78,6 +92,12 @@ ImageReadResult readImageFromMemory(std::string_view bytes, const std::string& n
 ImageReadResult readImageFile(const std::string& path, const ImageReadOptions& options) {
     DiskFileSystem disk;
     FileSystem& fs = options.fileSystem ? *options.fileSystem : disk;
+    if (auto size = fs.fileSize(path); size && *size > options.maxFileBytes) {
+        ImageReadResult result;
+        result.diagnostics.error(fileLocation(path), fmt::format("image file is {} bytes, more than the limit of {}", *size,
+                                                                 options.maxFileBytes));
+        return result;
+    }
     std::optional<std::string> bytes = fs.readFile(path);
     if (!bytes) {
         ImageReadResult result;

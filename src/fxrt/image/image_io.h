@@ -21,6 +21,11 @@ namespace fxrt {
 
 struct ImageReadOptions {
     uint32_t maxDimension = 16384;  // width or height beyond this is refused (untrusted files)
+    uint64_t maxTexels = 64ull << 20;  // width x height (8192 x 8192)
+    // Decoded bytes per byte of file: deflate tops out near 1032:1, so more means a header
+    // that declares texels the file does not hold (stb would pad them, allocating gigabytes).
+    uint64_t maxExpansion = 1100;
+    uint64_t maxFileBytes = 256ull << 20;
     FileSystem* fileSystem = nullptr;  // nullptr: the disk
 };
 
