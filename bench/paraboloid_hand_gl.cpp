@@ -646,28 +646,29 @@ std::vector<HandGl::PassSpec> HandGl::passes(HandMethod method) const {
     auto program = [&](const std::string& key) { return m_programs.at(key).get(); };
     const uint32_t n = m_sizes.paraboloid, m = m_sizes.cube;
     std::vector<PassSpec> out;
-    // D3D CullMode CCW culls GL_BACK and CW culls GL_FRONT with fxrt's front face (GL_CW).
+    // D3D CullMode CCW culls GL_BACK and CW culls GL_FRONT with fxrt's front face (GL_CW); the
+    // meshes are wound as D3D content (clockwise outside), so each pass culls what its effect does.
     switch (method) {
         case HandMethod::ParaboloidTwoPass:
         case HandMethod::ParaboloidGuard:
         case HandMethod::ParaboloidSubdivided: {
             const char* t = kTechniques[int(method)];
-            out.push_back({program(std::string(t) + ".0"), "FrontMap", -1, "", n, n, GL_BACK, 1, -1});
-            out.push_back({program(std::string(t) + ".1"), "BackMap", -1, "", n, n, GL_FRONT, -1, -1});
+            out.push_back({program(std::string(t) + ".0"), "FrontMap", -1, "", n, n, GL_FRONT, 1, -1});
+            out.push_back({program(std::string(t) + ".1"), "BackMap", -1, "", n, n, GL_BACK, -1, -1});
             break;
         }
         case HandMethod::ParaboloidAtlas:
-            out.push_back({program("GenerateParaboloidAtlas.0"), "ParaboloidAtlas", -1, "", 2 * n, n, GL_BACK, 0, -1});
+            out.push_back({program("GenerateParaboloidAtlas.0"), "ParaboloidAtlas", -1, "", 2 * n, n, GL_FRONT, 0, -1});
             break;
         case HandMethod::CubeSixPass:
             for (int f = 0; f < 6; ++f)
-                out.push_back({program("GenerateCubeMap." + std::to_string(f)), "EnvCube", f, "", m, m, GL_BACK, 0, f});
+                out.push_back({program("GenerateCubeMap." + std::to_string(f)), "EnvCube", f, "", m, m, GL_FRONT, 0, f});
             break;
         case HandMethod::CubeLayered:
-            out.push_back({program("GenerateCubeMapLayered.0"), "EnvCube", -1, "", m, m, GL_BACK, 0, -1});
+            out.push_back({program("GenerateCubeMapLayered.0"), "EnvCube", -1, "", m, m, GL_FRONT, 0, -1});
             break;
         case HandMethod::Sphere:
-            out.push_back({program("GenerateSphereMap.0"), "SphereMap", -1, "", m_sizes.sphere, m_sizes.sphere, GL_BACK, 0, -1});
+            out.push_back({program("GenerateSphereMap.0"), "SphereMap", -1, "", m_sizes.sphere, m_sizes.sphere, GL_FRONT, 0, -1});
             break;
     }
     return out;
@@ -754,7 +755,7 @@ void HandGl::generate(HandMethod method, const glm::mat4& basis, bool hostCull) 
 void HandGl::drawFrame(HandMethod method, const glm::mat4& basis, const glm::mat4& viewProjection, const glm::mat4& reflectorWorld,
                        glm::vec3 eye) {
     const gl::Functions& g = m_gl;
-    PassSpec scene{m_programs.at("RenderScene.0").get(), "Frame", -1, "", m_sizes.width, m_sizes.height, GL_FRONT, 0, -1};
+    PassSpec scene{m_programs.at("RenderScene.0").get(), "Frame", -1, "", m_sizes.width, m_sizes.height, GL_BACK, 0, -1};
     m_blocks[0]->set("CameraPosition", glm::vec4(eye, 1.0f));
     runPass(scene, basis, &viewProjection, 0, -1);
     const Program& p = reflectorProgram(method);

@@ -60,6 +60,6 @@ technique Main
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
     }
 }

@@ -214,7 +214,7 @@ technique GenerateCubeMap
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
     pass NegativeX
@@ -227,7 +227,7 @@ technique GenerateCubeMap
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
     pass PositiveY
@@ -240,7 +240,7 @@ technique GenerateCubeMap
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
     pass NegativeY
@@ -253,7 +253,7 @@ technique GenerateCubeMap
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
     pass PositiveZ
@@ -266,7 +266,7 @@ technique GenerateCubeMap
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
     pass NegativeZ
@@ -279,7 +279,7 @@ technique GenerateCubeMap
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
 }
@@ -297,7 +297,7 @@ technique GenerateCubeMapLayered
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
 }
@@ -314,7 +314,7 @@ technique CubeReflection
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }

@@ -576,7 +576,7 @@ technique GenerateParaboloidMaps
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
 
@@ -590,7 +590,7 @@ technique GenerateParaboloidMaps
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }
@@ -607,7 +607,7 @@ technique GenerateParaboloidMapsSeamless
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
 
@@ -621,7 +621,7 @@ technique GenerateParaboloidMapsSeamless
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }
@@ -639,7 +639,7 @@ technique GenerateParaboloidMapsSubdivided
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
 
@@ -654,7 +654,7 @@ technique GenerateParaboloidMapsSubdivided
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }
@@ -672,7 +672,7 @@ technique GenerateParaboloidAtlas
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
 }
@@ -689,7 +689,7 @@ technique RenderScene
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }
@@ -706,7 +706,7 @@ technique ParaboloidReflection
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }
@@ -723,7 +723,7 @@ technique ParaboloidReflectionSeamless
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }
@@ -740,7 +740,7 @@ technique ParaboloidReflectionAtlas
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }

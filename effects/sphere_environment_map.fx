@@ -146,7 +146,7 @@ technique GenerateSphereMap
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CCW;
+        CullMode = CW;
         AlphaBlendEnable = false;
     }
 }
@@ -163,7 +163,7 @@ technique SphereReflection
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
-        CullMode = CW;
+        CullMode = CCW;
         AlphaBlendEnable = false;
     }
 }

@@ -166,3 +166,25 @@ TEST_F(CliGl, RewrittenHlslRendersWithFxcsMeaning) {
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k], c.rgb[k], 0.01f) << c.effect << " channel " << k << " (" << out << ")";
     }
 }
+
+// D3D content conventions: an effect that sets no render state (CullMode stays CCW) sees the
+// outside of every built-in scene, and its front faces (VFACE > 0): green, never red or black.
+TEST_F(CliGl, DefaultStatesShowTheOutsideAndFrontFacesOfEveryScene) {
+    const std::string effect = (m_dir / "default_states.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "float4 VS(float4 p : POSITION) : POSITION { return mul(p, WVP); }\n"
+                             "float4 VSQuad(float4 p : POSITION) : POSITION { return float4(p.xy, 0.5, 1); }\n"
+                             "float4 PS(float face : VFACE) : COLOR0 { return face > 0 ? float4(0, 1, 0, 1) : float4(1, 0, 0, 1); }\n"
+                             "technique Mesh { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n"
+                             "technique Quad { pass P { VertexShader = compile vs_3_0 VSQuad(); PixelShader = compile ps_3_0 PS(); } }\n";
+    for (const char* scene : {"sphere", "cube", "plane", "fullscreen"}) {
+        const std::string out = (m_dir / (std::string(scene) + ".png")).string();
+        ProcessResult r = runFxrt({"render", effect, "--scene", scene, "--technique",
+                                   std::string(scene) == "fullscreen" ? "Quad" : "Mesh", "--size", "32x32", "--frames", "0",
+                                   "-o", out});
+        ASSERT_EQ(r.exitCode, 0) << scene << "\n" << describe(r);
+        const auto p = fxrt::readImageFile(out).image->pixel(16, 16);
+        EXPECT_GT(p[1], 0.9f) << scene << ": the centre shows no front face (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+        EXPECT_LT(p[0], 0.1f) << scene << ": the centre shows a back face (the inside)";
+    }
+}

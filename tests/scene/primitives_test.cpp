@@ -12,8 +12,9 @@ glm::vec3 vec3At(const VertexStream& s, uint32_t i) {
     return {s.data[i * s.components], s.data[i * s.components + 1], s.data[i * s.components + 2]};
 }
 
-// Every triangle's geometric normal (counter-clockwise order) must agree with the vertex
-// normals: that is what makes CullMode work the same for every mesh.
+// Every triangle is wound clockwise seen from the side its vertex normals face, as Direct3D
+// content is (its counter-clockwise normal points the other way): that is what makes D3D's
+// default CullMode (CCW) keep the outside of every mesh.
 void expectWindingMatchesNormals(const MeshData& mesh, const char* what) {
     const VertexStream* p = mesh.stream("POSITION0");
     const VertexStream* n = mesh.stream("NORMAL0");
@@ -25,7 +26,7 @@ void expectWindingMatchesNormals(const MeshData& mesh, const char* what) {
         glm::vec3 g = glm::cross(vec3At(*p, b) - vec3At(*p, a), vec3At(*p, c) - vec3At(*p, a));
         if (glm::length(g) < 1e-9f) { ++degenerate; continue; }
         glm::vec3 avg = vec3At(*n, a) + vec3At(*n, b) + vec3At(*n, c);
-        if (glm::dot(g, avg) <= 0.0f) ++bad;
+        if (glm::dot(g, avg) >= 0.0f) ++bad;
     }
     EXPECT_EQ(bad, 0u) << what << ": triangles wound against their normals";
     EXPECT_EQ(degenerate, 0u) << what << ": degenerate triangles";

@@ -25,7 +25,10 @@ public:
         push(m_mesh.streams[3], {c.r, c.g, c.b, c.a});
         return m_count++;
     }
-    void triangle(uint32_t a, uint32_t b, uint32_t c) { m_mesh.indices.insert(m_mesh.indices.end(), {a, b, c}); }
+    // Callers list each triangle counter-clockwise seen from the side its normals face; it is
+    // stored clockwise, as Direct3D content is wound, so D3D's default CullMode (CCW) keeps
+    // the outside and SV_IsFrontFace/VFACE is true there.
+    void triangle(uint32_t a, uint32_t b, uint32_t c) { m_mesh.indices.insert(m_mesh.indices.end(), {a, c, b}); }
     MeshData take() { return std::move(m_mesh); }
 
 private:

@@ -2,8 +2,9 @@
 //
 // Owned by the showcase. Every mesh carries the streams POSITION0 (3), NORMAL0 (3),
 // TEXCOORD0 (2) and COLOR0 (4), so one vertex layout (effects/include/fxrt_common.fxh)
-// draws them all. Triangles wind counter-clockwise seen from the side the normals point to
-// (GLM/OpenGL convention); "inward" meshes (sky, direction sphere) face their centre.
+// draws them all. Triangles wind clockwise seen from the side the normals point to, as
+// Direct3D content does, so an effect that leaves CullMode at D3D's default (CCW) sees the
+// outside; "inward" meshes (sky, direction sphere) face their centre.
 // Pure functions of their options: no GL, no errors (sizes are clamped to sane minimums).
 #pragma once
 
