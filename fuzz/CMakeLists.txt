@@ -94,12 +94,12 @@ endif()
 # Untrusted images (goldens, textures) and test manifests: seeded with the shipped goldens
 # and the manifest beside them.
 if(TARGET fxrt_image)
-  fxrt_add_fuzzer(fuzz_image_reader SOURCES fuzz_image_reader.cpp DEPS fxrt::image SMOKE_RUNS 3000
+  fxrt_add_fuzzer(fuzz_image_reader SOURCES fuzz_image_reader.cpp DEPS fxrt::image SMOKE_RUNS 30000
                   SEED_DIRS "${PROJECT_SOURCE_DIR}/tests/cli/golden")
 endif()
 if(TARGET fxrt_cli)
   fxrt_add_fuzzer(fuzz_test_manifest SOURCES fuzz_test_manifest.cpp "${PROJECT_SOURCE_DIR}/tools/fxrt/test_manifest.cpp"
-                  DEPS fxrt::parse fxrt::image fxrt::context fmt::fmt DICT json.dict SMOKE_RUNS 3000
+                  DEPS fxrt::parse fxrt::image fxrt::context fmt::fmt DICT json.dict SMOKE_RUNS 30000
                   SEED_DIRS "${PROJECT_SOURCE_DIR}/tests/cli/golden")
   target_include_directories(fuzz_test_manifest PRIVATE "${PROJECT_SOURCE_DIR}/tools/fxrt")
 endif()
