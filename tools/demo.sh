@@ -26,8 +26,12 @@ if [ ! -f "$build_dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then gen
 jobs="$(nproc 2>/dev/null || echo 2)"
 echo "== configure ($build_dir)"
 cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-echo "== build (-j$jobs)"
-cmake --build "$build_dir" -j"$jobs"
+# Only what this script runs (the CLI, the showcase, the browser for --browser): the tests and
+# benchmarks are tools/test.sh's, and a first picture should not wait for them.
+targets=(fxrt_cli fxrt-showcase)
+[ "$mode" = browser ] && targets+=(fxrt_browser)
+echo "== build ${targets[*]} (-j$jobs)"
+cmake --build "$build_dir" -j"$jobs" --target "${targets[@]}"
 
 fxrt="$build_dir/bin/fxrt"
 if [ ! -x "$fxrt" ]; then
