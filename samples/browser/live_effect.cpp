@@ -47,8 +47,9 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
     base.load.defines = options.defines;
     base.compile.cacheDir = options.compileCacheDir;
     BuildFunction build = [base = std::move(base), selection = m_selection, cache = m_shaderCache,
-                           memo = m_preprocessMemo](const std::string& effectPath) {
+                           memo = m_preprocessMemo, cancel = m_cancel](const std::string& effectPath) {
         EffectBuildOptions build = base;
+        build.compile.cancel = cancel.get();  // quitting abandons a long compile between shaders
         build.compile.memoryCache = cache.get();  // null: none
         build.load.preprocessMemo = memo.get();   // null: none
         {
@@ -89,6 +90,7 @@ std::vector<std::string> LiveEffect::requiredTechniques() const {
 }
 
 LiveEffect::~LiveEffect() {
+    *m_cancel = true;  // a reload in flight stops at its next shader, so quitting is immediate
     m_reloader->stop();
     m_effect.reset();
 }

@@ -11,6 +11,8 @@
 // latest attempt are kept for the overlay; a successful reload clears them.
 #pragma once
 
+#include <atomic>
+
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -110,6 +112,7 @@ private:
     // The last preprocessing, for the next edit to be spliced into; used on the reloader's thread only.
     std::shared_ptr<PreprocessMemo> m_preprocessMemo;  // null when !incrementalPreprocess
     gl::EffectOptions m_effectOptions;
+    std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
     std::unique_ptr<Reloader> m_reloader;
     std::unique_ptr<gl::Effect> m_effect;
     uint64_t m_attemptsSeen = 0;

@@ -130,3 +130,27 @@ TEST(CompileCorpus, NeverCrashesAndPositionsEveryMessage) {
 
 }  // namespace
 }  // namespace fxrt
+
+namespace fxrt {
+namespace {
+
+// A host that quits during a hot reload sets CompileOptions::cancel: the compile stops before
+// its next shader and says so, instead of finishing every technique first.
+TEST(CompileCancel, ACancelledCompileStopsBeforeItsNextShader) {
+    LoadResult loaded = loadEffectFile((fs::path(FXRT_SOURCE_DIR) / "effects" / "dual_paraboloid_environment_map.fx").string());
+    ASSERT_TRUE(loaded.effect) << formatGcc(loaded.diagnostics);
+    std::atomic<bool> cancel{true};
+    CompileOptions options;
+    options.cancel = &cancel;
+    CompileResult r = compileEffect(*loaded.effect, options);
+    EXPECT_TRUE(r.diagnostics.hasErrors());
+    EXPECT_NE(formatGcc(r.diagnostics).find("compile cancelled"), std::string::npos) << formatGcc(r.diagnostics);
+    EXPECT_EQ(r.stats.shadersCompiled, 0u);
+    cancel = false;
+    CompileResult full = compileEffect(*loaded.effect, options);
+    EXPECT_FALSE(full.diagnostics.hasErrors()) << formatGcc(full.diagnostics);
+    EXPECT_GT(full.stats.shadersCompiled, 0u);
+}
+
+}  // namespace
+}  // namespace fxrt

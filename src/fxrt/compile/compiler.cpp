@@ -134,6 +134,7 @@ private:
     std::string m_wrappers;
     std::map<std::string, std::string> m_wrapperNames;  // entry + args -> wrapper function
     std::vector<std::vector<PassPlan>> m_passPlans;     // [technique][pass]
+    bool m_cancelled = false;  // CompileOptions::cancel was seen
     std::string m_code;  // the effect's HLSL as glslang gets it (hlsl_scan.h: withoutUniformParameterQualifiers)
     std::vector<detail::DeferredInitializer> m_deferred;  // run by every entry wrapper first
     std::string m_prologue;                               // ... as HLSL lines
@@ -605,6 +606,13 @@ void EffectCompiler::run() {
             std::string identity;
             const ShaderArtifact* producer = nullptr;
             for (size_t k = 0; k < plan.stages.size(); ++k) {
+                if (m_options.cancel && m_options.cancel->load(std::memory_order_relaxed)) {
+                    if (!m_cancelled) diags().error(pass.location, "compile cancelled");
+                    m_cancelled = true;
+                    cp.runnable = false;
+                    cp.notRunnable.push_back({pass.location, "compile cancelled"});
+                    break;
+                }
                 std::optional<uint32_t> index = compileStage(pass, plan, k, identity, producer);
                 if (!index) {
                     cp.runnable = false;

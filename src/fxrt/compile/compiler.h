@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstddef>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -61,6 +62,9 @@ struct CompileOptions {
     // A name the effect does not have is an error.
     std::vector<std::string> techniques;
     ShaderMemoryCache* memoryCache = nullptr;  // null = none; checked before the disk cache
+    // Set by another thread to abandon the compile (a host quitting during a hot reload):
+    // checked before every shader, the result is then an error "compile cancelled".
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct CompileStats {

@@ -40,6 +40,15 @@ BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions&
             if (file.is_relative()) file = base / file;
             std::error_code ec;
             out.dependencies.push_back({file.string(), std::nullopt, std::filesystem::exists(file, ec)});
+            // A cube texture may come from six face files beside it (gl/texture_loader.h): the
+            // watcher follows the same rule, so saving a face reloads too.
+            if (texture.kind == TextureKind::TextureCube) {
+                const std::string stem = (file.parent_path() / file.stem()).string(), ext = file.extension().string();
+                for (const char* face : {"posx", "negx", "posy", "negy", "posz", "negz", "px", "nx", "py", "ny", "pz", "nz"}) {
+                    const std::string facePath = stem + "_" + face + ext;
+                    out.dependencies.push_back({facePath, std::nullopt, std::filesystem::exists(facePath, ec)});
+                }
+            }
         }
     }
     if (!loaded.effect || loaded.diagnostics.hasErrors()) return out;
