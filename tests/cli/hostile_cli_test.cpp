@@ -122,8 +122,8 @@ TEST_F(Hostile, TextureFilesAreBoundedAndNeverBlock) {
         const char* file;
         const char* says;
     } cases[] = {
-        {"huge.png", "declares 20000x20000 texels, more than the limit"},
-        {"tiny.tga", "declares 16384x16384 texels, more than the limit"},
+        {"huge.png", "is 20000x20000; the limit is 16384 pixels a side"},
+        {"tiny.tga", "is 16384x16384: more than the limit of 67108864 texels"},
         {"fifo.png", "is not a regular file"},
     };
     for (const auto& c : cases) {

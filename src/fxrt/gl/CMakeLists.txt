@@ -1,6 +1,6 @@
 # The GL runtime. It uses compile/ only for the CompiledEffect data types and scene/ only
 # for MeshData, never glslang or SPIRV-Cross (those stay PRIVATE to fxrt_compile).
-set(fxrt_gl_deps fxrt::core fxrt::model glm::glm)
+set(fxrt_gl_deps fxrt::core fxrt::model fxrt::image glm::glm)
 foreach(dep compile scene)
   if(TARGET fxrt_${dep})
     list(APPEND fxrt_gl_deps fxrt::${dep})
@@ -11,4 +11,4 @@ fxrt_add_module(gl
           host_target.cpp mesh.cpp texture_loader.cpp parameter_store.cpp semantic_binding.cpp
           effect.cpp pass.cpp technique.cpp
   DEPS ${fxrt_gl_deps}
-  PRIVATE_DEPS PkgConfig::STB fmt::fmt)
+  PRIVATE_DEPS fmt::fmt)

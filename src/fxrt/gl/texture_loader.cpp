@@ -1,7 +1,5 @@
 #include "fxrt/gl/texture_loader.h"
 
-#include <stb/stb_image.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "fxrt/gl/device.h"
+#include "fxrt/image/image.h"
 
 namespace fxrt::gl {
 namespace {
@@ -23,67 +22,31 @@ struct Image {
     size_t texelSize() const { return hdr ? 16 : 4; }
 };
 
+// Only regular files (a FIFO or a device would block or never end); decoding, with every
+// size check before it, is image_io's (one rule for effect textures, goldens and inputs).
 bool readImage(const std::string& path, Image& image, std::string& error, const TextureFileLimits& limits) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    // stat first: a FIFO or device would block or never end, a huge file is refused unread.
     if (!fs::is_regular_file(path, ec)) {
         error = fs::exists(path, ec) ? "'" + path + "' is not a regular file" : "cannot load image '" + path + "': can't fopen";
         return false;
     }
-    const uint64_t size = fs::file_size(path, ec);
-    if (ec || size > limits.maxFileBytes) {
-        error = "image '" + path + "' is " + std::to_string(size) + " bytes, more than the limit of " +
-                std::to_string(limits.maxFileBytes);
+    ImageReadResult read = readImageFile(path, limits);
+    if (!read.image) {
+        error = read.diagnostics.items().empty() ? "cannot load image '" + path + "'"
+                                                 : "image '" + path + "': " + read.diagnostics.items().front().message;
         return false;
     }
-    std::vector<unsigned char> file(size);
-    {
-        std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"), std::fclose);
-        if (!in || std::fread(file.data(), 1, file.size(), in.get()) != file.size()) {
-            error = "cannot read image '" + path + "'";
-            return false;
-        }
+    const fxrt::Image& decoded = *read.image;
+    image.width = int(decoded.width());
+    image.height = int(decoded.height());
+    image.hdr = decoded.format() == ImageFormat::RGBA32F;
+    if (image.hdr) {
+        const auto* bytes = reinterpret_cast<const uint8_t*>(decoded.floats().data());
+        image.bytes.assign(bytes, bytes + decoded.floats().size() * sizeof(float));
+    } else {
+        image.bytes = decoded.bytes();
     }
-    if (file.size() > uint64_t(INT32_MAX)) {
-        error = "image '" + path + "' is too large";
-        return false;
-    }
-    const int length = int(file.size());
-    int w = 0, h = 0, n = 0;
-    if (!stbi_info_from_memory(file.data(), length, &w, &h, &n)) {
-        const char* why = stbi_failure_reason();
-        error = "cannot load image '" + path + "': " + (why ? why : "unknown format");
-        return false;
-    }
-    image.hdr = stbi_is_hdr_from_memory(file.data(), length) != 0;
-    // The header's claims, before any texel is allocated.
-    const uint64_t texels = uint64_t(w) * uint64_t(h);
-    const uint64_t decoded = texels * (image.hdr ? 16 : 4);
-    if (w <= 0 || h <= 0 || uint32_t(w) > limits.maxDimension || uint32_t(h) > limits.maxDimension ||
-        texels > limits.maxTexels) {
-        error = "image '" + path + "' declares " + std::to_string(w) + "x" + std::to_string(h) +
-                " texels, more than the limit (" + std::to_string(limits.maxDimension) + " a side, " +
-                std::to_string(limits.maxTexels) + " in all)";
-        return false;
-    }
-    if (decoded > (uint64_t(length) + 4096) * limits.maxExpansion) {
-        error = "image '" + path + "' declares " + std::to_string(w) + "x" + std::to_string(h) + " texels in " +
-                std::to_string(length) + " bytes: more than any compression holds (a truncated or forged header)";
-        return false;
-    }
-    void* data = image.hdr ? static_cast<void*>(stbi_loadf_from_memory(file.data(), length, &w, &h, &n, 4))
-                           : static_cast<void*>(stbi_load_from_memory(file.data(), length, &w, &h, &n, 4));
-    if (!data) {
-        const char* why = stbi_failure_reason();
-        error = "cannot load image '" + path + "': " + (why ? why : "unknown error");
-        return false;
-    }
-    image.width = w;
-    image.height = h;
-    const size_t bytes = size_t(w) * h * image.texelSize();
-    image.bytes.assign(static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + bytes);
-    stbi_image_free(data);
     return true;
 }
 

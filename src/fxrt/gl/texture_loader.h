@@ -13,6 +13,7 @@
 
 #include "fxrt/core/path_sandbox.h"
 #include "fxrt/gl/gl_object.h"
+#include "fxrt/image/image_io.h"
 #include "fxrt/model/enums.h"
 
 namespace fxrt::gl {
@@ -26,17 +27,9 @@ struct LoadedTexture {
     std::string error;  // non-empty on failure (texture then empty)
 };
 
-// What an image file may cost before it is decoded. Effect files are untrusted: a small PNG
-// or TGA header can declare 20000 x 20000 texels (stb would allocate gigabytes and pad the
-// missing data), and a texture path can name a FIFO (reading it would block forever).
-struct TextureFileLimits {
-    uint64_t maxFileBytes = 256ull << 20;
-    uint32_t maxDimension = 16384;
-    uint64_t maxTexels = 64ull << 20;  // 8192 x 8192
-    // Decoded bytes per byte of file: deflate tops out near 1032:1, so more means the file
-    // declares texels it does not hold.
-    uint64_t maxExpansion = 1100;
-};
+// What an image file may cost before it is decoded (image_io's limits: a small PNG or TGA
+// header can declare 20000 x 20000 texels, and stb would allocate gigabytes).
+using TextureFileLimits = ImageReadOptions;
 
 // `sandbox`, when given, must allow every file read (the named one and the six face files
 // a cube may fall back to), after resolving symlinks.
