@@ -99,19 +99,31 @@ TEST(RenderStates, UnsetStatesStayUnset) {
     EXPECT_FALSE(pass.renderState.stencilFront.func);
 }
 
-TEST(RenderStates, FixedFunctionStatesBecomeUnsupportedEntries) {
-    LoadResult r = withStates("Lighting = false;\nTexture[0] = <Tex>;\nColorOp[0] = SelectArg1;\nFogEnable = false;\n"
-                              "VertexShaderConstant[0] = <M>;\nMinFilter[0] = Linear;\nSampler[0] = (S);",
+// Fixed-function states beside shaders, as real effects write them: switched off, or a
+// vertex-processing state with a vertex shader, or a texture-stage state with a pixel shader,
+// D3D ignores them and so does fxrt; the rest leave the pass unsupported, at their position.
+TEST(RenderStates, FixedFunctionStatesBesideShadersAreIgnoredTheRestUnsupported) {
+    LoadResult r = withStates("Lighting = true;\nTexture[0] = <Tex>;\nColorOp[0] = SelectArg1;\nFogEnable = false;\n"
+                              "VertexShaderConstant[0] = <M>;\nMinFilter[0] = Linear;\nSampler[0] = (S);\n"
+                              "FogEnable = true;",
                               "texture Tex; float4x4 M;\n");
     ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
     EXPECT_TRUE(r.diagnostics.empty()) << formatGcc(r.diagnostics);
     const PassDesc& pass = r.effect->techniques[0].passes[0];
-    ASSERT_EQ(pass.unsupported.size(), 7u);
-    EXPECT_NE(pass.unsupported[0].reason.find("'Lighting'"), std::string::npos) << pass.unsupported[0].reason;
-    EXPECT_NE(pass.unsupported[1].reason.find("'Texture[0]'"), std::string::npos) << pass.unsupported[1].reason;
-    EXPECT_NE(pass.unsupported[5].reason.find("sampler state 'MinFilter[0]'"), std::string::npos) << pass.unsupported[5].reason;
-    EXPECT_EQ(pass.unsupported[0].location.line, 7u);
-    EXPECT_EQ(pass.unsupported[0].location.column, 1u);
+    ASSERT_EQ(pass.unsupported.size(), 4u);
+    EXPECT_NE(pass.unsupported[0].reason.find("sampler state 'MinFilter[0]'"), std::string::npos) << pass.unsupported[0].reason;
+    EXPECT_NE(pass.unsupported[1].reason.find("'VertexShaderConstant[0]'"), std::string::npos) << pass.unsupported[1].reason;
+    EXPECT_NE(pass.unsupported[2].reason.find("'Sampler[0]'"), std::string::npos) << pass.unsupported[2].reason;
+    EXPECT_NE(pass.unsupported[3].reason.find("'FogEnable'"), std::string::npos) << pass.unsupported[3].reason;
+    EXPECT_EQ(pass.unsupported[1].location.line, 11u);
+    EXPECT_EQ(pass.unsupported[1].location.column, 1u);
+    // Without a pixel shader the texture stages are what D3D would run: unsupported.
+    LoadResult noPs = test::parseFx(std::string(kShaders) +
+                                    "technique T { pass P { VertexShader = compile vs_2_0 VS(); ColorOp[0] = Modulate; } }\n");
+    ASSERT_TRUE(noPs.effect);
+    bool colorOp = false;
+    for (const auto& u : noPs.effect->techniques[0].passes[0].unsupported) colorOp = colorOp || u.reason.find("'ColorOp[0]'") != std::string::npos;
+    EXPECT_TRUE(colorOp);
 }
 
 TEST(RenderStates, MisspeltStateSuggestsTheRightOne) {

@@ -1,5 +1,6 @@
 #include "fxrt/parse/fx_parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -2027,6 +2028,7 @@ private:
         const Token& keyword = next();
         PassDesc pass;
         pass.location = loc(keyword);
+        m_fixedFunction.clear();
         if (isIdent()) {
             pass.name = peek().text;
             pass.location = loc(next());
@@ -2048,11 +2050,47 @@ private:
         return pass;
     }
 
+    // Fixed-function states of the pass being parsed. Real effects set them beside their shaders
+    // (`Lighting = false;`, `ColorOp[0] = Modulate;` next to a pixel shader): D3D ignores the
+    // vertex-processing ones when a vertex shader is bound and the texture-stage ones when a pixel
+    // shader is, and a state switched off means nothing on GL core; only the rest make the pass
+    // unrunnable.
+    struct FixedFunctionState {
+        SourceLocation location;
+        std::string name, written;
+        bool off;
+    };
+    std::vector<FixedFunctionState> m_fixedFunction;
+
+    void judgeFixedFunctionStates(PassDesc& pass, bool vertexShader, bool pixelShader) {
+        static const std::string_view vertexProcessing[] = {
+            "Lighting", "SpecularEnable", "Ambient", "AmbientMaterialSource", "DiffuseMaterialSource",
+            "SpecularMaterialSource", "EmissiveMaterialSource", "ColorVertex", "LocalViewer", "NormalizeNormals",
+            "VertexBlend", "IndexedVertexBlendEnable", "TweenFactor", "TexCoordIndex", "TextureTransformFlags",
+            "TextureTransform", "FogVertexMode", "RangeFogEnable", "Clipping", "ShadeMode", "DitherEnable"};
+        static const std::string_view textureStages[] = {
+            "ColorOp", "ColorArg0", "ColorArg1", "ColorArg2", "AlphaOp", "AlphaArg0", "AlphaArg1", "AlphaArg2",
+            "ResultArg", "TextureFactor", "BumpEnvMat00", "BumpEnvMat01", "BumpEnvMat10", "BumpEnvMat11",
+            "BumpEnvLScale", "BumpEnvLOffset", "Constant", "Texture"};
+        auto in = [](const auto& list, const std::string& name) {
+            return std::any_of(std::begin(list), std::end(list), [&](std::string_view n) { return equalsIgnoreCase(n, name); });
+        };
+        for (const auto& f : m_fixedFunction) {
+            if (f.off) continue;
+            if (vertexShader && in(vertexProcessing, f.name)) continue;
+            if (pixelShader && in(textureStages, f.name)) continue;
+            pass.unsupported.push_back(
+                {f.location, fmt::format("fixed-function state '{}' has no OpenGL 4.5 core meaning", f.written)});
+        }
+        m_fixedFunction.clear();
+    }
+
     void checkPassShaders(const TechniqueDesc& tech, PassDesc& pass) {
         auto usable = [&](ShaderStage stage) {
             const ShaderDesc* s = pass.shader(stage);
             return s && s->kind != ShaderSourceKind::Null;
         };
+        judgeFixedFunctionStates(pass, usable(ShaderStage::Vertex), usable(ShaderStage::Pixel));
         if (usable(ShaderStage::Compute)) return;
         if (tech.syntax == TechniqueSyntax::D3D9) {
             if (!usable(ShaderStage::Vertex) && !usable(ShaderStage::Pixel))
@@ -2099,8 +2137,10 @@ private:
             return;
         }
         if (isFixedFunctionState(nameToken.text)) {
-            pass.unsupported.push_back(
-                {loc(nameToken), fmt::format("fixed-function state '{}' has no OpenGL 4.5 core meaning", stateName)});
+            // Judged once the pass's shaders are known (checkPassShaders).
+            const bool off = e == b + 1 && (equalsIgnoreCase(at(b).text, "false") || at(b).text == "0" ||
+                                            equalsIgnoreCase(at(b).text, "none") || equalsIgnoreCase(at(b).text, "disable"));
+            m_fixedFunction.push_back({loc(nameToken), nameToken.text, stateName, off});
             return;
         }
         if (findSamplerState(nameToken.text)) {
