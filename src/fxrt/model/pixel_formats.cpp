@@ -1,5 +1,7 @@
 #include "fxrt/model/pixel_formats.h"
 
+#include "fxrt/core/diagnostic.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -56,19 +58,8 @@ const Alias kDxgi[] = {
     {"D32_FLOAT", PixelFormat::Depth32F},          {"D32_FLOAT_S8X24_UINT", PixelFormat::Depth32F},
 };
 
-bool sameName(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (size_t i = 0; i < a.size(); ++i) {
-        char x = a[i], y = b[i];
-        if (x >= 'a' && x <= 'z') x = char(x - 'a' + 'A');
-        if (y >= 'a' && y <= 'z') y = char(y - 'a' + 'A');
-        if (x != y) return false;
-    }
-    return true;
-}
-
 std::string_view withoutPrefix(std::string_view name, std::string_view prefix) {
-    return name.size() > prefix.size() && sameName(name.substr(0, prefix.size()), prefix) ? name.substr(prefix.size()) : name;
+    return name.size() > prefix.size() && equalsIgnoreCase(name.substr(0, prefix.size()), prefix) ? name.substr(prefix.size()) : name;
 }
 
 }  // namespace
@@ -91,12 +82,12 @@ PixelFormatInfo formatInfo(PixelFormat f) {
 std::optional<PixelFormat> pixelFormatFromName(std::string_view name) {
     const std::string_view d3d9 = withoutPrefix(name, "D3DFMT_");
     for (const auto& [alias, format] : kD3D9)
-        if (sameName(alias, d3d9)) return format;
+        if (equalsIgnoreCase(alias, d3d9)) return format;
     const std::string_view dxgi = withoutPrefix(name, "DXGI_FORMAT_");
     for (const auto& [alias, format] : kDxgi)
-        if (sameName(alias, dxgi)) return format;
+        if (equalsIgnoreCase(alias, dxgi)) return format;
     for (auto own : enumNames<PixelFormat>())
-        if (sameName(own, name)) return enumFromString<PixelFormat>(own);
+        if (equalsIgnoreCase(own, name)) return enumFromString<PixelFormat>(own);
     return std::nullopt;
 }
 
