@@ -233,6 +233,7 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     frame.projection = perspectiveD3D(glm::radians(request.camera.fovYDegrees),
                                       float(request.width) / float(request.height), 0.1f, 100.0f);
     frame.target = &target;
+    frame.time = request.time;
 
     auto drawFrame = [&]() -> bool {
         bool ok = true;

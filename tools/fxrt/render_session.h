@@ -50,6 +50,9 @@ struct RenderRequest {
     std::vector<ParameterSetting> parameters;
     std::vector<TextureSetting> textures;
     CameraSpec camera;
+    float time = 0.0f;         // seconds: TIME and ELAPSEDTIME semantics of the (first) frame
+    std::string meshPath;      // "" = the built-in `scene`; else a .obj/.gltf/.glb file drawn instead
+    std::string inputImage;    // "" = none; else the scene colour a post-process effect receives
     uint32_t timedFrames = 0;  // extra frames after the first, for a steady frame time
     SourceLocation origin;     // where the request came from (manifest case), for diagnostics
 };
