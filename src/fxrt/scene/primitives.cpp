@@ -7,6 +7,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "fxrt/scene/environment_mapping.h"
+#include "fxrt/scene/tangent_frame.h"
 
 namespace fxrt {
 namespace {
@@ -29,7 +30,11 @@ public:
     // stored clockwise, as Direct3D content is wound, so D3D's default CullMode (CCW) keeps
     // the outside and SV_IsFrontFace/VFACE is true there.
     void triangle(uint32_t a, uint32_t b, uint32_t c) { m_mesh.indices.insert(m_mesh.indices.end(), {a, c, b}); }
-    MeshData take() { return std::move(m_mesh); }
+    // Every built-in mesh carries a tangent frame, so normal-mapping effects can draw on it.
+    MeshData take() {
+        addTangentFrame(m_mesh);
+        return std::move(m_mesh);
+    }
 
 private:
     MeshData m_mesh;
