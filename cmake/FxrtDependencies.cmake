@@ -13,6 +13,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glfw3 3.3 REQUIRED)
+# Mesh files (`--mesh`): Wavefront OBJ (libtinyobjloader-dev) and glTF 2.0 (libtinygltf-dev,
+# which Debian builds as a shared library with its JSON and image code inside).
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 # tcmalloc (libgoogle-perftools-dev) for the programs that hot-reload (the browser and its
 # benchmark): Boost.Wave and glslang allocate per token, and tcmalloc cuts the showcase's

@@ -8,7 +8,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools spirv-cross libspirv-cross-c-shared-dev
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev libgles-dev mesa-utils
   libglfw3-dev libglm-dev nlohmann-json3-dev libstb-dev libimgui-dev libfmt-dev
-  libboost-wave-dev libgoogle-perftools-dev
+  libboost-wave-dev libgoogle-perftools-dev libtinyobjloader-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
   clang libclang-rt-14-dev

@@ -33,3 +33,23 @@ if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
             --out "${CMAKE_CURRENT_BINARY_DIR}/golden-output" --root "${PROJECT_SOURCE_DIR}")
   set_tests_properties(golden.ShippedEffects PROPERTIES LABELS gl TIMEOUT 300)
 endif()
+
+# Content written for D3D hosts (SAS scripts, host semantics, mesh files, camera and time).
+if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
+  fxrt_add_test(fxrt_cli_content_tests
+    SOURCES content_gl_test.cpp run_process.cpp
+    DEPS fxrt::image nlohmann_json::nlohmann_json
+    LABELS gl)
+  target_compile_definitions(fxrt_cli_content_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
+  add_dependencies(fxrt_cli_content_tests fxrt_cli)
+endif()
+
+# `fxrt render` over the shared corpus: the share of runnable real effects that draw a picture.
+if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
+  fxrt_add_test(fxrt_cli_corpus_render_tests
+    SOURCES corpus_render_test.cpp run_process.cpp
+    DEPS fxrt::image nlohmann_json::nlohmann_json
+    LABELS gl corpus)
+  target_compile_definitions(fxrt_cli_corpus_render_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
+  add_dependencies(fxrt_cli_corpus_render_tests fxrt_cli)
+endif()

@@ -46,7 +46,7 @@ protected:
 
 TEST_F(CliGl, RenderWritesAPngOfTheRequestedSizeAndReportsTheRenderer) {
     const std::string out = (m_dir / "lit.png").string();
-    ProcessResult r = runFxrt({"render", kBasicLit, "--size", "64x48", "--frames", "2", "-o", out});
+    ProcessResult r = runFxrt({"render", kBasicLit, "--size", "64x48", "--timed-frames", "2", "-o", out});
     ASSERT_EQ(r.exitCode, 0) << describe(r);
     EXPECT_NE(r.out.find("renderer: "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("frame time"), std::string::npos) << r.out;
@@ -64,8 +64,8 @@ TEST_F(CliGl, RenderWritesAPngOfTheRequestedSizeAndReportsTheRenderer) {
 TEST_F(CliGl, RenderSetChangesTheImage) {
     const std::string red = (m_dir / "red.png").string();
     const std::string blue = (m_dir / "blue.png").string();
-    ASSERT_EQ(runFxrt({"render", kBasicLit, "--size", "32x32", "--frames", "0", "--set", "Tint=1,0,0,1", "-o", red}).exitCode, 0);
-    ASSERT_EQ(runFxrt({"render", kBasicLit, "--size", "32x32", "--frames", "0", "--set", "Tint=[0,0,1,1]", "-o", blue}).exitCode, 0);
+    ASSERT_EQ(runFxrt({"render", kBasicLit, "--size", "32x32", "--timed-frames", "0", "--set", "Tint=1,0,0,1", "-o", red}).exitCode, 0);
+    ASSERT_EQ(runFxrt({"render", kBasicLit, "--size", "32x32", "--timed-frames", "0", "--set", "Tint=[0,0,1,1]", "-o", blue}).exitCode, 0);
     const auto r = fxrt::readImageFile(red).image->pixel(16, 16);
     const auto b = fxrt::readImageFile(blue).image->pixel(16, 16);
     EXPECT_GT(r[0], r[2]) << "Tint red";
@@ -156,7 +156,7 @@ TEST_F(CliGl, RewrittenHlslRendersWithFxcsMeaning) {
     for (const auto& c : cases) {
         const std::string out = (m_dir / (std::to_string(n++) + ".png")).string();
         std::vector<std::string> args = {"render", (dir / c.effect).string(), "--scene", "fullscreen", "--size", "8x8",
-                                         "--frames", "0", "-o", out};
+                                         "--timed-frames", "0", "-o", out};
         args.insert(args.end(), c.extra.begin(), c.extra.end());
         ProcessResult r = runFxrt(args);
         ASSERT_EQ(r.exitCode, 0) << c.effect << "\n" << describe(r);
@@ -180,7 +180,7 @@ TEST_F(CliGl, DefaultStatesShowTheOutsideAndFrontFacesOfEveryScene) {
     for (const char* scene : {"sphere", "cube", "plane", "fullscreen"}) {
         const std::string out = (m_dir / (std::string(scene) + ".png")).string();
         ProcessResult r = runFxrt({"render", effect, "--scene", scene, "--technique",
-                                   std::string(scene) == "fullscreen" ? "Quad" : "Mesh", "--size", "32x32", "--frames", "0",
+                                   std::string(scene) == "fullscreen" ? "Quad" : "Mesh", "--size", "32x32", "--timed-frames", "0",
                                    "-o", out});
         ASSERT_EQ(r.exitCode, 0) << scene << "\n" << describe(r);
         const auto p = fxrt::readImageFile(out).image->pixel(16, 16);

@@ -53,7 +53,7 @@ protected:
     }
     ProcessResult render(const fs::path& effect, const fs::path& out, std::vector<std::string> extra = {}) {
         std::vector<std::string> args = {"render", effect.string(), "--scene", "fullscreen", "--size", "8x8",
-                                         "--frames", "0", "-o", out.string()};
+                                         "--timed-frames", "0", "-o", out.string()};
         args.insert(args.end(), extra.begin(), extra.end());
         return runFxrt(args);
     }
@@ -149,7 +149,7 @@ TEST_F(Hostile, CubeFaceFilesGoThroughTheSandbox) {
         fs::create_symlink(outside / "secret.png", m_dir / "fx" / (std::string("sky_") + face + ".png"));
     const fs::path effect = write("fx/cube.fx", texturedEffect("sky.png", "Cube"));
     ProcessResult r = runFxrt({"render", effect.string(), "--root", (m_dir / "fx").string(), "--scene", "fullscreen",
-                               "--size", "8x8", "--frames", "0", "-o", (m_dir / "cube.png").string()});
+                               "--size", "8x8", "--timed-frames", "0", "-o", (m_dir / "cube.png").string()});
     EXPECT_EQ(r.exitCode, 1) << describe(r);
     EXPECT_NE(r.err.find("is outside the sandbox root"), std::string::npos) << describe(r);
 }

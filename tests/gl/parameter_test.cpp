@@ -48,38 +48,7 @@ EffectDesc parameterEffect() {
     return b.desc();
 }
 
-TEST(GlSemantics, SpellingsParse) {
-    using gl::AutoSemantic;
-    using gl::MatrixVariant;
-    struct Row { const char* text; AutoSemantic semantic; MatrixVariant variant; };
-    const Row rows[] = {
-        {"WORLD", AutoSemantic::World, MatrixVariant::Plain},
-        {"World", AutoSemantic::World, MatrixVariant::Plain},
-        {"WorldInverseTranspose", AutoSemantic::World, MatrixVariant::InverseTranspose},
-        {"WorldIT", AutoSemantic::World, MatrixVariant::InverseTranspose},
-        {"ViewI", AutoSemantic::View, MatrixVariant::Inverse},
-        {"VIEWINVERSE", AutoSemantic::View, MatrixVariant::Inverse},
-        {"ProjectionTranspose", AutoSemantic::Projection, MatrixVariant::Transpose},
-        {"WorldViewProjection", AutoSemantic::WorldViewProjection, MatrixVariant::Plain},
-        {"WORLDVIEWPROJ", AutoSemantic::WorldViewProjection, MatrixVariant::Plain},
-        {"WorldViewProjectionInverse", AutoSemantic::WorldViewProjection, MatrixVariant::Inverse},
-        {"ViewProjection", AutoSemantic::ViewProjection, MatrixVariant::Plain},
-        {"WorldViewT", AutoSemantic::WorldView, MatrixVariant::Transpose},
-        {"CameraPosition", AutoSemantic::CameraPosition, MatrixVariant::Plain},
-        {"ViewPosition", AutoSemantic::CameraPosition, MatrixVariant::Plain},
-        {"Time", AutoSemantic::Time, MatrixVariant::Plain},
-        {"ViewportPixelSize", AutoSemantic::ViewportSize, MatrixVariant::Plain},
-        {"VIEWPORTSIZE", AutoSemantic::ViewportSize, MatrixVariant::Plain},
-        {"ParaboloidBasis", AutoSemantic::ParaboloidBasis, MatrixVariant::Plain},
-    };
-    for (const Row& r : rows) {
-        auto b = gl::parseSemantic(r.text);
-        ASSERT_TRUE(b) << r.text << " was not recognised";
-        EXPECT_EQ(int(b->semantic), int(r.semantic)) << r.text;
-        EXPECT_EQ(int(b->variant), int(r.variant)) << r.text;
-    }
-    for (const char* bad : {"", "COLOR0", "WORLDX", "Worl", "TIMEI", "IT"}) EXPECT_FALSE(gl::parseSemantic(bad)) << bad;
-}
+// Spellings and names: tests/model/host_semantics_test.cpp.
 
 TEST_F(GlTest, DefaultsAnnotationsAndTypedSetGet) {
     auto effect = build(parameterEffect());

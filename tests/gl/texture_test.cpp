@@ -159,6 +159,8 @@ TEST_F(GlTest, CubeFaceTargetReceivesOnlyItsFace) {
     EXPECT_TRUE(near(pixel(face2, 16, 8, 8), 0, 0, 0)) << "face 2 was written: " << str(pixel(face2, 16, 8, 8));
 }
 
+// D3D9 draws with an element missing from the declaration (drivers read 0,0,0,1); fxrt
+// does too, with a warning naming the input, the pass and what the mesh has.
 TEST_F(GlTest, MissingVertexSemanticIsNamed) {
     EffectBuilder b(kHlsl);
     b.sampler("Samp", b.texture("Unused", TextureKind::Texture2D));
@@ -170,10 +172,13 @@ TEST_F(GlTest, MissingVertexSemanticIsNamed) {
     gl::Mesh mesh = gl::Mesh::create(device(), positionsOnly);
     gl::FrameContext frame;
     ASSERT_TRUE(effect->technique(0).pass(0).apply(frame));
-    EXPECT_FALSE(effect->technique(0).pass(0).draw(mesh));
+    EXPECT_TRUE(effect->technique(0).pass(0).draw(mesh));
     const std::string text = formatGcc(effect->diagnostics());
-    EXPECT_NE(text.find("COLOR0"), std::string::npos) << text;
-    EXPECT_NE(text.find("pass 'P'"), std::string::npos) << text;
+    EXPECT_FALSE(effect->diagnostics().hasErrors()) << text;
+    EXPECT_NE(text.find("warning: technique 'T' pass 'P' reads vertex input COLOR0 which the mesh does not have (it has "
+                        "POSITION0); it reads (0, 0, 0, 1) there"),
+              std::string::npos)
+        << text;
 }
 
 TEST_F(GlTest, DebugModeNamesThePassOnGlErrors) {

@@ -105,7 +105,9 @@ public:
             field(w + ".targets.clearColor", ta.clearColor, tb.clearColor);
             field(w + ".targets.clearDepth", ta.clearDepth, tb.clearDepth);
             field(w + ".targets.clearStencil", ta.clearStencil, tb.clearStencil);
+            field(w + ".targets.keepCurrentTargets", ta.keepCurrentTargets, tb.keepCurrentTargets);
         }
+        field(w + ".draw", int(a.draw), int(b.draw));
         count(w + ".unsupported", a.unsupported.size(), b.unsupported.size());
         for (size_t i = 0; i < a.unsupported.size() && i < b.unsupported.size(); ++i)
             field(fmt::format("{}.unsupported[{}]", w, i), a.unsupported[i].reason, b.unsupported[i].reason);
@@ -181,10 +183,31 @@ public:
             field(w + ".syntax", ta.syntax, tb.syntax);
             annotations(w, ta.annotations, tb.annotations);
             count(w + ".passes", ta.passes.size(), tb.passes.size());
+            count(w + ".script", ta.script.size(), tb.script.size());
+            for (size_t j = 0; j < ta.script.size() && j < tb.script.size(); ++j) {
+                const auto &sa = ta.script[j], &sb = tb.script[j];
+                const std::string at = fmt::format("{}.script[{}]", w, j);
+                field(at + ".op", int(sa.op), int(sb.op));
+                field(at + ".slot", sa.slot, sb.slot);
+                field(at + ".target (present)", sa.target.has_value(), sb.target.has_value());
+                if (sa.target && sb.target) binding(at + ".target", *sa.target, *sb.target);
+                field(at + ".clearColor", sa.clearColor, sb.clearColor);
+                field(at + ".clearDepth", sa.clearDepth, sb.clearDepth);
+                field(at + ".clearStencil", sa.clearStencil, sb.clearStencil);
+                field(at + ".pass", sa.pass, sb.pass);
+                field(at + ".parameter", sa.parameter, sb.parameter);
+                field(at + ".count", sa.count, sb.count);
+            }
             for (size_t j = 0; j < ta.passes.size() && j < tb.passes.size(); ++j)
                 pass(fmt::format("{}.passes[{}] ({})", w, j, ta.passes[j].name), ta.passes[j], tb.passes[j]);
         }
         annotations("effect", a.annotations, b.annotations);
+        field("sas (present)", a.sas.has_value(), b.sas.has_value());
+        if (a.sas && b.sas) {
+            field("sas.scriptClass", int(a.sas->scriptClass), int(b.sas->scriptClass));
+            field("sas.scriptOrder", int(a.sas->scriptOrder), int(b.sas->scriptOrder));
+            field("sas.technique", a.sas->technique, b.sas->technique);
+        }
         field("defines", a.defines.size(), b.defines.size());
         for (size_t i = 0; i < a.defines.size() && i < b.defines.size(); ++i)
             field(fmt::format("defines[{}]", i), a.defines[i], b.defines[i]);

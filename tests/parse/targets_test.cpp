@@ -2,6 +2,8 @@
 // pass Script annotation that selects and clears them.
 #include "parse_test_util.h"
 
+#include "fxrt/parse/sas_script.h"
+
 namespace fxrt {
 namespace {
 
@@ -125,6 +127,89 @@ TEST(Script, Errors) {
         << test::firstError(r);
     scriptPass("\"ClearSetColor=NoSuch; Clear=Color;\"", &r);
     EXPECT_NE(test::firstError(r).find("unknown parameter 'NoSuch' in Script"), std::string::npos) << test::firstError(r);
+}
+
+// --- SAS technique Scripts, pass Draw= and STANDARDSGLOBAL --------------------------------
+
+const char* kQuadPasses =
+    "float Loops = 3;\nint Index;\n"
+    "technique Post < string Script = SCRIPT; > {\n"
+    "  pass Bright < string Script = \"RenderColorTarget0=HalfMap; Draw=Buffer;\"; > { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); }\n"
+    "  pass Blur < string Script = \"Clear=Color; Draw=Buffer;\"; > { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); }\n"
+    "  pass Cleared < string Script = \"RenderColorTarget0=; Clear=Color;\"; > { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); }\n"
+    "  pass Plain { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); }\n"
+    "}\n";
+
+LoadResult techniqueScript(const std::string& script, const std::string& extra = "") {
+    std::string text = std::string(kTargets) + extra + kQuadPasses;
+    text.replace(text.find("SCRIPT"), 6, script);
+    return test::parseFx(text);
+}
+
+TEST(Script, TechniqueScriptsBecomeSteps) {
+    LoadResult r = techniqueScript(
+        "\"RenderColorTarget0=FrontMap; RenderDepthStencilTarget=DepthMap; ClearSetColor=ClearColor; Clear=Color; "
+        "ScriptExternal=color; LoopByCount=Loops; LoopGetIndex=Index; Pass=Bright; Pass=Blur; LoopEnd=; "
+        "RenderColorTarget0=; Pass=Plain;\"");
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
+    const TechniqueDesc& t = r.effect->techniques.at(0);
+    using Op = ScriptStep::Op;
+    const std::vector<Op> ops = {Op::ColorTarget, Op::DepthTarget, Op::Clear, Op::DrawScene, Op::LoopByCount, Op::LoopGetIndex,
+                                 Op::RunPass, Op::RunPass, Op::LoopEnd, Op::ColorTarget, Op::RunPass};
+    ASSERT_EQ(t.script.size(), ops.size());
+    for (size_t i = 0; i < ops.size(); ++i) EXPECT_EQ(t.script[i].op, ops[i]) << "step " << i;
+    EXPECT_EQ(t.script[0].target->texture, 0u);
+    EXPECT_EQ(t.script[2].clearColor, (std::array<float, 4>{0.1f, 0.2f, 0.3f, 0.0f}));
+    EXPECT_EQ(t.script[4].count, 3u);
+    EXPECT_EQ(r.effect->parameters[t.script[5].parameter].name, "Index");
+    EXPECT_EQ(t.script[6].pass, 0u);
+    EXPECT_EQ(t.script[7].pass, 1u);
+    EXPECT_FALSE(t.script[9].target) << "RenderColorTarget0= is the host's framebuffer";
+    EXPECT_EQ(t.script[10].pass, 3u);
+    EXPECT_EQ(describeScriptStep(*r.effect, t, t.script[4]), "LoopByCount=Loops (3)");
+    EXPECT_EQ(describeScriptStep(*r.effect, t, t.script[6]), "Pass=Bright");
+}
+
+TEST(Script, PassesDrawWhatTheirScriptSays) {
+    LoadResult r = techniqueScript("\"Pass=Bright;\"");
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
+    const auto& passes = r.effect->techniques.at(0).passes;
+    EXPECT_EQ(passes[0].draw, PassDraw::Buffer);
+    EXPECT_EQ(passes[1].draw, PassDraw::Buffer);
+    EXPECT_TRUE(passes[1].targets->keepCurrentTargets) << "only a clear: it draws where the technique's targets are";
+    EXPECT_EQ(passes[2].draw, PassDraw::Nothing) << "a Script without Draw= clears only";
+    EXPECT_FALSE(passes[2].targets->keepCurrentTargets);
+    EXPECT_EQ(passes[3].draw, PassDraw::Geometry) << "no Script: Draw=Geometry";
+}
+
+TEST(Script, TechniqueScriptErrorsPointAtTheAnnotation) {
+    LoadResult r = techniqueScript("\"Pass=Brigth;\"");
+    EXPECT_NE(test::firstError(r).find("technique 'Post' has no pass 'Brigth' (Script Pass=); did you mean 'Bright'?"),
+              std::string::npos) << test::firstError(r);
+    EXPECT_NE(test::firstError(r).find(":12:"), std::string::npos) << "at the technique's Script line: " << test::firstError(r);
+    r = techniqueScript("\"LoopByCount=3; Pass=Bright;\"");
+    EXPECT_NE(test::firstError(r).find("1 LoopByCount without LoopEnd"), std::string::npos) << test::firstError(r);
+    r = techniqueScript("\"LoopEnd=; Pass=Bright;\"");
+    EXPECT_NE(test::firstError(r).find("LoopEnd without a LoopByCount"), std::string::npos) << test::firstError(r);
+    r = techniqueScript("\"LoopByCount=100000; Pass=Bright; LoopEnd=;\"");
+    EXPECT_NE(test::firstError(r).find("out of range"), std::string::npos) << test::firstError(r);
+    r = techniqueScript("\"LoopByCount=Loopz; LoopEnd=;\"");
+    EXPECT_NE(test::firstError(r).find("did you mean 'Loops'?"), std::string::npos) << test::firstError(r);
+    r = techniqueScript("\"Draw=Buffer;\"");
+    EXPECT_NE(test::firstError(r).find("Draw= belongs in a pass's Script"), std::string::npos) << test::firstError(r);
+}
+
+TEST(Script, StandardsGlobalNamesClassOrderAndTechnique) {
+    const std::string global =
+        "float Script : STANDARDSGLOBAL < string ScriptClass = \"scene\"; string ScriptOrder = \"postprocess\"; "
+        "string Script = \"Technique=?Missing:Post;\"; > = 0.8;\n";
+    LoadResult r = techniqueScript("\"Pass=Bright;\"", global);
+    ASSERT_TRUE(r.effect) << formatGcc(r.diagnostics);
+    ASSERT_TRUE(r.effect->sas);
+    EXPECT_EQ(r.effect->sas->scriptClass, ScriptClass::Scene);
+    EXPECT_EQ(r.effect->sas->scriptOrder, ScriptOrder::PostProcess);
+    EXPECT_EQ(r.effect->sas->technique, 0u) << "the first of ?Missing:Post that exists";
+    EXPECT_FALSE(test::parseOk(kTargets).sas) << "no STANDARDSGLOBAL, no SAS block";
 }
 
 }  // namespace

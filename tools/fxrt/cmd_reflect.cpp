@@ -43,6 +43,9 @@ void printText(const Json& r) {
     for (const Json& p : r["parameters"]) {
         std::string line = fmt::format("  {} {}", p["type"].get<std::string>(), p["name"].get<std::string>());
         if (!p["semantic"].get<std::string>().empty()) line += " : " + p["semantic"].get<std::string>();
+        if (!p["hostBinding"].is_null())
+            line += fmt::format("  [host: {}{}]", p["hostBinding"]["value"].get<std::string>(),
+                                p["hostBinding"]["by"] == "name" ? ", by name" : "");
         line += annotationsText(p["annotations"]);
         if (!p["default"].is_null()) line += " = " + compact(p["default"]);
         if (!p["constantBuffer"].get<std::string>().empty()) line += "  [cbuffer " + p["constantBuffer"].get<std::string>() + "]";
@@ -63,13 +66,23 @@ void printText(const Json& r) {
         line += statesText(s);
         std::printf("%s\n", line.c_str());
     }
+    if (!r["sas"].is_null())
+        std::printf("SAS: ScriptClass %s, ScriptOrder %s, technique %s\n", r["sas"]["scriptClass"].get<std::string>().c_str(),
+                    r["sas"]["scriptOrder"].get<std::string>().c_str(),
+                    r["sas"]["technique"].is_null() ? "(first runnable)" : r["sas"]["technique"].get<std::string>().c_str());
     std::printf("techniques (%zu):\n", r["techniques"].size());
     for (const Json& t : r["techniques"]) {
         std::printf("  %s (%s, %s)\n", t["name"].get<std::string>().c_str(), t["syntax"].get<std::string>().c_str(),
                     t["runnable"].get<bool>() ? "runnable" : "NOT runnable");
+        if (!t["script"].empty()) {
+            std::printf("    script:");
+            for (const Json& step : t["script"]) std::printf(" %s;", step.get<std::string>().c_str());
+            std::printf("\n");
+        }
         for (const Json& p : t["passes"]) {
-            std::printf("    pass %s%s\n", p["name"].get<std::string>().c_str(),
-                        p["runnable"].get<bool>() ? "" : " (NOT runnable)");
+            std::printf("    pass %s%s%s\n", p["name"].get<std::string>().c_str(),
+                        p["runnable"].get<bool>() ? "" : " (NOT runnable)",
+                        p["draw"] == "buffer" ? " (draws a full-screen quad)" : p["draw"] == "nothing" ? " (draws nothing)" : "");
             for (const Json& why : p["reasons"])
                 std::printf("      not runnable: %s:%u:%u: %s\n", why["file"].get<std::string>().c_str(),
                             why["line"].get<unsigned>(), why["column"].get<unsigned>(),

@@ -2,7 +2,13 @@
 // and the frame time.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include <glm/glm.hpp>
 
 #include "commands.h"
 #include "fxrt/core/output_policy.h"
@@ -36,6 +42,68 @@ std::optional<ContextKind> parseContextKind(const std::string& text) {
     return std::nullopt;
 }
 
+// "eye=0,1,3 target=0,0,0 up=0,1,0 fov=45" (any subset; items split by spaces or ';').
+std::string parseCameraArgument(const std::string& text, CameraSpec& camera) {
+    std::string normalised = text;
+    for (char& c : normalised)
+        if (c == ';' || c == '\t') c = ' ';
+    std::istringstream items(normalised);
+    std::string item;
+    bool any = false;
+    while (items >> item) {
+        any = true;
+        const auto eq = item.find('=');
+        const std::string key = item.substr(0, eq);
+        const auto values = eq == std::string::npos ? std::nullopt : parseValueList(item.substr(eq + 1));
+        auto finite = [](const std::vector<double>& v) {
+            return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x) && std::abs(x) < 1e6; });
+        };
+        if (key == "eye" || key == "target" || key == "up") {
+            if (!values || values->size() != 3 || !finite(*values))
+                return fmt::format("--camera {}= takes three numbers (X,Y,Z), not '{}'", key, item);
+            const std::array<float, 3> v{float((*values)[0]), float((*values)[1]), float((*values)[2])};
+            if (key == "eye") camera.eye = v;
+            else if (key == "target") camera.target = v;
+            else camera.up = v;
+        } else if (key == "fov") {
+            if (!values || values->size() != 1 || !((*values)[0] > 0 && (*values)[0] < 180))
+                return fmt::format("--camera fov= takes the vertical field of view in degrees (0..180), not '{}'", item);
+            camera.fovYDegrees = float((*values)[0]);
+        } else {
+            const std::string near = closestMatch(key, {"eye", "target", "up", "fov"});
+            return fmt::format("--camera: unknown item '{}'{} (eye=X,Y,Z target=X,Y,Z up=X,Y,Z fov=DEGREES)", item,
+                               near.empty() ? "" : fmt::format("; did you mean '{}'?", near));
+        }
+    }
+    if (!any) return "--camera needs eye=X,Y,Z, target=X,Y,Z, up=X,Y,Z or fov=DEGREES";
+    const glm::vec3 eye = camera.eye ? glm::vec3((*camera.eye)[0], (*camera.eye)[1], (*camera.eye)[2]) : glm::vec3(0, 0, 3);
+    const glm::vec3 target(camera.target[0], camera.target[1], camera.target[2]), up(camera.up[0], camera.up[1], camera.up[2]);
+    if (camera.eye && glm::length(eye - target) < 1e-6f) return "--camera: eye and target are the same point";
+    if (glm::length(up) < 1e-6f) return "--camera: up must not be zero";
+    if (camera.eye && glm::length(glm::cross(glm::normalize(target - eye), up)) < 1e-6f)
+        return "--camera: up is parallel to the view direction";
+    return {};
+}
+
+// One %d, %4d or %04d and no other '%'.
+bool validFramePattern(const std::string& pattern) {
+    const size_t p = pattern.find('%');
+    if (p == std::string::npos || pattern.find('%', p + 1) != std::string::npos) return false;
+    size_t i = p + 1;
+    while (i < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[i])) && i - p <= 2) ++i;
+    return i < pattern.size() && pattern[i] == 'd';
+}
+
+std::string framePath(const std::string& pattern, size_t index) {
+    const size_t p = pattern.find('%');
+    const size_t d = pattern.find('d', p);
+    const std::string spec = pattern.substr(p + 1, d - p - 1);
+    const int width = spec.empty() ? 0 : std::atoi(spec.c_str());
+    std::string number = std::to_string(index);
+    if (int(number.size()) < width) number.insert(0, size_t(width) - number.size(), spec[0] == '0' ? '0' : ' ');
+    return pattern.substr(0, p) + number + pattern.substr(d + 1);
+}
+
 int runRender(const ParsedArgs& args) {
     if (args.positionals.size() != 1) return usageError("render", "give exactly one effect file");
     const auto out = args.value("output");
@@ -47,6 +115,7 @@ int runRender(const ParsedArgs& args) {
     request.technique = args.value("technique").value_or("");
     request.scene = args.value("scene").value_or("sphere");
     request.allowMissingTextures = args.has("allow-missing-textures");
+    request.previewValues = !args.has("no-preview-values");
     if (auto size = args.value("size")) {
         auto parsed = parseSize(*size);
         if (!parsed) return usageError("render", fmt::format("--size must be WxH (1..16384 each), not '{}'", *size));
@@ -60,12 +129,55 @@ int runRender(const ParsedArgs& args) {
         kind = *parsed;
     }
     request.timedFrames = 10;
-    if (auto f = args.value("frames")) {
+    if (auto f = args.value("timed-frames")) {
         char* end = nullptr;
         const long n = std::strtol(f->c_str(), &end, 10);
         if (end == f->c_str() || *end || n < 0 || n > 10000)
-            return usageError("render", fmt::format("--frames must be 0..10000, not '{}'", *f));
+            return usageError("render", fmt::format("--timed-frames must be 0..10000, not '{}'", *f));
         request.timedFrames = uint32_t(n);
+    }
+    if (auto f = args.value("frames")) {
+        char* end = nullptr;
+        const long n = std::strtol(f->c_str(), &end, 10);
+        if (end == f->c_str() || *end || n < 1 || n > 10000)
+            return usageError("render", fmt::format("--frames must be 1..10000, not '{}'", *f));
+        request.frameCount = uint32_t(n);
+        request.timedFrames = 0;  // a sequence is for looking at, not for timing
+    }
+    if (auto f = args.value("fps")) {
+        const auto v = parseValueList(*f);
+        if (!v || v->size() != 1 || !((*v)[0] > 0 && (*v)[0] <= 1000))
+            return usageError("render", fmt::format("--fps must be a number in (0, 1000], not '{}'", *f));
+        request.fps = float((*v)[0]);
+    }
+    if (auto t = args.value("time")) {
+        const auto v = parseValueList(*t);
+        if (!v || v->size() != 1 || !std::isfinite((*v)[0]) || std::abs((*v)[0]) > 1e7)
+            return usageError("render", fmt::format("--time must be a number of seconds, not '{}'", *t));
+        request.time = float((*v)[0]);
+    }
+    for (const std::string& c : args.all("camera"))
+        if (std::string error = parseCameraArgument(c, request.camera); !error.empty()) return usageError("render", error);
+    if (auto input = args.value("input")) {
+        if (input->empty()) return usageError("render", "--input needs an image file");
+        request.inputImage = *input;
+    }
+    if (auto mesh = args.value("mesh")) {
+        if (mesh->empty()) return usageError("render", "--mesh needs a .obj, .gltf or .glb file");
+        request.meshPath = *mesh;
+    }
+    // A sequence writes frame_0000.png ... into -o when it is a folder, else fills -o's %d.
+    std::string pattern;
+    if (request.frameCount > 1) {
+        std::error_code ec;
+        const bool folder = out->back() == '/' || std::filesystem::is_directory(*out, ec);
+        if (folder) pattern = (std::filesystem::path(*out) / "frame_%04d.png").string();
+        else if (out->find('%') != std::string::npos) pattern = *out;
+        else
+            return usageError("render", fmt::format("with --frames {}, -o must be a folder or a pattern such as "
+                                                    "frame_%04d.png, not '{}'", request.frameCount, *out));
+        if (!validFramePattern(pattern))
+            return usageError("render", fmt::format("-o pattern '{}' must hold exactly one %d or %0Nd and no other %", pattern));
     }
     const SourceLocation commandLine{"<command line>", 0, 0};
     for (const std::string& s : args.all("set")) {
@@ -91,14 +203,27 @@ int runRender(const ParsedArgs& args) {
     RenderOutput result = session->render(request);
     reporter.report(result.diagnostics);
     if (!result.image) return kExitError;
-    if (auto refusal = outputRefusal(*out, result.inputs)) {
-        reporter.report(Diagnostic{Severity::Error, {*out, 0, 0}, *refusal + "; nothing written"});
-        return kExitError;
+    std::vector<std::pair<std::string, const Image*>> outputs;
+    if (pattern.empty()) {
+        outputs.emplace_back(*out, &*result.image);
+    } else {
+        if (!std::filesystem::path(pattern).parent_path().empty()) {
+            std::error_code ec;
+            std::filesystem::create_directories(std::filesystem::path(pattern).parent_path(), ec);
+        }
+        outputs.emplace_back(framePath(pattern, 0), &*result.image);
+        for (size_t i = 0; i < result.sequence.size(); ++i) outputs.emplace_back(framePath(pattern, i + 1), &result.sequence[i]);
     }
-    Diagnostics written;
-    if (!writePngFile(*result.image, *out, written)) {
-        reporter.report(written);
-        return kExitError;
+    for (const auto& [path, image] : outputs) {
+        if (auto refusal = outputRefusal(path, result.inputs)) {
+            reporter.report(Diagnostic{Severity::Error, {path, 0, 0}, *refusal + "; nothing written"});
+            return kExitError;
+        }
+        Diagnostics written;
+        if (!writePngFile(*image, path, written)) {
+            reporter.report(written);
+            return kExitError;
+        }
     }
     std::printf("renderer: %s\n", session->renderer().c_str());
     std::printf("technique: %s, scene: %s, %ux%u\n", result.technique.c_str(), request.scene.c_str(), request.width,
@@ -108,7 +233,11 @@ int runRender(const ParsedArgs& args) {
                     result.medianFrameMs, request.timedFrames, result.firstFrameMs);
     else
         std::printf("frame time: first frame %.2f ms (includes llvmpipe shader JIT)\n", result.firstFrameMs);
-    std::printf("wrote %s\n", out->c_str());
+    if (pattern.empty())
+        std::printf("wrote %s\n", out->c_str());
+    else
+        std::printf("wrote %zu frames (%s .. %s) at %g fps from TIME %g s\n", outputs.size(), outputs.front().first.c_str(),
+                    outputs.back().first.c_str(), double(request.fps), double(request.time));
     // The image is written either way (it shows the error texture); errors such as a missing
     // texture still fail the command.
     if (result.diagnostics.hasErrors()) return kExitError;

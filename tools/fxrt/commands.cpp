@@ -79,9 +79,11 @@ const std::vector<Command>& allCommands() {
         {"render", "render an effect headless on a built-in scene to a PNG",
          "fxrt render EFFECT -o out.png [--technique T] [--scene sphere|cube|plane|fullscreen] [--size WxH]\n"
          "                  [--set Param=value ...] [--texture Name=path ...] [--context osmesa|egl] [options]",
-         "Draws every pass of the technique (default: the first runnable one) on the scene's mesh\n"
-         "with a camera looking at the origin, reads the image back and writes it as PNG.\n"
-         "Prints the GL renderer and the frame time (median of --frames frames after the first,\n"
+         "Draws the technique (default: the SAS STANDARDSGLOBAL one, else the first runnable) as an FX\n"
+         "Composer host does: its Script's targets, clears, Pass= and loops, each pass drawing the\n"
+         "scene's mesh (or --mesh), a full-screen quad (Draw=Buffer) or the scene image (ScriptExternal:\n"
+         "--input, else the test card), with a camera looking at the origin; reads the image back and\n"
+         "writes it as PNG. Prints the GL renderer and the frame time (median of --timed-frames after the first,\n"
          "which includes llvmpipe's shader JIT). --set values are numbers in HLSL order:\n"
          "--set Tint=1,0,0,1  --set SpecularPower=16.\n",
          with({{"output", 'o', true, "out.png", "the PNG to write"},
@@ -93,7 +95,15 @@ const std::vector<Command>& allCommands() {
                {"allow-missing-textures", 0, false, "",
                 "a texture whose file cannot be used draws the error texture without failing (exit 0)"},
                {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"},
-               {"frames", 0, true, "N", "frames timed after the first (default 10)"}},
+               {"no-preview-values", 0, false, "",
+                "parameters nothing sets stay zero (default: identity matrices, 1 for colours and factors, with a note)"},
+               {"mesh", 0, true, "FILE", "draw a mesh file (.obj, .gltf, .glb) instead of the --scene"},
+               {"camera", 0, true, "ITEMS", "eye=X,Y,Z target=X,Y,Z up=X,Y,Z fov=DEGREES (any of them; repeatable)"},
+               {"time", 0, true, "SECONDS", "TIME of the (first) frame (default 0)"},
+               {"frames", 0, true, "N", "write an image sequence of N frames (-o a folder or frame_%04d.png)"},
+               {"fps", 0, true, "F", "frames per second of the sequence: TIME advances 1/F a frame (default 30)"},
+               {"input", 0, true, "IMAGE", "the scene colour a post-process effect reads (ScriptExternal); default: the test card"},
+               {"timed-frames", 0, true, "N", "frames timed after the first (default 10; 0 with --frames)"}},
               loadOptionSpecs()),
          runRender},
         {"test", "render golden-image test cases and compare them with tolerances",

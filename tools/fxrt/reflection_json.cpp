@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "fxrt/model/host_semantics.h"
+#include "fxrt/parse/sas_script.h"
+
 namespace fxrt::cli {
 
 using Json = nlohmann::ordered_json;
@@ -173,6 +176,12 @@ Json reflectionToJson(const CompiledEffect& effect) {
         j["name"] = p.name;
         j["type"] = typeName(p.type);
         j["semantic"] = p.semantic;
+        // What the host binds it to (by semantic, or by the name D3D hosts set it by).
+        if (const auto b = hostBindingFor(p))
+            j["hostBinding"] = Json{{"value", hostSemanticName(*b)},
+                                    {"by", b->source == HostBindingSource::Semantic ? "semantic" : "name"}};
+        else
+            j["hostBinding"] = nullptr;
         j["annotations"] = annotationsToJson(p.annotations);
         j["default"] = p.defaultValue ? valueToJson(*p.defaultValue) : Json(nullptr);
         j["constantBuffer"] = p.constantBuffer;
@@ -247,6 +256,10 @@ Json reflectionToJson(const CompiledEffect& effect) {
         tj["syntax"] = std::string(toString(t.syntax));
         tj["runnable"] = ct ? ct->runnable : false;
         tj["annotations"] = annotationsToJson(t.annotations);
+        // The SAS technique Script's steps, resolved (empty: the passes run in order).
+        Json script = Json::array();
+        for (const auto& step : t.script) script.push_back(describeScriptStep(desc, t, step));
+        tj["script"] = std::move(script);
         Json passes = Json::array();
         for (size_t pi = 0; pi < t.passes.size(); ++pi) {
             const PassDesc& p = t.passes[pi];
@@ -259,6 +272,7 @@ Json reflectionToJson(const CompiledEffect& effect) {
                 for (const auto& r : cp->notRunnable) reasons.push_back(r);
             pj["reasons"] = reasonsToJson(reasons);
             pj["annotations"] = annotationsToJson(p.annotations);
+            pj["draw"] = p.draw == PassDraw::Geometry ? "geometry" : p.draw == PassDraw::Buffer ? "buffer" : "nothing";
 
             Json shaders = Json::array();
             for (const auto& s : p.shaders) {
@@ -331,6 +345,21 @@ Json reflectionToJson(const CompiledEffect& effect) {
         techniques.push_back(std::move(tj));
     }
     root["techniques"] = std::move(techniques);
+    if (desc.sas) {
+        const SasGlobal& sas = *desc.sas;
+        auto className = [](ScriptClass c) {
+            return c == ScriptClass::Object ? "object" : c == ScriptClass::Scene ? "scene" : "sceneorobject";
+        };
+        auto orderName = [](ScriptOrder o) {
+            return o == ScriptOrder::Standard ? "standard" : o == ScriptOrder::PreProcess ? "preprocess" : "postprocess";
+        };
+        root["sas"] = Json{{"scriptClass", className(sas.scriptClass)},
+                           {"scriptOrder", orderName(sas.scriptOrder)},
+                           {"technique", sas.technique < desc.techniques.size() ? Json(desc.techniques[sas.technique].name)
+                                                                                : Json(nullptr)}};
+    } else {
+        root["sas"] = nullptr;
+    }
 
     Json blocks = Json::array();
     for (const auto& b : effect.blocks) {

@@ -10,13 +10,18 @@
 #include <sstream>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "fxrt/compile/compiler.h"
+#include "fxrt/core/path_sandbox.h"
 #include "fxrt/gl/device.h"
 #include "fxrt/gl/effect.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
+#include "fxrt/gl/texture_loader.h"
+#include "fxrt/image/test_card.h"
 #include "fxrt/parse/load_effect.h"
+#include "fxrt/scene/mesh_file.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
 
@@ -107,6 +112,80 @@ std::unique_ptr<RenderSession> RenderSession::create(ContextKind kind, Diagnosti
 
 std::string RenderSession::renderer() const { return m_impl->context->renderer(); }
 
+// Parameters the technique reads that nothing sets (no semantic or name the host binds, no
+// default, no --set) are zero in HLSL: a zero matrix puts every vertex on one point, a zero
+// colour draws black. A previewing host fills in what the application would have set
+// (model/host_semantics.h previewValue: the identity, or 1 for colours and factors) and says
+// so: a warning for each matrix (the issue is usually a semantic the host does not know), one
+// note listing the rest. Without previews (--no-preview-values) the zeros stay and the
+// matrices are still reported.
+static void fillUnsetParameters(gl::Effect& effect, const gl::Technique& technique, const RenderRequest& request,
+                                RenderOutput& out) {
+    const auto& params = effect.desc().parameters;
+    std::string filled;
+    for (uint32_t i = 0; i < params.size(); ++i) {
+        const ParameterDesc& p = params[i];
+        const gl::ParameterHandle h = effect.parameter(p.name);
+        if (!p.type.isNumeric() || p.defaultValue || effect.hostBinding(h)) continue;
+        if (std::any_of(request.parameters.begin(), request.parameters.end(),
+                        [&](const ParameterSetting& s) { return s.name == p.name; }))
+            continue;
+        bool used = false;
+        for (uint32_t pi = 0; pi < technique.passCount() && !used; ++pi) {
+            const auto& flags = technique.pass(pi).compiled().parameterUsed;
+            used = i < flags.size() && flags[i];
+        }
+        if (!used) continue;
+        const auto preview = request.previewValues ? previewValue(p) : std::nullopt;
+        if (preview) {
+            std::vector<float> v(preview->begin(), preview->end());
+            if (p.type.base == BaseType::Float || p.type.base == BaseType::Half) {
+                effect.set(h, std::span<const float>(v));
+            } else {
+                std::vector<int32_t> iv(preview->begin(), preview->end());
+                effect.set(h, std::span<const int32_t>(iv));
+            }
+        }
+        if (p.type.isMatrix()) {
+            out.unsetMatrices.push_back(p.name);
+            out.diagnostics.warning(
+                p.location, fmt::format("matrix '{}' is never set: {}no default value and no --set, so it is {} (the README's "
+                                        "semantic table lists what the host binds)",
+                                        p.name,
+                                        p.semantic.empty() ? "no semantic, "
+                                                           : fmt::format("semantic '{}' is not one the host binds, ", p.semantic),
+                                        preview ? "drawn with the identity" : "all zeros"));
+        } else if (preview) {
+            filled += fmt::format("{}{} = {}", filled.empty() ? "" : ", ", p.name, (*preview)[0]);
+        }
+    }
+    if (!filled.empty())
+        out.diagnostics.note(request.origin, fmt::format("parameters nothing sets are drawn with preview values instead of "
+                                                         "zeros: {} (--set NAME=VALUE to choose; --no-preview-values keeps "
+                                                         "the zeros)",
+                                                         filled));
+}
+
+// Draws the technique's geometry passes on the request's mesh and the scene image where a
+// SAS script asks for the scene (ScriptExternal).
+class FrameHost final : public gl::ScriptHost {
+public:
+    FrameHost(const gl::Mesh& mesh, gl::Device& device, const gl::LoadedTexture& scene)
+        : m_mesh(mesh), m_device(device), m_scene(scene) {}
+    bool drawGeometry(gl::Pass& pass) override { return pass.draw(m_mesh); }
+    bool drawScene(const gl::DrawTarget& target) override {
+        if (m_scene.texture)
+            m_device.blitTexture(m_scene.texture.name(), m_scene.width, m_scene.height, target.framebuffer, target.width,
+                                 target.height);
+        return true;
+    }
+
+private:
+    const gl::Mesh& m_mesh;
+    gl::Device& m_device;
+    const gl::LoadedTexture& m_scene;
+};
+
 RenderOutput RenderSession::render(const RenderRequest& request) {
     RenderOutput out;
     Diagnostics& d = out.diagnostics;
@@ -118,6 +197,23 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
         return out;
     }
     std::optional<MeshData> meshData = sceneMesh(request.scene);
+    // A mesh file is framed like the built-in sphere: its bounding sphere at the origin, radius 1.
+    glm::mat4 meshFraming(1.0f);
+    if (!request.meshPath.empty()) {
+        // The mesh is the user's; the files a glTF names are the file's and stay in its sandbox.
+        const PathSandbox sandbox(request.meshPath, request.loadOptions.root, {}, request.loadOptions.allowPathsOutside);
+        MeshFileResult file = loadMeshFile(request.meshPath, &sandbox);
+        if (!file.mesh) {
+            d.append(file.diagnostics);
+            if (!file.diagnostics.hasErrors()) d.error(origin, fmt::format("cannot load mesh '{}'", request.meshPath));
+            return out;
+        }
+        d.append(file.diagnostics);
+        meshData = std::move(file.mesh);
+        meshFraming = glm::scale(glm::mat4(1.0f), glm::vec3(file.radius > 0.0f ? 1.0f / file.radius : 1.0f)) *
+                      glm::translate(glm::mat4(1.0f), -file.center);
+        out.inputs.push_back(request.meshPath);
+    }
     if (!meshData) {
         std::vector<std::string_view> names(sceneNames().begin(), sceneNames().end());
         const std::string best = closestMatch(request.scene, names);
@@ -127,6 +223,7 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     }
 
     out.inputs.push_back(request.effectPath);
+    if (!request.inputImage.empty()) out.inputs.push_back(request.inputImage);
     for (const auto& t : request.textures) out.inputs.push_back(t.path);
     LoadResult loaded = loadEffectFile(request.effectPath, request.loadOptions);
     d.append(loaded.diagnostics);
@@ -164,6 +261,10 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
             return out;
         }
     } else {
+        // A SAS effect names the technique its host runs (STANDARDSGLOBAL's Technique=).
+        if (const auto& sas = effect.desc().sas; sas && sas->technique < effect.techniqueCount() &&
+                                                 effect.technique(sas->technique).runnable())
+            technique = &effect.technique(sas->technique);
         for (uint32_t i = 0; i < effect.techniqueCount() && !technique; ++i)
             if (effect.technique(i).runnable()) technique = &effect.technique(i);
         if (!technique) {
@@ -188,13 +289,16 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
             continue;
         }
         // Semantic parameters are rebound from the frame by every Pass::apply: a value set
-        // here would be silently replaced, so say so instead.
-        const std::vector<std::string> bound = effect.boundSemanticParameters();
-        if (std::find(bound.begin(), bound.end(), p.name) != bound.end()) {
-            d.error(p.location, fmt::format("parameter '{}' is bound from the camera/scene by its semantic '{}' on every "
-                                            "draw; it cannot be set by hand",
-                                            p.name, effect.parameterDesc(h).semantic));
-            continue;
+        // here would be silently replaced, so say so instead. A binding made only by the
+        // parameter's name gives way to the value the user sets.
+        if (const auto binding = effect.hostBinding(h)) {
+            if (binding->source == HostBindingSource::Semantic) {
+                d.error(p.location, fmt::format("parameter '{}' is bound from the camera/scene by its semantic '{}' on every "
+                                                "draw; it cannot be set by hand",
+                                                p.name, effect.parameterDesc(h).semantic));
+                continue;
+            }
+            effect.releaseHostBinding(h);
         }
         const ValueType& type = effect.parameterDesc(h).type;
         if (!type.isNumeric()) {
@@ -217,6 +321,7 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
         }
         if (!ok) d.error(p.location, fmt::format("could not set parameter '{}'", p.name));
     }
+    fillUnsetParameters(effect, *technique, request, out);
     for (const TextureSetting& t : request.textures)
         if (!effect.setTexture(t.name, t.path)) d.error(t.location, fmt::format("could not set texture '{}' from '{}'", t.name, t.path));
     d.append(effect.takeDiagnostics());
@@ -231,18 +336,35 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     frame.view = lookAt(eye, glm::vec3(request.camera.target[0], request.camera.target[1], request.camera.target[2]),
                         glm::vec3(request.camera.up[0], request.camera.up[1], request.camera.up[2]));
     frame.projection = perspectiveD3D(glm::radians(request.camera.fovYDegrees),
-                                      float(request.width) / float(request.height), 0.1f, 100.0f);
+                                      float(request.width) / float(request.height), frame.nearPlane, frame.farPlane);
     frame.target = &target;
     frame.time = request.time;
+    frame.world = meshFraming;
+    frame.nearPlane = 0.1f;
+    frame.farPlane = 100.0f;
+
+    // The scene a post-process effect reads (ScriptExternal=color): --input, else the test card.
+    const bool readsScene = std::any_of(technique->desc().script.begin(), technique->desc().script.end(),
+                                        [](const ScriptStep& s) { return s.op == ScriptStep::Op::DrawScene; });
+    gl::LoadedTexture sceneImage;
+    if (!request.inputImage.empty()) {
+        sceneImage = gl::loadTextureFile(device, request.inputImage, TextureKind::Texture2D);
+        if (!sceneImage.texture) {
+            d.error(origin, fmt::format("--input: {}", sceneImage.error));
+            return out;
+        }
+        if (!readsScene)
+            d.warning(origin, fmt::format("--input '{}' is not used: technique '{}' has no ScriptExternal=color step (bind the "
+                                          "image to one of its textures with --texture NAME=PATH)",
+                                          request.inputImage, technique->name()));
+    } else if (readsScene) {
+        sceneImage = gl::uploadImage(device, makeTestCard(request.width, request.height));
+    }
+    FrameHost host(mesh, device, sceneImage);
 
     auto drawFrame = [&]() -> bool {
-        bool ok = true;
         target.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f, 0);  // opaque black, far depth
-        for (uint32_t i = 0; i < technique->passCount(); ++i) {
-            gl::Pass& pass = technique->pass(i);
-            ok = pass.apply(frame) && ok;
-            ok = pass.draw(mesh) && ok;
-        }
+        const bool ok = technique->run(frame, host);
         m_impl->context->swapBuffers();  // headless: glFinish, so the time covers the GPU work
         return ok;
     };
@@ -264,14 +386,28 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
         if (!d.hasErrors()) d.error(origin, fmt::format("drawing technique '{}' failed", technique->name()));
         return out;
     }
-    std::vector<uint8_t> pixels = target.readRgba8();
-    Image image(request.width, request.height, ImageFormat::RGBA8);
-    if (pixels.size() != image.bytes().size()) {
-        d.error(origin, "reading the rendered image back failed");
-        return out;
+    auto readBack = [&]() -> std::optional<Image> {
+        std::vector<uint8_t> pixels = target.readRgba8();
+        Image image(request.width, request.height, ImageFormat::RGBA8);
+        if (pixels.size() != image.bytes().size()) {
+            d.error(origin, "reading the rendered image back failed");
+            return std::nullopt;
+        }
+        std::memcpy(image.bytes().data(), pixels.data(), pixels.size());
+        return image;
+    };
+    out.image = readBack();
+    if (!out.image) return out;
+    // An image sequence: TIME advances by 1/fps a frame, ELAPSEDTIME is 1/fps.
+    for (uint32_t i = 1; i < request.frameCount; ++i) {
+        frame.time = request.time + float(i) / request.fps;
+        frame.elapsedTime = 1.0f / request.fps;
+        if (!drawFrame()) break;
+        auto image = readBack();
+        if (!image) break;
+        out.sequence.push_back(std::move(*image));
     }
-    std::memcpy(image.bytes().data(), pixels.data(), pixels.size());
-    out.image = std::move(image);
+    d.append(effect.takeDiagnostics());
     for (uint32_t t : effect.texturesMissingTheirFile()) {
         const TextureDesc& td = effect.desc().textures[t];
         out.missingTextures.push_back(td.name);

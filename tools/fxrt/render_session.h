@@ -42,6 +42,7 @@ struct CameraSpec {
 
 struct RenderRequest {
     bool allowMissingTextures = false;  // a texture file that cannot be used is then no error
+    bool previewValues = true;  // parameters nothing sets get model previewValue() instead of zeros
     std::string effectPath;
     LoadOptions loadOptions;
     std::string technique;  // "" = the first runnable technique
@@ -54,15 +55,21 @@ struct RenderRequest {
     std::string meshPath;      // "" = the built-in `scene`; else a .obj/.gltf/.glb file drawn instead
     std::string inputImage;    // "" = none; else the scene colour a post-process effect receives
     uint32_t timedFrames = 0;  // extra frames after the first, for a steady frame time
+    uint32_t frameCount = 1;   // > 1: an image sequence, TIME advancing by 1/fps a frame
+    float fps = 30.0f;
     SourceLocation origin;     // where the request came from (manifest case), for diagnostics
 };
 
 struct RenderOutput {
     std::optional<Image> image;  // present when the frame was drawn without errors
+    std::vector<Image> sequence;  // frames 2..frameCount of an image sequence
     // Textures drawn with the error texture because their file could not be used: an error
     // each in `diagnostics` (unless RenderRequest::allowMissingTextures), and the image is
     // still there so a person sees what is wrong.
     std::vector<std::string> missingTextures;
+    // Matrices the technique reads that nothing sets (a warning each in `diagnostics`; drawn
+    // with the identity unless RenderRequest::previewValues is off).
+    std::vector<std::string> unsetMatrices;
     // Every file the render read (the effect, its includes, texture files), so the caller
     // never writes its output onto one of them (core/output_policy.h).
     std::vector<std::string> inputs;

@@ -71,7 +71,7 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) {
     return true;
 }
 
-static size_t editDistance(std::string_view a, std::string_view b) {
+size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<size_t> row(b.size() + 1);
     for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
     for (size_t i = 1; i <= a.size(); ++i) {

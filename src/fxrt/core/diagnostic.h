@@ -62,6 +62,8 @@ std::string formatGcc(const Diagnostics& diagnostics);
 
 // "Did you mean" support: the candidate closest to `word` by case-insensitive edit
 // distance, or empty when none is close enough to be a plausible typo.
+// Levenshtein distance, ignoring letter case.
+size_t editDistance(std::string_view a, std::string_view b);
 std::string closestMatch(std::string_view word, const std::vector<std::string_view>& candidates);
 
 // Case-insensitive ASCII comparison, used for D3D state names and values.

@@ -6,6 +6,8 @@
 #include <map>
 
 #include "fxrt/gl/host_target.h"
+#include "fxrt/gl/mesh.h"
+#include "fxrt/scene/primitives.h"
 
 namespace fxrt::gl {
 
@@ -105,6 +107,8 @@ Device::Device() : m_state(m_gl) {}
 
 Device::~Device() {
     if (m_debug) m_gl.DebugMessageCallback(nullptr, nullptr);
+    m_bufferQuad.reset();
+    m_blitReadFramebuffer.reset();
     m_errorTexture2D.reset();
     m_errorTextureCube.reset();
 }
@@ -145,6 +149,23 @@ bool Device::checkErrors(const std::string& where, Diagnostics& out) {
 void Device::setDefaultFramebufferSize(uint32_t width, uint32_t height) {
     m_defaultWidth = width;
     m_defaultHeight = height;
+}
+
+const Mesh& Device::bufferQuad() {
+    if (!m_bufferQuad) m_bufferQuad = std::make_unique<Mesh>(Mesh::create(*this, makeFullscreenTriangle()));
+    return *m_bufferQuad;
+}
+
+void Device::blitTexture(GLuint texture, uint32_t width, uint32_t height, GLuint framebuffer, uint32_t destWidth,
+                         uint32_t destHeight) {
+    if (!m_blitReadFramebuffer) m_blitReadFramebuffer = createFramebuffer();
+    m_gl.NamedFramebufferTexture(m_blitReadFramebuffer.name(), GL_COLOR_ATTACHMENT0, texture, 0);
+    m_gl.NamedFramebufferReadBuffer(m_blitReadFramebuffer.name(), GL_COLOR_ATTACHMENT0);
+    m_state.prepareForClear();  // write masks and scissor off: blits obey them
+    // Both have row 0 at the top (upper-left origin throughout the runtime): no flip.
+    m_gl.BlitNamedFramebuffer(m_blitReadFramebuffer.name(), framebuffer, 0, 0, GLint(width), GLint(height), 0, 0,
+                              GLint(destWidth), GLint(destHeight), GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    m_gl.NamedFramebufferTexture(m_blitReadFramebuffer.name(), GL_COLOR_ATTACHMENT0, 0, 0);
 }
 
 void Device::presentToDefaultFramebuffer(const HostTarget& source, uint32_t width, uint32_t height) {

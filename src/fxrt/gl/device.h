@@ -61,6 +61,14 @@ public:
     GLuint errorTexture2D() const { return m_errorTexture2D.name(); }
     GLuint errorTextureCube() const { return m_errorTextureCube.name(); }
 
+    // The full-screen quad SAS `Draw=Buffer` passes draw (a triangle covering clip space:
+    // POSITION, NORMAL, TEXCOORD0 with (0,0) at the top left, COLOR0, TANGENT0, BINORMAL0).
+    const class Mesh& bufferQuad();
+    // Copies a 2D texture's level 0 (`width` x `height`) into `framebuffer`'s colour
+    // attachments, scaled to `destination` with linear filtering (the scene a post-process
+    // effect reads, from an image).
+    void blitTexture(GLuint texture, uint32_t width, uint32_t height, GLuint framebuffer, uint32_t destWidth,
+                     uint32_t destHeight);
     // Copies `source` to framebuffer 0 with one vertical flip (windows show bottom-up).
     void presentToDefaultFramebuffer(const HostTarget& source, uint32_t width, uint32_t height);
 
@@ -98,6 +106,8 @@ private:
     std::unique_ptr<DebugSink> m_debugSink;
     std::unique_ptr<struct LayoutRegistry> m_layouts;
     std::unordered_map<std::string, std::weak_ptr<Object>> m_programs;
+    Object m_blitReadFramebuffer;
+    std::unique_ptr<class Mesh> m_bufferQuad;  // last: its objects go back before the counters
 };
 
 }  // namespace fxrt::gl

@@ -96,7 +96,7 @@ void Effect::Impl::createRenderTarget(Device& device, TextureSlot& slot) {
     // A render target is sampled by later passes through sampler objects, which override
     // these; they only matter for a host that samples textureObject() itself.
     gl.TextureParameteri(slot.own.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    passFramebuffers.clear();  // attachments changed
+    framebuffers.clear();  // attachments changed
 }
 
 bool Effect::Impl::sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport, std::string& error) {
@@ -127,10 +127,13 @@ bool Effect::Impl::sizeRenderTargets(Device& device, const EffectDesc& desc, glm
     return true;
 }
 
-GLuint Effect::Impl::framebufferFor(Device& device, const EffectDesc& desc, uint32_t set, const PassTargets& targets,
-                                    Diagnostics& diagnostics, const std::string& where) {
-    if (set < passFramebuffers.size() && passFramebuffers[set]) return passFramebuffers[set].name();
-    if (passFramebuffers.size() <= set) passFramebuffers.resize(set + 1);
+GLuint Effect::Impl::framebufferFor(Device& device, const PassTargets& targets, Diagnostics& diagnostics,
+                                    const std::string& where) {
+    std::vector<int64_t> key;
+    for (const auto& b : targets.colorTargets) key.insert(key.end(), {int64_t(b.texture), b.layer});
+    if (targets.depthTarget) key.insert(key.end(), {-1, int64_t(targets.depthTarget->texture), targets.depthTarget->layer});
+    for (const auto& [k, fbo] : framebuffers)
+        if (k == key) return fbo.name();
     const Functions& gl = device.functions();
     Object fbo = device.createFramebuffer();
     auto attach = [&](GLenum attachment, const TargetBinding& b) {
@@ -160,8 +163,39 @@ GLuint Effect::Impl::framebufferFor(Device& device, const EffectDesc& desc, uint
                                "or layered/non-layered attachments differ)", where, status));
         return UINT32_MAX;
     }
-    passFramebuffers[set] = std::move(fbo);
-    return passFramebuffers[set].name();
+    const GLuint name = fbo.name();
+    framebuffers.emplace_back(std::move(key), std::move(fbo));
+    return name;
+}
+
+bool Effect::Impl::bindTargets(Device& device, const FrameContext& frame, const PassTargets* targets,
+                               Diagnostics& diagnostics, const std::string& where, GLuint& fbo, glm::uvec2& size) {
+    fbo = frame.target ? frame.target->framebuffer() : 0;
+    size = frame.target ? glm::uvec2(frame.target->width(), frame.target->height())
+                        : glm::uvec2(device.defaultFramebufferWidth(), device.defaultFramebufferHeight());
+    if (targets && (!targets->colorTargets.empty() || targets->depthTarget)) {
+        fbo = framebufferFor(device, *targets, diagnostics, where);
+        if (fbo == UINT32_MAX) return false;
+        const TargetBinding& first = targets->colorTargets.empty() ? *targets->depthTarget : targets->colorTargets[0];
+        size = {textures[first.texture].width, textures[first.texture].height};
+    }
+    device.state().bindDrawFramebuffer(fbo);
+    device.state().setViewport(0, 0, GLsizei(size.x), GLsizei(size.y));
+    return true;
+}
+
+void Effect::Impl::clear(Device& device, GLuint fbo, size_t colorTargets, const std::optional<std::array<float, 4>>& color,
+                         std::optional<float> depth, std::optional<uint32_t> stencil) {
+    if (!color && !depth && !stencil) return;
+    const Functions& gl = device.functions();
+    device.state().prepareForClear();
+    if (color)
+        for (size_t i = 0; i < std::max<size_t>(1, colorTargets); ++i) gl.ClearNamedFramebufferfv(fbo, GL_COLOR, GLint(i), color->data());
+    const float d = depth.value_or(1.0f);
+    const GLint st = GLint(stencil.value_or(0));
+    if (depth && stencil) gl.ClearNamedFramebufferfi(fbo, GL_DEPTH_STENCIL, 0, d, st);
+    else if (depth) gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &d);
+    else if (stencil) gl.ClearNamedFramebufferiv(fbo, GL_STENCIL, 0, &st);
 }
 
 EffectResult Effect::create(Device& device, const CompiledEffect& compiled, const EffectOptions& options) {
@@ -177,7 +211,7 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
 
     impl.store.init(device, ce);
     for (uint32_t i = 0; i < desc.parameters.size(); ++i)
-        if (auto b = findSemanticBinding(desc.parameters[i])) impl.semantics.emplace_back(i, *b);
+        if (auto b = hostBindingFor(desc.parameters[i])) impl.semantics.emplace_back(i, *b);
 
     // Sampler objects: every sampler state, resolved to its D3D default when unset.
     for (const SamplerDesc& s : desc.samplers) {
@@ -323,7 +357,6 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
         return true;
     };
 
-    uint32_t targetSets = 0;
     for (size_t t = 0; t < ce.techniques.size(); ++t) effect->m_techniques.push_back(Technique());
     for (size_t t = 0; t < ce.techniques.size() && t < desc.techniques.size(); ++t) {
         Technique& tech = effect->m_techniques[t];
@@ -348,8 +381,8 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
                 if (pd.targets->depthTarget)
                     valid = valid && pd.targets->depthTarget->texture < desc.textures.size() &&
                             impl.textures[pd.targets->depthTarget->texture].renderTarget;
-                if (valid) pass.m_targetSet = targetSets++;
-                else diags.error(pd.location, fmt::format("{}: a target of this pass is not a declared render target", pass.where()));
+                if (!valid) pass.m_badTargets = true;
+                if (!valid) diags.error(pd.location, fmt::format("{}: a target of this pass is not a declared render target", pass.where()));
             }
             // Vertex layout key: location + semantic of each input.
             std::string signature;
@@ -507,6 +540,20 @@ void Effect::bindSemantics(const FrameContext& frame) {
     }
 }
 
+std::optional<HostBinding> Effect::hostBinding(ParameterHandle handle) const {
+    for (const auto& [index, binding] : m_impl->semantics)
+        if (handle && index == handle.index) return binding;
+    return std::nullopt;
+}
+
+bool Effect::releaseHostBinding(ParameterHandle handle) {
+    auto& bound = m_impl->semantics;
+    const auto it = std::find_if(bound.begin(), bound.end(), [&](const auto& s) { return handle && s.first == handle.index; });
+    if (it == bound.end()) return false;
+    bound.erase(it);
+    return true;
+}
+
 std::vector<std::string> Effect::boundSemanticParameters() const {
     std::vector<std::string> names;
     for (const auto& s : m_impl->semantics) names.push_back(desc().parameters[s.first].name);
@@ -568,7 +615,7 @@ bool Effect::setTexture(std::string_view name, const std::string& path) {
         slot.hostFile.reset();
         slot.own.reset();
         slot.error = true;
-        m_impl->passFramebuffers.clear();
+        m_impl->framebuffers.clear();
         return false;
     }
     slot.hostFile = std::move(lt.texture);
@@ -588,7 +635,7 @@ bool Effect::setTexture(std::string_view name, uint32_t glTexture) {
     slot.hostFile.reset();
     if (glTexture == 0) slot.error = !slot.own;
     else slot.error = false;
-    if (slot.renderTarget) m_impl->passFramebuffers.clear();  // the host replaces a target
+    if (slot.renderTarget) m_impl->framebuffers.clear();  // the host replaces a target
     return true;
 }
 

@@ -32,6 +32,7 @@
 #include "fxrt/gl/frame_context.h"
 #include "fxrt/gl/parameter_handle.h"
 #include "fxrt/gl/technique.h"
+#include "fxrt/model/host_semantics.h"
 
 namespace fxrt::gl {
 
@@ -93,8 +94,14 @@ public:
     // The current value (numbers in HLSL row-major order), nullopt for non-numeric.
     std::optional<Value> get(ParameterHandle handle) const;
 
-    // Binds every parameter with a known semantic (or named ParaboloidBasis) from the frame.
+    // Binds every host-bound parameter (model/host_semantics.h: by semantic, else by the name
+    // D3D hosts use) from the frame.
     void bindSemantics(const FrameContext& frame);
+    // What the host binds `handle` to; nullopt when the parameter is the caller's to set.
+    std::optional<HostBinding> hostBinding(ParameterHandle handle) const;
+    // Stops binding `handle` from the frame (a value the user sets by hand wins over a
+    // binding made by name). False when it was not bound.
+    bool releaseHostBinding(ParameterHandle handle);
     // Names of the semantic-bound parameters (for tools and tests).
     std::vector<std::string> boundSemanticParameters() const;
 
@@ -128,6 +135,7 @@ public:
 
 private:
     friend class Pass;
+    friend class Technique;
     Effect(Device& device, CompiledEffect compiled);
     struct Impl;
 

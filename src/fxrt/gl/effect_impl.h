@@ -39,8 +39,9 @@ struct Effect::Impl {
     ParameterStore store;
     std::vector<Object> samplers;      // per EffectDesc::samplers
     std::vector<TextureSlot> textures;  // per EffectDesc::textures
-    std::vector<std::pair<uint32_t, SemanticBinding>> semantics;
-    std::vector<Object> passFramebuffers;  // per pass with declared targets (Pass::m_targetSet)
+    std::vector<std::pair<uint32_t, HostBinding>> semantics;
+    // FBOs by their attachments (colour textures and layers, then depth), for passes and Script steps.
+    std::vector<std::pair<std::vector<int64_t>, Object>> framebuffers;
     glm::uvec2 renderTargetViewport{0, 0};
     glm::uvec2 lastViewport{0, 0};
     std::vector<std::vector<float>> semanticScratch;
@@ -51,8 +52,13 @@ struct Effect::Impl {
     bool sizeRenderTargets(Device& device, const EffectDesc& desc, glm::uvec2 viewport, std::string& error);
     uint64_t renderTargetBudget = 1ull << 30;
     void createRenderTarget(Device& device, TextureSlot& slot);
-    GLuint framebufferFor(Device& device, const EffectDesc& desc, uint32_t set, const PassTargets& targets,
-                          Diagnostics& diagnostics, const std::string& where);
+    GLuint framebufferFor(Device& device, const PassTargets& targets, Diagnostics& diagnostics, const std::string& where);
+    // Binds the framebuffer of `targets` (nullptr or no attachments: the frame's host target)
+    // and its viewport; `fbo` and `size` say which. False (a diagnostic) when incomplete.
+    bool bindTargets(Device& device, const FrameContext& frame, const PassTargets* targets, Diagnostics& diagnostics,
+                     const std::string& where, GLuint& fbo, glm::uvec2& size);
+    void clear(Device& device, GLuint fbo, size_t colorTargets, const std::optional<std::array<float, 4>>& color,
+               std::optional<float> depth, std::optional<uint32_t> stencil);
 };
 
 // Capped so a per-draw problem cannot grow diagnostics without bound.

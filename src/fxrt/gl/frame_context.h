@@ -1,12 +1,12 @@
 // fxrt gl: what the host tells the runtime about the frame being drawn.
 //
-// Matrix rule (see /tmp/team.md): the host passes GLM matrices in GLM's column-vector
+// Matrix rule: the host passes GLM matrices in GLM's column-vector
 // convention (clip = projection * view * world * p), and effect code written the D3D way,
 // mul(pos, WorldViewProjection), computes projection * view * world * pos. (The runtime
 // stores the matrix into the block layout reflection gives; for glslang's row_major blocks
 // that is the transpose of GLM's memory: tests/gl MulPosWvpMatchesGlmOnTheCpu.)
 // Semantic auto-binding (Effect::bindSemantics) derives every WORLD/VIEW/... variant from
-// these fields; see semantic_binding.h for the list.
+// these fields; model/host_semantics.h says which parameters are bound to what.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -23,7 +23,17 @@ struct FrameContext {
     glm::mat4 projection{1.0f};
     // Unset: taken from inverse(view).
     std::optional<glm::vec3> cameraPosition;
-    float time = 0.0f;  // seconds (TIME)
+    float time = 0.0f;         // seconds (TIME)
+    float elapsedTime = 0.0f;  // seconds since the previous frame (ELAPSEDTIME)
+    float nearPlane = 0.1f, farPlane = 100.0f;  // CAMERANEAR / CAMERAFAR (the projection's planes)
+    // The host's default light (LIGHTDIRECTION/LIGHTPOSITION/LIGHTCOLOR): the direction its
+    // light travels, from the upper right and slightly in front of a camera on +z, so an
+    // effect reading it either way round (towards or from the light) lights part of what the
+    // camera sees.
+    glm::vec3 lightDirection{-0.7f, -0.7f, -0.14f};
+    glm::vec3 lightColor{1.0f, 1.0f, 1.0f};
+    float lightDistance = 10.0f;  // LIGHTPOSITION = -normalize(lightDirection) * lightDistance
+    glm::vec3 lightPosition() const { return -glm::normalize(lightDirection) * lightDistance; }
     // The world transform of the paraboloid reflector (its "camera"); ParaboloidBasis
     // (by name or semantic PARABOLOIDBASIS) is bound to inverse(reflectorTransform), the
     // view transform of the generation phase the seed's access shader multiplies by.

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
+
 #include "fxrt/gl/effect_impl.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
@@ -12,17 +14,23 @@ std::string Pass::where() const {
     return fmt::format("technique '{}' pass '{}'", m_techniqueName, m_desc ? m_desc->name : std::string("?"));
 }
 
-bool Pass::apply(const FrameContext& frame) {
+bool Pass::apply(const FrameContext& frame) { return apply(frame, nullptr); }
+
+bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
     Effect& effect = *m_effect;
     Effect::Impl& impl = *effect.m_impl;
     Device& device = *effect.m_device;
     StateCache& state = device.state();
-    const Functions& gl = device.functions();
     if (!runnable()) {
         // The compiler's reason when it has one (e.g. the technique was not among those compiled).
         const std::string why = m_compiled && !m_compiled->notRunnable.empty() ? m_compiled->notRunnable.back().reason
                                                                                 : "its shaders did not compile or link for GL";
         reportOnce(effect.m_diagnostics, Severity::Error, m_desc->location, fmt::format("{} is not runnable: {}", where(), why));
+        return false;
+    }
+    if (m_badTargets) {
+        reportOnce(effect.m_diagnostics, Severity::Error, m_desc->location,
+                   fmt::format("{}: a target of this pass is not a declared render target", where()));
         return false;
     }
     const uint32_t hostWidth = frame.target ? frame.target->width() : device.defaultFramebufferWidth();
@@ -33,32 +41,13 @@ bool Pass::apply(const FrameContext& frame) {
         return false;
     }
 
-    // Render target + viewport.
-    GLuint fbo = frame.target ? frame.target->framebuffer() : 0;
-    uint32_t width = hostWidth, height = hostHeight;
-    const PassTargets* targets = m_desc->targets ? &*m_desc->targets : nullptr;
-    if (m_targetSet != UINT32_MAX) {
-        fbo = impl.framebufferFor(device, effect.desc(), m_targetSet, *targets, effect.m_diagnostics, where());
-        if (fbo == UINT32_MAX) return false;
-        const TargetBinding& first = targets->colorTargets.empty() ? *targets->depthTarget : targets->colorTargets[0];
-        width = impl.textures[first.texture].width;
-        height = impl.textures[first.texture].height;
-    }
-    state.bindDrawFramebuffer(fbo);
-    state.setViewport(0, 0, GLsizei(width), GLsizei(height));
-
-    if (targets && (targets->clearColor || targets->clearDepth || targets->clearStencil)) {
-        state.prepareForClear();
-        if (targets->clearColor) {
-            const size_t n = std::max<size_t>(1, targets->colorTargets.size());
-            for (size_t i = 0; i < n; ++i) gl.ClearNamedFramebufferfv(fbo, GL_COLOR, GLint(i), targets->clearColor->data());
-        }
-        const float depth = targets->clearDepth.value_or(1.0f);
-        const GLint stencil = GLint(targets->clearStencil.value_or(0));
-        if (targets->clearDepth && targets->clearStencil) gl.ClearNamedFramebufferfi(fbo, GL_DEPTH_STENCIL, 0, depth, stencil);
-        else if (targets->clearDepth) gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &depth);
-        else if (targets->clearStencil) gl.ClearNamedFramebufferiv(fbo, GL_STENCIL, 0, &stencil);
-    }
+    // Render target + viewport, then the pass's own clears.
+    const PassTargets* own = ownTargets();
+    GLuint fbo = 0;
+    glm::uvec2 size{0, 0};
+    const PassTargets* drawInto = own && !own->keepCurrentTargets ? own : inherited;
+    if (!impl.bindTargets(device, frame, drawInto, effect.m_diagnostics, where(), fbo, size)) return false;
+    if (own) impl.clear(device, fbo, drawInto ? drawInto->colorTargets.size() : 0, own->clearColor, own->clearDepth, own->clearStencil);
 
     state.setPipeline(m_pipeline);
     state.useProgram(program());
@@ -80,22 +69,42 @@ bool Pass::apply(const FrameContext& frame) {
 
 void Pass::commit() { m_effect->m_impl->store.commit(); }
 
+// The mesh stream a vertex input reads: its own semantic, else the one D3D10 samples' input
+// layouts spell differently (POS, TEXTURE, TEX, NORM, BITANGENT); "" when the mesh has none.
+static std::string streamFor(const Mesh& mesh, const std::string& semantic) {
+    if (mesh.hasStream(semantic)) return semantic;
+    size_t digits = semantic.size();
+    while (digits > 0 && std::isdigit(static_cast<unsigned char>(semantic[digits - 1]))) --digits;
+    const std::string base = semantic.substr(0, digits), index = semantic.substr(digits);
+    static const std::pair<const char*, const char*> aliases[] = {
+        {"POS", "POSITION"}, {"TEXTURE", "TEXCOORD"}, {"TEX", "TEXCOORD"}, {"NORM", "NORMAL"}, {"BITANGENT", "BINORMAL"}};
+    for (const auto& [alias, standard] : aliases)
+        if (base == alias && mesh.hasStream(standard + index)) return standard + index;
+    return {};
+}
+
 bool Pass::bindVertexArray(const Mesh& mesh) {
     Device& device = *m_effect->m_device;
     GLuint vao = mesh.cachedVertexArray(m_layoutId);
     if (!vao) {
         const Functions& gl = device.functions();
-        for (const Input& in : m_inputs)
-            if (!mesh.hasStream(in.semantic)) {
-                reportOnce(m_effect->m_diagnostics, Severity::Error, m_desc->location,
-                           fmt::format("{} reads vertex input {} which the mesh does not have", where(), in.semantic));
-                return false;
-            }
         Object obj = device.createVertexArray();
         uint32_t binding = 0;
         for (const Input& in : m_inputs) {
+            const std::string semantic = streamFor(mesh, in.semantic);
+            if (semantic.empty()) {
+                // D3D9 draws with an element missing from the declaration, and drivers read
+                // (0,0,0,1) there; GL's disabled attribute gives the same. Said, never silent.
+                std::string has;
+                for (const auto& s : mesh.streams()) has += (has.empty() ? "" : ", ") + s.semantic;
+                reportOnce(m_effect->m_diagnostics, Severity::Warning, m_desc->location,
+                           fmt::format("{} reads vertex input {} which the mesh does not have (it has {}); it reads "
+                                       "(0, 0, 0, 1) there",
+                                       where(), in.semantic, has.empty() ? "no vertex streams" : has));
+                continue;
+            }
             for (const auto& s : mesh.streams()) {
-                if (s.semantic != in.semantic) continue;
+                if (s.semantic != semantic) continue;
                 gl.VertexArrayVertexBuffer(obj.name(), binding, s.buffer.name(), 0, GLsizei(s.components * sizeof(float)));
                 gl.VertexArrayAttribFormat(obj.name(), in.location, GLint(s.components), GL_FLOAT, GL_FALSE, 0);
                 gl.VertexArrayAttribBinding(obj.name(), in.location, binding);

@@ -37,6 +37,13 @@ public:
     const PipelineState& pipelineState() const { return m_pipeline; }
 
     bool apply(const FrameContext& frame);
+    // As apply(frame), drawing into `inherited` (a technique Script's current targets) when
+    // the pass declares no targets of its own; nullptr: the frame's host target.
+    bool apply(const FrameContext& frame, const PassTargets* inherited);
+    // The targets this pass names itself (pass Script), else nullptr (it draws where it is told).
+    const PassTargets* ownTargets() const {
+        return m_desc->targets && !m_desc->targets->keepCurrentTargets ? &*m_desc->targets : nullptr;
+    }
     // Uploads changed parameters (draw() does this itself; call it after setting
     // parameters between apply() and foreign draws).
     void commit();
@@ -49,6 +56,7 @@ public:
 
 private:
     friend class Effect;
+    friend class Technique;
     Pass() = default;
     bool bindVertexArray(const Mesh& mesh);
     bool afterDraw(const char* what);
@@ -67,7 +75,7 @@ private:
     struct SamplerUnit { uint32_t unit; uint32_t sampler; uint32_t texture; TextureKind kind; };
     std::vector<SamplerUnit> m_samplerUnits;
     std::vector<uint32_t> m_blocks;  // ParameterBlockLayout indices this program uses
-    uint32_t m_targetSet = UINT32_MAX;  // index into the effect's FBO sets, or none (host)
+    bool m_badTargets = false;  // a declared target is not a render target (reported at create)
 };
 
 }  // namespace fxrt::gl

@@ -1,4 +1,11 @@
-// fxrt gl: a technique: its passes by index and by name (names resolved at load).
+// fxrt gl: a technique: its passes by index and by name (names resolved at load), and
+// run(), which draws a whole frame of it the way an FX Composer / SAS host does.
+//
+// run() follows the technique's Script (model ScriptStep: targets, clears, Pass=, loops,
+// ScriptExternal) or, without one, runs the passes in order. Each pass draws what its own
+// Script says: the host's geometry (ScriptHost::drawGeometry), the device's full-screen quad
+// (Draw=Buffer) or nothing. Targets a pass names stay in force for the passes after it, as
+// they do on a SAS host.
 #pragma once
 
 #include <string>
@@ -8,6 +15,27 @@
 #include "fxrt/gl/pass.h"
 
 namespace fxrt::gl {
+
+// Where a frame's drawing lands: a framebuffer and its size.
+struct DrawTarget {
+    uint32_t framebuffer = 0;
+    uint32_t width = 0, height = 0;
+};
+
+// What a technique asks of the host that draws it.
+class ScriptHost {
+public:
+    virtual ~ScriptHost() = default;
+    // Draw=Geometry (and every pass of an effect without Scripts): draw the host's meshes
+    // with `pass`, which is applied (its program, states and target are bound).
+    virtual bool drawGeometry(Pass& pass) = 0;
+    // ScriptExternal=color: draw the scene this effect post-processes into `target` (bound,
+    // with its viewport). The default draws nothing (the target keeps what it had).
+    virtual bool drawScene(const DrawTarget& target) {
+        (void)target;
+        return true;
+    }
+};
 
 class Technique {
 public:
@@ -23,6 +51,9 @@ public:
     const Pass& pass(uint32_t index) const { return m_passes[index]; }
     // nullptr when there is no pass of that name.
     Pass* findPass(std::string_view name);
+    // Draws one frame of the technique (see the header comment). False when a pass could
+    // not be applied or drawn; the reasons are in the Effect's diagnostics.
+    bool run(const FrameContext& frame, ScriptHost& host);
 
     Technique(Technique&&) noexcept = default;
     Technique& operator=(Technique&&) noexcept = default;

@@ -65,6 +65,26 @@ int mipCount(int w, int h) { return 1 + int(std::floor(std::log2(std::max(1, std
 
 }  // namespace
 
+LoadedTexture uploadImage(Device& device, const fxrt::Image& image) {
+    const Functions& gl = device.functions();
+    LoadedTexture result;
+    if (image.empty()) {
+        result.error = "empty image";
+        return result;
+    }
+    const bool hdr = image.format() == ImageFormat::RGBA32F;
+    const int w = int(image.width()), h = int(image.height());
+    result.kind = TextureKind::Texture2D;
+    result.width = image.width();
+    result.height = image.height();
+    result.texture = device.createTexture(GL_TEXTURE_2D);
+    gl.TextureStorage2D(result.texture.name(), mipCount(w, h), hdr ? GL_RGBA16F : GL_RGBA8, w, h);
+    gl.TextureSubImage2D(result.texture.name(), 0, 0, 0, w, h, GL_RGBA, hdr ? GL_FLOAT : GL_UNSIGNED_BYTE,
+                         hdr ? static_cast<const void*>(image.floats().data()) : static_cast<const void*>(image.bytes().data()));
+    gl.GenerateTextureMipmap(result.texture.name());
+    return result;
+}
+
 LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKind kind, const PathSandbox* sandbox,
                               const TextureFileLimits& limits) {
     const Functions& gl = device.functions();

@@ -31,6 +31,9 @@ struct LoadedTexture {
 // header can declare 20000 x 20000 texels, and stb would allocate gigabytes).
 using TextureFileLimits = ImageReadOptions;
 
+// A 2D texture of `image` (RGBA8 or RGBA32F -> RGBA16F) with a mip chain, row 0 at the top.
+LoadedTexture uploadImage(Device& device, const fxrt::Image& image);
+
 // `sandbox`, when given, must allow every file read (the named one and the six face files
 // a cube may fall back to), after resolving symlinks.
 LoadedTexture loadTextureFile(Device& device, const std::string& path, TextureKind kind,

@@ -7,7 +7,7 @@
 // user can misspell is an enum here: strings stop at the parser.
 //
 // Render and sampler states are std::optional: "not set in the file". The runtime
-// resolves an unset state to the Direct3D 9 default (see model/render_state.h), so a
+// resolves an unset state to the Direct3D 9 default (gl/pipeline_state.cpp), so a
 // pass never inherits state from the pass drawn before it.
 #pragma once
 
@@ -170,6 +170,9 @@ struct PassTargets {
     std::optional<std::array<float, 4>> clearColor;  // clear colour targets before drawing
     std::optional<float> clearDepth;                 // clear depth before drawing
     std::optional<uint32_t> clearStencil;
+    // The pass Script names no target, only clears: draw into the targets in force (the
+    // technique Script's, else the host's) instead of the host's.
+    bool keepCurrentTargets = false;
 };
 
 // A reason a pass cannot run on OpenGL (fixed-function pass, asm shader, state with no
@@ -179,12 +182,43 @@ struct Unsupported {
     std::string reason;
 };
 
+// What a pass draws (FX Composer / SAS pass Script `Draw=`): the host's geometry (the
+// default, and `Draw=Geometry`), a full-screen quad (`Draw=Buffer`: POSITION in clip space,
+// TEXCOORD0 (0,0) at the top left), or nothing (a pass Script without Draw: clears only).
+enum class PassDraw : uint8_t { Geometry, Buffer, Nothing };
+
+// One command of a technique's SAS Script, resolved: targets and parameters are indices.
+// Run in order by the runtime; without a technique Script the passes run in order.
+struct ScriptStep {
+    enum class Op : uint8_t {
+        ColorTarget,   // RenderColorTarget<slot>=name[layer] (target unset: the host's)
+        DepthTarget,   // RenderDepthStencilTarget=name (unset: the host's)
+        Clear,         // Clear=Color|Depth|Stencil with the ClearSet* value in force
+        RunPass,       // Pass=name
+        LoopByCount,   // LoopByCount=parameter or literal count
+        LoopGetIndex,  // LoopGetIndex=parameter: receives the loop's index
+        LoopEnd,
+        DrawScene,     // ScriptExternal=color: the host draws the scene this effect post-processes
+    };
+    Op op = Op::RunPass;
+    uint32_t slot = 0;
+    std::optional<TargetBinding> target;
+    std::optional<std::array<float, 4>> clearColor;
+    std::optional<float> clearDepth;
+    std::optional<uint32_t> clearStencil;
+    uint32_t pass = kNoIndex;       // RunPass: index into the technique's passes
+    uint32_t parameter = kNoIndex;  // LoopByCount (count from its value) / LoopGetIndex
+    uint32_t count = 0;             // LoopByCount with a literal or the parameter's default
+    SourceLocation location;
+};
+
 struct PassDesc {
     std::string name;
     std::vector<Annotation> annotations;
     std::vector<ShaderDesc> shaders;  // at most one per stage
     RenderState renderState;
     std::optional<PassTargets> targets;
+    PassDraw draw = PassDraw::Geometry;
     std::vector<Unsupported> unsupported;
     SourceLocation location;
 
@@ -196,6 +230,18 @@ struct TechniqueDesc {
     TechniqueSyntax syntax = TechniqueSyntax::D3D9;  // technique / technique10 / technique11
     std::vector<Annotation> annotations;
     std::vector<PassDesc> passes;
+    std::vector<ScriptStep> script;  // SAS technique Script; empty: the passes in order
+    SourceLocation location;
+};
+
+// The effect's STANDARDSGLOBAL parameter (SAS): what kind of effect this is and which
+// technique a SAS host runs.
+enum class ScriptClass : uint8_t { Object, Scene, SceneOrObject };
+enum class ScriptOrder : uint8_t { Standard, PreProcess, PostProcess };
+struct SasGlobal {
+    ScriptClass scriptClass = ScriptClass::Object;
+    ScriptOrder scriptOrder = ScriptOrder::Standard;
+    uint32_t technique = kNoIndex;  // its Script's `Technique=name`; kNoIndex: the first runnable
     SourceLocation location;
 };
 
@@ -223,6 +269,7 @@ struct EffectDesc {
     std::vector<Annotation> annotations;  // effect-level (e.g. STANDARDSGLOBAL's)
     HlslSource hlsl;
     std::vector<std::string> defines;  // "NAME" or "NAME=VALUE" passed to the preprocessor
+    std::optional<SasGlobal> sas;      // present when a parameter has semantic STANDARDSGLOBAL
 
     uint32_t findParameter(std::string_view name) const;  // kNoIndex when absent
     uint32_t findTexture(std::string_view name) const;

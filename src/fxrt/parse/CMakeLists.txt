@@ -1,6 +1,6 @@
 # The effect front ends: .fx (Boost.Wave preprocessor + effect parser) and JSON.
 set(parse_sources
-  constant_intrinsics.cpp finish_effect.cpp hlsl_compat.cpp preprocessor.cpp hlsl_writer.cpp fx_states.cpp fx_parser.cpp load_effect.cpp)
+  constant_intrinsics.cpp finish_effect.cpp hlsl_compat.cpp sas_script.cpp preprocessor.cpp hlsl_writer.cpp fx_states.cpp fx_parser.cpp load_effect.cpp)
 # The JSON front end (json_*.cpp) is written separately; build it when it is in the tree.
 file(GLOB json_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/json_*.cpp")
 fxrt_add_module(parse

@@ -13,6 +13,7 @@
 #include "fxrt/parse/constant_intrinsics.h"
 #include "fxrt/parse/fx_states.h"
 #include "fxrt/parse/hlsl_compat.h"
+#include "fxrt/parse/sas_script.h"
 #include "fxrt/core/path_sandbox.h"
 
 namespace fxrt {
@@ -51,11 +52,6 @@ struct ShaderVariable {
     SourceLocation location;
 };
 
-struct PendingScript {
-    size_t technique, pass;
-    std::string script;
-    SourceLocation location;
-};
 
 struct PendingTexture {
     uint32_t sampler;
@@ -1993,7 +1989,6 @@ private:
         }
         if (is("<")) parseAnnotations(tech.annotations, tech.name);
         expect("{", fmt::format("to open technique '{}'", tech.name));
-        size_t techIndex = m_effect.techniques.size();
         std::set<std::string> passNames;
         while (!is("}")) {
             if (atEnd()) fail(*nameToken, fmt::format("unterminated technique '{}'", tech.name));
@@ -2004,7 +1999,7 @@ private:
             if (!isWord("pass"))
                 fail(peek(), fmt::format("expected 'pass' or '}}' in technique '{}', found {}", tech.name, describe(peek())));
             const Token& passToken = peek();
-            PassDesc pass = parsePass(tech, techIndex);
+            PassDesc pass = parsePass(tech);
             if (!pass.name.empty() && !passNames.insert(pass.name).second)
                 error(passToken, fmt::format("technique '{}' has two passes named '{}'", tech.name, pass.name));
             tech.passes.push_back(std::move(pass));
@@ -2024,7 +2019,7 @@ private:
         m_effect.techniques.push_back(std::move(tech));
     }
 
-    PassDesc parsePass(const TechniqueDesc& tech, size_t techIndex) {
+    PassDesc parsePass(const TechniqueDesc& tech) {
         const Token& keyword = next();
         PassDesc pass;
         pass.location = loc(keyword);
@@ -2044,8 +2039,6 @@ private:
             parsePassStatement(tech, pass);
         }
         next();  // }
-        if (const Annotation* script = stringAnnotation(pass.annotations, "Script"))
-            m_pendingScripts.push_back({techIndex, tech.passes.size(), script->value.text, script->location});
         checkPassShaders(tech, pass);
         return pass;
     }
@@ -2278,172 +2271,18 @@ private:
         }
     }
 
+    // Pass and technique Scripts and STANDARDSGLOBAL: parse/sas_script.h, shared with the JSON
+    // front end; `static const` globals of the file are values a Script may name.
     void resolveScripts() {
-        for (const auto& pending : m_pendingScripts) {
-            PassDesc& pass = m_effect.techniques[pending.technique].passes[pending.pass];
-            PassTargets targets;
-            bool any = false, clearColor = false, clearDepth = false, clearStencil = false;
-            std::optional<std::array<float, 4>> setColor;
-            std::optional<float> setDepth;
-            std::optional<uint32_t> setStencil;
-            const std::string& script = pending.script;
-            size_t start = 0;
-            while (start < script.size()) {
-                size_t end = script.find(';', start);
-                if (end == std::string::npos) end = script.size();
-                std::string command = trim(script.substr(start, end - start));
-                start = end + 1;
-                if (command.empty()) continue;
-                size_t eq = command.find('=');
-                std::string key = trim(command.substr(0, eq));
-                std::string value = eq == std::string::npos ? "" : trim(command.substr(eq + 1));
-                if (startsWithIgnoreCase(key, "RenderColorTarget")) {
-                    std::string digits = key.substr(17);
-                    uint32_t slot = 0;
-                    if (!digits.empty()) {
-                        if (digits.size() != 1 || digits[0] < '0' || digits[0] > '7') {
-                            scriptError(pending, fmt::format("unknown Script command '{}'", key));
-                            continue;
-                        }
-                        slot = uint32_t(digits[0] - '0');
-                    }
-                    any = true;
-                    if (value.empty()) {
-                        if (slot < targets.colorTargets.size()) targets.colorTargets.resize(slot);
-                        continue;
-                    }
-                    auto binding = scriptTarget(pending, value, RenderTargetKind::Color);
-                    if (!binding) continue;
-                    if (targets.colorTargets.size() <= slot) targets.colorTargets.resize(slot + 1);
-                    targets.colorTargets[slot] = *binding;
-                } else if (equalsIgnoreCase(key, "RenderDepthStencilTarget")) {
-                    any = true;
-                    if (value.empty()) {
-                        targets.depthTarget.reset();
-                        continue;
-                    }
-                    if (auto binding = scriptTarget(pending, value, RenderTargetKind::DepthStencil))
-                        targets.depthTarget = *binding;
-                } else if (equalsIgnoreCase(key, "ClearSetColor")) {
-                    if (auto v = scriptParameter(pending, value, 4)) setColor = std::array<float, 4>{float((*v)[0]), float((*v)[1]), float((*v)[2]), float((*v)[3])};
-                } else if (equalsIgnoreCase(key, "ClearSetDepth")) {
-                    if (auto v = scriptParameter(pending, value, 1)) setDepth = float((*v)[0]);
-                } else if (equalsIgnoreCase(key, "ClearSetStencil")) {
-                    if (auto v = scriptParameter(pending, value, 1)) {
-                        const double stencil = (*v)[0];
-                        if (!(stencil >= 0 && stencil <= 255) || stencil != std::floor(stencil))
-                            scriptError(pending, fmt::format("ClearSetStencil '{}' is {}; a stencil value is 0..255", value,
-                                                             stencil));
-                        else
-                            setStencil = uint32_t(stencil);
-                    }
-                } else if (equalsIgnoreCase(key, "Clear")) {
-                    any = true;
-                    if (equalsIgnoreCase(value, "Color")) clearColor = true;
-                    else if (equalsIgnoreCase(value, "Depth")) clearDepth = true;
-                    else if (equalsIgnoreCase(value, "Stencil")) clearStencil = true;
-                    else scriptError(pending, fmt::format("Clear={} must be Color, Depth or Stencil", value));
-                } else if (equalsIgnoreCase(key, "Draw")) {
-                    if (!equalsIgnoreCase(value, "Geometry") && !equalsIgnoreCase(value, "Buffer"))
-                        scriptError(pending, fmt::format("Draw={} must be Geometry or Buffer", value));
-                } else if (startsWithIgnoreCase(key, "Loop")) {
-                    pass.unsupported.push_back({pending.location, fmt::format("Script command '{}' is not supported", key)});
-                } else if (equalsIgnoreCase(key, "Pass") || equalsIgnoreCase(key, "Technique") ||
-                           equalsIgnoreCase(key, "ScriptExternal") || equalsIgnoreCase(key, "ScriptSignature") ||
-                           equalsIgnoreCase(key, "ScriptOrder") || equalsIgnoreCase(key, "ScriptClass") ||
-                           equalsIgnoreCase(key, "Hide") || equalsIgnoreCase(key, "RenderPort")) {
-                    // host-side scene commands of FX Composer: nothing for the pass itself
-                } else {
-                    static const std::vector<std::string_view> commands = {
-                        "RenderColorTarget0", "RenderDepthStencilTarget", "ClearSetColor", "ClearSetDepth",
-                        "ClearSetStencil", "Clear", "Draw", "Pass", "Technique", "ScriptExternal", "LoopByCount"};
-                    std::string near = closestMatch(key, commands);
-                    scriptError(pending, fmt::format("unknown Script command '{}'{}", key,
-                                                     near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
-                }
-            }
-            if (clearColor) targets.clearColor = setColor.value_or(std::array<float, 4>{0, 0, 0, 0});
-            if (clearDepth) targets.clearDepth = setDepth.value_or(1.0f);
-            if (clearStencil) targets.clearStencil = setStencil.value_or(0);
-            if (any) pass.targets = std::move(targets);
-        }
+        ScriptOptions options;
+        options.constant = [this](std::string_view name) -> std::optional<std::vector<double>> {
+            auto c = m_constants.find(std::string(name));
+            if (c == m_constants.end() || c->second.isString) return std::nullopt;
+            return c->second.values;
+        };
+        resolveSasScripts(m_effect, options, m_diagnostics);
     }
 
-    static std::string trim(const std::string& s) {
-        size_t b = s.find_first_not_of(" \t\r\n");
-        if (b == std::string::npos) return {};
-        size_t e = s.find_last_not_of(" \t\r\n");
-        return s.substr(b, e - b + 1);
-    }
-
-    void scriptError(const PendingScript& pending, const std::string& message) {
-        m_diagnostics.error(pending.location, message);
-    }
-
-    std::optional<TargetBinding> scriptTarget(const PendingScript& pending, const std::string& value, RenderTargetKind kind) {
-        std::string name = value;
-        int32_t layer = -1;
-        size_t bracket = value.find('[');
-        if (bracket != std::string::npos) {
-            name = trim(value.substr(0, bracket));
-            size_t close = value.find(']', bracket);
-            std::string digits = trim(value.substr(bracket + 1, close == std::string::npos ? std::string::npos : close - bracket - 1));
-            char* end = nullptr;
-            long n = std::strtol(digits.c_str(), &end, 10);
-            if (close == std::string::npos || digits.empty() || *end != '\0' || n < 0) {
-                scriptError(pending, fmt::format("bad layer index in Script target '{}'", value));
-                return std::nullopt;
-            }
-            layer = int32_t(n);
-        }
-        uint32_t index = m_effect.findTexture(name);
-        if (index == kNoIndex) {
-            std::vector<std::string_view> names;
-            for (const auto& t : m_effect.textures)
-                if (t.renderTarget) names.push_back(t.name);
-            std::string near = closestMatch(name, names);
-            scriptError(pending, fmt::format("unknown render target '{}' in Script{}", name,
-                                             near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
-            return std::nullopt;
-        }
-        const TextureDesc& t = m_effect.textures[index];
-        if (!t.renderTarget || t.renderTarget->kind != kind) {
-            scriptError(pending, fmt::format("'{}' is not declared as a {} (semantic {})", name,
-                                             kind == RenderTargetKind::Color ? "colour target" : "depth-stencil target",
-                                             kind == RenderTargetKind::Color ? "RENDERCOLORTARGET" : "RENDERDEPTHSTENCILTARGET"));
-            return std::nullopt;
-        }
-        if (layer >= 0 && uint32_t(layer) >= t.renderTarget->layers) {
-            scriptError(pending, fmt::format("layer {} of '{}' does not exist (it has {})", layer, name, t.renderTarget->layers));
-            return std::nullopt;
-        }
-        return TargetBinding{index, layer};
-    }
-
-    std::optional<std::vector<double>> scriptParameter(const PendingScript& pending, const std::string& name, size_t want) {
-        uint32_t index = m_effect.findParameter(name);
-        std::vector<double> v;
-        if (index != kNoIndex) {
-            const ParameterDesc& p = m_effect.parameters[index];
-            if (p.defaultValue) v = p.defaultValue->numbers;
-        } else if (auto c = m_constants.find(name); c != m_constants.end() && !c->second.isString) {
-            v = c->second.values;  // `const float4 ClearColor = ...;`: a constant, not a parameter
-        } else {
-            std::vector<std::string_view> names;
-            for (const auto& p : m_effect.parameters) names.push_back(p.name);
-            std::string near = closestMatch(name, names);
-            scriptError(pending, fmt::format("unknown parameter '{}' in Script{}", name,
-                                             near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
-            return std::nullopt;
-        }
-        if (v.empty()) v.assign(want, 0.0);
-        if (want == 4 && v.size() == 3) v.push_back(1.0);
-        if (v.size() < want) {
-            scriptError(pending, fmt::format("parameter '{}' has {} values; the Script needs {}", name, v.size(), want));
-            return std::nullopt;
-        }
-        return v;
-    }
 
     PreprocessedSource& m_source;
     std::vector<Token>& m_tokens;
@@ -2463,7 +2302,6 @@ private:
     std::map<std::string, ShaderVariable> m_shaderVars;
     std::map<std::string, StateBlock> m_stateBlocks;
     std::vector<PendingTexture> m_pendingTextures;
-    std::vector<PendingScript> m_pendingScripts;
 };
 
 }  // namespace

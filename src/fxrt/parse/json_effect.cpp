@@ -7,6 +7,7 @@
 #include "fxrt/core/path_sandbox.h"
 #include "fxrt/model/pixel_formats.h"
 #include "fxrt/parse/finish_effect.h"
+#include "fxrt/parse/sas_script.h"
 
 #include <algorithm>
 #include <charconv>
@@ -830,7 +831,7 @@ private:
 
     std::optional<PassTargets> readTargets(const Node& node, const EffectDesc& effect) {
         if (!expectKind(node, Kind::Object, "\"targets\"")) return std::nullopt;
-        checkKeys(node, {"color", "depth", "clearColor", "clearDepth", "clearStencil"}, "pass targets");
+        checkKeys(node, {"color", "depth", "clearColor", "clearDepth", "clearStencil", "keepCurrentTargets"}, "pass targets");
         PassTargets t;
         if (const Node* list = arrayField(node, "color", 8, "colour targets"))
             for (const auto& item : list->items)
@@ -839,6 +840,9 @@ private:
         colorField(node, "clearColor", t.clearColor);
         floatField(node, "clearDepth", t.clearDepth);
         uintField(node, "clearStencil", t.clearStencil, UINT32_MAX);
+        std::optional<bool> keep;
+        boolField(node, "keepCurrentTargets", keep);
+        t.keepCurrentTargets = keep.value_or(false);
         return t;
     }
 
@@ -1361,6 +1365,7 @@ Out writePass(const EffectDesc& effect, const PassDesc& p) {
         putColor(to, "clearColor", t.clearColor);
         putFloat(to, "clearDepth", t.clearDepth);
         putUInt(to, "clearStencil", t.clearStencil);
+        if (t.keepCurrentTargets) to.add("keepCurrentTargets", boolean(true));
         o.add("targets", std::move(to));
     }
     if (!p.unsupported.empty()) {
@@ -1512,6 +1517,11 @@ LoadResult parseJsonEffect(std::string_view text, const std::string& path, const
     JsonEffectLoader loader(path, options, result.diagnostics);
     result.effect = loader.load(text);
     if (result.effect) {
+        // SAS Scripts travel as annotations in both forms; the JSON states pass targets under
+        // "targets" itself, so only what passes draw and technique steps come from Scripts.
+        ScriptOptions scripts;
+        scripts.passTargets = false;
+        resolveSasScripts(*result.effect, scripts, result.diagnostics);
         finishEffect(*result.effect, options, result.diagnostics);
         if (result.diagnostics.hasErrors()) result.effect.reset();
     }

@@ -1,0 +1,312 @@
+#include "fxrt/model/host_semantics.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace fxrt {
+namespace {
+
+std::string upper(std::string_view s) {
+    std::string out;
+    out.reserve(s.size());
+    for (char c : s) out += char(std::toupper(static_cast<unsigned char>(c)));
+    return out;
+}
+
+bool startsWith(std::string_view s, std::string_view prefix) { return s.size() > prefix.size() && s.substr(0, prefix.size()) == prefix; }
+bool endsWith(std::string_view s, std::string_view suffix) {
+    return s.size() > suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+struct Spelling {
+    std::string_view text;
+    HostValue value;
+};
+
+// Semantic spellings (upper case). Matrices take the variant suffixes below.
+constexpr Spelling kMatrixSpellings[] = {
+    {"WORLD", HostValue::World},
+    {"VIEW", HostValue::View},
+    {"PROJECTION", HostValue::Projection},
+    {"PROJ", HostValue::Projection},
+    {"WORLDVIEW", HostValue::WorldView},
+    {"VIEWPROJECTION", HostValue::ViewProjection},
+    {"VIEWPROJ", HostValue::ViewProjection},
+    {"WORLDVIEWPROJECTION", HostValue::WorldViewProjection},
+    {"WORLDVIEWPROJ", HostValue::WorldViewProjection},
+    {"WVP", HostValue::WorldViewProjection},
+};
+constexpr Spelling kOtherSpellings[] = {
+    {"PARABOLOIDBASIS", HostValue::ParaboloidBasis},
+    {"CAMERAPOSITION", HostValue::CameraPosition},
+    {"VIEWPOSITION", HostValue::CameraPosition},
+    {"EYEPOSITION", HostValue::CameraPosition},
+    {"CAMERADIRECTION", HostValue::CameraDirection},
+    {"VIEWDIRECTION", HostValue::CameraDirection},
+    {"CAMERANEAR", HostValue::CameraNear},
+    {"NEARCLIP", HostValue::CameraNear},
+    {"CAMERAFAR", HostValue::CameraFar},
+    {"FARCLIP", HostValue::CameraFar},
+    {"TIME", HostValue::Time},
+    {"ELAPSEDTIME", HostValue::ElapsedTime},
+    {"VIEWPORTSIZE", HostValue::ViewportSize},
+    {"VIEWPORTPIXELSIZE", HostValue::ViewportSize},
+    {"LIGHTDIRECTION", HostValue::LightDirection},
+    {"DIRECTIONALLIGHTDIRECTION", HostValue::LightDirection},
+    {"LIGHTPOSITION", HostValue::LightPosition},
+    {"LIGHTCOLOR", HostValue::LightColor},
+    {"LIGHTDIFFUSE", HostValue::LightColor},
+    {"DIRECTIONALLIGHTDIFFUSE", HostValue::LightColor},
+};
+// Only as parameter names (too short or too loose to be a semantic).
+constexpr Spelling kNameOnlySpellings[] = {
+    {"EYEPOS", HostValue::CameraPosition},   {"EYEPT", HostValue::CameraPosition},
+    {"CAMERAPOS", HostValue::CameraPosition}, {"CAMPOS", HostValue::CameraPosition},
+    {"VIEWPOS", HostValue::CameraPosition},  {"LIGHTDIR", HostValue::LightDirection},
+    {"LIGHTPOS", HostValue::LightPosition},  {"SCREENSIZE", HostValue::ViewportSize},
+    {"TOTALTIME", HostValue::Time},
+};
+// Semantics with a meaning for SAS hosts that fxrt leaves to the effect's default or --set:
+// never reported as misspellings of the ones above.
+constexpr std::string_view kKnownUnbound[] = {
+    "DIFFUSE", "SPECULAR", "AMBIENT", "EMISSIVE", "SPECULARPOWER", "POSITION", "DIRECTION", "COLOR",
+    "STANDARDSGLOBAL", "RENDERCOLORTARGET", "RENDERDEPTHSTENCILTARGET", "UNITSSCALE", "OPACITY", "REFRACTION",
+    "NORMAL", "HEIGHT", "ENVIRONMENT", "ENVMAP", "DIFFUSEMAP", "NORMALMAP", "SPECULARMAP", "BUMPMAP",
+    "CONSTANTATTENUATION", "LINEARATTENUATION", "QUADRATICATTENUATION", "FALLOFFANGLE", "FALLOFFEXPONENT",
+    "MOUSEPOSITION", "LEFTMOUSEDOWN", "RIGHTMOUSEDOWN", "RANDOM", "FRAMENUMBER", "LASTTIME", "FPS",
+};
+
+constexpr std::pair<std::string_view, MatrixVariant> kVariantSuffixes[] = {
+    // Longest first: INVERSETRANSPOSE before TRANSPOSE before T, IT before I and T.
+    {"INVERSETRANSPOSE", MatrixVariant::InverseTranspose}, {"TRANSPOSE", MatrixVariant::Transpose},
+    {"INVERSE", MatrixVariant::Inverse}, {"IT", MatrixVariant::InverseTranspose},
+    {"I", MatrixVariant::Inverse}, {"T", MatrixVariant::Transpose}};
+
+std::optional<HostValue> findSpelling(std::string_view s, bool names) {
+    for (const auto& sp : kMatrixSpellings)
+        if (sp.text == s) return sp.value;
+    for (const auto& sp : kOtherSpellings)
+        if (sp.text == s) return sp.value;
+    if (names)
+        for (const auto& sp : kNameOnlySpellings)
+            if (sp.text == s) return sp.value;
+    return std::nullopt;
+}
+
+std::optional<HostBinding> parseUpper(const std::string& s, bool names) {
+    if (s.empty()) return std::nullopt;
+    if (auto v = findSpelling(s, names)) return HostBinding{*v, MatrixVariant::Plain};
+    for (const auto& [suffix, variant] : kVariantSuffixes)
+        if (endsWith(s, suffix))
+            for (const auto& sp : kMatrixSpellings)
+                if (s.substr(0, s.size() - suffix.size()) == sp.text) return HostBinding{sp.value, variant};
+    return std::nullopt;
+}
+
+// A D3D host's name for a host value: drops scope and Hungarian prefixes (g_, m_, u_, m, mat,
+// v, f), a "Matrix"/"Mat"/"Mtx" suffix, and reads "Inv"/"Inverse"/"InvTrans" placed either side.
+std::optional<HostBinding> parseName(std::string_view name) {
+    std::string s;
+    for (char c : upper(name))
+        if (c != '_') s += c;
+    const std::string full = upper(name);
+    std::vector<std::string> stems;
+    auto addStems = [&](std::string base) {
+        stems.push_back(base);
+        for (std::string_view suffix : {"MATRIX", "MTX", "MAT"})
+            if (endsWith(base, suffix)) stems.push_back(base.substr(0, base.size() - suffix.size()));
+    };
+    addStems(s);
+    // Prefixes: the scope ones are only taken with their underscore ("g_World"), Hungarian
+    // type letters only before a capital in the original ("mWorld", "vEyePt").
+    std::string rest = full;
+    for (std::string_view scope : {"G_", "M_", "U_", "C_", "S_"})
+        if (startsWith(rest, scope)) {
+            rest = rest.substr(scope.size());
+            break;
+        }
+    std::string original(name);
+    const size_t offset = full.size() - rest.size();
+    for (std::string_view type : {"MATRIX", "MAT", "MTX", "M", "V", "F", "G", "X"}) {
+        if (!startsWith(rest, type)) continue;
+        const size_t next = offset + type.size();
+        if (next < original.size() && std::isupper(static_cast<unsigned char>(original[next]))) {
+            std::string stem;
+            for (char c : rest.substr(type.size()))
+                if (c != '_') stem += c;
+            addStems(stem);
+        }
+    }
+    if (rest.size() != full.size()) {
+        std::string stem;
+        for (char c : rest)
+            if (c != '_') stem += c;
+        addStems(stem);
+    }
+    for (const std::string& stem : stems) {
+        if (auto b = parseUpper(stem, true)) return b;
+        // "InvWorld", "InverseViewProj", "InvTransWorld"; "WorldInv", "WorldInvTrans".
+        static const std::pair<std::string_view, std::string_view> prefixes[] = {
+            {"INVERSETRANSPOSE", "INVERSETRANSPOSE"}, {"INVTRANSPOSE", "INVERSETRANSPOSE"}, {"INVTRANS", "INVERSETRANSPOSE"},
+            {"INVERSE", "INVERSE"}, {"INV", "INVERSE"}, {"TRANSPOSE", "TRANSPOSE"}};
+        for (const auto& [prefix, suffix] : prefixes)
+            if (startsWith(stem, prefix))
+                if (auto b = parseUpper(stem.substr(prefix.size()) + std::string(suffix), false); b && isMatrixValue(b->value))
+                    return b;
+        static const std::pair<std::string_view, std::string_view> suffixes[] = {
+            {"INVTRANSPOSE", "INVERSETRANSPOSE"}, {"INVTRANS", "INVERSETRANSPOSE"}, {"INV", "INVERSE"}};
+        for (const auto& [suffix, canonical] : suffixes)
+            if (endsWith(stem, suffix))
+                if (auto b = parseUpper(stem.substr(0, stem.size() - suffix.size()) + std::string(canonical), false);
+                    b && isMatrixValue(b->value))
+                    return b;
+    }
+    return std::nullopt;
+}
+
+bool typeHolds(HostValue value, const ValueType& t) {
+    if (t.arraySize != 0 || (t.base != BaseType::Float && t.base != BaseType::Half)) return false;
+    if (isMatrixValue(value)) return t.isMatrix() && t.rows >= 3 && t.rows <= 4 && t.columns >= 3 && t.columns <= 4;
+    if (t.isMatrix()) return false;
+    switch (value) {
+        case HostValue::CameraPosition:
+        case HostValue::CameraDirection:
+        case HostValue::LightDirection:
+        case HostValue::LightPosition:
+        case HostValue::LightColor: return t.columns >= 3;
+        case HostValue::ViewportSize: return t.columns >= 2;
+        case HostValue::CameraNear:
+        case HostValue::CameraFar:
+        case HostValue::Time:
+        case HostValue::ElapsedTime: return true;
+        default: return false;
+    }
+}
+
+bool annotatesALight(const ParameterDesc& p) {
+    const Annotation* object = findAnnotation(p.annotations, "Object");
+    return object && object->value.type.base == BaseType::String && upper(object->value.text).find("LIGHT") != std::string::npos;
+}
+
+}  // namespace
+
+bool isMatrixValue(HostValue value) { return value <= HostValue::ParaboloidBasis; }
+
+std::optional<HostBinding> parseHostSemantic(std::string_view semantic) { return parseUpper(upper(semantic), false); }
+
+std::optional<HostBinding> hostBindingFor(const ParameterDesc& p) {
+    std::optional<HostBinding> b;
+    if (!p.semantic.empty()) {
+        b = parseHostSemantic(p.semantic);
+        // FX Composer's light parameters: `float3 Dir : DIRECTION < string Object = "DirectionalLight0"; >`.
+        if (!b && annotatesALight(p)) {
+            const std::string s = upper(p.semantic);
+            if (s == "DIRECTION") b = HostBinding{HostValue::LightDirection};
+            else if (s == "POSITION") b = HostBinding{HostValue::LightPosition};
+            else if (s == "DIFFUSE" || s == "COLOR") b = HostBinding{HostValue::LightColor};
+        }
+    } else if (!p.defaultValue || upper(p.name) == "PARABOLOIDBASIS") {
+        // By name only when the file gives no value: an author's default stands.
+        b = parseName(p.name);
+        if (b) b->source = HostBindingSource::Name;
+    }
+    if (!b || !typeHolds(b->value, p.type)) return std::nullopt;
+    // The host's light is a stand-in for the scene's: an author's own light value stands.
+    const bool light = b->value == HostValue::LightDirection || b->value == HostValue::LightPosition ||
+                       b->value == HostValue::LightColor;
+    if (light && p.defaultValue) return std::nullopt;
+    return b;
+}
+
+std::string hostSemanticName(const HostBinding& b) {
+    std::string name;
+    for (const auto& sp : kMatrixSpellings)
+        if (sp.value == b.value) {
+            name = std::string(sp.text);
+            break;
+        }
+    if (name.empty())
+        for (const auto& sp : kOtherSpellings)
+            if (sp.value == b.value) {
+                name = std::string(sp.text);
+                break;
+            }
+    switch (b.variant) {
+        case MatrixVariant::Plain: break;
+        case MatrixVariant::Inverse: name += "INVERSE"; break;
+        case MatrixVariant::Transpose: name += "TRANSPOSE"; break;
+        case MatrixVariant::InverseTranspose: name += "INVERSETRANSPOSE"; break;
+    }
+    return name;
+}
+
+std::string likelyMisspeltHostSemantic(std::string_view semantic) {
+    const std::string s = upper(semantic);
+    if (s.size() < 4 || parseUpper(s, false)) return {};
+    for (std::string_view known : kKnownUnbound)
+        if (s == known) return {};
+    // Every bound spelling with its variants: a typo in "WorldViewProjectionInverse" is near
+    // that, not near "WorldViewProjection".
+    std::vector<std::string> candidates;
+    for (const auto& sp : kMatrixSpellings) {
+        candidates.emplace_back(sp.text);
+        for (std::string_view suffix : {"INVERSE", "TRANSPOSE", "INVERSETRANSPOSE"})
+            candidates.push_back(std::string(sp.text) + std::string(suffix));
+    }
+    for (const auto& sp : kOtherSpellings) candidates.emplace_back(sp.text);
+    std::vector<std::string_view> views(candidates.begin(), candidates.end());
+    for (std::string_view known : kKnownUnbound) views.push_back(known);
+    const std::string best = closestMatch(s, views);
+    if (best.empty()) return {};
+    // closestMatch allows a third of the word; a semantic typo is one or two characters.
+    if (std::find(std::begin(kKnownUnbound), std::end(kKnownUnbound), best) != std::end(kKnownUnbound)) return {};
+    const size_t distance = editDistance(s, best);
+    if (distance > 2 || distance * 5 > s.size()) return {};
+    return best;
+}
+
+std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
+    const ValueType& t = p.type;
+    if (p.defaultValue || hostBindingFor(p) || !t.isNumeric()) return std::nullopt;
+    const uint32_t count = t.componentCount();
+    if (t.isMatrix()) {
+        if (t.base != BaseType::Float && t.base != BaseType::Half) return std::nullopt;
+        std::vector<double> v(count, 0.0);
+        const uint32_t perMatrix = uint32_t(t.rows) * t.columns;
+        for (uint32_t m = 0; m < std::max(1u, t.arraySize); ++m)
+            for (uint32_t d = 0; d < std::min<uint32_t>(t.rows, t.columns); ++d) v[m * perMatrix + d * t.columns + d] = 1.0;
+        return v;
+    }
+    const std::string text = upper(p.name) + " " + upper(p.semantic);
+    for (std::string_view word : {"DIFFUSE", "COLOR", "COLOUR", "ALBEDO", "TINT", "MATERIAL", "LIGHT", "INTENSITY", "STRENGTH",
+                                  "OPACITY"})
+        if (text.find(word) != std::string::npos) return std::vector<double>(count, 1.0);
+    return std::nullopt;
+}
+
+const std::vector<HostSemanticRow>& hostSemanticTable() {
+    static const std::vector<HostSemanticRow> rows = {
+        {"WORLD", "", "the object's world transform", true},
+        {"VIEW", "", "the camera's view transform", true},
+        {"PROJECTION", "PROJ", "the camera's projection (D3D clip space, z in 0..1)", true},
+        {"WORLDVIEW", "", "VIEW * WORLD", true},
+        {"VIEWPROJECTION", "VIEWPROJ", "PROJECTION * VIEW", true},
+        {"WORLDVIEWPROJECTION", "WORLDVIEWPROJ, WVP", "PROJECTION * VIEW * WORLD", true},
+        {"PARABOLOIDBASIS", "", "inverse of the reflector's world transform (dual paraboloid maps)", false},
+        {"CAMERAPOSITION", "VIEWPOSITION, EYEPOSITION", "eye position in world space (float4: w = 1)", false},
+        {"CAMERADIRECTION", "VIEWDIRECTION", "unit forward vector of the camera in world space", false},
+        {"CAMERANEAR", "NEARCLIP", "near plane distance", false},
+        {"CAMERAFAR", "FARCLIP", "far plane distance", false},
+        {"TIME", "", "seconds since the start (--time, advancing with --frames/--fps)", false},
+        {"ELAPSEDTIME", "", "seconds since the previous frame (1/fps in a sequence, else 0)", false},
+        {"VIEWPORTPIXELSIZE", "VIEWPORTSIZE", "width, height (float4 adds 1/width, 1/height)", false},
+        {"LIGHTDIRECTION", "DIRECTIONALLIGHTDIRECTION, DIRECTION with Object=\"...Light...\"",
+         "the host's default light, the direction its light travels (unit, float4: w = 0)", false},
+        {"LIGHTPOSITION", "POSITION with Object=\"...Light...\"", "the default light's position (float4: w = 1)", false},
+        {"LIGHTCOLOR", "LIGHTDIFFUSE, DIRECTIONALLIGHTDIFFUSE, DIFFUSE/COLOR with Object=\"...Light...\"",
+         "the default light's colour (white)", false},
+    };
+    return rows;
+}
+
+}  // namespace fxrt

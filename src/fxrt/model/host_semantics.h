@@ -1,0 +1,75 @@
+// fxrt model: the values a host fills in by themselves, and how a parameter asks for one.
+//
+// A parameter asks for a host value by its semantic (DXSDK / FX Composer SAS spellings,
+// case-insensitive: `float4x4 WVP : WorldViewProjection;`) or, when it has no semantic, by the
+// name D3D hosts set it by (XNA/MonoGame and DXSDK samples call `SetValue("World", ...)`:
+// `World`, `g_mWorldViewProjection`, `matViewProj`, `inverseWorld`, `g_vEyePt`, `fTime`).
+// The type must be able to hold the value (matrices 3x3..4x4, positions float3/4, ...);
+// otherwise the parameter is the host's to set. Bound by name only without a default value;
+// the host's default light (LIGHTDIRECTION/POSITION/COLOR) only without one either, so an
+// author's own light stands. The table of every spelling is
+// hostSemanticTable(); the README's semantic table lists the same entries.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fxrt/model/effect_desc.h"
+
+namespace fxrt {
+
+enum class HostValue : uint8_t {
+    World, View, Projection, WorldView, ViewProjection, WorldViewProjection,
+    ParaboloidBasis,
+    CameraPosition, CameraDirection, CameraNear, CameraFar,
+    Time, ElapsedTime, ViewportSize,
+    LightDirection, LightPosition, LightColor,
+};
+enum class MatrixVariant : uint8_t { Plain, Inverse, Transpose, InverseTranspose };
+enum class HostBindingSource : uint8_t { Semantic, Name };
+
+struct HostBinding {
+    HostValue value = HostValue::World;
+    MatrixVariant variant = MatrixVariant::Plain;
+    HostBindingSource source = HostBindingSource::Semantic;
+    friend bool operator==(const HostBinding&, const HostBinding&) = default;
+};
+
+bool isMatrixValue(HostValue value);
+
+// A semantic as written: "WorldViewProjection", "VIEWI", "WorldInverseTranspose", "TIME".
+std::optional<HostBinding> parseHostSemantic(std::string_view semantic);
+// The semantic first, else the parameter name; nullopt when neither names a host value or
+// the type cannot hold it (see the header comment).
+std::optional<HostBinding> hostBindingFor(const ParameterDesc& parameter);
+// Canonical spelling of a binding ("WORLDVIEWPROJECTIONINVERSE"), for tools and messages.
+std::string hostSemanticName(const HostBinding& binding);
+
+// A semantic that names no host value but is one edit or two away from one that does
+// ("WorldViewProjecton"): the host value's spelling, for a "did you mean" warning. Empty
+// for semantics that are simply the host's business (DIFFUSE, SPECULARPOWER, POSITION with
+// an Object annotation, ...) or too far from any.
+std::string likelyMisspeltHostSemantic(std::string_view semantic);
+
+// What a previewing host (fxrt render, fxrt test, the browser) draws a parameter with when
+// nothing sets it: no default, no host binding and no value from the user. HLSL makes such
+// a global zero, which turns most materials black and every matrix into a point; the
+// application that owned the effect would have set it. Matrices get the identity; colours
+// and factors (the name or semantic says DIFFUSE, COLOR/COLOUR, ALBEDO, TINT, MATERIAL,
+// LIGHT, INTENSITY, STRENGTH or OPACITY) get 1 in every component; anything else
+// stays zero (nullopt). Hosts report every value they fill in.
+std::optional<std::vector<double>> previewValue(const ParameterDesc& parameter);
+
+// One row per base spelling, for the README and `fxrt reflect`.
+struct HostSemanticRow {
+    std::string_view spelling;  // "WORLDVIEWPROJECTION"
+    std::string_view aliases;   // "WORLDVIEWPROJ, WVP"
+    std::string_view meaning;   // what the host binds
+    bool matrix;                // takes the INVERSE / TRANSPOSE / INVERSETRANSPOSE suffixes
+};
+const std::vector<HostSemanticRow>& hostSemanticTable();
+
+}  // namespace fxrt

@@ -1,0 +1,264 @@
+// Content written for Direct3D hosts, rendered with `fxrt render` as such a host would
+// (label gl): FX Composer / SAS scripts (Draw=Buffer, ScriptExternal, loops), the semantic
+// and name vocabulary hosts bind, mesh files with tangent frames, camera, time and image
+// sequences. Fixtures: tests/fixtures/sas, tests/fixtures/mesh.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fxrt/image/image_io.h"
+#include "run_process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kSas = fs::path(FXRT_SOURCE_DIR) / "tests" / "fixtures" / "sas";
+const fs::path kMesh = fs::path(FXRT_SOURCE_DIR) / "tests" / "fixtures" / "mesh";
+
+std::string describe(const ProcessResult& r) {
+    return "exit " + std::to_string(r.exitCode) + " signal " + std::to_string(r.signal) + "\nstdout:\n" + r.out +
+           "\nstderr:\n" + r.err;
+}
+
+class Content : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        m_dir = fs::path(FXRT_BINARY_DIR) / "test-output" / "content" / info->name();
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+    }
+    // Renders and returns the image (failing the test when there is none).
+    fxrt::Image render(std::vector<std::string> args, const std::string& name, ProcessResult* result = nullptr) {
+        const std::string out = (m_dir / name).string();
+        args.insert(args.begin(), "render");
+        args.insert(args.end(), {"--timed-frames", "0", "-o", out});
+        ProcessResult r = runFxrt(args);
+        if (result) *result = r;
+        EXPECT_EQ(r.exitCode, 0) << describe(r);
+        fxrt::ImageReadResult image = fxrt::readImageFile(out);
+        if (!image.image) {
+            ADD_FAILURE() << "no image at " << out << "\n" << describe(r);
+            return fxrt::Image(1, 1);
+        }
+        return *image.image;
+    }
+    fs::path m_dir;
+};
+
+float luminance(const fxrt::Image& image, uint32_t x, uint32_t y) {
+    const auto p = image.pixel(x, y);
+    return (p[0] + p[1] + p[2]) / 3.0f;
+}
+
+bool uniform(const fxrt::Image& image) {
+    const auto first = image.pixel(0, 0);
+    for (uint32_t y = 0; y < image.height(); ++y)
+        for (uint32_t x = 0; x < image.width(); ++x)
+            if (image.pixel(x, y) != first) return false;
+    return true;
+}
+
+// An FX Composer bloom applied to a picture: a white square on black comes back with a glow
+// around it (bright pass, two blurs at half size, composite), which only happens when every
+// pass draws its full-screen quad into the target its Script names.
+TEST_F(Content, SasBloomRunsItsScriptOnAnInputImage) {
+    fxrt::Image input(64, 64);
+    for (uint32_t y = 0; y < 64; ++y)
+        for (uint32_t x = 0; x < 64; ++x) {
+            const bool square = x >= 28 && x < 36 && y >= 28 && y < 36;
+            input.setPixel(x, y, square ? std::array<float, 4>{1, 1, 1, 1} : std::array<float, 4>{0, 0, 0, 1});
+        }
+    fxrt::Diagnostics written;
+    ASSERT_TRUE(fxrt::writePngFile(input, (m_dir / "input.png").string(), written));
+    const fxrt::Image out =
+        render({(kSas / "bloom.fx").string(), "--input", (m_dir / "input.png").string(), "--size", "64x64"}, "bloom.png");
+    EXPECT_GT(luminance(out, 32, 32), 0.95f) << "the square itself";
+    EXPECT_GT(luminance(out, 40, 32), 0.08f) << "a glow right of the square (bloom)";
+    EXPECT_GT(luminance(out, 32, 24), 0.08f) << "a glow above the square (the vertical blur)";
+    EXPECT_LT(luminance(out, 2, 2), 0.02f) << "black far from it";
+    EXPECT_LT(luminance(out, 61, 61), 0.02f) << "black far from it";
+
+    // Without --input the scene is the test card: still a picture, never the clear colour.
+    EXPECT_FALSE(uniform(render({(kSas / "bloom.fx").string(), "--size", "48x32"}, "card.png")));
+}
+
+TEST_F(Content, ReflectShowsTheScriptStepsAndWhatEachPassDraws) {
+    ProcessResult r = runFxrt({"reflect", (kSas / "bloom.fx").string(), "--json"});
+    ASSERT_EQ(r.exitCode, 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["sas"]["scriptOrder"], "postprocess");
+    EXPECT_EQ(j["sas"]["technique"], "Bloom");
+    const auto& t = j["techniques"][0];
+    // ClearSet* are folded into the Clear steps they feed.
+    ASSERT_EQ(t["script"].size(), 9u) << t["script"].dump();
+    EXPECT_EQ(t["script"][0], "RenderColorTarget0=SceneTexture");
+    EXPECT_EQ(t["script"][2], "Clear=Color (0, 0, 0, 1)");
+    EXPECT_EQ(t["script"][4], "ScriptExternal=color");
+    EXPECT_EQ(t["script"][8], "Pass=Composite");
+    for (const auto& p : t["passes"]) EXPECT_EQ(p["draw"], "buffer") << p["name"];
+    ProcessResult text = runFxrt({"reflect", (kSas / "bloom.fx").string()});
+    EXPECT_NE(text.out.find("script: RenderColorTarget0=SceneTexture;"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("(draws a full-screen quad)"), std::string::npos) << text.out;
+}
+
+// LoopByCount=Count runs the pass Count times; LoopGetIndex hands each run its index.
+TEST_F(Content, SasLoopsRunThePassCountTimesWithItsIndex) {
+    const fxrt::Image out = render({(kSas / "loop.fx").string(), "--size", "8x8"}, "loop.png");
+    const auto p = out.pixel(4, 4);
+    EXPECT_NEAR(p[0], 0.3f, 0.01f) << "three additive runs of 0.1";
+    EXPECT_NEAR(p[1], 0.5f, 0.01f) << "only the run with index 2 adds green";
+    const fxrt::Image twice = render({(kSas / "loop.fx").string(), "--size", "8x8", "--set", "Count=5"}, "loop5.png");
+    EXPECT_NEAR(twice.pixel(4, 4)[0], 0.5f, 0.01f) << "the count is the parameter's value at draw time";
+}
+
+// XNA and DXSDK hosts set World/View/Projection by name: fxrt binds them the same way, and
+// reflect says so.
+TEST_F(Content, MatricesAndLightsNamedTheD3DWayAreBound) {
+    const fxrt::Image out = render({(kSas / "named_matrices.fx").string(), "--size", "32x32"}, "named.png");
+    EXPECT_FALSE(uniform(out)) << "World/View/Projection were left at zero";
+    ProcessResult r = runFxrt({"reflect", (kSas / "named_matrices.fx").string(), "--json"});
+    ASSERT_EQ(r.exitCode, 0) << describe(r);
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["parameters"][0]["hostBinding"]["value"], "WORLD");
+    EXPECT_EQ(j["parameters"][0]["hostBinding"]["by"], "name");
+    EXPECT_EQ(j["parameters"][3]["hostBinding"]["value"], "LIGHTDIRECTION");
+    // A value set by hand wins over a binding made by name.
+    ProcessResult set;
+    const fxrt::Image dark =
+        render({(kSas / "named_matrices.fx").string(), "--size", "32x32", "--set", "LightDirection=0,0,1"}, "set.png", &set);
+    EXPECT_LT(luminance(dark, 16, 16), luminance(out, 16, 16)) << "light from behind the sphere";
+}
+
+TEST_F(Content, AMisspeltSemanticAndAnUnsetMatrixAreReported) {
+    ProcessResult check = runFxrt({"check", (kSas / "unset_matrix.fx").string()});
+    EXPECT_EQ(check.exitCode, 0) << describe(check);
+    EXPECT_NE(check.err.find("unset_matrix.fx:2:10: warning: semantic 'WorldViewProjecton' of parameter 'WorldViewProj' is "
+                             "not one the host binds; did you mean 'WORLDVIEWPROJECTION'?"),
+              std::string::npos)
+        << check.err;
+    ProcessResult render;
+    this->render({(kSas / "unset_matrix.fx").string(), "--size", "8x8"}, "unset.png", &render);
+    EXPECT_NE(render.err.find("warning: matrix 'WorldViewProj' is never set: semantic 'WorldViewProjecton' is not one the "
+                              "host binds, no default value and no --set"),
+              std::string::npos)
+        << render.err;
+}
+
+TEST_F(Content, TimeAndImageSequences) {
+    const fxrt::Image at = render({(kSas / "time.fx").string(), "--size", "4x4", "--time", "1.25"}, "time.png");
+    EXPECT_NEAR(at.pixel(2, 2)[0], 0.25f, 0.01f);
+    EXPECT_NEAR(at.pixel(2, 2)[1], 0.0f, 0.01f) << "ELAPSEDTIME of a single frame is 0";
+
+    ProcessResult r = runFxrt({"render", (kSas / "time.fx").string(), "--size", "4x4", "--frames", "3", "--fps", "4", "--time",
+                               "0.25", "-o", (m_dir / "seq").string() + "/"});
+    ASSERT_EQ(r.exitCode, 0) << describe(r);
+    EXPECT_NE(r.out.find("wrote 3 frames"), std::string::npos) << r.out;
+    const float expected[3] = {0.25f, 0.5f, 0.75f};
+    for (int i = 0; i < 3; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", i);
+        auto image = fxrt::readImageFile((m_dir / "seq" / name).string());
+        ASSERT_TRUE(image.image) << name;
+        EXPECT_NEAR(image.image->pixel(1, 1)[0], expected[i], 0.01f) << name;
+        if (i > 0) EXPECT_NEAR(image.image->pixel(1, 1)[1], 1.0f, 0.01f) << name << ": ELAPSEDTIME = 1/fps";
+    }
+    ProcessResult pattern = runFxrt({"render", (kSas / "time.fx").string(), "--size", "4x4", "--frames", "2", "-o",
+                                     (m_dir / "shot_%03d.png").string()});
+    ASSERT_EQ(pattern.exitCode, 0) << describe(pattern);
+    EXPECT_TRUE(fs::exists(m_dir / "shot_001.png"));
+    ProcessResult bad = runFxrt({"render", (kSas / "time.fx").string(), "--frames", "2", "-o", (m_dir / "one.png").string()});
+    EXPECT_EQ(bad.exitCode, 2) << describe(bad);
+    EXPECT_NE(bad.err.find("-o must be a folder or a pattern"), std::string::npos) << bad.err;
+}
+
+TEST_F(Content, CameraOption) {
+    const fxrt::Image front = render({(kSas / "named_matrices.fx").string(), "--size", "32x32"}, "front.png");
+    const fxrt::Image behind = render({(kSas / "named_matrices.fx").string(), "--size", "32x32", "--camera",
+                                       "eye=0,0,-3 target=0,0,0", "--camera", "fov=30"},
+                                      "behind.png");
+    EXPECT_NE(luminance(front, 16, 16), luminance(behind, 16, 16)) << "the other side of the lit sphere";
+    for (const char* bad : {"eye=1,2", "fov=200", "eyes=0,0,3", "eye=0,0,0 target=0,0,0", "up=0,0,0"}) {
+        ProcessResult r = runFxrt({"render", (kSas / "named_matrices.fx").string(), "--camera", bad, "-o",
+                                   (m_dir / "x.png").string()});
+        EXPECT_EQ(r.exitCode, 2) << bad << "\n" << describe(r);
+        EXPECT_NE(r.err.find("--camera"), std::string::npos) << r.err;
+    }
+}
+
+// Tangent-space normal mapping on a loaded mesh: the normal map tilts the right half of the
+// quad towards +u (the tangent), which faces the host's light; the left half faces away.
+TEST_F(Content, NormalMappingOnLoadedMeshes) {
+    for (const char* mesh : {"quad.gltf", "quad.glb", "quad.obj"}) {
+        const fxrt::Image out = render({(kMesh / "normal_map.fx").string(), "--mesh", (kMesh / mesh).string(), "--size", "32x32",
+                                        "--root", kMesh.string()},
+                                       std::string(mesh) + ".png");
+        EXPECT_GT(luminance(out, 22, 16), 0.4f) << mesh << ": the half tilted towards the light";
+        EXPECT_LT(luminance(out, 9, 16), 0.05f) << mesh << ": the half tilted away";
+    }
+    // The built-in meshes carry tangents and binormals too.
+    EXPECT_FALSE(uniform(render({(kMesh / "normal_map.fx").string(), "--scene", "sphere", "--size", "32x32"}, "sphere.png")));
+}
+
+TEST_F(Content, MeshFilesThatCannotBeUsedAreDiagnostics) {
+    ProcessResult escape = runFxrt({"render", (kMesh / "normal_map.fx").string(), "--mesh", (kMesh / "escape.gltf").string(),
+                                    "--root", kMesh.string(), "-o", (m_dir / "x.png").string()});
+    EXPECT_EQ(escape.exitCode, 1) << describe(escape);
+    EXPECT_NE(escape.err.find("escape.gltf"), std::string::npos) << escape.err;
+    EXPECT_NE(escape.err.find("outside the sandbox root"), std::string::npos) << escape.err;
+    EXPECT_FALSE(fs::exists(m_dir / "x.png"));
+
+    std::ofstream(m_dir / "broken.obj") << "v 1 2\nf 1 2 3\n";
+    ProcessResult broken = runFxrt({"render", (kMesh / "normal_map.fx").string(), "--mesh", (m_dir / "broken.obj").string(),
+                                    "-o", (m_dir / "y.png").string()});
+    EXPECT_EQ(broken.exitCode, 1) << describe(broken);
+    EXPECT_NE(broken.err.find("broken.obj"), std::string::npos) << broken.err;
+
+    ProcessResult unknown = runFxrt({"render", (kMesh / "normal_map.fx").string(), "--mesh", (kMesh / "normal_map.fx").string(),
+                                     "-o", (m_dir / "z.png").string()});
+    EXPECT_EQ(unknown.exitCode, 1) << describe(unknown);
+    EXPECT_NE(unknown.err.find("unknown mesh format '.fx'"), std::string::npos) << unknown.err;
+}
+
+// D3D9 draws with an element missing from the vertex declaration (drivers read 0,0,0,1):
+// so does fxrt, with a warning that says what the mesh has. D3D10 samples' own spellings
+// of the standard semantics (POS, TEXTURE0) read the standard streams.
+TEST_F(Content, AMissingVertexInputIsAWarningThatSaysWhatTheMeshHas) {
+    const std::string effect = (m_dir / "skinned.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "float4 VS(float4 p : POSITION, float4 w : BLENDWEIGHT, inout float4 c : COLOR0) : POSITION {\n"
+                             "  c = float4(w.w, w.x, 0, 1); return mul(p, WVP); }\n"
+                             "float4 PS(float4 c : COLOR0) : COLOR { return c; }\n"
+                             "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "16x16"}, "skinned.png", &r);
+    EXPECT_NE(r.err.find("warning: technique 'T' pass 'P' reads vertex input BLENDWEIGHT0 which the mesh does not have (it "
+                         "has POSITION0, NORMAL0, TEXCOORD0, COLOR0, TANGENT0, BINORMAL0); it reads (0, 0, 0, 1) there"),
+              std::string::npos)
+        << r.err;
+    const auto centre = out.pixel(8, 8);
+    EXPECT_NEAR(centre[0], 1.0f, 0.01f) << "w = 1";
+    EXPECT_NEAR(centre[1], 0.0f, 0.01f) << "x = 0";
+
+    const std::string d3d10 = (m_dir / "d3d10_layout.fx").string();
+    std::ofstream(d3d10) << "matrix WVP : WORLDVIEWPROJECTION;\n"
+                            "struct VSIn { float4 Pos : POS; float2 Tex : TEXTURE0; };\n"
+                            "struct VSOut { float4 Pos : SV_POSITION; float2 Tex : TEXCOORD0; };\n"
+                            "VSOut VS(VSIn i) { VSOut o; o.Pos = mul(i.Pos, WVP); o.Tex = i.Tex; return o; }\n"
+                            "float4 PS(VSOut i) : SV_Target { return float4(i.Tex, 0, 1); }\n"
+                            "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(NULL);\n"
+                            "  SetPixelShader(CompileShader(ps_4_0, PS())); } }\n";
+    ProcessResult aliased;
+    const fxrt::Image uv = render({d3d10, "--size", "16x16"}, "d3d10.png", &aliased);
+    EXPECT_EQ(aliased.err.find("does not have"), std::string::npos) << aliased.err;
+    EXPECT_FALSE(uniform(uv)) << "the UVs came from TEXCOORD0";
+}
+
+}  // namespace

@@ -1,0 +1,149 @@
+// Which parameters the host binds, and to what: by semantic (DXSDK / SAS spellings), else by
+// the names D3D hosts set (XNA's "World", DXSDK's "g_mWorldViewProjection", "matViewProj").
+#include <gtest/gtest.h>
+
+#include "fxrt/model/host_semantics.h"
+
+namespace fxrt {
+namespace {
+
+ParameterDesc param(std::string name, std::string semantic, uint8_t rows = 4, uint8_t columns = 4) {
+    ParameterDesc p;
+    p.name = std::move(name);
+    p.semantic = std::move(semantic);
+    p.type.rows = rows;
+    p.type.columns = columns;
+    return p;
+}
+
+struct Row {
+    const char* text;
+    HostValue value;
+    MatrixVariant variant;
+};
+
+TEST(HostSemantics, SemanticSpellingsParse) {
+    const Row rows[] = {
+        {"WORLD", HostValue::World, MatrixVariant::Plain},
+        {"World", HostValue::World, MatrixVariant::Plain},
+        {"WorldInverseTranspose", HostValue::World, MatrixVariant::InverseTranspose},
+        {"WorldIT", HostValue::World, MatrixVariant::InverseTranspose},
+        {"ViewI", HostValue::View, MatrixVariant::Inverse},
+        {"VIEWINVERSE", HostValue::View, MatrixVariant::Inverse},
+        {"ProjectionTranspose", HostValue::Projection, MatrixVariant::Transpose},
+        {"WorldViewProjection", HostValue::WorldViewProjection, MatrixVariant::Plain},
+        {"WORLDVIEWPROJ", HostValue::WorldViewProjection, MatrixVariant::Plain},
+        {"WorldViewProjectionInverse", HostValue::WorldViewProjection, MatrixVariant::Inverse},
+        {"ViewProjection", HostValue::ViewProjection, MatrixVariant::Plain},
+        {"WorldViewT", HostValue::WorldView, MatrixVariant::Transpose},
+        {"CameraPosition", HostValue::CameraPosition, MatrixVariant::Plain},
+        {"ViewPosition", HostValue::CameraPosition, MatrixVariant::Plain},
+        {"Time", HostValue::Time, MatrixVariant::Plain},
+        {"ElapsedTime", HostValue::ElapsedTime, MatrixVariant::Plain},
+        {"ViewportPixelSize", HostValue::ViewportSize, MatrixVariant::Plain},
+        {"VIEWPORTSIZE", HostValue::ViewportSize, MatrixVariant::Plain},
+        {"CameraFar", HostValue::CameraFar, MatrixVariant::Plain},
+        {"DirectionalLightDirection", HostValue::LightDirection, MatrixVariant::Plain},
+        {"ParaboloidBasis", HostValue::ParaboloidBasis, MatrixVariant::Plain},
+    };
+    for (const Row& r : rows) {
+        auto b = parseHostSemantic(r.text);
+        ASSERT_TRUE(b) << r.text << " was not recognised";
+        EXPECT_EQ(int(b->value), int(r.value)) << r.text;
+        EXPECT_EQ(int(b->variant), int(r.variant)) << r.text;
+        EXPECT_EQ(b->source, HostBindingSource::Semantic);
+    }
+    for (const char* bad : {"", "COLOR0", "WORLDX", "Worl", "TIMEI", "IT", "EYEPT", "DIFFUSE"})
+        EXPECT_FALSE(parseHostSemantic(bad)) << bad;
+}
+
+TEST(HostSemantics, NamesD3DHostsSetAreBoundWhenThereIsNoSemantic) {
+    const Row rows[] = {
+        {"World", HostValue::World, MatrixVariant::Plain},
+        {"worldViewProjection", HostValue::WorldViewProjection, MatrixVariant::Plain},
+        {"g_mWorldViewProjection", HostValue::WorldViewProjection, MatrixVariant::Plain},
+        {"g_mWorld", HostValue::World, MatrixVariant::Plain},
+        {"matViewProj", HostValue::ViewProjection, MatrixVariant::Plain},
+        {"xWorld", HostValue::World, MatrixVariant::Plain},
+        {"ViewMatrix", HostValue::View, MatrixVariant::Plain},
+        {"inverseWorld", HostValue::World, MatrixVariant::Inverse},
+        {"WorldInvTrans", HostValue::World, MatrixVariant::InverseTranspose},
+        {"InvView", HostValue::View, MatrixVariant::Inverse},
+        {"gWVP", HostValue::WorldViewProjection, MatrixVariant::Plain},
+    };
+    for (const Row& r : rows) {
+        auto b = hostBindingFor(param(r.text, ""));
+        ASSERT_TRUE(b) << r.text << " was not bound";
+        EXPECT_EQ(int(b->value), int(r.value)) << r.text;
+        EXPECT_EQ(int(b->variant), int(r.variant)) << r.text;
+        EXPECT_EQ(b->source, HostBindingSource::Name) << r.text;
+    }
+    auto eye = hostBindingFor(param("g_vEyePt", "", 1, 3));
+    ASSERT_TRUE(eye);
+    EXPECT_EQ(eye->value, HostValue::CameraPosition);
+    auto time = hostBindingFor(param("fTime", "", 1, 1));
+    ASSERT_TRUE(time);
+    EXPECT_EQ(time->value, HostValue::Time);
+    // Not host names: other words, lower-case Hungarian letters glued to a word, wrong types.
+    for (const char* name : {"Worldly", "mirror", "matrix", "myWorld", "LightViewProj2", "Bones"})
+        EXPECT_FALSE(hostBindingFor(param(name, ""))) << name;
+    EXPECT_FALSE(hostBindingFor(param("World", "", 1, 4))) << "a float4 named World is not a matrix";
+}
+
+TEST(HostSemantics, ASemanticOrADefaultDecidesBeforeTheName) {
+    // A semantic the host does not know keeps the parameter the user's, whatever its name.
+    EXPECT_FALSE(hostBindingFor(param("World", "ShadowTransform")));
+    ParameterDesc withDefault = param("View", "");
+    withDefault.defaultValue = Value{withDefault.type, std::vector<double>(16, 0.0), ""};
+    EXPECT_FALSE(hostBindingFor(withDefault)) << "the author's default stands";
+    ParameterDesc basis = param("ParaboloidBasis", "");
+    basis.defaultValue = withDefault.defaultValue;
+    EXPECT_TRUE(hostBindingFor(basis)) << "ParaboloidBasis is bound by name as it always was";
+}
+
+TEST(HostSemantics, FxComposerLightsAreBoundThroughTheirObjectAnnotation) {
+    ParameterDesc dir = param("Lamp0Dir", "Direction", 1, 3);
+    Annotation object;
+    object.name = "Object";
+    object.value.type.base = BaseType::String;
+    object.value.text = "DirectionalLight0";
+    dir.annotations.push_back(object);
+    auto b = hostBindingFor(dir);
+    ASSERT_TRUE(b);
+    EXPECT_EQ(b->value, HostValue::LightDirection);
+    EXPECT_FALSE(hostBindingFor(param("SurfaceDir", "Direction", 1, 3))) << "no light object: the user's";
+}
+
+TEST(HostSemantics, NearMissesOfBoundSemanticsAreReportedAndOtherSemanticsAreNot) {
+    EXPECT_EQ(likelyMisspeltHostSemantic("WorldViewProjecton"), "WORLDVIEWPROJECTION");
+    EXPECT_EQ(likelyMisspeltHostSemantic("WorldInversTranspose"), "WORLDINVERSETRANSPOSE");
+    EXPECT_EQ(likelyMisspeltHostSemantic("CameraPositon"), "CAMERAPOSITION");
+    for (const char* fine : {"WorldViewProjection", "Diffuse", "SpecularPower", "Position", "MyOwnThing", "Wind", "FogColor",
+                             "TEXCOORD0"})
+        EXPECT_EQ(likelyMisspeltHostSemantic(fine), "") << fine;
+}
+
+TEST(HostSemantics, CanonicalNamesIncludeTheVariant) {
+    EXPECT_EQ(hostSemanticName({HostValue::WorldViewProjection, MatrixVariant::Inverse}), "WORLDVIEWPROJECTIONINVERSE");
+    EXPECT_EQ(hostSemanticName({HostValue::Time}), "TIME");
+    EXPECT_FALSE(hostSemanticTable().empty());
+}
+
+}  // namespace
+}  // namespace fxrt
+
+namespace fxrt {
+namespace {
+
+TEST(HostSemantics, TheHostsLightGivesWayToTheAuthorsDefault) {
+    ParameterDesc color = param("LampColor", "LightColor", 1, 3);
+    EXPECT_TRUE(hostBindingFor(color)) << "no default: the host's light";
+    color.defaultValue = Value{color.type, {1.0, 0.97, 0.9}, ""};
+    EXPECT_FALSE(hostBindingFor(color)) << "the author's light stands";
+    ParameterDesc camera = param("Eye", "CameraPosition", 1, 3);
+    camera.defaultValue = Value{camera.type, {0, 0, 5}, ""};
+    EXPECT_TRUE(hostBindingFor(camera)) << "a camera default is only a placeholder: the host's camera wins";
+}
+
+}  // namespace
+}  // namespace fxrt
