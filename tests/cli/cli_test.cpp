@@ -197,6 +197,29 @@ TEST_F(Cli, JsonDiagnosticsAreOneDocumentWithPositions) {
     EXPECT_EQ(okDoc["errorCount"], 0);
 }
 
+// GitHub Actions workflow commands: one "::error file=F,line=L,col=C::message" per error,
+// from check and compile; what the runner reads for an annotation is escaped (% CR LF, and
+// ':' ',' in properties).
+TEST_F(Cli, GithubDiagnosticsAreWorkflowCommandsForCheckAndCompile) {
+    const std::string fx = write("bad, name.fx", kBadEffect);
+    std::string escaped = fx;
+    escaped.replace(escaped.find(','), 1, "%2C");
+    for (const std::string& command : {"check", "compile"}) {
+        std::vector<std::string> args = {command, "--diagnostics-format", "github", fx};
+        if (command == "compile") args.insert(args.end(), {"--out", (m_dir / "out").string()});
+        ProcessResult r = runFxrt(args);
+        EXPECT_EQ(r.exitCode, 1) << describe(r);
+        const std::regex annotation("(^|\n)::error file=" + std::regex_replace(escaped, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                                    ",line=4,col=[0-9]+::[^\n]*Sideways");
+        EXPECT_TRUE(std::regex_search(r.err, annotation)) << command << "\n" << describe(r);
+        EXPECT_EQ(r.err.find(": error: "), std::string::npos) << "GCC lines in github form\n" << describe(r);
+    }
+    EXPECT_EQ(runFxrt({"compile", "--diagnostics-format", "xml", fx, "--out", (m_dir / "o").string()}).exitCode, 2);
+    ProcessResult ok = runFxrt({"check", "--diagnostics-format", "github", write("good.fx", kGoodEffect)});
+    EXPECT_EQ(ok.exitCode, 0) << describe(ok);
+    EXPECT_EQ(ok.err.find("::error"), std::string::npos) << describe(ok);
+}
+
 TEST_F(Cli, DefinesAndIncludeDirsReachThePreprocessor) {
     const std::string fx = write("main/uses.fx", std::string("#include \"lib.fxh\"\n#ifndef TINT_ON\n#error TINT_ON must be defined\n#endif\n") +
                                                     kGoodEffect);

@@ -12,12 +12,9 @@ int runCheck(const ParsedArgs& args) {
     if (args.positionals.empty()) return usageError("check", "no effect file given");
     DiagnosticsFormat format = DiagnosticsFormat::Gcc;
     if (auto f = args.value("diagnostics-format")) {
-        if (*f == "gcc")
-            format = DiagnosticsFormat::Gcc;
-        else if (*f == "json")
-            format = DiagnosticsFormat::Json;
-        else
-            return usageError("check", fmt::format("--diagnostics-format must be gcc or json, not '{}'", *f));
+        auto parsed = parseDiagnosticsFormat(*f);
+        if (!parsed) return usageError("check", fmt::format("--diagnostics-format must be gcc, json or github, not '{}'", *f));
+        format = *parsed;
     }
     const LoadOptions options = loadOptionsFrom(args);
     const bool strict = args.has("strict");

@@ -37,7 +37,13 @@ int runCompile(const ParsedArgs& args) {
     if (args.positionals.size() != 1) return usageError("compile", "give exactly one effect file");
     const auto outDir = args.value("out");
     if (!outDir || outDir->empty()) return usageError("compile", "no output folder given (--out DIR)");
-    DiagnosticReporter reporter(DiagnosticsFormat::Gcc);
+    DiagnosticsFormat format = DiagnosticsFormat::Gcc;
+    if (auto f = args.value("diagnostics-format")) {
+        auto parsed = parseDiagnosticsFormat(*f);
+        if (!parsed) return usageError("compile", fmt::format("--diagnostics-format must be gcc, json or github, not '{}'", *f));
+        format = *parsed;
+    }
+    DiagnosticReporter reporter(format);
     PipelineResult r = loadAndCompile(args.positionals[0], loadOptionsFrom(args), false, reporter, args.all("technique"));
     if (r.hasErrors || !r.effect) {
         std::fprintf(stderr, "fxrt compile: nothing written (the effect has errors)\n");

@@ -47,7 +47,7 @@ const std::vector<Command>& allCommands() {
          with({{"strict", 0, false, "", "treat warnings (e.g. a technique that cannot run on GL) as errors"},
                {"technique", 't', true, "T", "compile only technique T (repeatable; the others are still checked "
                                              "for bad entry points and profiles)"},
-               {"diagnostics-format", 0, true, "gcc|json", "how diagnostics are written to stderr (default gcc)"}},
+               {"diagnostics-format", 0, true, "gcc|json|github", kDiagnosticsFormatHelp}},
               loadOptionSpecs()),
          runCheck},
         {"reflect", "print what an effect declares and what its passes use",
@@ -63,7 +63,8 @@ const std::vector<Command>& allCommands() {
          "Writes DIR/<technique>.<pass>.<stage>.glsl and .spv for every shader of every\n"
          "runnable pass, and DIR/reflection.json. Nothing is written when the effect has errors.\n",
          with({{"out", 'o', true, "DIR", "output folder (created if missing)"},
-               {"technique", 't', true, "T", "write only technique T (repeatable)"}},
+               {"technique", 't', true, "T", "write only technique T (repeatable)"},
+               {"diagnostics-format", 0, true, "gcc|json|github", kDiagnosticsFormatHelp}},
               loadOptionSpecs()),
          runCompile},
         {"convert", "write an effect in fxrt's JSON form",
