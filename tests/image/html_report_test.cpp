@@ -35,3 +35,27 @@ TEST(HtmlReport, PathsWithSpacesArePercentEncoded) {
     const std::string html = renderHtmlReport("t", {{"c", false, "", "/r/a b.png", "", ""}}, "/r");
     EXPECT_NE(html.find("src=\"a%20b.png\""), std::string::npos) << html;
 }
+
+TEST(HtmlReport, SummaryFirstThenFailuresBeforePasses) {
+    const std::vector<ReportCase> cases = {{"first-pass", true, "", "", "", ""},
+                                           {"second-fail", false, "", "", "", ""},
+                                           {"third-pass", true, "", "", "", ""}};
+    const std::string html = renderHtmlReport("t", cases, "/r");
+    const size_t summary = html.find("3 cases: 2 passed, 1 failed");
+    ASSERT_NE(summary, std::string::npos) << html;
+    const size_t fail = html.find("<tr id=\"second-fail\">");
+    const size_t pass1 = html.find("<tr id=\"first-pass\">");
+    const size_t pass3 = html.find("<tr id=\"third-pass\">");
+    ASSERT_NE(fail, std::string::npos) << html;
+    EXPECT_LT(summary, fail);
+    EXPECT_LT(fail, pass1) << "failures come first";
+    EXPECT_LT(pass1, pass3) << "each group keeps the given order";
+}
+
+TEST(HtmlReport, UpdatedGoldensAreCountedAsUpdatedNotPassed) {
+    ReportCase c{"u", true, "golden updated", "", "", ""};
+    c.updated = true;
+    const std::string html = renderHtmlReport("t", {c}, "/r");
+    EXPECT_NE(html.find("1 case: 1 updated, 0 failed"), std::string::npos) << html;
+    EXPECT_EQ(html.find("passed,"), std::string::npos) << html;
+}

@@ -61,8 +61,8 @@ std::string imageCell(const std::string& label, const std::string& path, const s
 
 std::string renderHtmlReport(const std::string& title, const std::vector<ReportCase>& cases,
                              const std::string& reportDir) {
-    size_t passed = 0;
-    for (const auto& c : cases) passed += c.passed ? 1 : 0;
+    size_t passed = 0, failed = 0, updated = 0;
+    for (const auto& c : cases) (c.updated ? updated : c.passed ? passed : failed) += 1;
     std::string html;
     html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     html += fmt::format("<title>{}</title>\n", escapeHtml(title));
@@ -71,17 +71,30 @@ std::string renderHtmlReport(const std::string& title, const std::vector<ReportC
         "td,th{border:1px solid #ccc;padding:4px;vertical-align:top;text-align:center}"
         "img{image-rendering:pixelated;min-width:128px;max-width:384px;background:"
         "repeating-conic-gradient(#ddd 0 25%,#fff 0 50%) 0 0/16px 16px}"
-        ".pass{color:#080}.fail{color:#c00}.none{color:#888}</style>\n</head>\n<body>\n";
-    html += fmt::format("<h1>{}</h1>\n<p>{} passed, {} failed</p>\n", escapeHtml(title), passed,
-                        cases.size() - passed);
+        ".pass{color:#080}.fail{color:#c00}.none{color:#888}.summary{font-size:120%}</style>\n</head>\n<body>\n";
+    const std::string counts = updated > 0 && passed == 0 ? fmt::format("{} updated, {} failed", updated, failed)
+                               : updated > 0 ? fmt::format("{} passed, {} updated, {} failed", passed, updated, failed)
+                                             : fmt::format("{} passed, {} failed", passed, failed);
+    html += fmt::format("<h1>{}</h1>\n<p class=\"summary {}\">{} case{}: {}</p>\n", escapeHtml(title),
+                        failed ? "fail" : "pass", cases.size(), cases.size() == 1 ? "" : "s", counts);
+    if (failed) {
+        html += "<p>failed:";
+        for (const auto& c : cases)
+            if (!c.passed && !c.updated) html += fmt::format(" <a href=\"#{0}\">{1}</a>", escapeUrl(c.name), escapeHtml(c.name));
+        html += "</p>\n";
+    }
     html += "<table>\n<tr><th>case</th><th>golden</th><th>actual</th><th>diff</th></tr>\n";
-    for (const auto& c : cases) {
-        html += fmt::format("<tr><td><b>{}</b><br><span class=\"{}\">{}</span><br>{}</td>", escapeHtml(c.name),
-                            c.passed ? "pass" : "fail", c.passed ? "passed" : "FAILED", escapeHtml(c.message));
-        html += imageCell("golden", c.goldenPath, reportDir);
-        html += imageCell("actual", c.actualPath, reportDir);
-        html += imageCell("diff", c.diffPath, reportDir);
-        html += "</tr>\n";
+    for (const bool failures : {true, false}) {
+        for (const auto& c : cases) {
+            if ((!c.passed && !c.updated) != failures) continue;
+            const char* status = c.updated ? "updated" : c.passed ? "passed" : "FAILED";
+            html += fmt::format("<tr id=\"{}\"><td><b>{}</b><br><span class=\"{}\">{}</span><br>{}</td>", escapeUrl(c.name),
+                                escapeHtml(c.name), failures ? "fail" : "pass", status, escapeHtml(c.message));
+            html += imageCell("golden", c.goldenPath, reportDir);
+            html += imageCell("actual", c.actualPath, reportDir);
+            html += imageCell("diff", c.diffPath, reportDir);
+            html += "</tr>\n";
+        }
     }
     html += "</table>\n</body>\n</html>\n";
     return html;

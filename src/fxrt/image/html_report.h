@@ -2,8 +2,9 @@
 //
 // `fxrt test` writes one after a run so a failing golden can be judged by eye without
 // tools. Image paths are written relative to the report's folder, so the report and its
-// images can be moved or archived together (CI artifacts). Written atomically; a failure
-// is a Diagnostic.
+// images can be moved or archived together (CI artifacts; `fxrt test` copies the goldens
+// into the report's folder for that). A summary comes first, then the failed cases, then
+// the others, each group in the order given. Written atomically; a failure is a Diagnostic.
 #pragma once
 
 #include <string>
@@ -20,6 +21,7 @@ struct ReportCase {
     std::string goldenPath;  // any of the three may be empty (e.g. no golden yet)
     std::string actualPath;
     std::string diffPath;
+    bool updated = false;    // --update-goldens wrote this case's golden (counted apart from passed)
 };
 
 // The page as text; paths are made relative to `reportDir`.
