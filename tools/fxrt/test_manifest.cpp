@@ -13,6 +13,20 @@
 
 namespace fxrt::cli {
 
+bool isDefine(const std::string& d) {
+    const std::string name = d.substr(0, d.find('='));
+    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+    for (unsigned char c : name)
+        if (!std::isalnum(c) && c != '_') return false;
+    return true;
+}
+
+void mergeDefine(std::vector<std::string>& defines, const std::string& define) {
+    const std::string name = define.substr(0, define.find('='));
+    std::erase_if(defines, [&](const std::string& o) { return o.substr(0, o.find('=')) == name; });
+    defines.push_back(define);
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -152,15 +166,122 @@ public:
         }
     }
 
-    void textures(const json::Node& n, std::vector<TextureSetting>& out) {
+    // Replaces a texture of the same name (a case's own binding wins over the defaults).
+    void textures(const json::Node& n, std::vector<TextureSetting>& out, const PathSandbox& inputs) {
         if (n.kind != json::Kind::Object) {
             error(n.position, "\"textures\" must be an object of name: file");
             return;
         }
         for (const auto& m : n.members) {
             std::string file;
-            if (string(m.value, "a texture file", file)) out.push_back({m.key, resolve(file), at(m.value.position)});
+            if (!string(m.value, "a texture file", file)) continue;
+            TextureSetting t{m.key, resolve(file), at(m.value.position)};
+            if (!inputs.allows(t.path)) {
+                error(m.value.position, fmt::format("texture '{}' is outside the sandbox root ({})", t.path, inputs.root()));
+                continue;
+            }
+            std::erase_if(out, [&](const TextureSetting& o) { return o.name == t.name; });
+            out.push_back(std::move(t));
         }
+    }
+
+    void parametersMerged(const json::Node& n, std::vector<ParameterSetting>& out) {
+        std::vector<ParameterSetting> mine;
+        parameters(n, mine);
+        for (auto& p : mine) {
+            std::erase_if(out, [&](const ParameterSetting& o) { return o.name == p.name; });
+            out.push_back(std::move(p));
+        }
+    }
+
+    // "NAME" or "NAME=VALUE", NAME a C identifier; a later define of the same NAME replaces
+    // an earlier one (a case's over the defaults', the command line's over both).
+    void defines(const json::Node& n, std::vector<std::string>& out) {
+        if (n.kind != json::Kind::Array) {
+            error(n.position, "\"defines\" must be an array of \"NAME\" or \"NAME=VALUE\" strings");
+            return;
+        }
+        for (const json::Node& item : n.items) {
+            std::string d;
+            if (!string(item, "a define (\"NAME\" or \"NAME=VALUE\")", d)) continue;
+            if (!isDefine(d)) {
+                error(item.position, fmt::format("'{}' is not a define: \"NAME\" or \"NAME=VALUE\", NAME a C identifier", d));
+                continue;
+            }
+            mergeDefine(out, d);
+        }
+    }
+
+    void includeDirs(const json::Node& n, std::vector<std::string>& out, const PathSandbox& inputs) {
+        if (n.kind != json::Kind::Array) {
+            error(n.position, "\"includeDirs\" must be an array of folders (relative to the manifest)");
+            return;
+        }
+        for (const json::Node& item : n.items) {
+            std::string dir;
+            if (!string(item, "an include folder", dir)) continue;
+            const std::string path = resolve(dir);
+            if (!inputs.allows(path)) {
+                error(item.position, fmt::format("include folder '{}' is outside the sandbox root ({}); --root DIR moves "
+                                                 "it, --allow-outside-paths lifts it", dir, inputs.root()));
+                continue;
+            }
+            if (std::find(out.begin(), out.end(), path) == out.end()) out.push_back(path);
+        }
+    }
+
+    void mesh(const json::Node& n, std::string& out, const PathSandbox& inputs) {
+        std::string file;
+        if (!string(n, "\"mesh\" (a mesh file)", file)) return;
+        const std::string path = resolve(file);
+        if (!inputs.allows(path)) {
+            error(n.position, fmt::format("mesh '{}' is outside the sandbox root ({}); --root DIR moves it, "
+                                          "--allow-outside-paths lifts it", file, inputs.root()));
+            return;
+        }
+        out = path;
+    }
+
+    void time(const json::Node& n, float& out) {
+        double v = 0;
+        if (!number(n, "\"time\"", v)) return;
+        if (!std::isfinite(v) || v < 0 || v > 1e7)
+            error(n.position, "\"time\" is seconds, 0..10000000");
+        else
+            out = float(v);
+    }
+
+    void size(const json::Node& s, RenderRequest& request) {
+        bool good = s.kind == json::Kind::Array && s.items.size() == 2;
+        for (size_t i = 0; good && i < 2; ++i)
+            good = s.items[i].kind == json::Kind::Number && s.items[i].integral && s.items[i].number >= 1 &&
+                   s.items[i].number <= 16384;
+        if (good) {
+            request.width = uint32_t(s.items[0].number);
+            request.height = uint32_t(s.items[1].number);
+        } else {
+            error(s.position, "\"size\" must be [width, height], integers 1..16384");
+        }
+    }
+
+    // The keys a case and the manifest's "defaults" share, applied over what `tc` holds.
+    void sharedKeys(const json::Node& c, TestCase& tc, const PathSandbox& inputs) {
+        RenderRequest& q = tc.request;
+        if (const auto* m = c.find("technique")) string(m->value, "\"technique\"", q.technique);
+        if (const auto* m = c.find("scene")) string(m->value, "\"scene\"", q.scene);
+        if (const auto* m = c.find("size")) size(m->value, q);
+        if (const auto* m = c.find("camera")) camera(m->value, q.camera);
+        if (const auto* m = c.find("params")) parametersMerged(m->value, q.parameters);
+        if (const auto* m = c.find("textures")) textures(m->value, q.textures, inputs);
+        if (const auto* m = c.find("defines")) defines(m->value, q.loadOptions.defines);
+        if (const auto* m = c.find("includeDirs")) includeDirs(m->value, q.loadOptions.includeDirs, inputs);
+        if (const auto* m = c.find("time")) time(m->value, q.time);
+        if (const auto* m = c.find("mesh")) mesh(m->value, q.meshPath, inputs);
+        if (const auto* m = c.find("allowMissingTextures")) {
+            if (m->value.kind == json::Kind::Bool) q.allowMissingTextures = m->value.boolean;
+            else error(m->value.position, "\"allowMissingTextures\" must be true or false");
+        }
+        if (const auto* m = c.find("tolerance")) tolerance(m->value, tc.tolerance);
     }
 
     fs::path m_dir;
@@ -189,26 +310,40 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path,
         r.error(root.position, "a test manifest is an object with a \"cases\" array");
         return manifest;
     }
-    r.checkKeys(root, {"cases", "tolerance"}, "the manifest");
-    CompareTolerance defaults;
-    if (const auto* t = root.find("tolerance")) r.tolerance(t->value, defaults);
+    r.checkKeys(root, {"$schema", "cases", "defaults", "tolerance"}, "the manifest");
+    // What every case starts from: the top-level "tolerance" (kept from the first format),
+    // then the "defaults" object, which takes every key a case takes but name, effect, golden.
+    TestCase defaults;
+    if (const auto* t = root.find("tolerance")) r.tolerance(t->value, defaults.tolerance);
+    if (const auto* m = root.find("defaults")) {
+        if (m->value.kind != json::Kind::Object) {
+            r.error(m->value.position, "\"defaults\" must be an object of case keys");
+        } else {
+            r.checkKeys(m->value, {"technique", "scene", "camera", "size", "params", "textures", "defines", "includeDirs",
+                                   "time", "mesh", "tolerance", "allowMissingTextures"},
+                        "the defaults (every case key but name, effect and golden)");
+            r.sharedKeys(m->value, defaults, inputs);
+        }
+    }
+    if (const auto* s = root.find("$schema"); s && s->value.kind != json::Kind::String)
+        r.error(s->value.position, "\"$schema\" must be a string");
     const auto* cases = root.find("cases");
     if (!cases || cases->value.kind != json::Kind::Array) {
         r.error(cases ? cases->value.position : root.position, "the manifest needs a \"cases\" array");
         return manifest;
     }
+    if (d.hasErrors()) return manifest;  // a wrong default would be reported once per case
     std::set<std::string> names;
     for (const json::Node& c : cases->value.items) {
         if (c.kind != json::Kind::Object) {
             r.error(c.position, "each case is an object");
             continue;
         }
-        r.checkKeys(c, {"name", "effect", "technique", "scene", "camera", "size", "params", "textures", "golden", "tolerance",
-                        "allowMissingTextures"},
+        r.checkKeys(c, {"name", "effect", "technique", "scene", "camera", "size", "params", "textures", "defines",
+                        "includeDirs", "time", "mesh", "golden", "tolerance", "allowMissingTextures"},
                     "a case");
-        TestCase tc;
+        TestCase tc = defaults;
         tc.location = r.at(c.position);
-        tc.tolerance = defaults;
         tc.request.origin = tc.location;
         bool ok = true;
         const auto* name = c.find("name");
@@ -242,37 +377,16 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path,
             r.error(golden->value.position, fmt::format("golden '{}' is the case's effect or the manifest itself", file));
             ok = false;
         }
-        if (const auto* m = c.find("technique")) ok = r.string(m->value, "\"technique\"", tc.request.technique) && ok;
-        if (const auto* m = c.find("scene")) ok = r.string(m->value, "\"scene\"", tc.request.scene) && ok;
-        if (const auto* m = c.find("size")) {
-            const json::Node& s = m->value;
-            bool good = s.kind == json::Kind::Array && s.items.size() == 2;
-            for (size_t i = 0; good && i < 2; ++i)
-                good = s.items[i].kind == json::Kind::Number && s.items[i].integral && s.items[i].number >= 1 &&
-                       s.items[i].number <= 16384;
-            if (good) {
-                tc.request.width = uint32_t(s.items[0].number);
-                tc.request.height = uint32_t(s.items[1].number);
-            } else {
-                r.error(s.position, "\"size\" must be [width, height], integers 1..16384");
-                ok = false;
-            }
-        }
         const size_t errorsBefore = d.errorCount();
-        if (const auto* m = c.find("camera")) r.camera(m->value, tc.request.camera);
-        if (const auto* m = c.find("params")) r.parameters(m->value, tc.request.parameters);
-        if (const auto* m = c.find("textures")) r.textures(m->value, tc.request.textures);
-        for (const auto& t : tc.request.textures) {
-            if (!inputs.allows(t.path))
-                d.error(t.location, fmt::format("texture '{}' is outside the sandbox root ({})", t.path, inputs.root()));
-            else if (PathSandbox::resolved(t.path) == PathSandbox::resolved(tc.goldenPath))
-                d.error(t.location, fmt::format("texture '{}' is the case's golden", t.path));
+        r.sharedKeys(c, tc, inputs);
+        if (ok && d.errorCount() == errorsBefore) {
+            const std::string goldenResolved = PathSandbox::resolved(tc.goldenPath);
+            for (const auto& t : tc.request.textures)
+                if (PathSandbox::resolved(t.path) == goldenResolved)
+                    d.error(t.location, fmt::format("texture '{}' is the case's golden", t.path));
+            if (!tc.request.meshPath.empty() && PathSandbox::resolved(tc.request.meshPath) == goldenResolved)
+                r.error(golden->value.position, fmt::format("golden '{}' is the case's mesh", file));
         }
-        if (const auto* m = c.find("allowMissingTextures")) {
-            if (m->value.kind == json::Kind::Bool) tc.request.allowMissingTextures = m->value.boolean;
-            else r.error(m->value.position, "\"allowMissingTextures\" must be true or false");
-        }
-        if (const auto* m = c.find("tolerance")) r.tolerance(m->value, tc.tolerance);
         if (d.errorCount() != errorsBefore) ok = false;
         if (ok) manifest.cases.push_back(std::move(tc));
     }
