@@ -2,11 +2,21 @@
 if(NOT TARGET fxrt_cli)
   return()
 endif()
+
+# The CI reports are checked by real consumers: Debian's python3 with python3-jsonschema
+# (JSON Schema Draft 2020-12) and python3-junitparser, and xmllint against docs/schema/junit.xsd
+# (tools/deps.sh installs all three). /usr/bin first: a python3 of pyenv or a venv earlier on
+# PATH lacks Debian's modules. Not found: the tests that need them fail and say what to install.
+find_program(FXRT_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FXRT_PYTHON3 NAMES python3)
+find_program(FXRT_XMLLINT NAMES xmllint)
+set(fxrt_cli_tool_defs
+  FXRT_PYTHON3="${FXRT_PYTHON3}" FXRT_XMLLINT="${FXRT_XMLLINT}")
 fxrt_add_test(fxrt_cli_tests
   SOURCES cli_test.cpp run_process.cpp
   DEPS nlohmann_json::nlohmann_json
   LABELS unit)
-target_compile_definitions(fxrt_cli_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
+target_compile_definitions(fxrt_cli_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>" ${fxrt_cli_tool_defs})
 add_dependencies(fxrt_cli_tests fxrt_cli)
 
 # `fxrt check` over the shared corpus of real-world effect files (outside the repo; the
@@ -20,10 +30,10 @@ add_dependencies(fxrt_cli_corpus_tests fxrt_cli)
 # render/test on a headless context, and the project's own golden images.
 if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
   fxrt_add_test(fxrt_cli_gl_tests
-    SOURCES cli_gl_test.cpp hostile_cli_test.cpp run_process.cpp
-    DEPS fxrt::image
+    SOURCES cli_gl_test.cpp hostile_cli_test.cpp ci_reports_test.cpp run_process.cpp
+    DEPS fxrt::image nlohmann_json::nlohmann_json
     LABELS gl)
-  target_compile_definitions(fxrt_cli_gl_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
+  target_compile_definitions(fxrt_cli_gl_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>" ${fxrt_cli_tool_defs})
   add_dependencies(fxrt_cli_gl_tests fxrt_cli)
 
   # Goldens were made once with `fxrt test tests/cli/golden/manifest.json --update-goldens`

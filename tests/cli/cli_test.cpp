@@ -220,6 +220,37 @@ TEST_F(Cli, GithubDiagnosticsAreWorkflowCommandsForCheckAndCompile) {
     EXPECT_EQ(ok.err.find("::error"), std::string::npos) << describe(ok);
 }
 
+// The manifests and JSON effects the project ships match their schemas, checked by a real
+// validator (python3-jsonschema, Draft 2020-12); so do the schemas themselves.
+TEST_F(Cli, ShippedManifestsAndJsonEffectsMatchTheirSchemas) {
+    const std::string src = FXRT_SOURCE_DIR;
+    std::vector<std::string> manifests, effects;
+    for (const auto& e : fs::recursive_directory_iterator(src + "/tests")) {
+        if (e.path().filename() == "manifest.json" || e.path().string().find("/manifests/") != std::string::npos)
+            manifests.push_back(e.path().string());
+    }
+    for (const auto& e : fs::directory_iterator(src + "/effects"))
+        if (e.path().extension() == ".json" && e.path().string().find(".schema.") == std::string::npos)
+            effects.push_back(e.path().string());
+    std::sort(manifests.begin(), manifests.end());
+    ASSERT_FALSE(manifests.empty());
+    ASSERT_GE(effects.size(), 4u);
+    const std::string validate = src + "/tests/schema/validate_json.py";
+    std::vector<std::string> args = {validate, src + "/docs/schema/test-manifest.schema.json"};
+    args.insert(args.end(), manifests.begin(), manifests.end());
+    ProcessResult m = runProgram(FXRT_PYTHON3, args);
+    EXPECT_EQ(m.exitCode, 0) << describe(m);
+    args = {validate, src + "/effects/fxrt-effect.schema.json"};
+    args.insert(args.end(), effects.begin(), effects.end());
+    ProcessResult e = runProgram(FXRT_PYTHON3, args);
+    EXPECT_EQ(e.exitCode, 0) << describe(e);
+    // The validator rejects what the schema forbids (a test that can fail): an unknown key.
+    const std::string bad = write("bad-manifest.json", R"({"cases": [{"name": "a", "effect": "e.fx", "golden": "a.png", "tim": 1}]})");
+    ProcessResult rejected = runProgram(FXRT_PYTHON3, {validate, src + "/docs/schema/test-manifest.schema.json", bad});
+    EXPECT_EQ(rejected.exitCode, 1) << describe(rejected);
+    EXPECT_NE(rejected.err.find("/cases/0"), std::string::npos) << describe(rejected);
+}
+
 TEST_F(Cli, DefinesAndIncludeDirsReachThePreprocessor) {
     const std::string fx = write("main/uses.fx", std::string("#include \"lib.fxh\"\n#ifndef TINT_ON\n#error TINT_ON must be defined\n#endif\n") +
                                                     kGoodEffect);

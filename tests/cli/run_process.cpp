@@ -23,7 +23,9 @@ std::string slurp(const std::string& path) {
 
 }  // namespace
 
-ProcessResult runFxrt(const std::vector<std::string>& args) {
+namespace {
+
+ProcessResult spawn(const std::string& program, const std::vector<std::string>& args, bool merge) {
     // Output goes to files rather than pipes so a chatty child can never deadlock us.
     char outPath[] = "/tmp/fxrt-cli-test-out-XXXXXX";
     char errPath[] = "/tmp/fxrt-cli-test-err-XXXXXX";
@@ -36,16 +38,16 @@ ProcessResult runFxrt(const std::vector<std::string>& args) {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, outFd, 1);
-    posix_spawn_file_actions_adddup2(&actions, errFd, 2);
+    posix_spawn_file_actions_adddup2(&actions, merge ? outFd : errFd, 2);
 
-    std::vector<std::string> argvStrings = {FXRT_CLI_PATH};
+    std::vector<std::string> argvStrings = {program};
     argvStrings.insert(argvStrings.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& s : argvStrings) argv.push_back(s.data());
     argv.push_back(nullptr);
 
     pid_t pid = 0;
-    if (posix_spawn(&pid, FXRT_CLI_PATH, &actions, nullptr, argv.data(), environ) == 0) {
+    if (posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ) == 0) {
         int status = 0;
         waitpid(pid, &status, 0);
         if (WIFEXITED(status)) result.exitCode = WEXITSTATUS(status);
@@ -59,4 +61,12 @@ ProcessResult runFxrt(const std::vector<std::string>& args) {
     std::remove(outPath);
     std::remove(errPath);
     return result;
+}
+
+}  // namespace
+
+ProcessResult runFxrt(const std::vector<std::string>& args) { return spawn(FXRT_CLI_PATH, args, false); }
+ProcessResult runFxrtMerged(const std::vector<std::string>& args) { return spawn(FXRT_CLI_PATH, args, true); }
+ProcessResult runProgram(const std::string& program, const std::vector<std::string>& args) {
+    return spawn(program, args, false);
 }

@@ -13,3 +13,8 @@ struct ProcessResult {
 
 // Runs FXRT_CLI_PATH with `args` (no shell involved), stdin from /dev/null.
 ProcessResult runFxrt(const std::vector<std::string>& args);
+// The same with stderr going to stdout's file, as `fxrt ... 2>&1 | tee log` in CI sees it
+// (ProcessResult::out holds both, in the order they were written).
+ProcessResult runFxrtMerged(const std::vector<std::string>& args);
+// Any program (python3, xmllint), found as given (an absolute path).
+ProcessResult runProgram(const std::string& program, const std::vector<std::string>& args);

@@ -10,7 +10,8 @@ target_link_libraries(fxrt_cli PRIVATE fxrt::parse fxrt::compile fxrt::image fmt
 
 # render/test need the GL runtime, headless contexts and the scene meshes.
 if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
-  target_sources(fxrt_cli PRIVATE render_session.cpp cmd_render.cpp cmd_test.cpp cmd_bench.cpp test_manifest.cpp)
+  target_sources(fxrt_cli PRIVATE render_session.cpp cmd_render.cpp cmd_test.cpp cmd_bench.cpp test_manifest.cpp
+    test_reports.cpp)
   target_compile_definitions(fxrt_cli PRIVATE FXRT_CLI_HAS_RUNTIME=1)
   target_link_libraries(fxrt_cli PRIVATE fxrt::gl fxrt::context fxrt::scene)
 else()

@@ -8,6 +8,7 @@
 #include "fxrt/core/output_policy.h"
 #include "fxrt/image/image_io.h"
 #include "render_session.h"
+#include "test_reports.h"
 
 namespace fxrt::cli {
 
@@ -87,19 +88,38 @@ int runRender(const ParsedArgs& args) {
     Diagnostics setup;
     std::unique_ptr<RenderSession> session = RenderSession::create(kind, setup);
     reporter.report(setup);
-    if (!session) return kExitError;
-    RenderOutput result = session->render(request);
-    reporter.report(result.diagnostics);
-    if (!result.image) return kExitError;
-    if (auto refusal = outputRefusal(*out, result.inputs)) {
-        reporter.report(Diagnostic{Severity::Error, {*out, 0, 0}, *refusal + "; nothing written"});
-        return kExitError;
-    }
+    RenderOutput result;
     Diagnostics written;
+    std::string wrote;
+    // --json FILE: the frame's facts, written on every way out once the request is valid.
+    auto finish = [&](int code) {
+        const auto json = args.value("json");
+        if (!json) return code;
+        Diagnostics all = setup;
+        all.append(result.diagnostics);
+        all.append(written);
+        Diagnostics io;
+        std::vector<std::string> inputs = result.inputs;
+        inputs.push_back(request.effectPath);
+        writeReportFile(*json, renderRunJson(request, result, session ? session->renderer() : "", wrote, all, code),
+                        inputs, io);
+        reporter.report(io);
+        return io.hasErrors() ? kExitError : code;
+    };
+    if (!session) return finish(kExitError);
+    result = session->render(request);
+    reporter.report(result.diagnostics);
+    if (!result.image) return finish(kExitError);
+    if (auto refusal = outputRefusal(*out, result.inputs)) {
+        written.error({*out, 0, 0}, *refusal + "; nothing written");
+        reporter.report(written);
+        return finish(kExitError);
+    }
     if (!writePngFile(*result.image, *out, written)) {
         reporter.report(written);
-        return kExitError;
+        return finish(kExitError);
     }
+    wrote = *out;
     std::printf("renderer: %s\n", session->renderer().c_str());
     std::printf("technique: %s, scene: %s, %ux%u\n", result.technique.c_str(), request.scene.c_str(), request.width,
                 request.height);
@@ -111,8 +131,8 @@ int runRender(const ParsedArgs& args) {
     std::printf("wrote %s\n", out->c_str());
     // The image is written either way (it shows the error texture); errors such as a missing
     // texture still fail the command.
-    if (result.diagnostics.hasErrors()) return kExitError;
-    return kExitOk;
+    if (result.diagnostics.hasErrors()) return finish(kExitError);
+    return finish(kExitOk);
 }
 
 }  // namespace fxrt::cli

@@ -94,22 +94,39 @@ const std::vector<Command>& allCommands() {
                {"allow-missing-textures", 0, false, "",
                 "a texture whose file cannot be used draws the error texture without failing (exit 0)"},
                {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"},
-               {"frames", 0, true, "N", "frames timed after the first (default 10)"}},
+               {"frames", 0, true, "N", "frames timed after the first (default 10)"},
+               {"json", 0, true, "FILE", "write the frame's facts as JSON (docs/schema/render-report.schema.json)"}},
               loadOptionSpecs()),
          runRender},
         {"test", "render golden-image test cases and compare them with tolerances",
-         "fxrt test MANIFEST [--update-goldens] [--filter PATTERN] [--out DIR] [--context osmesa|egl] [-I DIR] [-D NAME[=V]] [--root DIR]",
-         "Renders every case of the JSON manifest (paths relative to it), compares it with its\n"
-         "golden PNG (max channel difference, share of pixels over it, minimum PSNR), prints one\n"
-         "line per case and 'N passed, N failed'. Writes DIR/<case>.actual.png for every case,\n"
-         "DIR/<case>.diff.png for each failure and DIR/report.html (golden, actual, diff side by\n"
-         "side). Exit 1 when any case fails, also when its render had an error such as a texture\n"
-         "file that cannot be used (a case's \"allowMissingTextures\": true accepts that).\n"
-         "--update-goldens rewrites the goldens instead, never from a render with errors, and\n"
-         "only inside the manifest's folder. -I, -D and --root apply to every case.\n",
+         "fxrt test MANIFEST [--update-goldens] [--filter PATTERN] [--case NAME]... [--shard K/N] [--out DIR]\n"
+         "                  [--junit FILE] [--json FILE] [--diagnostics-format gcc|json|github] [--context osmesa|egl]\n"
+         "                  [-I DIR] [-D NAME[=V]] [--root DIR]",
+         "Renders every case of the JSON manifest (paths relative to it; reference in the README),\n"
+         "compares it with its golden PNG (max channel difference, share of pixels over it,\n"
+         "minimum PSNR), prints one PASS/FAIL line per case in manifest order with the case's\n"
+         "diagnostics under it, then 'N passed, N failed' ('N updated, N failed' with\n"
+         "--update-goldens). A FAIL line names the diff image.\n"
+         "DIR gets <case>.actual.png for every case, <case>.diff.png for each mismatch, the goldens\n"
+         "copied to DIR/golden/<case>.png and DIR/report.html (summary, failures first; every image\n"
+         "inside DIR, so the folder can be archived). Before a run, the files the previous run wrote\n"
+         "there (listed in DIR/.fxrt-test-output) are removed; nothing else in DIR is touched.\n"
+         "Exit 1 when any case fails: a mismatch, a missing golden, or any error diagnostic while\n"
+         "rendering it, such as a texture file that cannot be used (a case's\n"
+         "\"allowMissingTextures\": true accepts that one). --update-goldens rewrites the goldens\n"
+         "instead, never from a render with errors, and only inside the manifest's folder.\n"
+         "--shard K/N runs the cases whose index in the manifest (from 0) modulo N is K-1, so N\n"
+         "jobs with K = 1..N run every case exactly once. --case picks cases by exact name\n"
+         "(repeatable; an unknown name is an error). -I, -D and --root apply to every case.\n"
+         "--junit and --json write reports for CI (also when the manifest has errors).\n",
          with({{"update-goldens", 0, false, "", "write each rendered image as its golden"},
                {"filter", 0, true, "PATTERN", "only cases whose name matches (glob, or substring)"},
-               {"out", 'o', true, "DIR", "where actual/diff images and report.html go (default fxrt-test-output)"},
+               {"case", 0, true, "NAME", "only the case named NAME (repeatable; unknown names are an error)"},
+               {"shard", 0, true, "K/N", "only shard K of N (cases by manifest index modulo N), for CI matrices"},
+               {"out", 'o', true, "DIR", "where actual/diff images, golden copies and report.html go (default fxrt-test-output)"},
+               {"junit", 0, true, "FILE", "write a JUnit XML report (one testcase per case run)"},
+               {"json", 0, true, "FILE", "write a JSON report (docs/schema/test-report.schema.json)"},
+               {"diagnostics-format", 0, true, "gcc|json|github", kDiagnosticsFormatHelp},
                {"context", 0, true, "osmesa|egl", "headless GL context (default osmesa)"}},
               loadOptionSpecs()),
          runTest},

@@ -1,7 +1,7 @@
 // fxrt CLI: the golden-image test manifest `fxrt test` runs.
 //
 // JSON, paths relative to the manifest (reference: README "Golden-image test manifests",
-// schema: tests/schema/test_manifest.schema.json):
+// schema: docs/schema/test-manifest.schema.json):
 //   {"tolerance": {...default for every case...},
 //    "defaults": {any case key but name, effect and golden: the start of every case},
 //    "cases": [{"name": "n", "effect": "e.fx", "technique": "T", "scene": "sphere",
