@@ -358,12 +358,12 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path,
             r.error(name->value.position, fmt::format("duplicate case name '{}'", tc.name));
             ok = false;
         }
-        std::string file;
-        if (r.string(effect->value, "\"effect\"", file)) tc.request.effectPath = r.resolve(file); else ok = false;
+        std::string effectFile, file;
+        if (r.string(effect->value, "\"effect\"", effectFile)) tc.request.effectPath = r.resolve(effectFile); else ok = false;
         if (r.string(golden->value, "\"golden\"", file)) tc.goldenPath = r.resolve(file); else ok = false;
         if (ok && !inputs.allows(tc.request.effectPath)) {
             r.error(effect->value.position, fmt::format("effect '{}' is outside the sandbox root ({}); --root DIR moves "
-                                                        "it, --allow-outside-paths lifts it", file, inputs.root()));
+                                                        "it, --allow-outside-paths lifts it", effectFile, inputs.root()));
             ok = false;
         }
         if (ok && !goldens.allows(tc.goldenPath)) {
