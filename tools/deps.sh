@@ -10,7 +10,7 @@ packages=(
   libglfw3-dev libglm-dev nlohmann-json3-dev libstb-dev libimgui-dev libfmt-dev
   libboost-wave-dev libgoogle-perftools-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-jsonschema python3-junitparser libxml2-utils
+  python3-jsonschema python3-junitparser python3-yaml libxml2-utils
   xvfb xauth
   clang libclang-rt-14-dev
 )

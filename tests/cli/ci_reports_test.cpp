@@ -276,6 +276,9 @@ TEST_F(CiReports, NewManifestKeysAreCheckedAndPositioned) {
     EXPECT_NE(r.err.find("include folder '../../' is outside the sandbox root"), std::string::npos) << describe(r);
     EXPECT_NE(r.err.find("m.json:4:"), std::string::npos) << "positioned in the manifest\n" << describe(r);
     EXPECT_NE(r.err.find("mesh '../../m.obj' is outside the sandbox root"), std::string::npos) << describe(r);
+    ProcessResult effect = test(write("fx/o.json", "{\"cases\": [{\"name\": \"o\", \"effect\": \"../../o.fx\", \"golden\": \"o.png\"}]}"));
+    EXPECT_NE(effect.err.find("effect '../../o.fx' is outside the sandbox root"), std::string::npos)
+        << "the message names the effect, not the golden\n" << describe(effect);
     ProcessResult defaults = test(write("fx/d.json", "{\"defaults\": {\"golden\": \"g.png\"}, \"cases\": []}"));
     EXPECT_EQ(defaults.exitCode, 1) << describe(defaults);
     EXPECT_NE(defaults.err.find("d.json:1:15: error: unknown key 'golden' in the defaults"), std::string::npos)
@@ -386,4 +389,25 @@ TEST_F(CiReports, RenderJsonHasTheFramesFactsAndMatchesItsSchema) {
     ASSERT_FALSE(doc["diagnostics"].empty());
     EXPECT_EQ(doc["diagnostics"][0]["file"], effect.string());
     EXPECT_EQ(doc["diagnostics"][0]["line"], 1);
+}
+
+// The README's example workflow is docs/ci/github-workflow.yml, and its steps work: every
+// `run:` step but apt-get and cmake runs here against this build tree, for each matrix entry,
+// and the shards' JUnit reports together name every case once (tests/schema/run_workflow_locally.py).
+TEST(CiWorkflow, ExampleWorkflowRunsLocally) {
+    const fs::path work = fs::path(FXRT_BINARY_DIR) / "test-output" / "ci" / "workflow";
+    ProcessResult r = runProgram(FXRT_PYTHON3, {kTools + "/run_workflow_locally.py",
+                                                std::string(FXRT_SOURCE_DIR) + "/docs/ci/github-workflow.yml",
+                                                FXRT_SOURCE_DIR, FXRT_BINARY_DIR, work.string()});
+    EXPECT_EQ(r.exitCode, 0) << describe(r);
+    EXPECT_NE(r.out.find("2 matrix jobs ran; 3 cases, each once, in 2 JUnit reports"), std::string::npos) << describe(r);
+    EXPECT_NE(r.out.find("fxrt test tests/cli/golden/manifest.json --shard 2/2"), std::string::npos) << describe(r);
+}
+
+TEST(CiWorkflow, ReadmeShowsTheWorkflowFile) {
+    const std::string workflow = slurp(fs::path(FXRT_SOURCE_DIR) / "docs" / "ci" / "github-workflow.yml");
+    const std::string readme = slurp(fs::path(FXRT_SOURCE_DIR) / "README.md");
+    ASSERT_GT(workflow.size(), 500u);
+    EXPECT_NE(readme.find("```yaml\n" + workflow + "```\n"), std::string::npos)
+        << "README.md's workflow block differs from docs/ci/github-workflow.yml; paste the file again";
 }
