@@ -44,7 +44,10 @@ install(TARGETS ${fxrt_export_targets} fxrt_all
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
   INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 if(TARGET fxrt_cli)
-  install(TARGETS fxrt_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+  # Exported as fxrt::cli, so consumers' fxrt_add_effect_tests() (FxrtEffectTests.cmake) run
+  # the installed `fxrt`.
+  set_target_properties(fxrt_cli PROPERTIES EXPORT_NAME cli)
+  install(TARGETS fxrt_cli EXPORT fxrtTargets RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/src/fxrt/"
   DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/fxrt"
@@ -61,5 +64,5 @@ configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/fxrtConfig.cmake.in"
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/fxrtConfigVersion.cmake"
   VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/fxrtConfig.cmake" "${PROJECT_BINARY_DIR}/fxrtConfigVersion.cmake"
-  "${PROJECT_SOURCE_DIR}/cmake/FxrtDependencies.cmake"
+  "${PROJECT_SOURCE_DIR}/cmake/FxrtDependencies.cmake" "${PROJECT_SOURCE_DIR}/cmake/FxrtEffectTests.cmake"
   DESTINATION "${FXRT_INSTALL_CMAKEDIR}")

@@ -18,7 +18,8 @@ if(CONFIG)
   set(config_args --config "${CONFIG}")
 endif()
 step("cmake --install" "${CMAKE_COMMAND}" --install "${FXRT_BINARY_DIR}" --prefix "${prefix}" ${config_args})
-foreach(expected include/fxrt/parse/load_effect.h include/fxrt/compile/compiler.h bin/fxrt lib/cmake/fxrt/fxrtConfig.cmake)
+foreach(expected include/fxrt/parse/load_effect.h include/fxrt/compile/compiler.h bin/fxrt lib/cmake/fxrt/fxrtConfig.cmake
+                 lib/cmake/fxrt/FxrtEffectTests.cmake)
   if(NOT EXISTS "${prefix}/${expected}")
     message(FATAL_ERROR "install test: ${expected} missing from the installed tree")
   endif()
@@ -37,3 +38,29 @@ step("build consumer" "${CMAKE_COMMAND}" --build "${consumer_build}" ${config_ar
 step("run consumer" "${consumer_build}/fxrt_consumer")
 message(STATUS "${step_output}")
 step("run installed CLI" "${prefix}/bin/fxrt" --version)
+
+# fxrt_add_effect_tests(): one CTest test per manifest case, run by the installed fxrt, with
+# labels, -j and CTest's own JUnit output.
+step("list consumer effect tests" "${CMAKE_COMMAND}" -E chdir "${consumer_build}" ctest -N -L "^effects$")
+foreach(expected "consumer.red" "consumer.green")
+  if(NOT step_output MATCHES "Test +#[0-9]+: ${expected}\n")
+    message(FATAL_ERROR "install test: ctest does not list '${expected}':\n${step_output}")
+  endif()
+endforeach()
+if(NOT step_output MATCHES "Total Tests: 2\n")
+  message(FATAL_ERROR "install test: expected 2 effect tests:\n${step_output}")
+endif()
+set(junit "${consumer_build}/effects-junit.xml")
+step("run consumer effect tests" "${CMAKE_COMMAND}" -E chdir "${consumer_build}"
+  ctest -L "^effects$" -j2 --output-on-failure --output-junit "${junit}")
+file(READ "${junit}" junit_text)
+if(NOT junit_text MATCHES "name=\"consumer.red\"" OR NOT junit_text MATCHES "name=\"consumer.green\"")
+  message(FATAL_ERROR "install test: ctest's JUnit lacks the effect tests:\n${junit_text}")
+endif()
+# A case that does not match its golden fails its CTest test (never a silent pass).
+execute_process(COMMAND "${CMAKE_COMMAND}" -E chdir "${consumer_build}" ctest -L "^effects-failing$" --output-on-failure
+  RESULT_VARIABLE failing_rc OUTPUT_VARIABLE failing_out ERROR_VARIABLE failing_err)
+if(failing_rc EQUAL 0 OR NOT failing_out MATCHES "failing.blue-is-not-red .*Failed")
+  message(FATAL_ERROR "install test: the mismatching effect test did not fail (${failing_rc}):\n${failing_out}\n${failing_err}")
+endif()
+message(STATUS "install test: a mismatching case fails its CTest test: ok")

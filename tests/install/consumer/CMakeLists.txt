@@ -8,3 +8,10 @@ find_package(fxrt REQUIRED)
 
 add_executable(fxrt_consumer main.cpp)
 target_link_libraries(fxrt_consumer PRIVATE fxrt::fxrt)
+
+# Golden-image tests of the consumer's own effects through the installed fxrt (fxrt::cli):
+# one CTest test per manifest case, as the README's CI section shows. failing.json's one case
+# must fail (run_install_test.cmake checks ctest reports it), so a broken setup cannot pass.
+enable_testing()
+fxrt_add_effect_tests(MANIFEST effects/manifest.json PREFIX consumer LABELS effects)
+fxrt_add_effect_tests(MANIFEST effects/failing.json LABELS effects-failing)
