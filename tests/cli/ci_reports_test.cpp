@@ -179,6 +179,29 @@ TEST_F(CiReports, AManifestWithErrorsStillWritesReportsThatFail) {
     EXPECT_EQ(readJson(json)["diagnostics"][0]["line"], 1);
 }
 
+TEST_F(CiReports, ReportsEscapeWhatTheyQuoteAndNeverReplaceAnInput) {
+    const std::string odd = "odd <&\\\"'> \\u0001 \\u00e9";  // JSON text for: odd <&"'> U+0001 é
+    const fs::path m = manifest({"{\"name\": \"" + odd + "\", \"effect\": \"e.fx\", \"scene\": \"fullscreen\", "
+                                 "\"size\": [8, 8], \"golden\": \"goldens/odd.png\"}"});
+    const fs::path junit = m_dir / "junit.xml";
+    const fs::path json = m_dir / "r.json";
+    ProcessResult r = test(m, {"--junit", junit.string(), "--json", json.string()});
+    EXPECT_EQ(r.exitCode, 1) << "no golden\n" << describe(r);
+    ProcessResult xsd = runProgram(FXRT_XMLLINT, {"--noout", "--schema", kSchemaDir + "/junit.xsd", junit.string()});
+    EXPECT_EQ(xsd.exitCode, 0) << describe(xsd) << slurp(junit);
+    EXPECT_EQ(python({kTools + "/check_junit.py", junit.string(), "--tests", "1", "--failures", "1"}).exitCode, 0)
+        << slurp(junit);
+    expectValidJson("test-report.schema.json", json);
+    EXPECT_EQ(readJson(json)["cases"][0]["name"], "odd <&\"'> \x01 \xc3\xa9");
+    // A report named onto the manifest or the effect is refused; neither changes.
+    const std::string manifestText = slurp(m);
+    ProcessResult onto = test(m, {"--junit", m.string(), "--json", (m_dir / "fx" / "e.fx").string()});
+    EXPECT_EQ(onto.exitCode, 1) << describe(onto);
+    EXPECT_NE(onto.err.find("nothing written"), std::string::npos) << describe(onto);
+    EXPECT_EQ(slurp(m), manifestText);
+    EXPECT_EQ(slurp(m_dir / "fx" / "e.fx"), kEffect);
+}
+
 TEST_F(CiReports, UpdateGoldensSaysUpdatedAndNeverWritesFromARenderWithErrors) {
     const fs::path m = manifest({testCase("a"), missingTextureCase("b")});
     ProcessResult r = test(m, {"--update-goldens"});

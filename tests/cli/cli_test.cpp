@@ -226,14 +226,16 @@ TEST_F(Cli, ShippedManifestsAndJsonEffectsMatchTheirSchemas) {
     const std::string src = FXRT_SOURCE_DIR;
     std::vector<std::string> manifests, effects;
     for (const auto& e : fs::recursive_directory_iterator(src + "/tests")) {
-        if (e.path().filename() == "manifest.json" || e.path().string().find("/manifests/") != std::string::npos)
-            manifests.push_back(e.path().string());
+        const std::string path = e.path().string();
+        if (e.path().filename() == "manifest.json" ||
+            (e.path().extension() == ".json" && path.find("/install/consumer/effects/") != std::string::npos))
+            manifests.push_back(path);
     }
     for (const auto& e : fs::directory_iterator(src + "/effects"))
         if (e.path().extension() == ".json" && e.path().string().find(".schema.") == std::string::npos)
             effects.push_back(e.path().string());
     std::sort(manifests.begin(), manifests.end());
-    ASSERT_FALSE(manifests.empty());
+    ASSERT_GE(manifests.size(), 3u) << "tests/cli/golden and the install test's consumer";
     ASSERT_GE(effects.size(), 4u);
     const std::string validate = src + "/tests/schema/validate_json.py";
     std::vector<std::string> args = {validate, src + "/docs/schema/test-manifest.schema.json"};

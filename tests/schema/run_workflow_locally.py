@@ -35,6 +35,14 @@ def substitute(text, combo):
     return re.sub(r"\$\{\{\s*matrix\.(\w+)\s*\}\}", value, text)
 
 
+def skipped(source, name):
+    """Top-level entries a checkout would not have: build trees (build, build-asan, ...),
+    outputs, git's folder."""
+    path = os.path.join(source, name)
+    return (name in ("out", ".git") or name.startswith("build") or
+            os.path.exists(os.path.join(path, "CMakeCache.txt")))
+
+
 def main(argv):
     if len(argv) != 5:
         print(__doc__, file=sys.stderr)
@@ -56,8 +64,7 @@ def main(argv):
         label = ",".join(f"{k}={v}" for k, v in combo.items()) or "single"
         cwd = os.path.join(work, re.sub(r"[^A-Za-z0-9_=,-]", "_", label))
         # A copy, not links: fxrt's sandbox resolves symlinks, as a checkout has none.
-        shutil.copytree(source, cwd, symlinks=True,
-                        ignore=lambda d, names: [n for n in names if d == source and n in ("build", "out", ".git")])
+        shutil.copytree(source, cwd, symlinks=True, ignore=lambda d, names: [n for n in names if d == source and skipped(source, n)])
         os.symlink(build, os.path.join(cwd, "build"))
         failed = False
         for step in job["steps"]:
