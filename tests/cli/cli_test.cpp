@@ -197,6 +197,62 @@ TEST_F(Cli, JsonDiagnosticsAreOneDocumentWithPositions) {
     EXPECT_EQ(okDoc["errorCount"], 0);
 }
 
+// GitHub Actions workflow commands: one "::error file=F,line=L,col=C::message" per error,
+// from check and compile; what the runner reads for an annotation is escaped (% CR LF, and
+// ':' ',' in properties).
+TEST_F(Cli, GithubDiagnosticsAreWorkflowCommandsForCheckAndCompile) {
+    const std::string fx = write("bad, name.fx", kBadEffect);
+    std::string escaped = fx;
+    escaped.replace(escaped.find(','), 1, "%2C");
+    for (const std::string& command : {"check", "compile"}) {
+        std::vector<std::string> args = {command, "--diagnostics-format", "github", fx};
+        if (command == "compile") args.insert(args.end(), {"--out", (m_dir / "out").string()});
+        ProcessResult r = runFxrt(args);
+        EXPECT_EQ(r.exitCode, 1) << describe(r);
+        const std::regex annotation("(^|\n)::error file=" + std::regex_replace(escaped, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                                    ",line=4,col=[0-9]+::[^\n]*Sideways");
+        EXPECT_TRUE(std::regex_search(r.err, annotation)) << command << "\n" << describe(r);
+        EXPECT_EQ(r.err.find(": error: "), std::string::npos) << "GCC lines in github form\n" << describe(r);
+    }
+    EXPECT_EQ(runFxrt({"compile", "--diagnostics-format", "xml", fx, "--out", (m_dir / "o").string()}).exitCode, 2);
+    ProcessResult ok = runFxrt({"check", "--diagnostics-format", "github", write("good.fx", kGoodEffect)});
+    EXPECT_EQ(ok.exitCode, 0) << describe(ok);
+    EXPECT_EQ(ok.err.find("::error"), std::string::npos) << describe(ok);
+}
+
+// The manifests and JSON effects the project ships match their schemas, checked by a real
+// validator (python3-jsonschema, Draft 2020-12); so do the schemas themselves.
+TEST_F(Cli, ShippedManifestsAndJsonEffectsMatchTheirSchemas) {
+    const std::string src = FXRT_SOURCE_DIR;
+    std::vector<std::string> manifests, effects;
+    for (const auto& e : fs::recursive_directory_iterator(src + "/tests")) {
+        const std::string path = e.path().string();
+        if (e.path().filename() == "manifest.json" ||
+            (e.path().extension() == ".json" && path.find("/install/consumer/effects/") != std::string::npos))
+            manifests.push_back(path);
+    }
+    for (const auto& e : fs::directory_iterator(src + "/effects"))
+        if (e.path().extension() == ".json" && e.path().string().find(".schema.") == std::string::npos)
+            effects.push_back(e.path().string());
+    std::sort(manifests.begin(), manifests.end());
+    ASSERT_GE(manifests.size(), 3u) << "tests/cli/golden and the install test's consumer";
+    ASSERT_GE(effects.size(), 4u);
+    const std::string validate = src + "/tests/schema/validate_json.py";
+    std::vector<std::string> args = {validate, src + "/docs/schema/test-manifest.schema.json"};
+    args.insert(args.end(), manifests.begin(), manifests.end());
+    ProcessResult m = runProgram(FXRT_PYTHON3, args);
+    EXPECT_EQ(m.exitCode, 0) << describe(m);
+    args = {validate, src + "/effects/fxrt-effect.schema.json"};
+    args.insert(args.end(), effects.begin(), effects.end());
+    ProcessResult e = runProgram(FXRT_PYTHON3, args);
+    EXPECT_EQ(e.exitCode, 0) << describe(e);
+    // The validator rejects what the schema forbids (a test that can fail): an unknown key.
+    const std::string bad = write("bad-manifest.json", R"({"cases": [{"name": "a", "effect": "e.fx", "golden": "a.png", "tim": 1}]})");
+    ProcessResult rejected = runProgram(FXRT_PYTHON3, {validate, src + "/docs/schema/test-manifest.schema.json", bad});
+    EXPECT_EQ(rejected.exitCode, 1) << describe(rejected);
+    EXPECT_NE(rejected.err.find("/cases/0"), std::string::npos) << describe(rejected);
+}
+
 TEST_F(Cli, DefinesAndIncludeDirsReachThePreprocessor) {
     const std::string fx = write("main/uses.fx", std::string("#include \"lib.fxh\"\n#ifndef TINT_ON\n#error TINT_ON must be defined\n#endif\n") +
                                                     kGoodEffect);
