@@ -91,11 +91,22 @@ void SampleRenderer::drawMesh(gl::Effect& effect, const std::string& technique, 
                                          : effect.findTechnique(technique);
     if (!t || !t->compiled() || m_meshes.empty()) return;  // not compiled: its rebuild is on the way
     frame.world = glm::mat4(1.0f);
-    for (uint32_t p = 0; p < t->passCount(); ++p) {
-        gl::Pass& pass = t->pass(p);
-        if (!pass.apply(frame)) continue;
-        if (pass.draw(m_meshes[0])) ++stats.draws;
-    }
+    // As a SAS host runs it: the technique's Script (targets, clears, Pass=, loops) and each
+    // pass's Draw= (the mesh, or a full-screen quad for post-processing passes).
+    class MeshHost final : public gl::ScriptHost {
+    public:
+        MeshHost(const gl::Mesh& mesh, FrameStats& stats) : m_mesh(mesh), m_stats(stats) {}
+        bool drawGeometry(gl::Pass& pass) override {
+            const bool ok = pass.draw(m_mesh);
+            if (ok) ++m_stats.draws;
+            return ok;
+        }
+
+    private:
+        const gl::Mesh& m_mesh;
+        FrameStats& m_stats;
+    } host(m_meshes[0], stats);
+    t->run(frame, host);
 }
 
 void SampleRenderer::drawEnvironment(const Effects& effects, const FrameSettings& settings, gl::FrameContext& frame,
