@@ -151,6 +151,7 @@ TEST_F(CliGl, RewrittenHlslRendersWithFxcsMeaning) {
         {"static_init_call.fx", {}, {0, 0.5f, 0}},
         {"array_varyings.fx", {}, {0, 0, 0.75f}},
         {"casts_and_lists.fx", {}, {1, 0.5f, 0}},
+        {"any_all_matrix_arrays.fx", {}, {0.5f, 0.5f, 0.75f}},
     };
     int n = 0;
     for (const auto& c : cases) {

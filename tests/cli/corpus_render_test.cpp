@@ -24,8 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured 60.7% (51 of 84 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
-constexpr double kMinimumShare = 58.0;
+// Measured 63.1% (53 of 84 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
+constexpr double kMinimumShare = 61.0;
 
 bool uniform(const fxrt::Image& image) {
     const auto first = image.pixel(0, 0);

@@ -569,7 +569,10 @@ void EffectCompiler::run() {
         // Everything a shader's output depends on besides its source (unitFor) and identity:
         // tool versions, options, and the effect-wide texture units and block bindings.
         detail::ContentHash key;
-        key.add(compilerVersionString()).add(m_options.strict ? "strict" : "lenient");
+        // Bump kOutputRevision when fxrt writes different GLSL/SPIR-V for the same input (a
+        // rewrite or a fix-up): artifacts cached by an earlier build are then misses.
+        constexpr const char* kOutputRevision = "output-2: Mesa GLSL fix-ups (any/all of bool, duplicate spv helpers)";
+        key.add(compilerVersionString()).add(kOutputRevision).add(m_options.strict ? "strict" : "lenient");
         for (const auto& d : m_desc.defines) key.add(d);
         for (const auto& [name, binding] : m_plan.blockBindings) key.add("block").add(name).add(std::to_string(binding));
         for (const auto& [name, unit] : m_plan.samplerUnits) key.add("sampler").add(name).add(std::to_string(unit));

@@ -168,6 +168,65 @@ void fixInputWidth(std::string& glsl, const std::string& name, uint32_t location
 
 }  // namespace
 
+// SPIRV-Cross output that Mesa's GLSL compiler rejects, fixed in the text:
+// - HLSL any()/all() of a scalar becomes `any(x != 0.0)` with a bool argument, but GLSL's take
+//   only bvecN: calls go to fxrt_any/fxrt_all overloads that also take a bool;
+// - the one-line helpers SPIRV-Cross writes can come out twice for one type: later copies are
+//   dropped; spvWorkaroundRowMajor (an identity that only forces a copy of a row-major matrix)
+//   is also declared for mat4 where a mat4[N] is passed, so its calls become plain parentheses.
+void fixGlslForMesa(std::string& glsl) {
+    auto isIdent = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    bool usesAnyAll = false;
+    for (const char* fn : {"any(", "all("}) {
+        const std::string name(fn);
+        for (size_t at = glsl.find(name); at != std::string::npos; at = glsl.find(name, at + 1)) {
+            if (at > 0 && isIdent(glsl[at - 1])) continue;
+            glsl.insert(at, "fxrt_");
+            at += 5;
+            usesAnyAll = true;
+        }
+    }
+    if (usesAnyAll) {
+        std::string overloads;
+        for (const char* fn : {"any", "all"}) {
+            overloads += std::string("bool fxrt_") + fn + "(bool b) { return b; }\n";
+            for (const char* v : {"bvec2", "bvec3", "bvec4"})
+                overloads += std::string("bool fxrt_") + fn + "(" + v + " b) { return " + fn + "(b); }\n";
+        }
+        // After the #version and #extension lines, which must come first.
+        size_t insertAt = 0;
+        for (size_t line = 0; line < glsl.size();) {
+            const size_t end = glsl.find('\n', line);
+            const std::string_view text(glsl.data() + line, (end == std::string::npos ? glsl.size() : end) - line);
+            if (text.rfind("#version", 0) != 0 && text.rfind("#extension", 0) != 0 && !text.empty()) break;
+            line = end == std::string::npos ? glsl.size() : end + 1;
+            insertAt = line;
+        }
+        glsl.insert(insertAt, overloads);
+    }
+    std::vector<std::string> seen;
+    std::string out;
+    out.reserve(glsl.size());
+    for (size_t line = 0; line < glsl.size();) {
+        size_t end = glsl.find('\n', line);
+        if (end == std::string::npos) end = glsl.size() - 1;
+        const std::string text = glsl.substr(line, end - line + 1);
+        line = end + 1;
+        if (text.find(" spvWorkaroundRowMajor(") != std::string::npos && text.find('{') != std::string::npos) continue;
+        const bool helper = text.find(" spv") != std::string::npos && text.find('{') != std::string::npos &&
+                            text.find('}') != std::string::npos && !text.empty() && isIdent(text[0]);
+        if (helper) {
+            if (std::find(seen.begin(), seen.end(), text) != seen.end()) continue;
+            seen.push_back(text);
+        }
+        out += text;
+    }
+    const std::string identity = "spvWorkaroundRowMajor(";
+    for (size_t at = out.find(identity); at != std::string::npos; at = out.find(identity, at))
+        out.replace(at, identity.size(), "(");
+    glsl = std::move(out);
+}
+
 std::string normaliseSemantic(std::string_view semantic) {
     std::string s(semantic);
     for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -512,6 +571,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                 glsl.insert(close, "    // D3D9 alpha test (GL core has none)\n" + test);
             }
         }
+        fixGlslForMesa(glsl);
         out.shader.glsl = std::move(glsl);
     } catch (const std::exception& e) {
         diagnostics.error(where, std::string("SPIRV-Cross: ") + e.what());
