@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/dds_writer.h"
 #include "fxrt/image/image_io.h"
 #include "run_process.h"
 
@@ -259,6 +260,70 @@ TEST_F(Content, AMissingVertexInputIsAWarningThatSaysWhatTheMeshHas) {
     const fxrt::Image uv = render({d3d10, "--size", "16x16"}, "d3d10.png", &aliased);
     EXPECT_EQ(aliased.err.find("does not have"), std::string::npos) << aliased.err;
     EXPECT_FALSE(uniform(uv)) << "the UVs came from TEXCOORD0";
+}
+
+// DDS as real effects name them: a BC1 2D texture uploaded compressed, an RGBA8 cube map
+// with a colour per face, a volume texture; a cube file sampled as 2D is refused by message.
+TEST_F(Content, DdsTexturesTwoDCubeAndVolume) {
+    using namespace fxrt::test;
+    auto write = [&](const char* name, const std::vector<uint8_t>& bytes) {
+        std::ofstream(m_dir / name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    };
+    DdsSpec bc1;
+    bc1.fourCC = fourCC("DXT1");
+    write("red_bc1.dds", ddsFile(bc1, bc1Block(0xF800)));
+    DdsSpec rgba;
+    rgba.width = rgba.height = 1;
+    rgba.rgbBits = 32;
+    rgba.rMask = 0xff;
+    rgba.gMask = 0xff00;
+    rgba.bMask = 0xff0000;
+    rgba.aMask = 0xff000000;
+    DdsSpec cube = rgba;
+    cube.caps2 = 0xfe00;
+    // +x red, -x green, +y blue, -y yellow, +z magenta, -z cyan
+    write("faces.dds", ddsFile(cube, {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255, 255, 0, 255, 255, 0, 255, 255, 255}));
+    DdsSpec volume = rgba;
+    volume.caps2 = 0x200000;
+    volume.depth = 2;
+    write("slices.dds", ddsFile(volume, {255, 0, 0, 255, 0, 255, 0, 255}));
+
+    const std::string effect = (m_dir / "dds.fx").string();
+    std::ofstream(effect)
+        << "texture Flat < string ResourceName = \"red_bc1.dds\"; >;\n"
+           "sampler2D FlatSampler = sampler_state { Texture = <Flat>; MinFilter = Point; MagFilter = Point; MipFilter = None; };\n"
+           "texture Faces < string ResourceName = \"faces.dds\"; string ResourceType = \"Cube\"; >;\n"
+           "samplerCUBE FacesSampler = sampler_state { Texture = <Faces>; MinFilter = Point; MagFilter = Point; MipFilter = None; };\n"
+           "texture Slices < string ResourceName = \"slices.dds\"; string ResourceType = \"3D\"; >;\n"
+           "sampler3D SlicesSampler = sampler_state { Texture = <Slices>; MinFilter = Point; MagFilter = Point; MipFilter = None; };\n"
+           "float4 VS(float3 p : POSITION, inout float2 uv : TEXCOORD0) : POSITION { return float4(p, 1); }\n"
+           "float4 PS(float2 uv : TEXCOORD0) : COLOR {\n"
+           "  if (uv.x < 0.25) return tex2D(FlatSampler, uv);\n"
+           "  if (uv.x < 0.5) return texCUBE(FacesSampler, float3(1, 0, 0));\n"
+           "  if (uv.x < 0.75) return texCUBE(FacesSampler, float3(0, 0, -1));\n"
+           "  return tex3D(SlicesSampler, float3(0.5, 0.5, 0.75));\n"
+           "}\n"
+           "technique T { pass P < string Script = \"Draw=Buffer;\"; > { ZEnable = false; VertexShader = compile vs_3_0 VS(); "
+           "PixelShader = compile ps_3_0 PS(); } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "16x4", "--root", m_dir.string()}, "dds.png", &r);
+    const std::array<std::array<float, 3>, 4> expected = {{{1, 0, 0}, {1, 0, 0}, {0, 1, 1}, {0, 1, 0}}};
+    for (int i = 0; i < 4; ++i) {
+        const auto p = out.pixel(uint32_t(i * 4 + 2), 2);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(p[k], expected[size_t(i)][size_t(k)], 0.02f) << "quarter " << i << " channel " << k << "\n" << r.err;
+    }
+
+    const std::string wrongKind = (m_dir / "wrong_kind.fx").string();
+    std::ofstream(wrongKind) << "texture T < string ResourceName = \"faces.dds\"; >;\n"
+                                "sampler2D S = sampler_state { Texture = <T>; };\n"
+                                "float4 VS(float3 p : POSITION) : POSITION { return float4(p, 1); }\n"
+                                "float4 PS() : COLOR { return tex2D(S, float2(0.5, 0.5)); }\n"
+                                "technique X { pass P < string Script = \"Draw=Buffer;\"; > { VertexShader = compile vs_3_0 VS(); "
+                                "PixelShader = compile ps_3_0 PS(); } }\n";
+    ProcessResult bad = runFxrt({"render", wrongKind, "--root", m_dir.string(), "-o", (m_dir / "wrong.png").string()});
+    EXPECT_EQ(bad.exitCode, 1) << describe(bad);
+    EXPECT_NE(bad.err.find("is a cube map; the effect samples it as a 2D texture"), std::string::npos) << bad.err;
 }
 
 }  // namespace
