@@ -97,6 +97,10 @@ if(TARGET fxrt_image)
   fxrt_add_fuzzer(fuzz_image_reader SOURCES fuzz_image_reader.cpp DEPS fxrt::image SMOKE_RUNS 30000
                   SEED_DIRS "${PROJECT_SOURCE_DIR}/tests/cli/golden")
 endif()
+if(TARGET fxrt_image)
+  fxrt_add_fuzzer(fuzz_dds_reader SOURCES fuzz_dds_reader.cpp DEPS fxrt::image SMOKE_RUNS 30000
+                  SEED_DIRS "${PROJECT_SOURCE_DIR}/tests/fixtures/dds")
+endif()
 if(TARGET fxrt_cli)
   fxrt_add_fuzzer(fuzz_test_manifest SOURCES fuzz_test_manifest.cpp "${PROJECT_SOURCE_DIR}/tools/fxrt/test_manifest.cpp"
                   DEPS fxrt::parse fxrt::image fxrt::context fmt::fmt DICT json.dict SMOKE_RUNS 30000

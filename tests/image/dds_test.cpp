@@ -96,5 +96,12 @@ TEST(Dds, HostileHeadersAreMessagesNotReads) {
     EXPECT_FALSE(readDds({'P', 'N', 'G', ' '}, "png.dds").image);
 }
 
+TEST(Dds, ShippedFixturesRead) {
+    for (const char* name : {"bc1_mips.dds", "cube_rgba8.dds", "volume_rgba8.dds"}) {
+        DdsReadResult r = readDdsFile(std::string(FXRT_SOURCE_DIR) + "/tests/fixtures/dds/" + name);
+        EXPECT_TRUE(r.image) << name << ": " << firstError(r);
+    }
+}
+
 }  // namespace
 }  // namespace fxrt
