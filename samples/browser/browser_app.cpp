@@ -134,6 +134,7 @@ private:
     bool m_animate = true;
     int m_tessellationUi = 32;
     Clock::time_point m_start = Clock::now(), m_lastFrame = Clock::now();
+    uint64_t m_frameNumber = 0;  // frames drawn: the clock of scripted runs
     double m_frameMs = 0.0;
     FrameStats m_stats;
     uint64_t m_frames = 0;
@@ -450,8 +451,11 @@ void BrowserApp::drawFrame() {
     Clock::time_point now = Clock::now();
     const float dt = std::chrono::duration<float>(now - m_lastFrame).count();
     m_lastFrame = now;
-    m_settings.time = std::chrono::duration<float>(now - m_start).count();
-    // Scripted runs spin the reflector by frame, not by wall time, so screenshots repeat.
+    // Scripted runs (--script, --frames) advance TIME by a fixed 1/60 s a frame, not by wall
+    // time, so their screenshots repeat exactly; so does the reflector's spin.
+    const bool scripted = !m_options.script.empty() || m_options.frames >= 0;
+    m_settings.time = scripted ? float(m_frameNumber) / 60.0f : std::chrono::duration<float>(now - m_start).count();
+    ++m_frameNumber;
     if (m_animate && m_sample.scene == SceneKind::Environment)
         m_settings.reflectorSeconds += m_options.script.empty() && m_options.frames < 0 ? dt : 0.0f;
 
