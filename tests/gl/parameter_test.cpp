@@ -139,6 +139,13 @@ TEST_F(GlTest, SemanticsBindFromTheFrame) {
     expectMatrix("WorldIT", glm::transpose(glm::inverse(frame.world)));
     expectMatrix("ViewI", glm::inverse(frame.view));
     expectMatrix("ParaboloidBasis", glm::inverse(frame.reflectorTransform));
+    // A scaled reflector: the basis is its rigid part's inverse, written here without the
+    // product's paraboloidBasis(): the scale must not reach the map (both hosts pass the
+    // reflector's world transform as they place it).
+    const glm::mat4 rigid = glm::translate(glm::mat4(1), glm::vec3(-2, 0.5f, 3)) * glm::rotate(glm::mat4(1), 1.1f, glm::vec3(1, 2, 0.5f));
+    frame.reflectorTransform = rigid * glm::scale(glm::mat4(1), glm::vec3(2.5f));
+    effect->bindSemantics(frame);
+    expectMatrix("ParaboloidBasis", glm::inverse(rigid));
     const auto eye = floats("Eye");
     EXPECT_NEAR(eye[0], 4, 1e-4f);
     EXPECT_NEAR(eye[1], 5, 1e-4f);

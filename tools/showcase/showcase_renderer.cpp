@@ -55,7 +55,6 @@ glm::mat4 viewAlignedBasis(glm::vec3 centre, glm::vec3 camera) {
     return glm::inverse(m);
 }
 
-glm::mat4 rigidPart(const glm::mat4& world) { return glm::inverse(paraboloidBasis(world)); }
 
 }  // namespace
 
@@ -162,7 +161,7 @@ gl::FrameContext ShowcaseRenderer::frameContext(const gl::HostTarget* target) co
     f.view = m_view;
     f.projection = m_projection;
     f.cameraPosition = m_cameraPosition;
-    f.reflectorTransform = rigidPart(m_reflectorWorld);
+    f.reflectorTransform = m_reflectorWorld;  // the runtime derives ParaboloidBasis from it
     f.target = target;
     return f;
 }

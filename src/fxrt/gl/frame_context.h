@@ -34,9 +34,11 @@ struct FrameContext {
     glm::vec3 lightColor{1.0f, 1.0f, 1.0f};
     float lightDistance = 10.0f;  // LIGHTPOSITION = -normalize(lightDirection) * lightDistance
     glm::vec3 lightPosition() const { return -glm::normalize(lightDirection) * lightDistance; }
-    // The world transform of the paraboloid reflector (its "camera"); ParaboloidBasis
-    // (by name or semantic PARABOLOIDBASIS) is bound to inverse(reflectorTransform), the
-    // view transform of the generation phase the seed's access shader multiplies by.
+    // The reflector's world transform, as the host places it (scaled, rotated, translated):
+    // given once, and every map basis derives from it in one place. ParaboloidBasis (by name
+    // or semantic PARABOLOIDBASIS) is scene::paraboloidBasis(reflectorTransform), the view
+    // transform of the generation phase: the inverse of its rigid part (scale removed), which
+    // the seed's access shader multiplies by.
     glm::mat4 reflectorTransform{1.0f};
     // Where passes without declared targets draw; nullptr = the Device's default
     // framebuffer (framebuffer 0). Its size is the viewport of those passes.

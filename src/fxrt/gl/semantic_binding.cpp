@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "fxrt/scene/transforms.h"
+
 namespace fxrt::gl {
 
 std::vector<float> semanticValue(HostBinding b, const ValueType& t, const FrameContext& f, glm::uvec2 viewport) {
@@ -15,7 +17,7 @@ std::vector<float> semanticValue(HostBinding b, const ValueType& t, const FrameC
             case HostValue::WorldView: m = f.view * f.world; break;
             case HostValue::ViewProjection: m = f.projection * f.view; break;
             case HostValue::WorldViewProjection: m = f.projection * f.view * f.world; break;
-            case HostValue::ParaboloidBasis: m = glm::inverse(f.reflectorTransform); break;
+            case HostValue::ParaboloidBasis: m = paraboloidBasis(f.reflectorTransform); break;
             default: break;
         }
         switch (b.variant) {
