@@ -63,3 +63,14 @@ if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
   target_compile_definitions(fxrt_cli_corpus_render_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
   add_dependencies(fxrt_cli_corpus_render_tests fxrt_cli)
 endif()
+
+# Goldens of content written the way D3D authors write it (tests/fixtures/content): an FX
+# Composer bloom on an input image and on the test card, a SAS loop, normal mapping from a
+# DDS normal map on a glTF mesh, default render states on the built-in meshes and an OBJ,
+# matrices set by name, TIME. Made once with --update-goldens; this renders and compares.
+if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
+  add_test(NAME golden.D3DContent
+    COMMAND fxrt_cli test "${PROJECT_SOURCE_DIR}/tests/fixtures/content/manifest.json"
+            --out "${CMAKE_CURRENT_BINARY_DIR}/golden-content-output" --root "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(golden.D3DContent PROPERTIES LABELS gl TIMEOUT 300)
+endif()

@@ -323,7 +323,9 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     }
     fillUnsetParameters(effect, *technique, request, out);
     for (const TextureSetting& t : request.textures)
-        if (!effect.setTexture(t.name, t.path)) d.error(t.location, fmt::format("could not set texture '{}' from '{}'", t.name, t.path));
+        // Relative to where the user is (the command line, the manifest resolves its own), not to the effect.
+        if (!effect.setTexture(t.name, std::filesystem::absolute(t.path).string()))
+            d.error(t.location, fmt::format("could not set texture '{}' from '{}'", t.name, t.path));
     d.append(effect.takeDiagnostics());
     if (d.hasErrors()) return out;
 

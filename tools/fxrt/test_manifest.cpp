@@ -230,17 +230,21 @@ public:
         }
     }
 
-    void mesh(const json::Node& n, std::string& out, const PathSandbox& inputs) {
+    // A file the case reads besides the effect ("mesh": a mesh file, "input": the image a
+    // post-process effect reads): relative to the manifest, inside the sandbox.
+    void inputFile(const json::Node& n, const char* key, const char* what, std::string& out, const PathSandbox& inputs) {
         std::string file;
-        if (!string(n, "\"mesh\" (a mesh file)", file)) return;
+        const std::string label = fmt::format("\"{}\" ({})", key, what);
+        if (!string(n, label.c_str(), file)) return;
         const std::string path = resolve(file);
         if (!inputs.allows(path)) {
-            error(n.position, fmt::format("mesh '{}' is outside the sandbox root ({}); --root DIR moves it, "
-                                          "--allow-outside-paths lifts it", file, inputs.root()));
+            error(n.position, fmt::format("{} '{}' is outside the sandbox root ({}); --root DIR moves it, "
+                                          "--allow-outside-paths lifts it", key, file, inputs.root()));
             return;
         }
         out = path;
     }
+    void mesh(const json::Node& n, std::string& out, const PathSandbox& inputs) { inputFile(n, "mesh", "a mesh file", out, inputs); }
 
     void time(const json::Node& n, float& out) {
         double v = 0;
@@ -277,6 +281,7 @@ public:
         if (const auto* m = c.find("includeDirs")) includeDirs(m->value, q.loadOptions.includeDirs, inputs);
         if (const auto* m = c.find("time")) time(m->value, q.time);
         if (const auto* m = c.find("mesh")) mesh(m->value, q.meshPath, inputs);
+        if (const auto* m = c.find("input")) inputFile(m->value, "input", "an image file", q.inputImage, inputs);
         if (const auto* m = c.find("allowMissingTextures")) {
             if (m->value.kind == json::Kind::Bool) q.allowMissingTextures = m->value.boolean;
             else error(m->value.position, "\"allowMissingTextures\" must be true or false");
@@ -320,7 +325,7 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path,
             r.error(m->value.position, "\"defaults\" must be an object of case keys");
         } else {
             r.checkKeys(m->value, {"technique", "scene", "camera", "size", "params", "textures", "defines", "includeDirs",
-                                   "time", "mesh", "tolerance", "allowMissingTextures"},
+                                   "time", "mesh", "input", "tolerance", "allowMissingTextures"},
                         "the defaults (every case key but name, effect and golden)");
             r.sharedKeys(m->value, defaults, inputs);
         }
@@ -340,7 +345,7 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path,
             continue;
         }
         r.checkKeys(c, {"name", "effect", "technique", "scene", "camera", "size", "params", "textures", "defines",
-                        "includeDirs", "time", "mesh", "golden", "tolerance", "allowMissingTextures"},
+                        "includeDirs", "time", "mesh", "input", "golden", "tolerance", "allowMissingTextures"},
                     "a case");
         TestCase tc = defaults;
         tc.location = r.at(c.position);
@@ -386,6 +391,8 @@ TestManifest parseTestManifest(const std::string& text, const std::string& path,
                     d.error(t.location, fmt::format("texture '{}' is the case's golden", t.path));
             if (!tc.request.meshPath.empty() && PathSandbox::resolved(tc.request.meshPath) == goldenResolved)
                 r.error(golden->value.position, fmt::format("golden '{}' is the case's mesh", file));
+            if (!tc.request.inputImage.empty() && PathSandbox::resolved(tc.request.inputImage) == goldenResolved)
+                r.error(golden->value.position, fmt::format("golden '{}' is the case's input image", file));
         }
         if (d.errorCount() != errorsBefore) ok = false;
         if (ok) manifest.cases.push_back(std::move(tc));
