@@ -120,6 +120,15 @@ TEST_F(Content, SasLoopsRunThePassCountTimesWithItsIndex) {
     EXPECT_NEAR(twice.pixel(4, 4)[0], 0.5f, 0.01f) << "the count is the parameter's value at draw time";
 }
 
+// Nested loops multiply; a Script that would run billions of passes a frame stops with a
+// message instead of hanging the host.
+TEST_F(Content, ARunawayScriptStopsWithAMessage) {
+    ProcessResult r = runFxrt({"render", (kSas / "nested_loops.fx").string(), "--size", "4x4", "--timed-frames", "0", "-o",
+                               (m_dir / "x.png").string()});
+    EXPECT_EQ(r.exitCode, 1) << describe(r);
+    EXPECT_NE(r.err.find("Script runs more than 65536 steps in one frame"), std::string::npos) << r.err;
+}
+
 // XNA and DXSDK hosts set World/View/Projection by name: fxrt binds them the same way, and
 // reflect says so.
 TEST_F(Content, MatricesAndLightsNamedTheD3DWayAreBound) {

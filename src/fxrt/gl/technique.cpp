@@ -60,8 +60,18 @@ bool Technique::run(const FrameContext& frame, ScriptHost& host) {
         return impl.bindTargets(device, frame, &current, effect.m_diagnostics,
                                 fmt::format("technique '{}' Script", name()), fbo, size);
     };
+    // Nested loops multiply: a hostile or mistaken Script must not hang the host.
+    constexpr uint64_t kMaxStepsPerFrame = 1u << 16;
+    uint64_t executed = 0;
     for (size_t i = 0; i < steps.size(); ++i) {
         const ScriptStep& step = steps[i];
+        if (++executed > kMaxStepsPerFrame) {
+            reportOnce(effect.m_diagnostics, Severity::Error, step.location,
+                       fmt::format("technique '{}' Script runs more than {} steps in one frame (nested loops?); the frame "
+                                   "stops there",
+                                   name(), kMaxStepsPerFrame));
+            return false;
+        }
         switch (step.op) {
             case ScriptStep::Op::ColorTarget:
                 if (!step.target) {
