@@ -167,6 +167,11 @@ int runRender(const ParsedArgs& args) {
         if (mesh->empty()) return usageError("render", "--mesh needs a .obj, .gltf or .glb file");
         request.meshPath = *mesh;
     }
+    // The frames are read back before any is written: bound what that holds.
+    if (uint64_t(request.frameCount) * request.width * request.height * 4 > (1ull << 30))
+        return usageError("render", fmt::format("--frames {} at {}x{} would hold more than 1 GiB of images; render fewer "
+                                                "frames or smaller ones",
+                                                request.frameCount, request.width, request.height));
     // A sequence writes frame_0000.png ... into -o when it is a folder, else fills -o's %d.
     std::string pattern;
     if (request.frameCount > 1) {
