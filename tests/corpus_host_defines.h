@@ -3,6 +3,8 @@
 // and cannot compile without them. Keyed by the path under ../shared/corpus/fx.
 #pragma once
 
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,4 +32,12 @@ inline const std::map<std::string, std::string>& corpusExpectedFailures() {
          "checks where the message points"},
     };
     return failures;
+}
+
+// Where the shared corpus is: FXRT_CORPUS_DIR (e.g. a build of a copied tree), else
+// ../shared/corpus/fx beside the source tree.
+inline std::filesystem::path corpusDir() {
+    const char* overrideDir = std::getenv("FXRT_CORPUS_DIR");
+    return overrideDir && *overrideDir ? std::filesystem::path(overrideDir)
+                                       : std::filesystem::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
 }

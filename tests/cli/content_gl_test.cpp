@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/dds_writer.h"
+#include "../support/image_checks.h"
 #include "fxrt/image/image_io.h"
 #include "run_process.h"
 
@@ -59,13 +60,7 @@ float luminance(const fxrt::Image& image, uint32_t x, uint32_t y) {
     return (p[0] + p[1] + p[2]) / 3.0f;
 }
 
-bool uniform(const fxrt::Image& image) {
-    const auto first = image.pixel(0, 0);
-    for (uint32_t y = 0; y < image.height(); ++y)
-        for (uint32_t x = 0; x < image.width(); ++x)
-            if (image.pixel(x, y) != first) return false;
-    return true;
-}
+bool uniform(const fxrt::Image& image) { return fxrt::test::isUniform(image); }
 
 // An FX Composer bloom applied to a picture: a white square on black comes back with a glow
 // around it (bright pass, two blurs at half size, composite), which only happens when every

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../corpus_host_defines.h"
+#include "../support/image_checks.h"
 #include "fxrt/image/image_io.h"
 #include "run_process.h"
 
@@ -27,13 +28,7 @@ namespace {
 // Measured 63.1% (53 of 84 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
 constexpr double kMinimumShare = 61.0;
 
-bool uniform(const fxrt::Image& image) {
-    const auto first = image.pixel(0, 0);
-    for (uint32_t y = 0; y < image.height(); ++y)
-        for (uint32_t x = 0; x < image.width(); ++x)
-            if (image.pixel(x, y) != first) return false;
-    return true;
-}
+bool uniform(const fxrt::Image& image) { return fxrt::test::isUniform(image); }
 
 bool anyRunnableTechnique(const std::vector<std::string>& loadArgs, const std::string& file) {
     std::vector<std::string> args = {"reflect", file, "--json"};
@@ -50,9 +45,7 @@ bool anyRunnableTechnique(const std::vector<std::string>& loadArgs, const std::s
 }  // namespace
 
 TEST(CliCorpusRender, MostRunnableRealEffectsDrawAPicture) {
-    const char* overrideDir = std::getenv("FXRT_CORPUS_DIR");
-    const fs::path corpus = overrideDir && *overrideDir ? fs::path(overrideDir)
-                                                        : fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
+    const fs::path corpus = corpusDir();
     if (!fs::is_directory(corpus)) GTEST_SKIP() << "corpus not present at " << corpus;
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(corpus))

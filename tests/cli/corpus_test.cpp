@@ -19,10 +19,7 @@
 namespace fs = std::filesystem;
 
 TEST(CliCorpus, CheckPassesMostRealEffectsAndExplainsTheRest) {
-    // FXRT_CORPUS_DIR overrides where the corpus is (e.g. a build of a copied tree).
-    const char* overrideDir = std::getenv("FXRT_CORPUS_DIR");
-    const fs::path corpus = overrideDir && *overrideDir ? fs::path(overrideDir)
-                                                        : fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
+    const fs::path corpus = corpusDir();
     if (!fs::is_directory(corpus)) GTEST_SKIP() << "corpus not present at " << corpus;
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(corpus))
