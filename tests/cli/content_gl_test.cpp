@@ -4,6 +4,7 @@
 // sequences. Fixtures: tests/fixtures/sas, tests/fixtures/mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +114,25 @@ TEST_F(Content, SasLoopsRunThePassCountTimesWithItsIndex) {
     EXPECT_NEAR(p[1], 0.5f, 0.01f) << "only the run with index 2 adds green";
     const fxrt::Image twice = render({(kSas / "loop.fx").string(), "--size", "8x8", "--set", "Count=5"}, "loop5.png");
     EXPECT_NEAR(twice.pixel(4, 4)[0], 0.5f, 0.01f) << "the count is the parameter's value at draw time";
+}
+
+// A texture nobody gave a file shows the magenta checker whatever its kind; a 2D array or a
+// volume once sampled the black of an incomplete texture instead.
+TEST_F(Content, UnboundArrayAndVolumeTexturesShowTheChecker) {
+    const std::string effect = (m_dir / "arrays.fx").string();
+    std::ofstream(effect) << "Texture2DArray Layers;\nTexture3D Volume;\nSamplerState Point { Filter = MIN_MAG_MIP_POINT; };\n"
+                             "struct V { float4 p : SV_Position; float2 uv : TEXCOORD0; };\n"
+                             "V VS(float3 p : POSITION, float2 uv : TEXCOORD0) { V o; o.p = float4(p, 1); o.uv = uv; return o; }\n"
+                             "float4 PS(V i) : SV_Target { return i.uv.x < 0.5 ? Layers.Sample(Point, float3(i.uv * 4, 0))\n"
+                             "                                                 : Volume.Sample(Point, float3(i.uv * 4, 0.5)); }\n"
+                             "technique10 T { pass P < string Script = \"Draw=Buffer;\"; > { SetVertexShader(CompileShader(vs_4_0, VS()));\n"
+                             "  SetGeometryShader(NULL); SetPixelShader(CompileShader(ps_4_0, PS())); } }\n";
+    const fxrt::Image out = render({effect, "--size", "32x16"}, "arrays.png");
+    for (uint32_t x : {4u, 20u}) {
+        float brightest = 0;
+        for (uint32_t y = 0; y < 16; ++y) brightest = std::max(brightest, out.pixel(x, y)[0]);
+        EXPECT_GT(brightest, 0.9f) << "no magenta in column " << x << (x < 16 ? " (2D array)" : " (volume)");
+    }
 }
 
 // Nested loops multiply; a Script that would run billions of passes a frame stops with a

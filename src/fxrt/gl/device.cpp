@@ -91,7 +91,16 @@ DeviceResult Device::create(const ProcLoader& loader) {
     gl.TextureStorage2D(device->m_errorTextureCube.name(), 1, GL_RGBA8, 8, 8);
     for (int face = 0; face < 6; ++face)
         gl.TextureSubImage3D(device->m_errorTextureCube.name(), 0, 0, 0, face, 8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
-    for (GLuint t : {device->m_errorTexture2D.name(), device->m_errorTextureCube.name()}) {
+    // 2D arrays and volumes too: a missing array or 3D texture shows the checker, not the black
+    // of an incomplete texture.
+    device->m_errorTexture2DArray = device->createTexture(GL_TEXTURE_2D_ARRAY);
+    gl.TextureStorage3D(device->m_errorTexture2DArray.name(), 1, GL_RGBA8, 8, 8, 1);
+    gl.TextureSubImage3D(device->m_errorTexture2DArray.name(), 0, 0, 0, 0, 8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
+    device->m_errorTexture3D = device->createTexture(GL_TEXTURE_3D);
+    gl.TextureStorage3D(device->m_errorTexture3D.name(), 1, GL_RGBA8, 8, 8, 1);
+    gl.TextureSubImage3D(device->m_errorTexture3D.name(), 0, 0, 0, 0, 8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
+    for (GLuint t : {device->m_errorTexture2D.name(), device->m_errorTextureCube.name(), device->m_errorTexture2DArray.name(),
+                     device->m_errorTexture3D.name()}) {
         gl.TextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         gl.TextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     }
@@ -111,6 +120,8 @@ Device::~Device() {
     m_blitReadFramebuffer.reset();
     m_errorTexture2D.reset();
     m_errorTextureCube.reset();
+    m_errorTexture2DArray.reset();
+    m_errorTexture3D.reset();
 }
 
 uint64_t Device::liveObjects() const {

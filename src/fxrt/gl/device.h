@@ -16,6 +16,7 @@
 
 #include "fxrt/core/diagnostic.h"
 #include "fxrt/gl/gl_functions.h"
+#include "fxrt/model/enums.h"
 #include "fxrt/gl/gl_object.h"
 #include "fxrt/gl/state_cache.h"
 
@@ -60,6 +61,15 @@ public:
     // The shared 2D magenta/black checker used for textures that fail to load.
     GLuint errorTexture2D() const { return m_errorTexture2D.name(); }
     GLuint errorTextureCube() const { return m_errorTextureCube.name(); }
+    // The checker for a sampler of `kind` (2D, cube, 2D array or 3D).
+    GLuint errorTexture(TextureKind kind) const {
+        switch (kind) {
+            case TextureKind::TextureCube: return m_errorTextureCube.name();
+            case TextureKind::Texture2DArray: return m_errorTexture2DArray.name();
+            case TextureKind::Texture3D: return m_errorTexture3D.name();
+            default: return m_errorTexture2D.name();
+        }
+    }
 
     // The full-screen quad SAS `Draw=Buffer` passes draw (a triangle covering clip space:
     // POSITION, NORMAL, TEXCOORD0 with (0,0) at the top left, COLOR0, TANGENT0, BINORMAL0).
@@ -102,7 +112,7 @@ private:
     std::array<uint64_t, kObjectKindCount> m_live{};
     bool m_debug = false;
     uint32_t m_defaultWidth = 0, m_defaultHeight = 0;
-    Object m_errorTexture2D, m_errorTextureCube;
+    Object m_errorTexture2D, m_errorTextureCube, m_errorTexture2DArray, m_errorTexture3D;
     std::unique_ptr<DebugSink> m_debugSink;
     std::unique_ptr<struct LayoutRegistry> m_layouts;
     std::unordered_map<std::string, std::weak_ptr<Object>> m_programs;

@@ -31,7 +31,7 @@ struct TextureSlot {
         if (host) return host;
         if (hostFile) return hostFile.name();
         if (own) return own.name();
-        return samplerKind == TextureKind::TextureCube ? device.errorTextureCube() : device.errorTexture2D();
+        return device.errorTexture(samplerKind);
     }
 };
 

@@ -54,7 +54,7 @@ bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
     for (const SamplerUnit& su : m_samplerUnits) {
         if (su.unit >= StateCache::kTextureUnits) continue;
         const GLuint tex = su.texture < impl.textures.size() ? impl.textures[su.texture].name(device, su.kind)
-                           : su.kind == TextureKind::TextureCube ? device.errorTextureCube() : device.errorTexture2D();
+                           : device.errorTexture(su.kind);
         state.bindTexture(su.unit, tex);
         state.bindSampler(su.unit, su.sampler < impl.samplers.size() ? impl.samplers[su.sampler].name() : 0);
     }
