@@ -19,14 +19,21 @@ endfunction()
 # fxrt_add_test(NAME SOURCES ... [DEPS ...] [LABELS ...])
 # A GoogleTest executable; each TEST becomes one CTest test carrying LABELS
 # (unit = no GL context, gl = needs a headless context).
+# EXCLUDE names tests (Suite.Name) left out of discovery, for a test that the caller registers
+# itself (e.g. under xvfb-run).
 function(fxrt_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS;EXCLUDE" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     FXRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FXRT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  set(filter)
+  if(ARG_EXCLUDE)
+    list(JOIN ARG_EXCLUDE ":" excluded)
+    set(filter TEST_FILTER "-${excluded}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${filter} PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
 # Links tcmalloc into an executable that hot-reloads effects (see FxrtDependencies.cmake),

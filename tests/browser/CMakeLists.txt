@@ -1,5 +1,6 @@
 # Sample files and scripts (no GL), and the browser driven under Xvfb (label gl; each test
-# skips with a message when xvfb-run is missing or no X server starts).
+# fails when xvfb-run is missing or no X server starts, and skips only when fxrt-browser
+# was not built).
 if(TARGET fxrt_sample_host)
   fxrt_add_test(fxrt_sample_tests
     SOURCES sample_definition_test.cpp

@@ -5,7 +5,8 @@
 // it), a broken version (the last good image must still be drawn and the error reported
 // at the right line), a fix (it must recover). A longer run of edits (valid, invalid,
 // half-written, deleted) must never crash it and must end with the GL object count it
-// started with. Each test skips with a message when xvfb-run or an X server is missing.
+// started with. Each test skips only when fxrt-browser was not built; a missing xvfb-run, an
+// X server that does not start or a browser that cannot print its --help is a failure.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,15 +68,21 @@ BrowserExit runBrowser(const std::string& args, const fs::path& log) {
     return r;
 }
 
-// Skips (with the reason) when no X server can be had; returns false then.
-bool displayAvailable(const fs::path& dir, std::string& why) {
+// Whether the browser can run here: false with `why` when it cannot; `notBuilt` is set when
+// the reason is that the binary does not exist (the one reason to skip).
+bool browserRuns(const fs::path& dir, std::string& why, bool& notBuilt) {
+    notBuilt = !fs::exists(FXRT_BROWSER_EXE);
+    if (notBuilt) {
+        why = "fxrt-browser is not built (" FXRT_BROWSER_EXE ")";
+        return false;
+    }
     if (!onPath("xvfb-run")) {
-        why = "xvfb-run not found (apt-get install xvfb xauth): the browser tests need an X server";
+        why = "xvfb-run not found (apt-get install xvfb xauth; tools/deps.sh installs it): the browser tests need an X server";
         return false;
     }
     BrowserExit probe = runBrowser("--help", dir / "probe.log");
     if (probe.exitCode != 0) {
-        why = "xvfb-run could not start the browser: " + probe.log;
+        why = "fxrt-browser --help under xvfb-run exited " + std::to_string(probe.exitCode) + ": " + probe.log;
         return false;
     }
     return true;
@@ -89,7 +96,11 @@ protected:
         ASSERT_NE(mkdtemp(pattern.data()), nullptr);
         m_dir = pattern;
         std::string why;
-        if (!displayAvailable(m_dir, why)) GTEST_SKIP() << why;
+        bool notBuilt = false;
+        if (!browserRuns(m_dir, why, notBuilt)) {
+            if (notBuilt) GTEST_SKIP() << why;
+            FAIL() << why;
+        }
 
         const fs::path src = fs::path(FXRT_SOURCE_DIR) / "effects";
         m_original = readText(src / "basic_lit.fx");

@@ -9,6 +9,7 @@
 
 #include "fxrt/context/graphics_context.h"
 #include "samples/browser/live_effect.h"
+#include "../gl_presence.h"
 
 namespace fxrt::samples {
 namespace {
@@ -28,7 +29,12 @@ class LiveEffectTechniques : public ::testing::Test {
 protected:
     void SetUp() override {
         ContextResult ctx = createHeadlessContext(ContextKind::OSMesa, 64, 64);
-        if (!ctx.context) GTEST_SKIP() << "no headless GL context: " << formatGcc(ctx.diagnostics);
+        if (!ctx.context) {
+            bool glAbsent = false;
+            const std::string why = test::noContextMessage(formatGcc(ctx.diagnostics), glAbsent);
+            if (glAbsent) GTEST_SKIP() << why;
+            FAIL() << why;
+        }
         m_context = std::move(ctx.context);
         GraphicsContext* context = m_context.get();
         gl::DeviceResult dev = gl::Device::create([context](const char* n) { return context->getProcAddress(n); });

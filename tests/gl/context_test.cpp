@@ -50,11 +50,13 @@ namespace fxrt::test {
 namespace {
 
 // The window shows the runtime's top row at the top: present() flips once. Needs a
-// display (run under `xvfb-run -a`); skips without one.
+// display: CTest runs it under `xvfb-run -a` (tests/gl/CMakeLists.txt), so it always runs
+// there; run by hand without DISPLAY it skips. With a display, no window is a failure.
 TEST(GlContext, WindowPresentFlipsOnce) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (run under xvfb-run -a to test the window context)";
     auto r = createGlfwWindowContext("fxrt test", 32, 32, false);
-    if (!r.context) GTEST_SKIP() << formatGcc(r.diagnostics);
+    ASSERT_TRUE(r.context) << "DISPLAY=" << std::getenv("DISPLAY") << " but no GLFW window context: "
+                           << formatGcc(r.diagnostics);
     auto* window = static_cast<GlfwWindowContext*>(r.context.get());
     auto d = gl::Device::create([&](const char* n) { return window->getProcAddress(n); });
     ASSERT_TRUE(d.device) << formatGcc(d.diagnostics);

@@ -1,6 +1,7 @@
 // Shared fixture for the GL tests: one headless OSMesa context + gl::Device per test
-// process (CTest runs each test in its own process), skipped with the reason when no
-// context can be made; effects are built from real .fx text through parseFxEffect +
+// process (CTest runs each test in its own process). When fxrt's context or
+// gl::Device::create fails the test FAILS, unless GL is truly absent (libOSMesa cannot be
+// loaded or creates no context at all: tests/gl_presence.h), when it skips with the reason; effects are built from real .fx text through parseFxEffect +
 // compileEffect. Until the .fx parser lands in the tree, effects are described with
 // EffectBuilder (the EffectDesc the parser would produce: HLSL text without effect-only
 // syntax, parameters, textures, samplers, passes) and compiled by the real compileEffect.
@@ -18,6 +19,7 @@
 #include "fxrt/gl/effect.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
+#include "../gl_presence.h"
 
 namespace fxrt::test {
 
@@ -112,15 +114,21 @@ protected:
     static constexpr uint32_t kSize = 64;
 
     void SetUp() override {
-        if (!s_context) {
+        if (!s_context && s_noGlMessage.empty()) {
             auto r = createHeadlessContext(ContextKind::OSMesa, kSize, kSize);
-            if (!r.context) { s_skipReason = formatGcc(r.diagnostics); GTEST_SKIP() << s_skipReason; }
-            s_context = std::move(r.context);
-            auto d = gl::Device::create([](const char* n) { return s_context->getProcAddress(n); });
-            if (!d.device) { s_skipReason = formatGcc(d.diagnostics); GTEST_SKIP() << s_skipReason; }
-            s_device = std::move(d.device);
+            if (!r.context) {
+                s_noGlMessage = noContextMessage(formatGcc(r.diagnostics), s_glAbsent);
+            } else {
+                s_context = std::move(r.context);
+                auto d = gl::Device::create([](const char* n) { return s_context->getProcAddress(n); });
+                if (d.device) s_device = std::move(d.device);
+                else s_noGlMessage = "gl::Device::create failed on fxrt's OSMesa context: " + formatGcc(d.diagnostics);
+            }
         }
-        if (!s_device) GTEST_SKIP() << s_skipReason;
+        if (!s_device) {
+            if (s_glAbsent) GTEST_SKIP() << s_noGlMessage;
+            FAIL() << s_noGlMessage;
+        }
         s_device->state().invalidate();
     }
 
@@ -175,7 +183,8 @@ public:
 protected:
     static inline std::unique_ptr<GraphicsContext> s_context;
     static inline std::unique_ptr<gl::Device> s_device;
-    static inline std::string s_skipReason;
+    static inline std::string s_noGlMessage;  // why there is no device (set once)
+    static inline bool s_glAbsent = false;     // no GL at all: skip instead of failing
 };
 
 }  // namespace fxrt::test

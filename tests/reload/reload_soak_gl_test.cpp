@@ -4,8 +4,11 @@
 // gl::Effect::create from the reloader's snapshot, replacing the one before (the browser's
 // swap, without its window). The reloader must report every failure, keep serving the
 // last good effect, and GL objects and resident memory must come back to their baseline.
-// FXRT_GL_SOAK_EDITS overrides the number of edits (default 1000; 200 under AddressSanitizer,
-// which is several times slower and checks leaks itself).
+// The plain build makes 1000 edits and checks resident memory grew < 16 MiB after warm-up;
+// under AddressSanitizer it makes 200 edits (several times slower) without the memory check
+// (ASan's quarantine keeps freed memory resident; LeakSanitizer checks leaks at exit), and
+// says so in its output. GL object counts are checked after every edit in both. The soak
+// never draws (see swapIfNew). FXRT_GL_SOAK_EDITS overrides the number of edits.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -18,6 +21,7 @@
 #include "fxrt/gl/device.h"
 #include "fxrt/gl/effect.h"
 #include "fxrt/reload/effect_builder.h"
+#include "../gl_presence.h"
 #include "save_patterns.h"
 
 namespace fxrt {
@@ -54,8 +58,19 @@ double colourOf(const EffectDesc& desc) {
 TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
     int edits = kAddressSanitizer ? 200 : 1000;
     if (const char* env = std::getenv("FXRT_GL_SOAK_EDITS")) edits = std::max(1, std::atoi(env));
+    if (kAddressSanitizer)
+        std::printf("gl soak: AddressSanitizer build: %d edits instead of 1000 and no resident-memory check "
+                    "(ASan's quarantine keeps freed memory; LeakSanitizer checks leaks at exit); the plain "
+                    "build runs the 1000 edits with the < 16 MiB check\n", edits);
+    else if (edits != 1000)
+        std::printf("gl soak: FXRT_GL_SOAK_EDITS=%d: not the specified 1000-edit run\n", edits);
     auto context = createHeadlessContext(ContextKind::OSMesa, 16, 16);
-    if (!context.context) GTEST_SKIP() << formatGcc(context.diagnostics);
+    if (!context.context) {
+        bool glAbsent = false;
+        const std::string why = test::noContextMessage(formatGcc(context.diagnostics), glAbsent);
+        if (glAbsent) GTEST_SKIP() << why;
+        FAIL() << why;
+    }
     auto created = gl::Device::create([&](const char* n) { return context.context->getProcAddress(n); });
     ASSERT_TRUE(created.device) << formatGcc(created.diagnostics);
     gl::Device& device = *created.device;
@@ -174,6 +189,8 @@ TEST(ReloadSoakGl, ThousandEditsSwapGlEffectsWithoutLeaks) {
         // Measured +3 MiB over 1000 edits; keeping 20 KB a build or 60 KB a swap is more.
         const uint64_t growth = residentBytes() > rssWarm ? residentBytes() - rssWarm : 0;
         EXPECT_LT(growth, uint64_t(16) << 20) << "resident memory grew by " << (growth >> 20) << " MiB over the soak";
+        std::printf("gl soak: resident-memory check: grew %llu KiB after warm-up (limit 16 MiB)\n",
+                    (unsigned long long)(growth >> 10));
     }
     std::printf("gl soak: %d edits, %llu failures reported, %llu GL swaps, RSS %+lld KiB after warm-up\n", edits,
                 (unsigned long long)failures, (unsigned long long)swaps,
