@@ -134,6 +134,80 @@ TEST(GlStateMapping, SamplerDefaultsD3D9AndD3D10) {
     EXPECT_EQ(s.minLod, 2.0f) << "D3D MaxMipLevel is the most detailed level used";
 }
 
+// Every sampler state reaches the GL sampler object: three different wrap modes (S, T, R),
+// an asymmetric border colour (R != B: a swapped channel order fails), filters with a mip
+// filter, LOD bias, anisotropy and MaxMipLevel, read back with glGetSamplerParameter* and
+// compared with GL enums written here; then the border colour is seen in pixels too.
+TEST_F(GlTest, SamplerStateReachesGl) {
+    const char* hlsl = R"(
+float4 UvScale = {2, 1, -0.5, 0};
+struct VSOut { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+VSOut VS(float4 pos : POSITION, float2 uv : TEXCOORD0) { VSOut o; o.pos = pos; o.uv = uv * UvScale.xy + UvScale.zw; return o; }
+float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(Samp, uv); }
+)";
+    EffectBuilder b(hlsl);
+    b.parameter("UvScale", floatType(1, 4), "", {2, 1, -0.5, 0});
+    const uint32_t rt = b.renderTarget("Tex", 4, 4);
+    SamplerDesc& s = b.sampler("Samp", rt);
+    s.addressU = AddressMode::Border;
+    s.addressV = AddressMode::Mirror;
+    s.addressW = AddressMode::Clamp;
+    s.borderColor = std::array<float, 4>{1.0f, 0.0f, 0.5f, 1.0f};
+    s.minFilter = Filter::Anisotropic;
+    s.magFilter = Filter::Point;
+    s.mipFilter = Filter::Point;
+    s.maxAnisotropy = 4;
+    s.mipLodBias = -0.5f;
+    s.maxMipLevel = 1;
+    b.pass("T", "P").renderState.cullMode = CullMode::None;
+    auto effect = build(b.desc());
+    ASSERT_TRUE(effect);
+    gl::HostTarget host = gl::HostTarget::create(device(), kSize, kSize);
+    gl::FrameContext frame;
+    frame.target = &host;
+    gl::Mesh mesh = gl::Mesh::create(device(), cornerQuadData());
+    gl::Pass& pass = effect->technique(0).pass(0);
+    ASSERT_TRUE(pass.apply(frame));
+    ASSERT_TRUE(pass.draw(mesh));
+    const auto img = host.readRgba8();
+
+    // The sampler object the pass bound: the one unit with a sampler.
+    const Functions& gl = glf();
+    GLuint sampler = 0;
+    int bound = 0;
+    for (GLenum unit = 0; unit < 16; ++unit) {
+        gl.ActiveTexture(GL_TEXTURE0 + unit);
+        GLint name = 0;
+        gl.GetIntegerv(GL_SAMPLER_BINDING, &name);
+        if (name != 0) { sampler = GLuint(name); ++bound; }
+    }
+    gl.ActiveTexture(GL_TEXTURE0);
+    device().state().invalidate();
+    ASSERT_EQ(bound, 1) << "the pass samples one sampler";
+    auto integer = [&](GLenum e) { GLint v = 0; gl.GetSamplerParameteriv(sampler, e, &v); return v; };
+    auto real = [&](GLenum e) { GLfloat v = -99; gl.GetSamplerParameterfv(sampler, e, &v); return v; };
+    EXPECT_EQ(integer(GL_TEXTURE_WRAP_S), GL_CLAMP_TO_BORDER) << "AddressU = Border";
+    EXPECT_EQ(integer(GL_TEXTURE_WRAP_T), GL_MIRRORED_REPEAT) << "AddressV = Mirror";
+    EXPECT_EQ(integer(GL_TEXTURE_WRAP_R), GL_CLAMP_TO_EDGE) << "AddressW = Clamp";
+    GLfloat border[4] = {-1, -1, -1, -1};
+    gl.GetSamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR, border);
+    EXPECT_FLOAT_EQ(border[0], 1.0f) << "BorderColor red";
+    EXPECT_FLOAT_EQ(border[1], 0.0f) << "BorderColor green";
+    EXPECT_FLOAT_EQ(border[2], 0.5f) << "BorderColor blue";
+    EXPECT_FLOAT_EQ(border[3], 1.0f) << "BorderColor alpha";
+    EXPECT_EQ(integer(GL_TEXTURE_MIN_FILTER), GL_LINEAR_MIPMAP_NEAREST) << "MinFilter Anisotropic, MipFilter Point";
+    EXPECT_EQ(integer(GL_TEXTURE_MAG_FILTER), GL_NEAREST) << "MagFilter Point";
+    EXPECT_FLOAT_EQ(real(0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */), 4.0f) << "MaxAnisotropy";
+    EXPECT_FLOAT_EQ(real(GL_TEXTURE_LOD_BIAS), -0.5f) << "MipLODBias";
+    EXPECT_FLOAT_EQ(real(GL_TEXTURE_MIN_LOD), 1.0f) << "MaxMipLevel 1: level 1 is the most detailed used";
+    EXPECT_EQ(integer(GL_TEXTURE_COMPARE_MODE), GL_NONE);
+
+    // u in [-0.5, 1.5]: the outer quarters sample the border, (255, 0, 128) and not (128, 0, 255).
+    for (uint32_t x : {2u, kSize - 3})
+        EXPECT_TRUE(near(pixel(img, kSize, x, kSize / 2), 255, 0, 128, 2))
+            << "x " << x << " should be the border colour (255,0,128), got " << str(pixel(img, kSize, x, kSize / 2));
+}
+
 // Every pipeline field reaches GL: apply a state with every field non-default, glGet it all.
 TEST_F(GlTest, PipelineStateReachesGl) {
     RenderState s;
@@ -170,7 +244,10 @@ TEST_F(GlTest, PipelineStateReachesGl) {
     auto enabled = [&](GLenum e) { return gl.IsEnabled(e) == GL_TRUE; };
     EXPECT_TRUE(enabled(GL_CULL_FACE));
     EXPECT_EQ(integer(GL_CULL_FACE_MODE), GL_FRONT);
-    EXPECT_EQ(GLenum(integer(GL_FRONT_FACE)), d3dFrontFaceWinding());
+    // GL_CW, written here rather than asked of the product: under glClipControl(GL_UPPER_LEFT)
+    // a triangle clockwise in the read-back image (D3D's front) is GL_CW; render_test's
+    // D3DCullModesCullTheRightWinding proves it in pixels.
+    EXPECT_EQ(integer(GL_FRONT_FACE), GL_CW);
     GLint modes[2] = {0, 0};
     gl.GetIntegerv(GL_POLYGON_MODE, modes);
     EXPECT_EQ(modes[0], GL_LINE);
