@@ -1,32 +1,36 @@
 #!/usr/bin/env bash
 # Builds fxrt and runs its whole test suite through CTest (labels unit and gl; gl tests
-# render headless through OSMesa, browser tests run under xvfb-run).
+# render headless through OSMesa, browser and window tests run under xvfb-run).
 #
-#   tools/test.sh              build/ (RelWithDebInfo), all tests
+#   tools/test.sh              build/ (GCC, RelWithDebInfo, benchmarks too), all tests
 #   tools/test.sh --sanitize   build-asan/: clang, AddressSanitizer + UndefinedBehaviorSanitizer
 #                              (-O1, line tables, no benchmarks), all tests plus a short
 #                              deterministic smoke run of each libFuzzer target (label fuzz)
-#   CI=true tools/test.sh      the sanitizer pass only, benchmarks included (what .ci/run
-#                              does): one build runs the whole suite under ASan + UBSan, the
-#                              fuzz smoke and compiles everything; a second, plain build would
-#                              double CI's time for the same tests
+#   CI=true tools/test.sh      both, in this order (what .ci/run does): the plain GCC build
+#                              users build (the whole suite, the 1000-edit reload soak with
+#                              its memory check, benchmarks compiled), then the ASan + UBSan
+#                              pass; either failing fails the run
 #   tools/test.sh -- ARGS...   extra arguments for ctest (e.g. -- -L unit, -- -R cli)
 #
+# After each pass's ctest, tools/check_skips.py reads its JUnit report
+# (BUILD_DIR/Testing/ctest-junit.xml) and fails the pass when a test skipped that
+# tests/skip_allowlist.txt does not allow to skip.
+#
 # Installs missing Debian packages first (tools/deps.sh, as root or via sudo). Exits
-# non-zero when configuring, building or any test of any pass fails.
+# non-zero when configuring, building, any test or the skip check of any pass fails.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
 passes=(normal)
-[ "${CI:-}" = "true" ] && passes=(sanitize)
+[ "${CI:-}" = "true" ] && passes=(normal sanitize)
 ctest_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --sanitize) passes=(sanitize) ;;
     --) shift; ctest_args+=("$@"); break ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "tools/test.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
@@ -52,12 +56,21 @@ run_pass() {
   echo "== [$name] build (-j$jobs)"
   cmake --build "$build_dir" -j"$jobs"
   echo "== [$name] test (built in $((SECONDS - started)) s)"
-  local status=0
-  ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "${ctest_args[@]}" || status=$?
-  echo "== [$name] done in $((SECONDS - started)) s"
+  local status=0 junit="$build_dir/Testing/ctest-junit.xml"
+  rm -f "$junit"
+  ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --output-junit "$junit" \
+        "${ctest_args[@]}" || status=$?
   if [ "$status" -ne 0 ]; then
     echo "tools/test.sh: [$name] tests FAILED (ctest exit $status); logs: $build_dir/Testing/Temporary/LastTest.log" >&2
   fi
+  echo "== [$name] skip check (tests/skip_allowlist.txt)"
+  local skips=0
+  python3 "$root/tools/check_skips.py" "$junit" "$root/tests/skip_allowlist.txt" || skips=$?
+  if [ "$skips" -ne 0 ]; then
+    echo "tools/test.sh: [$name] skip check FAILED (exit $skips): see the lines above" >&2
+    [ "$status" -eq 0 ] && status=1
+  fi
+  echo "== [$name] done in $((SECONDS - started)) s"
   return "$status"
 }
 
@@ -69,10 +82,11 @@ for pass in "${passes[@]}"; do
       run_pass normal "$root/build" "${args[@]}" || status=1
       ;;
     sanitize)
+      # Benchmarks are compiled (and their tests run) by the plain pass, which CI runs first.
       # clang: the same build then also links the libFuzzer targets (fuzz/), whose CTest
       # smoke runs fail the pass on a crash, a leak or a sanitizer report.
       args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON -DFXRT_SANITIZE=ON
-            -DFXRT_BUILD_BENCHMARKS="$([ "${CI:-}" = "true" ] && echo ON || echo OFF)"
+            -DFXRT_BUILD_BENCHMARKS=OFF
             "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
             "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
             -DFXRT_FUZZ=ON -DFXRT_FUZZ_SMOKE_SEED="${FXRT_FUZZ_SMOKE_SEED:-1}")
