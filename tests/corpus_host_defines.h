@@ -31,3 +31,29 @@ inline const std::map<std::string, std::string>& corpusExpectedFailures() {
     };
     return failures;
 }
+
+// Corpus files that load and compile but have no technique GL can run (fixed-function
+// passes, asm shaders, ...): each with why. Any other file with 0 runnable techniques fails
+// CliCorpus.CheckPassesMostRealEffectsAndExplainsTheRest.
+inline const std::map<std::string, std::string>& corpusNoRunnableTechniques() {
+    static const std::map<std::string, std::string> files = {
+        // D3D9 fixed-function vertex processing (pretransformed XYZRHW quads or sprites): GL
+        // core has no fixed-function pipeline and fxrt writes no stand-in vertex shader.
+        {"MonoGame__MonoGame/Tests/Assets/Effects/CustomSpriteBatchEffectComparisonSampler.fx",
+         "its one pass has no vertex shader (SpriteBatch's fixed-function vertex processing)"},
+        {"MonoGame__MonoGame.Samples/NeonShooter/NeonShooter.Core/Content/Shaders/BloomCombine.fx",
+         "its one pass has no vertex shader (SpriteBatch's fixed-function vertex processing)"},
+        {"walbourn__directx-sdk-legacy-samples/Direct3D/PostProcess/PP_ColorBloomH.fx",
+         "its one pass has no vertex shader (fixed-function pretransformed quad)"},
+        // D3D9 fixed-function texture stages instead of a pixel shader.
+        {"studio-nine__Engine-Nine/Source/Nine.Graphics/Shaders/ThickLine.fx",
+         "its one pass has no pixel shader (fixed-function texture stages)"},
+        // Shader assembly: fxrt compiles HLSL through glslang, which has no D3D asm front end.
+        {"studio-nine__Engine-Nine/Samples/Content/Shaders/Cellophane.fx", "its pixel shader is asm { ... }"},
+        // D3D10 stream output (ConstructGSWithSO) in every technique: fxrt maps no
+        // transform feedback.
+        {"walbourn__directx-sdk-legacy-samples/Direct3D10/SubD10/SubDtoBezier.fx",
+         "all 8 techniques use stream output (ConstructGSWithSO)"},
+    };
+    return files;
+}

@@ -123,9 +123,13 @@ TEST(CompileCorpus, NeverCrashesAndPositionsEveryMessage) {
         }
     }
     EXPECT_GT(files, 0);
-    // Most corpus techniques must run; the rest are D3D9-only constructs reported as such.
-    EXPECT_GE(runnable * 10, techniques * 6) << runnable << " of " << techniques << " techniques runnable";
-    std::printf("corpus: %d files, %d of %d techniques runnable\n", files, runnable, techniques);
+    // Most corpus techniques must run; the rest are D3D9-only constructs reported as such
+    // (fixed-function passes, asm, stream output). Measured 150 of 174 (86.2%, no host
+    // defines); the threshold is that minus a small margin (3 techniques), so losing a few
+    // runnable techniques fails here instead of going unnoticed.
+    EXPECT_GE(runnable * 100, techniques * 84) << runnable << " of " << techniques << " techniques runnable (want >= 84%)";
+    std::printf("corpus: %d files, %d of %d techniques runnable (%.1f%%)\n", files, runnable, techniques,
+                techniques ? 100.0 * runnable / techniques : 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The shipped effects (effects/*.fx) through the real pipeline: loadEffectFile ->
-// compileEffect -> gl::Effect::create. Every technique the compiler marks runnable must
-// link on GL with no diagnostic, and every pass of it must apply.
+// compileEffect -> gl::Effect::create. Every shipped technique must be runnable (a shipped
+// technique GL cannot run is a failure, not a skip), link on GL with no diagnostic, and
+// every pass of it must apply.
 #include <filesystem>
 
 #include "fxrt/parse/load_effect.h"
@@ -30,7 +31,10 @@ TEST_F(GlTest, ShippedEffectsLinkAndApply) {
         ++effects;
         for (uint32_t t = 0; t < r.effect->techniqueCount(); ++t) {
             gl::Technique& tech = r.effect->technique(t);
-            if (!compiled.effect->techniques[t].runnable) continue;
+            const bool compiledRunnable = compiled.effect->techniques[t].runnable;
+            EXPECT_TRUE(compiledRunnable) << "shipped technique " << tech.name() << " is not runnable: "
+                                          << formatGcc(compiled.diagnostics);
+            if (!compiledRunnable) continue;
             EXPECT_TRUE(tech.runnable()) << "technique " << tech.name() << " compiled but does not run on GL";
             for (uint32_t p = 0; p < tech.passCount(); ++p, ++passes)
                 EXPECT_TRUE(tech.pass(p).apply(frame)) << tech.name() << "/" << tech.pass(p).name() << ": "
