@@ -132,6 +132,8 @@ TEST(GlStateMapping, SamplerDefaultsD3D9AndD3D10) {
     EXPECT_EQ(s.maxAnisotropy, 8.0f);
     EXPECT_EQ(s.lodBias, -0.5f);
     EXPECT_EQ(s.minLod, 2.0f) << "D3D MaxMipLevel is the most detailed level used";
+    EXPECT_EQ(s.borderColor, (std::array<float, 4>{0.25f, 0.5f, 0.75f, 1.0f})) << "BorderColor is kept as RGBA";
+    EXPECT_EQ(s.magFilter, GLenum(GL_LINEAR));
 }
 
 // Every sampler state reaches the GL sampler object: three different wrap modes (S, T, R),
