@@ -42,7 +42,7 @@ if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
     COMMAND fxrt_cli test "${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json"
             --out "${CMAKE_CURRENT_BINARY_DIR}/golden-output" --root "${PROJECT_SOURCE_DIR}")
   set_tests_properties(golden.ShippedEffects PROPERTIES LABELS gl TIMEOUT 300)
-  # What the shipped effects do not cover, from fixtures (tests/fixtures/golden, and the SAS
+  # What the shipped effects do not cover, from fixtures (tests/cli/golden/features/fx, kept out of tests/fixtures so the fuzz smoke seeds stay as they were; and the SAS
   # bloom): a file texture with mipmaps, sampler address modes and an asymmetric border
   # colour, a multi-pass render-target effect, a cube environment map rendered and
   # reflected, and a Draw=Buffer post-process over the built-in test card. Made once with
