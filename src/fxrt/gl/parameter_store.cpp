@@ -1,5 +1,6 @@
 #include "fxrt/gl/parameter_store.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -25,6 +26,16 @@ std::string typeName(const ValueType& t) {
 
 }  // namespace
 
+namespace {
+// An int/uint default as the 32 bits D3D stores: values past INT_MAX (a D3DCOLOR written
+// as 0xFF808080 is 4.28e9) keep their low 32 bits, out-of-range values saturate and NaN is
+// 0, instead of an undefined double -> int32 conversion (UBSan: CliCorpusRender, AlphaTest.fx).
+uint32_t integerBits(double d) {
+    if (!(d == d)) return 0;
+    return uint32_t(int64_t(std::clamp(d, -2147483648.0, 4294967295.0)));
+}
+}  // namespace
+
 void ParameterStore::init(Device& device, const CompiledEffect& compiled) {
     m_device = &device;
     m_desc = &compiled.desc;
@@ -42,7 +53,7 @@ void ParameterStore::init(Device& device, const CompiledEffect& compiled) {
                 const double d = n.size() == 1 ? n[0] : (k < n.size() ? n[k] : 0.0);
                 v[k] = isFloatLike(p.type.base) || p.type.base == BaseType::Double
                            ? floatBits(float(d))
-                           : p.type.base == BaseType::Bool ? uint32_t(d != 0.0) : uint32_t(int32_t(d));
+                           : p.type.base == BaseType::Bool ? uint32_t(d != 0.0) : integerBits(d);
             }
         }
     }
