@@ -42,13 +42,13 @@ if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
     COMMAND fxrt_cli test "${CMAKE_CURRENT_SOURCE_DIR}/golden/manifest.json"
             --out "${CMAKE_CURRENT_BINARY_DIR}/golden-output" --root "${PROJECT_SOURCE_DIR}")
   set_tests_properties(golden.ShippedEffects PROPERTIES LABELS gl TIMEOUT 300)
-  # What the shipped effects do not cover, from fixtures (tests/cli/golden/features/fx, kept out of tests/fixtures so the fuzz smoke seeds stay as they were; and the SAS
+  # What the shipped effects do not cover, from fixtures (tests/cli/golden-features/fx: outside tests/fixtures and tests/cli/golden, the fuzz smoke runs' seed folders, so those deterministic runs stay as they were; and the SAS
   # bloom): a file texture with mipmaps, sampler address modes and an asymmetric border
   # colour, a multi-pass render-target effect, a cube environment map rendered and
   # reflected, and a Draw=Buffer post-process over the built-in test card. Made once with
-  # `fxrt test tests/cli/golden/features/manifest.json --update-goldens --root .`.
+  # `fxrt test tests/cli/golden-features/manifest.json --update-goldens --root .`.
   add_test(NAME golden.Features
-    COMMAND fxrt_cli test "${CMAKE_CURRENT_SOURCE_DIR}/golden/features/manifest.json"
+    COMMAND fxrt_cli test "${CMAKE_CURRENT_SOURCE_DIR}/golden-features/manifest.json"
             --out "${CMAKE_CURRENT_BINARY_DIR}/golden-features-output" --root "${PROJECT_SOURCE_DIR}")
   set_tests_properties(golden.Features PROPERTIES LABELS gl TIMEOUT 300)
 endif()
