@@ -76,6 +76,13 @@ foreach(root IN LISTS seed_roots)
     if(f MATCHES "/pending/")
       continue()
     endif()
+    # Folders of render fixtures (SAS scripts, meshes, content goldens) say NOT_FUZZ_SEEDS:
+    # the smoke runs' inputs are the parser's fixtures, so adding a render test does not
+    # change what the deterministic smoke explores.
+    get_filename_component(seed_folder "${f}" DIRECTORY)
+    if(EXISTS "${seed_folder}/NOT_FUZZ_SEEDS")
+      continue()
+    endif()
     file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}/.." "${f}")
     string(REPLACE "/" "_" flat "${rel}")
     configure_file("${f}" "${seed_dir}/${flat}" COPYONLY)
