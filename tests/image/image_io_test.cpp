@@ -123,3 +123,13 @@ TEST(ImageIo, ReadsThroughAGivenFileSystem) {
     ASSERT_TRUE(r.image.has_value());
     EXPECT_EQ(r.image->width(), 3u);
 }
+
+// fuzz_image_reader found it: an 8x8 PNG whose second IDAT declares 1.7 GB, which stb
+// allocated before reading. A chunk longer than the rest of the file is refused first.
+TEST(ImageIo, APngChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+    fxrt::ImageReadResult r = fxrt::readImageFile(std::string(FXRT_SOURCE_DIR) + "/tests/image/fixtures/forged_chunk_length.png");
+    EXPECT_FALSE(r.image);
+    ASSERT_FALSE(r.diagnostics.items().empty());
+    EXPECT_NE(r.diagnostics.items().front().message.find("PNG chunk at byte 115 declares 1694498886 bytes"), std::string::npos)
+        << r.diagnostics.items().front().message;
+}

@@ -50,6 +50,24 @@ ImageReadResult readImageFromMemory(std::string_view bytes, const std::string& n
                                              options.maxDimension));
         return result;
     }
+    // PNG chunks declare their own length, and stb allocates a chunk's declared size before it
+    // reads it: a chunk longer than what is left of the file is a forged header (an 8x8 PNG
+    // with an IDAT "of 2 GiB" made stb ask for 2 GiB).
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0) {
+        for (size_t at = 8; at + 8 <= bytes.size();) {
+            const auto* b = reinterpret_cast<const unsigned char*>(bytes.data()) + at;
+            const uint64_t chunk = uint64_t(b[0]) << 24 | uint64_t(b[1]) << 16 | uint64_t(b[2]) << 8 | b[3];
+            if (chunk > bytes.size() - at - 8) {
+                result.diagnostics.error(fileLocation(name),
+                                         fmt::format("PNG chunk at byte {} declares {} bytes, more than the file holds after "
+                                                     "it (a truncated or forged file)",
+                                                     at, chunk));
+                return result;
+            }
+            if (std::memcmp(b + 4, "IEND", 4) == 0) break;
+            at += 12 + chunk;  // length, type, data, CRC
+        }
+    }
     const bool hdr = stbi_is_hdr_from_memory(data, length) != 0;
     const uint64_t texels = uint64_t(w) * uint64_t(h);
     if (texels > options.maxTexels) {
