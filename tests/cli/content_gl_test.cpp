@@ -106,6 +106,22 @@ TEST_F(Content, ReflectShowsTheScriptStepsAndWhatEachPassDraws) {
     EXPECT_NE(text.out.find("(draws a full-screen quad)"), std::string::npos) << text.out;
 }
 
+// A pass Script that only clears clears the targets in force (here the host's, after a pass
+// that drew white): the frame is the clear colour.
+TEST_F(Content, APassScriptThatOnlyClearsClearsTheCurrentTargets) {
+    const std::string effect = (m_dir / "clear_only.fx").string();
+    std::ofstream(effect) << "float4 Red = {1, 0, 0, 1};\n"
+                             "float4 VS(float3 p : POSITION) : POSITION { return float4(p, 1); }\n"
+                             "float4 PS() : COLOR { return 1; }\n"
+                             "technique T < string Script = \"Pass=White; Pass=Clear;\"; > {\n"
+                             "  pass White < string Script = \"Draw=Buffer;\"; > { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); }\n"
+                             "  pass Clear < string Script = \"ClearSetColor=Red; Clear=Color;\"; > { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); }\n"
+                             "}\n";
+    const auto p = render({effect, "--size", "8x8"}, "clear_only.png").pixel(4, 4);
+    EXPECT_NEAR(p[0], 1.0f, 0.01f);
+    EXPECT_NEAR(p[1], 0.0f, 0.01f) << "the clear-only pass did not clear";
+}
+
 // LoopByCount=Count runs the pass Count times; LoopGetIndex hands each run its index.
 TEST_F(Content, SasLoopsRunThePassCountTimesWithItsIndex) {
     const fxrt::Image out = render({(kSas / "loop.fx").string(), "--size", "8x8"}, "loop.png");

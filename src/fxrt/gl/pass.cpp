@@ -42,12 +42,17 @@ bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
     }
 
     // Render target + viewport, then the pass's own clears.
+    // Where it draws: targets it names itself, else the Script's current ones; its clears
+    // (also those of a Script that only clears) apply there.
     const PassTargets* own = ownTargets();
+    const PassTargets* clears = m_desc->targets ? &*m_desc->targets : nullptr;
     GLuint fbo = 0;
     glm::uvec2 size{0, 0};
-    const PassTargets* drawInto = own && !own->keepCurrentTargets ? own : inherited;
+    const PassTargets* drawInto = own ? own : inherited;
     if (!impl.bindTargets(device, frame, drawInto, effect.m_diagnostics, where(), fbo, size)) return false;
-    if (own) impl.clear(device, fbo, drawInto ? drawInto->colorTargets.size() : 0, own->clearColor, own->clearDepth, own->clearStencil);
+    if (clears)
+        impl.clear(device, fbo, drawInto ? drawInto->colorTargets.size() : 0, clears->clearColor, clears->clearDepth,
+                   clears->clearStencil);
 
     state.setPipeline(m_pipeline);
     state.useProgram(program());
