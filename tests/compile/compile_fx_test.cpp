@@ -71,6 +71,20 @@ TEST(CompileFixtures, UniformArgumentPassesShareTheVertexShader) {
     EXPECT_FALSE(t.runnable);
 }
 
+// glslang crashes on GlanceVS (it runs in fxrt-hlsl-worker): that technique is not runnable
+// with the crash as its reason, and the effect's other technique is.
+TEST(CompileFixtures, AGlslangCrashCostsOnlyItsOwnTechnique) {
+    fs::path dir = fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/compile";
+    CompileResult r;
+    diagnosticsOf(dir / "glslang_crash_isolated.fx", dir, &r);
+    ASSERT_TRUE(r.effect);
+    ASSERT_EQ(r.effect->techniques.size(), 2u);
+    EXPECT_EQ(r.effect->techniques[0].name, "Crashes");
+    EXPECT_FALSE(r.effect->techniques[0].runnable);
+    EXPECT_EQ(r.effect->techniques[1].name, "Plain");
+    EXPECT_TRUE(r.effect->techniques[1].runnable);
+}
+
 // Every shipped effect compiles without errors, and what the runtime needs is there.
 TEST(CompileShippedEffects, AllCompile) {
     fs::path dir = fs::path(FXRT_SOURCE_DIR) / "effects";

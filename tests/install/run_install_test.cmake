@@ -18,7 +18,8 @@ if(CONFIG)
   set(config_args --config "${CONFIG}")
 endif()
 step("cmake --install" "${CMAKE_COMMAND}" --install "${FXRT_BINARY_DIR}" --prefix "${prefix}" ${config_args})
-foreach(expected include/fxrt/parse/load_effect.h include/fxrt/compile/compiler.h bin/fxrt lib/cmake/fxrt/fxrtConfig.cmake
+foreach(expected include/fxrt/parse/load_effect.h include/fxrt/compile/compiler.h bin/fxrt libexec/fxrt/fxrt-hlsl-worker
+                 lib/cmake/fxrt/fxrtConfig.cmake
                  lib/cmake/fxrt/FxrtEffectTests.cmake)
   if(NOT EXISTS "${prefix}/${expected}")
     message(FATAL_ERROR "install test: ${expected} missing from the installed tree")
@@ -38,6 +39,11 @@ step("build consumer" "${CMAKE_COMMAND}" --build "${consumer_build}" ${config_ar
 step("run consumer" "${consumer_build}/fxrt_consumer")
 message(STATUS "${step_output}")
 step("run installed CLI" "${prefix}/bin/fxrt" --version)
+# The installed CLI runs glslang in the installed worker, not the build tree's.
+string(FIND "${step_output}" "worker processes (${prefix}/libexec/fxrt/fxrt-hlsl-worker)" worker_at)
+if(worker_at EQUAL -1)
+  message(FATAL_ERROR "install test: the installed fxrt does not use the installed fxrt-hlsl-worker:\n${step_output}")
+endif()
 
 # fxrt_add_effect_tests(): one CTest test per manifest case, run by the installed fxrt, with
 # labels, -j and CTest's own JUnit output.

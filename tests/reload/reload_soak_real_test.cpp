@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <random>
 
+#include "fxrt/compile/compiler.h"
+#include "fxrt/parse/load_effect.h"
 #include "fxrt/reload/effect_builder.h"
 #include "save_patterns.h"
 
@@ -33,6 +35,13 @@ double colourOf(const ReloadSnapshot& s) {
 TEST(ReloadSoakReal, EditsThroughTheRealParserAndCompiler) {
     int edits = 150;
     if (const char* env = std::getenv("FXRT_REAL_SOAK_EDITS")) edits = std::max(1, std::atoi(env));
+    // glslang's worker process and its socket are kept for the process's life (one per
+    // concurrent compile): started here, before the count, so the count sees only the soak's.
+    {
+        LoadResult warm = parseFxEffect(test::soakEffectText(0, false, false), "warm.fx");
+        ASSERT_TRUE(warm.effect);
+        ASSERT_FALSE(compileEffect(*warm.effect).diagnostics.hasErrors());
+    }
     const size_t fdsBefore = openDescriptors();
     {
         TempDir dir;

@@ -101,7 +101,8 @@ int run(const std::vector<std::string>& args) {
         return kExitOk;
     }
     if (first == "--version") {
-        std::printf("fxrt %s\n%s\n", FXRT_VERSION, compilerVersionString().c_str());
+        std::printf("fxrt %s\n%s\n%s\n", FXRT_VERSION, compilerVersionString().c_str(),
+                    compilerProcessDescription().c_str());
         return kExitOk;
     }
     const Command* command = nullptr;

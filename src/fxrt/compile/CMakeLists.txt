@@ -9,6 +9,7 @@ fxrt_add_module(compile
     compiler.cpp
     glslang_frontend.cpp
     hlsl_scan.cpp
+    isolated_frontend.cpp
     shader_cache.cpp
     source_lines.cpp
     spirv_backend.cpp
@@ -23,3 +24,21 @@ target_compile_definitions(fxrt_compile PRIVATE ENABLE_HLSL
 if(FXRT_SANITIZE)
   set_source_files_properties(glslang_frontend.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
 endif()
+
+# glslang's own process (isolated_frontend.h): the library starts it with posix_spawn and finds
+# it in the build tree, at its install path (libexec/fxrt), beside the running executable, or
+# at $FXRT_HLSL_WORKER.
+# Built from the front end's own sources rather than linking fxrt_compile, which depends on it.
+add_executable(fxrt-hlsl-worker hlsl_worker_main.cpp glslang_frontend.cpp isolated_frontend.cpp source_lines.cpp)
+target_include_directories(fxrt-hlsl-worker PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_compile_definitions(fxrt-hlsl-worker PRIVATE ENABLE_HLSL)
+target_link_libraries(fxrt-hlsl-worker PRIVATE fxrt::model glslang::glslang glslang::SPIRV glslang::HLSL
+  glslang::glslang-default-resource-limits SPIRV-Tools-opt SPIRV-Tools)
+target_compile_options(fxrt-hlsl-worker PRIVATE -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(fxrt-hlsl-worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/libexec/fxrt")
+target_compile_definitions(fxrt_compile PRIVATE
+  FXRT_HLSL_WORKER_BUILD_PATH="${PROJECT_BINARY_DIR}/libexec/fxrt/fxrt-hlsl-worker"
+  FXRT_HLSL_WORKER_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBEXECDIR}/fxrt/fxrt-hlsl-worker")
+# Everything that compiles effects needs the worker next to it.
+add_dependencies(fxrt_compile fxrt-hlsl-worker)
+install(TARGETS fxrt-hlsl-worker RUNTIME DESTINATION "${CMAKE_INSTALL_LIBEXECDIR}/fxrt")

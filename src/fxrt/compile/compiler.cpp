@@ -389,11 +389,13 @@ const detail::FrontendResult& EffectCompiler::frontend(const StageJob& job) {
     if (!slot) {
         detail::FrontendRequest request;
         request.source = unitFor(job.desc->entryPoint);
+        request.wholeUnit = m_unit;
         request.stage = job.desc->stage;
         request.entryPoint = job.glslangEntry;
         request.dx9Compatible = job.profile.dx9;
         if (job.glslangEntry != job.desc->entryPoint) request.preamble = "#define FXRT_WRAPPER_" + job.glslangEntry + "\n";
-        slot = std::make_unique<detail::FrontendResult>(detail::glslangFrontend().compile(request, *m_lines, job.desc->location));
+        request.cancel = m_options.cancel;
+        slot = std::make_unique<detail::FrontendResult>(detail::defaultHlslFrontend().compile(request, *m_lines, job.desc->location));
     }
     return *slot;
 }
@@ -661,6 +663,8 @@ CompileResult compileEffect(const EffectDesc& effect, const CompileOptions& opti
     result.stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;
 }
+
+std::string compilerProcessDescription() { return detail::hlslCompilerProcessDescription(); }
 
 std::string compilerVersionString() {
     return detail::glslangVersionString() + "; " + detail::spirvCrossVersionString() + "; fxrt " + FXRT_VERSION;

@@ -87,5 +87,8 @@ CompileResult compileEffect(const EffectDesc& effect, const CompileOptions& opti
 
 // Versions that go into the cache key and `fxrt --version`.
 std::string compilerVersionString();
+// Where glslang runs: in fxrt-hlsl-worker processes (a glslang crash is an error of that
+// shader), or in this process (FXRT_GLSLANG_IN_PROCESS=1, or no worker found). `fxrt --version`.
+std::string compilerProcessDescription();
 
 }  // namespace fxrt

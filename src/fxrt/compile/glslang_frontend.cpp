@@ -127,11 +127,28 @@ void parseLog(const std::string& log, const SourceLines& lines, const SourceLoca
 
 class GlslangFrontend final : public HlslFrontend {
 public:
-    FrontendResult compile(const FrontendRequest& request, const SourceLines& lines,
-                           const SourceLocation& fallback) override {
+    void prepare(ShaderStage stage) override {
         static std::once_flag once;
         std::call_once(once, [] { glslang::InitializeProcess(); });
+        // Parsing anything builds the stage's built-in symbol table first (shared by every later
+        // TShader of the stage); an empty unit has no entry point, which is the error expected here.
+        static std::once_flag stages[6];
+        std::call_once(stages[static_cast<int>(stage) % 6], [stage] {
+            glslang::TShader shader(toLanguage(stage));
+            const char* text = "";
+            shader.setStrings(&text, 1);
+            shader.setEntryPoint("main");
+            shader.setEnvInput(glslang::EShSourceHlsl, toLanguage(stage), glslang::EShClientOpenGL, 100);
+            shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+            shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+            shader.parse(GetDefaultResources(), 100, false,
+                         static_cast<EShMessages>(EShMsgSpvRules | EShMsgReadHlsl | EShMsgEnhanced));
+        });
+    }
 
+    FrontendResult compile(const FrontendRequest& request, const SourceLines& lines,
+                           const SourceLocation& fallback) override {
+        prepare(request.stage);
         FrontendResult result;
         EShLanguage language = toLanguage(request.stage);
         glslang::TShader shader(language);
