@@ -18,14 +18,21 @@ case "${1:-}" in
   *) echo "tools/demo.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
 esac
 
-"$root/tools/deps.sh"
+demo_started=$SECONDS
+# Only the build's packages: clang, Xvfb and the test tools are tools/test.sh's.
+"$root/tools/deps.sh" --build
 
 build_dir="$root/build"
-generator=()
-if [ ! -f "$build_dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+configure=()
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  # A first configure leaves the tests and benchmarks out (tools/test.sh turns them on in the
+  # same build/ and builds them); an existing build/ is reused with its own options.
+  configure=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=OFF -DFXRT_BUILD_BENCHMARKS=OFF)
+  command -v ninja >/dev/null && configure+=(-G Ninja)
+fi
 jobs="$(nproc 2>/dev/null || echo 2)"
 echo "== configure ($build_dir)"
-cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake -S "$root" -B "$build_dir" "${configure[@]}" >/dev/null
 # Only what this script runs (the CLI, the showcase, the browser for --browser): the tests and
 # benchmarks are tools/test.sh's, and a first picture should not wait for them.
 targets=(fxrt_cli fxrt-showcase)
@@ -67,6 +74,7 @@ if [ -x "$showcase" ]; then
   "$showcase" --out "$out"
   echo "== images"
   for png in "$out"/*.png; do [ -e "$png" ] && echo "  $png"; done
+  echo "== tools/demo.sh took $((SECONDS - demo_started)) s (packages, build and rendering)"
   exit 0
 fi
 echo "tools/demo.sh: fxrt-showcase is not part of this build; compiling the shipped effects instead" >&2

@@ -1,19 +1,33 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages fxrt builds and tests with, when any is missing.
 # Used by tools/demo.sh and tools/test.sh; safe to run again (it only installs what is absent).
+#
+#   tools/deps.sh          everything: the library, CLI, showcase, browser, tests, benchmarks,
+#                          the sanitizer/fuzz pass (clang) and the test-only tools
+#   tools/deps.sh --build  only what configuring with tests and benchmarks off and building the
+#                          library, the CLI, the showcase and the browser needs (tools/demo.sh:
+#                          a first picture should not wait for clang, Xvfb and the test tools)
 set -euo pipefail
 
-packages=(
-  build-essential cmake pkg-config git
-  glslang-dev glslang-tools spirv-tools spirv-cross libspirv-cross-c-shared-dev
-  libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev libgles-dev mesa-utils
+build_packages=(
+  build-essential cmake ninja-build pkg-config
+  glslang-dev spirv-tools spirv-cross libspirv-cross-c-shared-dev
+  libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev libgles-dev
   libglfw3-dev libglm-dev nlohmann-json3-dev libstb-dev libimgui-dev libfmt-dev
   libboost-wave-dev libgoogle-perftools-dev libtinyobjloader-dev libtinygltf-dev
+)
+test_packages=(
+  git glslang-tools mesa-utils
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-jsonschema python3-junitparser python3-yaml libxml2-utils
+  python3-jsonschema python3-junitparser python3-yaml libxml2-utils python3-glad
   xvfb xauth
   clang libclang-rt-14-dev
 )
+case "${1:-}" in
+  "") packages=("${build_packages[@]}" "${test_packages[@]}") ;;
+  --build) packages=("${build_packages[@]}") ;;
+  *) echo "tools/deps.sh: unknown argument '$1' (none, or --build)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

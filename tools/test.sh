@@ -78,7 +78,8 @@ status=0
 for pass in "${passes[@]}"; do
   case "$pass" in
     normal)
-      args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON)
+      # Everything on, also in a build/ that tools/demo.sh configured with tests and benchmarks off.
+      args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DFXRT_BUILD_TESTS=ON -DFXRT_BUILD_BENCHMARKS=ON -DFXRT_BUILD_BROWSER=ON)
       run_pass normal "$root/build" "${args[@]}" || status=1
       ;;
     sanitize)

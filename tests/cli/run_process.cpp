@@ -65,8 +65,11 @@ ProcessResult spawn(const std::string& program, const std::vector<std::string>& 
 
 }  // namespace
 
+// Test programs that only run other tools (python3 validators) are built without the CLI's path.
+#ifdef FXRT_CLI_PATH
 ProcessResult runFxrt(const std::vector<std::string>& args) { return spawn(FXRT_CLI_PATH, args, false); }
 ProcessResult runFxrtMerged(const std::vector<std::string>& args) { return spawn(FXRT_CLI_PATH, args, true); }
+#endif
 ProcessResult runProgram(const std::string& program, const std::vector<std::string>& args) {
     return spawn(program, args, false);
 }

@@ -9,6 +9,11 @@ fxrt_add_test(fxrt_gl_tests
   DEPS fxrt::gl fxrt::context fxrt::compile fxrt::scene PkgConfig::STB
   LABELS gl
   EXCLUDE GlContext.WindowPresentFlipsOnce)
+# The state tables are pure functions of the gl module: no context, label unit.
+fxrt_add_test(fxrt_gl_unit_tests
+  SOURCES state_mapping_unit_test.cpp
+  DEPS fxrt::gl
+  LABELS unit)
 # The window test needs an X server: CTest gives it its own Xvfb, as the browser tests get,
 # so it runs (and can fail) on a machine without a display, CI included.
 find_program(XVFB_RUN xvfb-run)

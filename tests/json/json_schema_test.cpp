@@ -1,7 +1,10 @@
 // effects/fxrt-effect.schema.json stays true to the loader: its enum lists are the model's
 // canonical names, what writeJsonEffect emits validates against it, every shipped .json
-// validates, and the checker itself rejects what the schema forbids.
+// validates, and the validator rejects what the schema forbids. The validator is a real one:
+// python3-jsonschema (Draft 2020-12) through tests/schema/validate_json.py.
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,7 +14,7 @@
 
 #include "fxrt/model/enums.h"
 #include "fxrt/parse/json_effect.h"
-#include "schema_checker.h"
+#include "run_process.h"
 
 using namespace fxrt;
 using nlohmann::json;
@@ -30,10 +33,26 @@ const json& schema() {
     return s;
 }
 
-std::string joined(const std::vector<std::string>& errors) {
-    std::string s;
-    for (const auto& e : errors) s += e + "\n";
-    return s;
+struct Validation {
+    int exitCode = -1;
+    std::string report;  // one "document: /pointer: message" line per violation
+};
+
+// Validates `documents` against the effect schema with python3-jsonschema.
+Validation validate(const std::vector<json>& documents) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("fxrt_schema_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::vector<std::string> args = {std::string(FXRT_SOURCE_DIR) + "/tests/schema/validate_json.py",
+                                     std::string(FXRT_SOURCE_DIR) + "/effects/fxrt-effect.schema.json"};
+    for (size_t i = 0; i < documents.size(); ++i) {
+        const fs::path file = dir / ("document" + std::to_string(i) + ".json");
+        std::ofstream(file) << documents[i].dump(2);
+        args.push_back(file.string());
+    }
+    ProcessResult r = runProgram(FXRT_PYTHON3, args);
+    fs::remove_all(dir);
+    return {r.exitCode, r.err + r.out};
 }
 
 template <class E> void expectEnumMatches(const char* name) {
@@ -63,17 +82,18 @@ TEST(JsonSchema, EnumListsAreTheModelsCanonicalNames) {
     expectEnumMatches<TechniqueSyntax>("TechniqueSyntax");
 }
 
-TEST(JsonSchema, TheCheckerRejectsWhatTheSchemaForbids) {
+TEST(JsonSchema, TheValidatorRejectsWhatTheSchemaForbids) {
     auto bad = json::parse(R"({"paramters": [], "samplers": [{"name": "S", "addressU": "Boarder"}],
         "techniques": [{"passes": [{"shaders": {"Vertx": {"entry": "VS"}}, "renderState": {"colorWriteMask": 16}}]}],
         "parameters": [{"name": "P", "type": "float5"}]})");
-    auto errors = test::validateAgainstSchema(schema(), bad);
-    std::string all = joined(errors);
-    EXPECT_NE(all.find("/paramters: not allowed"), std::string::npos) << all;
-    EXPECT_NE(all.find("/samplers/0/addressU: \"Boarder\" is not one of"), std::string::npos) << all;
-    EXPECT_NE(all.find("/techniques/0/passes/0/shaders/Vertx: \"Vertx\" is not one of"), std::string::npos) << all;
-    EXPECT_NE(all.find("/renderState/colorWriteMask: above maximum"), std::string::npos) << all;
-    EXPECT_NE(all.find("/parameters/0/type: \"float5\" does not match"), std::string::npos) << all;
+    const Validation v = validate({bad});
+    const std::string& all = v.report;
+    EXPECT_EQ(v.exitCode, 1) << all;
+    EXPECT_NE(all.find("'paramters' was unexpected"), std::string::npos) << all;
+    EXPECT_NE(all.find("/samplers/0/addressU: 'Boarder' is not one of"), std::string::npos) << all;
+    EXPECT_NE(all.find("'Vertx'"), std::string::npos) << all;
+    EXPECT_NE(all.find("/techniques/0/passes/0/renderState/colorWriteMask: 16 is greater than the maximum"), std::string::npos) << all;
+    EXPECT_NE(all.find("/parameters/0/type: 'float5' does not match"), std::string::npos) << all;
 }
 
 TEST(JsonSchema, WhatTheWriterEmitsValidates) {
@@ -114,23 +134,24 @@ TEST(JsonSchema, WhatTheWriterEmitsValidates) {
     e.techniques.push_back(tech);
     e.hlsl.text = "float4x4 WVP;\n";
     auto document = json::parse(writeJsonEffect(e));
-    auto errors = test::validateAgainstSchema(schema(), document);
-    EXPECT_TRUE(errors.empty()) << joined(errors) << document.dump(2);
+    const Validation v = validate({document});
+    EXPECT_EQ(v.exitCode, 0) << v.report << document.dump(2);
 }
 
 TEST(JsonSchema, EveryShippedJsonEffectValidatesAndLoads) {
     namespace fs = std::filesystem;
-    size_t checked = 0;
+    std::vector<json> documents;
     for (const auto& entry : fs::directory_iterator(fs::path(FXRT_SOURCE_DIR) / "effects")) {
         if (entry.path().extension() != ".json" || entry.path().filename() == "fxrt-effect.schema.json") continue;
         std::string text = readText(entry.path());
         auto document = json::parse(text, nullptr, false);
         ASSERT_FALSE(document.is_discarded()) << entry.path() << " is not JSON";
-        auto errors = test::validateAgainstSchema(schema(), document);
-        EXPECT_TRUE(errors.empty()) << entry.path() << ":\n" << joined(errors);
+        documents.push_back(document);
         auto loaded = parseJsonEffect(text, entry.path().string());
         EXPECT_TRUE(loaded.effect) << entry.path() << " does not load";
         for (const auto& d : loaded.diagnostics.items()) ADD_FAILURE() << formatGcc(d);
-        ++checked;
     }
+    ASSERT_GE(documents.size(), 4u) << "the shipped JSON effects";
+    const Validation v = validate(documents);
+    EXPECT_EQ(v.exitCode, 0) << v.report;
 }

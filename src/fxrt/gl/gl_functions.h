@@ -1,7 +1,9 @@
 // fxrt gl: the OpenGL 4.5 function table, loaded through a context's getProcAddress.
 //
-// No loader library (Debian has no glad): gl_function_list.inc names every entry point
-// fxrt uses, and load() fetches them all, reporting the missing ones by name. GL headers
+// No loader library (glad, packaged as python3-glad, reports a missing entry point only as a
+// null pointer at its first call; the README says why): gl_function_list.inc names every
+// entry point fxrt uses, checked against Khronos' gl.xml by tools.GlFunctionListIsCoreGl45,
+// and load() fetches them all, reporting the missing ones by name. GL headers
 // are used only for types and enums (glcorearb.h). Every call made through the table is
 // counted (calls()), which is how the benchmark compares fxrt's GL traffic with
 // hand-written GL that goes through the same table. Only src/fxrt/gl calls GL.
