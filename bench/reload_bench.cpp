@@ -103,6 +103,7 @@ struct Case {
 
 struct Row {
     std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults, compiled, reused, linked;
+    std::vector<double> warmup, blocked;  // worker-side link + warm-up draw; longest render-thread frame of the reload
     int spliced = 0;  // edits whose preprocessing was spliced in (PreprocessMemo), not a full Wave run
     double steadyFrame = 0;
     int failed = 0;
@@ -110,7 +111,10 @@ struct Row {
 
 // Baseline: the end-of-file edit with every technique compiled, no shader reuse and no
 // program sharing: what every reload cost before those existed, measured in the same run.
-enum class EditKind { EndOfFile, PixelShader, Baseline };
+// PixelShaderWarm: the pixel-shader edit with the reload warm-up (a context sharing the render
+// context's objects links the new program and draws once with it on the reloader's thread).
+// PixelShaderLink: the same, linking on that context without the warm-up draw.
+enum class EditKind { EndOfFile, PixelShader, PixelShaderWarm, PixelShaderLink, Baseline };
 
 // The file defining `function` (the effect or one of the files beside it) and the offset of
 // the end of the line holding its body's opening brace; nullopt when it cannot be found.
@@ -173,6 +177,11 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     } else {
         liveOptions.techniques = sample.techniquesDrawnFrom(which->file);
     }
+    if (kind == EditKind::PixelShaderWarm || kind == EditKind::PixelShaderLink) {
+        liveOptions.warmupContext = [&context] { return context.createSharedContext(); };
+        liveOptions.warmupViewport = {640, 480};
+        liveOptions.warmupDraw = kind == EditKind::PixelShaderWarm;
+    }
     LiveEffect live(device, which->file, liveOptions);
     std::unique_ptr<LiveEffect> env;
     if (sample.environment && sample.environment->file != which->file) {
@@ -183,6 +192,11 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     clear.waitForAttempts(1, std::chrono::seconds(120));
     live.waitForAttempts(1, std::chrono::seconds(120));
     if (env) env->waitForAttempts(1, std::chrono::seconds(120));
+    if ((kind == EditKind::PixelShaderWarm || kind == EditKind::PixelShaderLink) && !live.warmupActive()) {
+        std::fprintf(stderr, "%s: reload warm-up is off: %s\n", c.name.c_str(), live.warmupUnavailable().c_str());
+        row.failed = edits;
+        return row;
+    }
     if (!live.effect()) {
         std::fprintf(stderr, "%s: the effect did not build\n", c.name.c_str());
         row.failed = edits;
@@ -205,7 +219,7 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     // What the edit touches: the effect file's end, or the drawn pixel shader's body.
     fs::path editFile = which->file;
     size_t editAt = std::string::npos;  // npos: the end of the file
-    if (kind == EditKind::PixelShader) {
+    if (kind == EditKind::PixelShader || kind == EditKind::PixelShaderWarm || kind == EditKind::PixelShaderLink) {
         std::string technique = which->techniques.reflector.empty() ? which->technique : which->techniques.reflector;
         gl::Technique* t = technique.empty() ? (live.effect()->techniqueCount() ? &live.effect()->technique(0) : nullptr)
                                              : live.effect()->findTechnique(technique);
@@ -239,8 +253,9 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
         const auto saved = Clock::now();
         saveViaRename(editFile, edited);
         bool swapped = false;
-        Clock::time_point swapAt;
+        Clock::time_point swapAt, updateStart;
         while (Clock::now() - saved < std::chrono::seconds(60)) {
+            updateStart = Clock::now();
             if (live.update() || live.swaps() != swapsBefore) {
                 swapped = true;
                 swapAt = Clock::now();
@@ -255,6 +270,10 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
         }
         drawFrame(renderer, clear, live, env.get(), sample, settings, target, context);
         const auto done = Clock::now();
+        // The render thread's frame that swaps: update() (GL create) + the first frame. The
+        // reload's work before it ran on the reloader's thread while the render thread was
+        // free to draw the last good effect; this is the one frame it was held up for.
+        const double longest = ms(done - updateStart);
         const SwapTiming& s = live.lastSwap();
         const double total = ms(done - saved);
         const double first = ms(done - swapAt);
@@ -269,6 +288,8 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
         row.compiled.push_back(s.attempt.shadersCompiled);
         row.reused.push_back(s.attempt.shadersReused);
         row.linked.push_back(s.programsLinked);
+        row.warmup.push_back(s.warmupMilliseconds);
+        row.blocked.push_back(longest);
         row.faults.push_back(double(minorFaults() - faultsBefore));
         // Let the watcher see the next edit as a new save.
         std::this_thread::sleep_for(std::chrono::milliseconds(30));
@@ -311,31 +332,38 @@ int child(int edits, const std::vector<std::string>& only) {
          "sphereMapCoords(R)) * 1.000%d;"},
         {"basic_lit.fx", "basic_lit", std::nullopt, "* SpecularIntensity;", "* SpecularIntensity * 1.000%d;"},
     };
-    std::printf("%-36s %-12s %7s %7s %7s %7s %7s %9s %8s %7s %8s %7s %7s %7s  (ms, medians of %d edits)\n", "effect",
-                "edit", "total", "detect", "parse", "spliced", "compile", "shaders", "GLcreate", "linked", "1stframe", "steady",
-                "fxrt", "faults", edits);
+    std::printf("%-36s %-12s %7s %7s %7s %7s %7s %9s %7s %8s %7s %8s %7s %7s %7s %7s  (ms, medians of %d edits)\n",
+                "effect", "edit", "total", "detect", "parse", "spliced", "compile", "shaders", "warmup", "GLcreate", "linked",
+                "1stframe", "steady", "blocked", "fxrt", "faults", edits);
     for (const Case& c : cases) {
         if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
-        for (EditKind kind : {EditKind::Baseline, EditKind::EndOfFile, EditKind::PixelShader}) {
+        for (EditKind kind : {EditKind::Baseline, EditKind::EndOfFile, EditKind::PixelShader, EditKind::PixelShaderWarm,
+                              EditKind::PixelShaderLink}) {
             Row r = runCase(c, root, edits, kind, *dev.device, *context, (src / "samples/browser/clear.fx").string());
             char shaders[32];
             std::snprintf(shaders, sizeof shaders, "%.0f+%.0f", median(r.compiled), median(r.reused));
             char spliced[32];
             std::snprintf(spliced, sizeof spliced, "%d/%zu", r.spliced, r.total.size());
-            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7s %7.1f %9s %8.1f %7.0f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
-                        kind == EditKind::Baseline    ? "cold-all"
-                        : kind == EditKind::EndOfFile ? "end-of-file"
-                                                      : "pixel-shader",
-                        median(r.total), median(r.detect),
-                        median(r.parse), spliced, median(r.compile), shaders, median(r.glCreate), median(r.linked), median(r.firstFrame),
-                        r.steadyFrame, median(r.share), median(r.faults),
+            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7s %7.1f %9s %7.1f %8.1f %7.0f %8.1f %7.1f %7.1f %7.1f %7.0f%s\n",
+                        c.name.c_str(),
+                        kind == EditKind::Baseline      ? "cold-all"
+                        : kind == EditKind::EndOfFile   ? "end-of-file"
+                        : kind == EditKind::PixelShader     ? "pixel-shader"
+                        : kind == EditKind::PixelShaderWarm ? "pixel+warmup"
+                                                            : "pixel+link",
+                        median(r.total), median(r.detect), median(r.parse), spliced, median(r.compile), shaders,
+                        median(r.warmup), median(r.glCreate), median(r.linked), median(r.firstFrame), r.steadyFrame,
+                        median(r.blocked), median(r.share), median(r.faults),
                         r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");
             std::fflush(stdout);
         }
     }
     std::printf("(spliced: edits whose preprocessing was spliced into the last one instead of a full Boost.Wave run;\n"
                 " shaders: compiled by glslang + reused from the in-memory cache; linked: GL programs compiled and linked,\n"
-                " the others shared with the previous effect's identical passes; per reload)\n");
+                " the others shared with the previous effect's identical passes; per reload;\n"
+                " warmup: on the reloader's thread, linking and drawing once with the new programs on a context sharing\n"
+                " the render context's objects (pixel+warmup; pixel+link: linking only, no draw); blocked: the render thread's frame that swaps the\n"
+                " new effect in, update() + draw (every frame before it draws the last good effect), to compare with steady)\n");
     dev.device.reset();
     ctx.context.reset();
     std::error_code ec;

@@ -254,6 +254,8 @@ void BrowserApp::reopenEffect() {
     options.defines = which->defines;
     options.techniques = m_sample.techniquesDrawnFrom(which->file);
     options.onBuild = [] { glfwPostEmptyEvent(); };
+    // New programs are linked and drawn once on the reloader's shared context (a hidden window).
+    options.warmupContext = [this] { return m_context->createSharedContext(); };
     m_live = std::make_unique<LiveEffect>(*m_device, which->file, options);
     for (const ParameterValue& p : m_sample.parameters) m_live->setOverride(p.name, p.numbers);
 
@@ -268,6 +270,7 @@ void BrowserApp::reopenEffect() {
         env.defines = m_sample.environment->defines;
         env.techniques = m_sample.techniquesDrawnFrom(m_sample.environment->file);
         env.onBuild = [] { glfwPostEmptyEvent(); };
+        env.warmupContext = [this] { return m_context->createSharedContext(); };
         m_environment = std::make_unique<LiveEffect>(*m_device, m_sample.environment->file, env);
         for (const ParameterValue& p : m_sample.parameters) m_environment->setOverride(p.name, p.numbers);
     }
@@ -373,9 +376,14 @@ void BrowserApp::drawUi() {
                             swap.attempt.compileMilliseconds, swap.glCreateMilliseconds);
         ImGui::TextDisabled("  shaders compiled %u, reused %u; GL programs linked %u, reused %u", swap.attempt.shadersCompiled,
                             swap.attempt.shadersReused, swap.programsLinked, swap.programsReused);
+        if (m_live->warmupActive())
+            ImGui::TextDisabled("  warm-up %.1f ms on the reloader's context (%u programs)", swap.warmupMilliseconds,
+                                swap.programsWarmed);
     } else {
         ImGui::TextDisabled("Reload: edit %s to see it", std::filesystem::path(m_live->path()).filename().c_str());
     }
+    if (const std::string off = m_live->warmupUnavailable(); !off.empty())
+        ImGui::TextDisabled("Reload warm-up off: %s", off.c_str());
     ImGui::TextDisabled("Builds %llu, effects swapped %llu, GL objects %llu",
                         (unsigned long long)m_live->attemptsSeen(), (unsigned long long)m_live->swaps(),
                         (unsigned long long)m_device->liveObjects());
@@ -553,7 +561,10 @@ void BrowserApp::writeStatus(const std::string& path) {
                           {"programsLinked", swap.programsLinked},
                           {"programsReused", swap.programsReused},
                           {"glCreateMs", swap.glCreateMilliseconds},
+                          {"warmupMs", swap.warmupMilliseconds},
+                          {"programsWarmed", swap.programsWarmed},
                           {"frameDrawn", swap.frameDrawn}};
+    status["warmup"] = {{"active", m_live->warmupActive()}, {"unavailable", m_live->warmupUnavailable()}};
     status["frameMs"] = m_frameMs;
     std::ofstream out(path, std::ios::trunc);
     out << status.dump(2) << "\n";

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
+
+#include "fxrt/gl/program_warmup.h"
 
 namespace fxrt::samples {
 
@@ -35,6 +38,60 @@ std::vector<std::string> normalized(std::vector<std::string> names) {
 
 }  // namespace
 
+struct LiveEffect::Warmup {
+    mutable std::mutex mutex;
+    std::string unavailable;              // why there is no warm-up ("" = fine so far)
+    std::set<std::string> renderKeys;     // programs the render context's current effect has
+    // Reloader thread only (after construction):
+    std::unique_ptr<GraphicsContext> context;
+    std::unique_ptr<gl::Device> device;
+    bool tried = false;
+
+    void fail(std::string why) {
+        std::lock_guard lock(mutex);
+        unavailable = std::move(why);
+    }
+    bool ok() const {
+        std::lock_guard lock(mutex);
+        return unavailable.empty();
+    }
+    // Worker: makes the context current and its Device, once.
+    bool ready() {
+        if (device) return true;
+        if (tried || !ok()) return false;
+        tried = true;
+        if (!context || !context->makeCurrent()) {
+            fail("the shared context cannot be made current on the reloader's thread");
+            return false;
+        }
+        GraphicsContext* c = context.get();
+        gl::DeviceResult created = gl::Device::create([c](const char* name) { return c->getProcAddress(name); });
+        if (!created.device) {
+            std::string why = "the shared context has no usable GL 4.5 device";
+            for (const auto& d : created.diagnostics.items()) why += ": " + d.message;
+            fail(why);
+            context->releaseCurrent();
+            return false;
+        }
+        device = std::move(created.device);
+        device->enableParallelShaderCompile();
+        return true;
+    }
+    // Worker, when its thread ends: GL objects go with the context still current there.
+    void workerExit() {
+        device.reset();
+        if (context) context->releaseCurrent();
+    }
+};
+
+bool LiveEffect::warmupActive() const { return m_warmup && m_warmup->ok(); }
+
+std::string LiveEffect::warmupUnavailable() const {
+    if (!m_warmup) return {};
+    std::lock_guard lock(m_warmup->mutex);
+    return m_warmup->unavailable;
+}
+
 LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions options)
     : m_device(device),
       m_path(std::move(path)),
@@ -43,11 +100,27 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
       m_preprocessMemo(options.incrementalPreprocess ? std::make_shared<PreprocessMemo>() : nullptr) {
     m_effectOptions.shareLinkedPrograms = options.sharePrograms;
     m_selection->techniques = normalized(std::move(options.techniques));
+    if (options.warmupContext && options.sharePrograms) {
+        m_warmup = std::make_shared<Warmup>();
+        ContextResult shared = options.warmupContext();
+        if (shared.context) {
+            m_warmup->context = std::move(shared.context);
+        } else {
+            std::string why = "no context sharing the render context's objects";
+            for (const auto& d : shared.diagnostics.items()) why += ": " + d.message;
+            m_warmup->fail(why);
+        }
+    }
     EffectBuildOptions base;
     base.load.defines = options.defines;
     base.compile.cacheDir = options.compileCacheDir;
+    gl::WarmupOptions warmupOptions;
+    warmupOptions.effect = m_effectOptions;
+    warmupOptions.viewport = options.warmupViewport;
+    warmupOptions.draw = options.warmupDraw;
     BuildFunction build = [base = std::move(base), selection = m_selection, cache = m_shaderCache,
-                           memo = m_preprocessMemo, cancel = m_cancel](const std::string& effectPath) {
+                           memo = m_preprocessMemo, cancel = m_cancel, warmup = m_warmup,
+                           warmupOptions = std::move(warmupOptions)](const std::string& effectPath) {
         EffectBuildOptions build = base;
         build.compile.cancel = cancel.get();  // quitting abandons a long compile between shaders
         build.compile.memoryCache = cache.get();  // null: none
@@ -56,10 +129,31 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
             std::lock_guard lock(selection->mutex);
             build.compile.techniques = selection->techniques;
         }
-        return buildEffect(effectPath, build);
+        BuildOutput out = buildEffect(effectPath, build);
+        if (!warmup) return out;
+        if (out.effect && warmup->ready()) {
+            gl::WarmupOptions o = warmupOptions;
+            o.alreadyOnRenderContext = [&warmup](const std::string& key) {
+                std::lock_guard lock(warmup->mutex);
+                return warmup->renderKeys.count(key) != 0;
+            };
+            gl::WarmupResult warmed = gl::warmUpPrograms(*warmup->device, *out.effect, o);
+            out.diagnostics.append(warmed.diagnostics);
+            out.warmupMilliseconds = warmed.linkMilliseconds + warmed.drawMilliseconds;
+            out.programsWarmed = warmed.programsLinked;
+            if (warmed.programs && !warmed.diagnostics.hasErrors()) out.prepared = std::move(warmed.programs);
+            else out.effect = nullptr;  // a worker-side link failure is a failed build
+        }
+        if (!warmup->ok())
+            out.diagnostics.warning({effectPath, 0, 0}, "reload warm-up is off (" + [&] {
+                std::lock_guard lock(warmup->mutex);
+                return warmup->unavailable;
+            }() + "); new programs compile on the render thread");
+        return out;
     };
     ReloadOptions reload;
     reload.timing = options.timing;
+    if (m_warmup) reload.onWorkerExit = [warmup = m_warmup] { warmup->workerExit(); };
     if (options.onBuild) reload.onAttempt = [wake = options.onBuild](const ReloadAttempt&) { wake(); };
     m_reloader = std::make_unique<Reloader>(m_path, std::move(build), std::move(reload));
     m_reloader->start();
@@ -91,8 +185,10 @@ std::vector<std::string> LiveEffect::requiredTechniques() const {
 
 LiveEffect::~LiveEffect() {
     *m_cancel = true;  // a reload in flight stops at its next shader, so quitting is immediate
-    m_reloader->stop();
+    m_reloader->stop();  // the worker tore its GL down (onWorkerExit)
+    m_reloader.reset();  // unadopted warm-up programs are deleted here, on the render context
     m_effect.reset();
+    m_warmup.reset();    // the shared context, on the thread that made it
 }
 
 bool LiveEffect::failing() const { return !m_lastAttemptSwapped && m_diagnostics.hasErrors(); }
@@ -113,6 +209,11 @@ bool LiveEffect::update() {
     m_generationSeen = snap.generation;
 
     auto start = std::chrono::steady_clock::now();
+    // Programs linked (and drawn with) on the reloader's shared context become this Device's
+    // shared programs; held until create() below has picked them up.
+    std::vector<std::shared_ptr<gl::Object>> warmed;
+    if (auto* prepared = static_cast<gl::PreparedPrograms*>(snap.prepared.get()))
+        warmed = gl::adoptPreparedPrograms(m_device, *prepared);
     gl::EffectResult created = gl::Effect::create(m_device, *snap.effect, m_effectOptions);
     double createMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m_diagnostics.append(created.diagnostics);
@@ -131,6 +232,13 @@ bool LiveEffect::update() {
     m_lastSwap.glCreateMilliseconds = createMs;
     m_lastSwap.programsLinked = created.programsLinked;
     m_lastSwap.programsReused = created.programsReused;
+    m_lastSwap.warmupMilliseconds = snap.last.warmupMilliseconds;
+    m_lastSwap.programsWarmed = snap.last.programsWarmed;
+    if (m_warmup) {
+        std::vector<std::string> keys = m_effect->programKeys();
+        std::lock_guard lock(m_warmup->mutex);
+        m_warmup->renderKeys = std::set<std::string>(keys.begin(), keys.end());
+    }
     return true;
 }
 

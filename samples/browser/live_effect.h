@@ -21,6 +21,9 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
+#include "fxrt/context/graphics_context.h"
 #include "fxrt/gl/device.h"
 #include "fxrt/gl/effect.h"
 #include "fxrt/parse/preprocess_memo.h"
@@ -45,12 +48,24 @@ struct LiveEffectOptions {
     std::string compileCacheDir;  // "" = no compile cache (reload timings then are honest)
     WatchTiming timing;
     std::function<void()> onBuild;  // called on the reloader's thread after each build (wake the UI)
+    // Reload warm-up (gl/program_warmup.h): a context sharing the render context's objects,
+    // for the reloader's thread; called once, here, on the constructing thread (the render
+    // thread: GLFW makes windows there), e.g. [&] { return context.createSharedContext(); }.
+    // Each build then links its new programs and draws once with them on that context; the
+    // render thread adopts the linked programs and links nothing. Empty: no warm-up. When
+    // the context or its Device cannot be made, every attempt carries a warning saying why
+    // and reloads link on the render thread as without it. Needs sharePrograms.
+    std::function<ContextResult()> warmupContext;
+    glm::uvec2 warmupViewport{640, 480};  // viewport-ratio render targets' size in the warm-up frame
+    bool warmupDraw = true;               // false: link on the worker, no warm-up draw (gl::WarmupOptions::draw)
 };
 
 // The timings of the newest swap, from the file event to the first frame drawn with it.
 struct SwapTiming {
     ReloadAttempt attempt;            // what the reloader measured (detect, load, compile)
     double glCreateMilliseconds = 0;  // gl::Effect::create: GL compile + link + resources
+    double warmupMilliseconds = 0;    // on the reloader's thread: link + warm-up draw (0: no warm-up)
+    uint32_t programsWarmed = 0;      // linked and drawn there; adopted by the render context
     uint32_t programsLinked = 0, programsReused = 0;  // reused: the previous effect's, same GLSL
     double saveToFrameMilliseconds = 0;  // file event -> first frame finished (frameDrawn)
     bool frameDrawn = false;
@@ -77,6 +92,10 @@ public:
     // What the overlay shows: the latest attempt's build diagnostics plus link problems.
     const Diagnostics& diagnostics() const { return m_diagnostics; }
     Reloader& reloader() { return *m_reloader; }
+    // Reload warm-up: requested (LiveEffectOptions::warmupContext) and not known to have failed.
+    bool warmupActive() const;
+    // Why the warm-up is off ("" while active or not requested).
+    std::string warmupUnavailable() const;
 
     // Call after the first frame drawn with a newly swapped effect has finished.
     void frameDrawn();
@@ -103,6 +122,11 @@ private:
         mutable std::mutex mutex;
         std::vector<std::string> techniques;
     };
+
+    // The reloader thread's GL: the shared context and its Device (made on first build, torn
+    // down when the thread ends) and the program keys the render context has (not re-linked).
+    struct Warmup;
+    std::shared_ptr<Warmup> m_warmup;  // null: no warm-up requested
 
     gl::Device& m_device;
     std::string m_path;

@@ -8,7 +8,7 @@ if(TARGET fxrt_sample_host)
     LABELS unit)
   if(TARGET fxrt_context)
     fxrt_add_test(fxrt_live_effect_tests
-      SOURCES live_effect_test.cpp
+      SOURCES live_effect_test.cpp live_effect_warmup_test.cpp
       DEPS fxrt_sample_host fxrt::context
       LABELS gl)
   endif()

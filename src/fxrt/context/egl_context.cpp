@@ -3,6 +3,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdio>
 #include <cstring>
 
 #include "fxrt/context/context_util.h"
@@ -10,14 +11,36 @@
 namespace fxrt {
 namespace {
 
+const EGLint kContextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+
 class EglContext final : public GraphicsContext {
 public:
-    EglContext(EGLDisplay display, EGLContext context, uint32_t width, uint32_t height, std::string platform)
-        : m_display(display), m_context(context), m_width(width), m_height(height), m_platform(std::move(platform)) {}
+    EglContext(EGLDisplay display, EGLConfig config, EGLContext context, uint32_t width, uint32_t height,
+               std::string platform, bool ownsDisplay)
+        : m_display(display), m_config(config), m_context(context), m_width(width), m_height(height),
+          m_platform(std::move(platform)), m_ownsDisplay(ownsDisplay) {}
     ~EglContext() override {
-        eglMakeCurrent(m_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        releaseCurrent();  // never the context another object made current on this thread
         eglDestroyContext(m_display, m_context);
-        eglTerminate(m_display);
+        // A shared context leaves the display to the context it shares with.
+        if (m_ownsDisplay) eglTerminate(m_display);
+    }
+    ContextResult createSharedContext() override {
+        ContextResult result;
+        EGLContext ctx = eglCreateContext(m_display, m_config, m_context, kContextAttribs);
+        if (ctx == EGL_NO_CONTEXT) {
+            char code[16];
+            std::snprintf(code, sizeof code, "0x%X", unsigned(eglGetError()));
+            result.diagnostics.error({}, std::string("EGL: eglCreateContext refused a context sharing objects with the "
+                                                     "render context (EGL error ") + code + ")");
+            return result;
+        }
+        result.context = std::make_unique<EglContext>(m_display, m_config, ctx, 4, 4, m_platform, false);
+        return result;
+    }
+    void releaseCurrent() override {
+        if (eglGetCurrentContext() == m_context) eglMakeCurrent(m_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
 
     ContextKind kind() const override { return ContextKind::EGL; }
@@ -37,9 +60,11 @@ public:
 
 private:
     EGLDisplay m_display;
+    EGLConfig m_config;
     EGLContext m_context;
     uint32_t m_width, m_height;
     std::string m_platform;
+    bool m_ownsDisplay;
 };
 
 bool hasExtension(const char* list, const char* name) {
@@ -107,15 +132,13 @@ ContextResult createEglContext(uint32_t width, uint32_t height) {
         }
         config = nullptr;  // EGL_NO_CONFIG_KHR
     }
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+    EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, kContextAttribs);
     if (ctx == EGL_NO_CONTEXT) {
         eglTerminate(display);
         result.diagnostics.error({}, "EGL: eglCreateContext failed for GL 4.5 core on the " + platform + " platform");
         return result;
     }
-    auto context = std::make_unique<EglContext>(display, ctx, width, height, platform);
+    auto context = std::make_unique<EglContext>(display, config, ctx, width, height, platform, true);
     if (!context->makeCurrent()) {
         result.diagnostics.error({}, "EGL: eglMakeCurrent(EGL_NO_SURFACE) failed");
         return result;

@@ -39,6 +39,33 @@ void GlfwWindowContext::swapBuffers() { glfwSwapBuffers(m_window); }
 
 std::string GlfwWindowContext::renderer() const { return detail::rendererString(*this); }
 
+ContextResult GlfwWindowContext::createSharedContext() {
+    ContextResult result;
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* window = glfwCreateWindow(1, 1, "fxrt shared", nullptr, m_window);
+    glfwDefaultWindowHints();
+    if (!window) {
+        const char* why = nullptr;
+        glfwGetError(&why);
+        result.diagnostics.error({}, std::string("GLFW: cannot create a hidden window sharing the render context's objects: ") +
+                                         (why ? why : "unknown"));
+        return result;
+    }
+    std::unique_ptr<GlfwWindowContext> context(new GlfwWindowContext());
+    context->m_window = window;
+    result.context = std::move(context);
+    return result;
+}
+
+void GlfwWindowContext::releaseCurrent() {
+    if (glfwGetCurrentContext() == m_window) glfwMakeContextCurrent(nullptr);
+}
+
 bool GlfwWindowContext::shouldClose() const { return glfwWindowShouldClose(m_window) != 0; }
 
 void GlfwWindowContext::present(gl::Device& device, const gl::HostTarget& frame) {

@@ -27,6 +27,10 @@ public:
     bool hasDefaultFramebuffer() const override { return true; }
     void swapBuffers() override;
     std::string renderer() const override;
+    // A hidden 1x1 window sharing this one's objects; GLFW creates windows only on the main
+    // thread, so call it there (the worker then makes it current on its own thread).
+    ContextResult createSharedContext() override;
+    void releaseCurrent() override;
 
     GLFWwindow* window() const { return m_window; }
     bool shouldClose() const;

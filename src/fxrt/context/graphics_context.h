@@ -18,6 +18,8 @@ namespace fxrt {
 
 using GlProc = void (*)();
 
+struct ContextResult;
+
 enum class ContextKind : uint8_t { OSMesa, EGL, Window };
 
 class GraphicsContext {
@@ -40,6 +42,17 @@ public:
     virtual void swapBuffers() = 0;
     // GL_RENDERER / GL_VERSION of the context ("llvmpipe (LLVM 15.0.6, 256 bits) | 4.5 ...").
     virtual std::string renderer() const = 0;
+
+    // A second context in this one's share group (programs, shaders, textures, buffers and
+    // samplers are shared; VAOs and FBOs are not), for a worker thread: NOT made current;
+    // the worker calls makeCurrent() on its own thread and releaseCurrent() before it ends.
+    // It has no usable default framebuffer (render into a gl::HostTarget). Fails with a
+    // Diagnostic naming why (the platform refused; a window context must be asked on the
+    // thread that made the window). Destroy it on a thread where it is not current, or after
+    // releaseCurrent(); destroying it never touches the context current on that thread.
+    virtual ContextResult createSharedContext() = 0;
+    // Makes no context current on the calling thread (if this one is current there).
+    virtual void releaseCurrent() = 0;
 
 protected:
     GraphicsContext() = default;

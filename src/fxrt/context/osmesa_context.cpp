@@ -18,6 +18,7 @@ struct OsMesaApi {
     decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
     decltype(&OSMesaDestroyContext) destroyContext = nullptr;
     decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
+    decltype(&OSMesaGetCurrentContext) getCurrentContext = nullptr;
     std::string error;
 };
 
@@ -36,6 +37,7 @@ const OsMesaApi& osMesa() {
         a.makeCurrent = reinterpret_cast<decltype(a.makeCurrent)>(dlsym(lib, "OSMesaMakeCurrent"));
         a.destroyContext = reinterpret_cast<decltype(a.destroyContext)>(dlsym(lib, "OSMesaDestroyContext"));
         a.getProcAddress = reinterpret_cast<decltype(a.getProcAddress)>(dlsym(lib, "OSMesaGetProcAddress"));
+        a.getCurrentContext = reinterpret_cast<decltype(a.getCurrentContext)>(dlsym(lib, "OSMesaGetCurrentContext"));
         if (!a.createContextAttribs || !a.makeCurrent || !a.destroyContext || !a.getProcAddress)
             a.error = "OSMesa: libOSMesa lacks OSMesaCreateContextAttribs (Mesa >= 12 needed)";
         return a;
@@ -63,12 +65,38 @@ public:
         if (auto finish = reinterpret_cast<void (*)()>(getProcAddress("glFinish"))) finish();
     }
     std::string renderer() const override { return detail::rendererString(*this); }
+    ContextResult createSharedContext() override;
+    void releaseCurrent() override {
+        // OSMesaMakeCurrent(NULL, ...) unbinds whatever is current; only do it for this one.
+        if (osMesa().getCurrentContext && osMesa().getCurrentContext() == m_context)
+            osMesa().makeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    }
 
 private:
     OSMesaContext m_context;
     uint32_t m_width, m_height;
     std::vector<unsigned char> m_buffer;
 };
+
+const int kContextAttribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
+                               OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
+                               OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+
+ContextResult OsMesaContext::createSharedContext() {
+    ContextResult result;
+    if (!osMesa().getCurrentContext) {
+        result.diagnostics.error({}, "OSMesa: libOSMesa lacks OSMesaGetCurrentContext; no shared context");
+        return result;
+    }
+    OSMesaContext ctx = osMesa().createContextAttribs(kContextAttribs, m_context);
+    if (!ctx) {
+        result.diagnostics.error({}, "OSMesa: OSMesaCreateContextAttribs refused a context sharing objects with the render context");
+        return result;
+    }
+    // Framebuffer 0 of 4x4 pixels: a worker renders into its own targets.
+    result.context = std::make_unique<OsMesaContext>(ctx, 4, 4);
+    return result;
+}
 
 }  // namespace
 
@@ -78,10 +106,7 @@ ContextResult createOsMesaContext(uint32_t width, uint32_t height) {
         result.diagnostics.error({}, osMesa().error);
         return result;
     }
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-    OSMesaContext ctx = osMesa().createContextAttribs(attribs, nullptr);
+    OSMesaContext ctx = osMesa().createContextAttribs(kContextAttribs, nullptr);
     if (!ctx) {
         result.diagnostics.error({}, "OSMesa: OSMesaCreateContextAttribs failed for a GL 4.5 core context "
                                      "(is libosmesa6 Mesa >= 20 with llvmpipe installed?)");

@@ -64,6 +64,22 @@ DeviceResult Device::create(const ProcLoader& loader) {
         result.diagnostics.error({}, fmt::format("GL: OpenGL 4.5 is required, the context is {}.{}", major, minor));
         return result;
     }
+    // Optional: GL_KHR_parallel_shader_compile / GL_ARB_parallel_shader_compile.
+    {
+        GLint count = 0;
+        gl.GetIntegerv(GL_NUM_EXTENSIONS, &count);
+        bool khr = false, arb = false;
+        for (GLint i = 0; i < count; ++i) {
+            const char* e = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, GLuint(i)));
+            if (!e) continue;
+            khr = khr || std::strcmp(e, "GL_KHR_parallel_shader_compile") == 0;
+            arb = arb || std::strcmp(e, "GL_ARB_parallel_shader_compile") == 0;
+        }
+        using MaxThreads = void (*)(GLuint);
+        if (khr) device->m_maxShaderCompilerThreads = reinterpret_cast<MaxThreads>(loader("glMaxShaderCompilerThreadsKHR"));
+        if (!device->m_maxShaderCompilerThreads && arb)
+            device->m_maxShaderCompilerThreads = reinterpret_cast<MaxThreads>(loader("glMaxShaderCompilerThreadsARB"));
+    }
     // D3D conventions, once for the context's life (see pipeline_state.h and frame_context.h).
     gl.ClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
     gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -206,6 +222,25 @@ void Device::destroyObject(ObjectKind kind, uint32_t name) {
         case ObjectKind::Program: m_state.forgetProgram(name); m_gl.DeleteProgram(name); break;
     }
     --m_live[size_t(kind)];
+}
+
+void Device::objectReleased(ObjectKind kind, uint32_t name) {
+    switch (kind) {
+        case ObjectKind::Buffer: m_state.forgetBuffer(name); break;
+        case ObjectKind::Texture: m_state.forgetTexture(name); break;
+        case ObjectKind::Sampler: m_state.forgetSampler(name); break;
+        case ObjectKind::Framebuffer: m_state.forgetFramebuffer(name); break;
+        case ObjectKind::VertexArray: m_state.forgetVertexArray(name); break;
+        case ObjectKind::Shader: break;
+        case ObjectKind::Program: m_state.forgetProgram(name); break;
+    }
+    --m_live[size_t(kind)];
+}
+
+bool Device::enableParallelShaderCompile() {
+    if (!m_maxShaderCompilerThreads) return false;
+    m_maxShaderCompilerThreads(0xFFFFFFFFu);  // "as many as the implementation likes"
+    return true;
 }
 
 std::shared_ptr<Object> Device::sharedProgram(const std::string& key) {

@@ -92,6 +92,13 @@ public:
     // Called by Object.
     void objectCreated(ObjectKind kind) { ++m_live[size_t(kind)]; }
     void destroyObject(ObjectKind kind, uint32_t name);
+    void objectReleased(ObjectKind kind, uint32_t name);  // Object::release: not deleted, no longer counted
+
+    // GL_KHR_parallel_shader_compile (or the ARB one): lets the driver compile and link on its
+    // own threads (glMaxShaderCompilerThreadsKHR(0xFFFFFFFF)). False when the driver has
+    // neither; nothing changes then.
+    bool enableParallelShaderCompile();
+    bool hasParallelShaderCompile() const { return m_maxShaderCompilerThreads != nullptr; }
 
     struct DebugSink;  // internal: KHR_debug message buffer
 
@@ -116,6 +123,7 @@ private:
     std::unique_ptr<DebugSink> m_debugSink;
     std::unique_ptr<struct LayoutRegistry> m_layouts;
     std::unordered_map<std::string, std::weak_ptr<Object>> m_programs;
+    void (*m_maxShaderCompilerThreads)(GLuint) = nullptr;
     Object m_blitReadFramebuffer;
     std::unique_ptr<class Mesh> m_bufferQuad;  // last: its objects go back before the counters
 };

@@ -406,10 +406,14 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
                                               ce.shaders[si].glsl);
             for (const auto& block : ce.blocks) programKey += fmt::format("block {}={}\n", block.glslName, block.binding);
             for (const auto& sb : cp.samplers) programKey += fmt::format("sampler {}={}\n", sb.glslName, sb.textureUnit);
+            pass.m_programKey = programKey;
             std::shared_ptr<Object> program = options.shareLinkedPrograms ? device.sharedProgram(programKey) : nullptr;
             if (program) {
                 ++result.programsReused;
+            } else if (options.skipProgram && options.skipProgram(programKey)) {
+                continue;  // the render context has it already (warm-up)
             } else {
+                pass.m_linkedHere = true;
                 program = std::make_shared<Object>(device, ObjectKind::Program, gl.CreateProgram());
                 if (!linkProgram(*program, pass, pd, cp)) continue;
                 if (options.shareLinkedPrograms) device.shareProgram(programKey, program);
@@ -665,6 +669,38 @@ std::vector<uint8_t> Effect::readRenderTarget(std::string_view name, uint32_t la
     if (width) *width = slot.width;
     if (height) *height = slot.height;
     return readFramebufferRgba8(*m_device, fbo.name(), slot.width, slot.height);
+}
+
+std::vector<std::string> Effect::programKeys() const {
+    std::vector<std::string> keys;
+    for (const Technique& t : m_techniques)
+        for (const Pass& p : t.m_passes)
+            if (p.runnable() && !p.m_programKey.empty() &&
+                std::find(keys.begin(), keys.end(), p.m_programKey) == keys.end())
+                keys.push_back(p.m_programKey);
+    return keys;
+}
+
+std::vector<std::pair<std::string, uint32_t>> Effect::releaseLinkedPrograms() {
+    std::vector<std::pair<std::string, uint32_t>> released;
+    std::map<const Object*, long> uses;  // passes of this effect holding each program
+    for (const Technique& t : m_techniques)
+        for (const Pass& p : t.m_passes)
+            if (p.m_program) ++uses[p.m_program.get()];
+    for (Technique& t : m_techniques)
+        for (Pass& p : t.m_passes) {
+            if (!p.m_linkedHere || !p.m_program) continue;
+            // Held by some other effect of this Device too: not this effect's to give away.
+            if (p.m_program.use_count() != uses[p.m_program.get()]) continue;
+            std::shared_ptr<Object> program = p.m_program;
+            const uint32_t name = program->release();
+            if (name) released.emplace_back(p.m_programKey, name);
+            // Every pass of this effect sharing it stops using it.
+            for (Technique& t2 : m_techniques)
+                for (Pass& p2 : t2.m_passes)
+                    if (p2.m_program == program) p2.m_program.reset();
+        }
+    return released;
 }
 
 Diagnostics Effect::takeDiagnostics() {

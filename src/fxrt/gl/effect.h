@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -49,6 +50,9 @@ struct EffectOptions {
     // Reuse a live effect's identical linked program (Device::sharedProgram); false links
     // every pass anew (what a reload cost before sharing; benchmarks compare the two).
     bool shareLinkedPrograms = true;
+    // Reload warm-up (gl/program_warmup.h): a pass whose program key this returns true for is
+    // left unlinked (not runnable) because the render context already has that program.
+    std::function<bool(const std::string& programKey)> skipProgram;
 };
 
 struct EffectResult {
@@ -128,6 +132,14 @@ public:
     // RGBA8 readback of a colour render target (a layer of a cube/array; float formats are
     // clamped to [0,1]); rows top first. Empty when `name` is not a colour target.
     std::vector<uint8_t> readRenderTarget(std::string_view name, uint32_t layer, uint32_t* width, uint32_t* height);
+
+    // --- linked programs (reload warm-up, gl/program_warmup.h) -------------------------
+    // The keys (Device::sharedProgram) of the programs this effect's passes draw with.
+    std::vector<std::string> programKeys() const;
+    // Hands the names of the programs this effect linked itself (not reused, not skipped) to
+    // the caller with their keys; those passes are no longer runnable here. Programs another
+    // live object of this Device still shares are left alone.
+    std::vector<std::pair<std::string, uint32_t>> releaseLinkedPrograms();
 
     // Diagnostics produced since the last call (set errors, draw problems, GL errors).
     Diagnostics takeDiagnostics();

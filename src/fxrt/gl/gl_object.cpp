@@ -31,6 +31,14 @@ Object& Object::operator=(Object&& other) noexcept {
     return *this;
 }
 
+uint32_t Object::release() {
+    const uint32_t name = m_name;
+    if (m_name && m_device) m_device->objectReleased(m_kind, m_name);
+    m_name = 0;
+    m_device = nullptr;
+    return name;
+}
+
 void Object::reset() {
     if (m_name && m_device) m_device->destroyObject(m_kind, m_name);
     m_name = 0;

@@ -33,6 +33,9 @@ public:
     ObjectKind kind() const { return m_kind; }
     explicit operator bool() const { return m_name != 0; }
     void reset();  // deletes the GL object now
+    // Gives the name up without deleting it (no longer counted by its Device): how a program
+    // linked on a worker's shared context is handed to the render context's Device.
+    uint32_t release();
 
 private:
     Device* m_device = nullptr;

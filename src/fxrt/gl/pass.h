@@ -35,6 +35,8 @@ public:
     // link the same shaders with the same bindings (Device::sharedProgram).
     uint32_t program() const { return m_program ? m_program->name() : 0; }
     const PipelineState& pipelineState() const { return m_pipeline; }
+    // What Device::sharedProgram knows its program by ("" when the pass has no shaders).
+    const std::string& programKey() const { return m_programKey; }
 
     bool apply(const FrameContext& frame);
     // As apply(frame), drawing into `inherited` (a technique Script's current targets) when
@@ -67,6 +69,8 @@ private:
     const CompiledPass* m_compiled = nullptr;
     std::string m_techniqueName;
     std::shared_ptr<Object> m_program;
+    std::string m_programKey;     // Device::sharedProgram key ("" when the pass has no shaders)
+    bool m_linkedHere = false;    // m_program was linked by this effect's create()
     Object m_emptyVao;
     PipelineState m_pipeline;
     uint32_t m_layoutId = 0;

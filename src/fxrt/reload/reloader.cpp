@@ -74,6 +74,7 @@ void Reloader::run() {
             attempt(batch->files, false, batch->firstEvent);
         }
     }
+    if (m_options.onWorkerExit) m_options.onWorkerExit();
 }
 
 void Reloader::attempt(std::vector<std::string> changed, bool forced, ReloadClock::time_point firstEvent) {
@@ -99,6 +100,8 @@ void Reloader::attempt(std::vector<std::string> changed, bool forced, ReloadCloc
     report.shadersCompiled = output.shadersCompiled;
     report.shadersReused = output.shadersReused;
     report.preprocessSpliced = output.preprocessSpliced;
+    report.warmupMilliseconds = output.warmupMilliseconds;
+    report.programsWarmed = output.programsWarmed;
     // A build that returns no effect must say why; one that says nothing gets a message
     // here so the overlay never shows a silent failure.
     report.succeeded = output.effect != nullptr && !output.diagnostics.hasErrors();
@@ -115,6 +118,7 @@ void Reloader::attempt(std::vector<std::string> changed, bool forced, ReloadCloc
         report.number = m_snapshot.attempts;
         if (report.succeeded) {
             m_snapshot.effect = std::move(output.effect);
+            m_snapshot.prepared = std::move(output.prepared);
             m_snapshot.generation += 1;
         } else {
             m_snapshot.failures += 1;

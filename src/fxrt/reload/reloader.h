@@ -41,6 +41,11 @@ struct BuildOutput {
     uint32_t shadersCompiled = 0;                  // went through glslang
     uint32_t shadersReused = 0;                    // from a shader cache (memory or disk)
     bool preprocessSpliced = false;                // the edit was spliced into the last preprocessing
+    // What else the build made ready for the render thread, published with the effect (the
+    // GL warm-up's linked programs: samples/browser/live_effect.h); opaque here.
+    std::shared_ptr<void> prepared;
+    double warmupMilliseconds = 0.0;               // GL link + warm-up draw on a shared context (0: none)
+    uint32_t programsWarmed = 0;                   // programs linked and drawn there
 };
 
 using BuildFunction = std::function<BuildOutput(const std::string& effectPath)>;
@@ -63,6 +68,8 @@ struct ReloadAttempt {
     uint32_t shadersCompiled = 0;
     uint32_t shadersReused = 0;
     bool preprocessSpliced = false;  // BuildOutput::preprocessSpliced
+    double warmupMilliseconds = 0.0;  // BuildOutput::warmupMilliseconds
+    uint32_t programsWarmed = 0;
 
     double detectMilliseconds() const;  // first event -> build start (debounce included)
     double buildMilliseconds() const;   // build start -> build end
@@ -70,6 +77,7 @@ struct ReloadAttempt {
 
 struct ReloadSnapshot {
     std::shared_ptr<const CompiledEffect> effect;  // newest successful build, null until one
+    std::shared_ptr<void> prepared;                // that build's BuildOutput::prepared
     uint64_t generation = 0;                       // number of successful builds
     uint64_t attempts = 0;
     uint64_t failures = 0;
@@ -82,6 +90,9 @@ struct ReloadOptions {
     // Called on the worker thread after each attempt is published (e.g. to wake a GLFW
     // event loop with glfwPostEmptyEvent, or to log). Must not call back into stop().
     std::function<void(const ReloadAttempt&)> onAttempt;
+    // Called on the worker thread just before it ends (stop()): what a build set up on that
+    // thread (a GL context made current there) is torn down here.
+    std::function<void()> onWorkerExit;
 };
 
 class Reloader {
