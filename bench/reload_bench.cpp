@@ -15,6 +15,11 @@
 //                recompiles the shaders that reach it and GL links that pass's program anew
 //                (cold whether Mesa's cache is on or off: the GLSL is new, for up to 9
 //                edits); every other pass shares the previous effect's linked program.
+//   pixel+warmup the pixel-shader edit with the reload warm-up (gl/program_warmup.h): the
+//                reloader's thread links the new program on a context sharing the render
+//                context's objects and draws once with it there; the render thread adopts
+//                the program and links nothing;
+//   pixel+link   the same without the warm-up draw (link only on the reloader's thread);
 //   cold-all     the end-of-file edit as every reload was before: all techniques compiled,
 //                no shader reused, every pass linked anew, Boost.Wave over every file
 //                (no PreprocessMemo) — the baseline, same run.
@@ -25,8 +30,9 @@
 // into the last preprocessing instead of a full Wave run), compile (glslang + SPIRV-Cross,
 // with the shaders compiled / reused), GL create (gl::Effect::create: GL compile + link +
 // resources; programs linked: the rest are shared with the previous effect's identical
-// passes), first frame (incl. llvmpipe's lazy shader JIT), a steady frame for
-// comparison, and fxrt's share = save -> new effect swapped in, minus GL create: detect +
+// passes), warmup (on the reloader's thread: link + warm-up draw), first frame (incl.
+// llvmpipe's lazy shader JIT), a steady frame for comparison, blocked (the render thread's
+// frame that swaps the effect in: update() + the first frame), and fxrt's share = save -> new effect swapped in, minus GL create: detect +
 // parse + compile + publishing and swapping (the frame itself is not fxrt's reload work).
 //
 //   reload_bench [--edits N] [--effect NAME]...   (runs itself twice: cache off, cache on)

@@ -105,6 +105,7 @@ private:
     bool openSample(const SampleDefinition& sample);
     void openSampleFile(const std::string& path);
     void reopenEffect();
+    void applyWarmup(LiveEffectOptions& options);
     void drawFrame();
     void requireDrawnTechniques();
     void handleInput();
@@ -117,6 +118,7 @@ private:
     bool waitForFirstBuild();
 
     BrowserOptions m_options;
+    std::string m_warmupMode;  // draw, link or off (auto resolved)
     BrowserRun m_result;
     GlfwWindowContext* m_window = nullptr;
     std::unique_ptr<GraphicsContext> m_context;
@@ -246,6 +248,24 @@ bool BrowserApp::openSample(const SampleDefinition& sample) {
     return true;
 }
 
+// New programs are linked (and drawn once) on the reloader's shared context, a hidden window.
+void BrowserApp::applyWarmup(LiveEffectOptions& options) {
+    std::string mode = m_options.reloadWarmup;
+    if (mode == "auto") {
+        // Mesa gives llvmpipe and softpipe one compiled variant per context (no
+        // PIPE_CAP_SHAREABLE_SHADERS): a warm-up draw there would JIT a variant the render
+        // context never uses (reload_bench: pixel+warmup vs pixel+link).
+        const std::string renderer = m_context->renderer();
+        const bool perContextVariants =
+            renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+        mode = perContextVariants ? "link" : "draw";
+    }
+    m_warmupMode = mode;
+    if (mode == "off") return;
+    options.warmupContext = [this] { return m_context->createSharedContext(); };
+    options.warmupDraw = mode == "draw";
+}
+
 void BrowserApp::reopenEffect() {
     const SampleEffect* which = m_sample.currentEffect();
     m_live.reset();
@@ -254,8 +274,7 @@ void BrowserApp::reopenEffect() {
     options.defines = which->defines;
     options.techniques = m_sample.techniquesDrawnFrom(which->file);
     options.onBuild = [] { glfwPostEmptyEvent(); };
-    // New programs are linked and drawn once on the reloader's shared context (a hidden window).
-    options.warmupContext = [this] { return m_context->createSharedContext(); };
+    applyWarmup(options);
     m_live = std::make_unique<LiveEffect>(*m_device, which->file, options);
     for (const ParameterValue& p : m_sample.parameters) m_live->setOverride(p.name, p.numbers);
 
@@ -270,7 +289,7 @@ void BrowserApp::reopenEffect() {
         env.defines = m_sample.environment->defines;
         env.techniques = m_sample.techniquesDrawnFrom(m_sample.environment->file);
         env.onBuild = [] { glfwPostEmptyEvent(); };
-        env.warmupContext = [this] { return m_context->createSharedContext(); };
+        applyWarmup(env);
         m_environment = std::make_unique<LiveEffect>(*m_device, m_sample.environment->file, env);
         for (const ParameterValue& p : m_sample.parameters) m_environment->setOverride(p.name, p.numbers);
     }
@@ -377,7 +396,8 @@ void BrowserApp::drawUi() {
         ImGui::TextDisabled("  shaders compiled %u, reused %u; GL programs linked %u, reused %u", swap.attempt.shadersCompiled,
                             swap.attempt.shadersReused, swap.programsLinked, swap.programsReused);
         if (m_live->warmupActive())
-            ImGui::TextDisabled("  warm-up %.1f ms on the reloader's context (%u programs)", swap.warmupMilliseconds,
+            ImGui::TextDisabled("  warm-up (%s) %.1f ms on the reloader's context (%u programs)", m_warmupMode.c_str(),
+                                swap.warmupMilliseconds,
                                 swap.programsWarmed);
     } else {
         ImGui::TextDisabled("Reload: edit %s to see it", std::filesystem::path(m_live->path()).filename().c_str());
@@ -564,7 +584,9 @@ void BrowserApp::writeStatus(const std::string& path) {
                           {"warmupMs", swap.warmupMilliseconds},
                           {"programsWarmed", swap.programsWarmed},
                           {"frameDrawn", swap.frameDrawn}};
-    status["warmup"] = {{"active", m_live->warmupActive()}, {"unavailable", m_live->warmupUnavailable()}};
+    status["warmup"] = {{"mode", m_warmupMode},
+                        {"active", m_live->warmupActive()},
+                        {"unavailable", m_live->warmupUnavailable()}};
     status["frameMs"] = m_frameMs;
     std::ofstream out(path, std::ios::trunc);
     out << status.dump(2) << "\n";

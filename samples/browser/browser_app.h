@@ -26,6 +26,11 @@ struct BrowserOptions {
     std::string screenshot;        // written after the last frame: the whole window
     std::string sceneScreenshot;   // written after the last frame: the rendered image only
     std::string script;            // scripted mode
+    // Reload warm-up (LiveEffectOptions::warmupContext): "draw" links the new programs and
+    // draws once with them on the reloader's shared context, "link" only links there, "off"
+    // links on the render thread; "auto" = link on llvmpipe/softpipe (Mesa keeps their compiled
+    // shader variants per context, so the warm-up draw only costs the worker time), else draw.
+    std::string reloadWarmup = "auto";
 };
 
 struct BrowserRun {

@@ -19,6 +19,8 @@ void usage(FILE* out) {
                  "  --size WxH               window size (default 1280x720)\n"
                  "  --hidden                 do not show the window (scripted runs)\n"
                  "  --samples DIR            the sample list (default: next to the program)\n"
+                 "  --reload-warmup MODE     auto | draw | link | off: where a reload's new GL programs\n"
+                 "                           are linked and first drawn (README \"Hot reload\")\n"
                  "Keys: mouse drag orbits, wheel zooms, W wireframe maps, R reload, F12/P screenshot, Esc quit.\n");
 }
 
@@ -48,6 +50,13 @@ int main(int argc, char** argv) {
             options.script = value("--script");
         } else if (a == "--samples") {
             options.samplesDir = value("--samples");
+        } else if (a == "--reload-warmup") {
+            options.reloadWarmup = value("--reload-warmup");
+            if (options.reloadWarmup != "auto" && options.reloadWarmup != "draw" && options.reloadWarmup != "link" &&
+                options.reloadWarmup != "off") {
+                std::fprintf(stderr, "fxrt-browser: --reload-warmup wants auto, draw, link or off\n");
+                return 2;
+            }
         } else if (a == "--hidden") {
             options.visible = false;
         } else if (a == "--size") {

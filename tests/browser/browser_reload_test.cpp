@@ -199,6 +199,14 @@ TEST_F(BrowserReload, EditBreakAndFixShowUpInTheNextFrame) {
     EXPECT_FALSE(s1["failing"].get<bool>());
     EXPECT_TRUE(s1["lastSwap"]["frameDrawn"].get<bool>());
     EXPECT_GT(s1["lastSwap"]["saveToFrameMs"].get<double>(), 0.0);
+    // The new program was linked on the reloader's shared context (a hidden window); the
+    // render context adopted it and linked nothing. llvmpipe: "auto" means link only.
+    EXPECT_EQ(s1["warmup"]["mode"], "link") << s1.dump(2);
+    EXPECT_TRUE(s1["warmup"]["active"].get<bool>()) << s1.dump(2);
+    EXPECT_EQ(s1["warmup"]["unavailable"], "") << s1.dump(2);
+    EXPECT_EQ(s1["lastSwap"]["programsWarmed"].get<int>(), 1) << s1.dump(2);
+    EXPECT_EQ(s1["lastSwap"]["programsLinked"].get<int>(), 0) << s1.dump(2);
+    EXPECT_GT(s1["lastSwap"]["warmupMs"].get<double>(), 0.0) << s1.dump(2);
 
     // 2: broken: the last good (green) image is still drawn, the error is at the edit.
     EXPECT_LT(meanAbsDifference(image("2.png"), image("1.png")), 0.5) << "the last good effect must keep drawing";
