@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 
 #include "fake_builder.h"
 #include "save_patterns.h"
@@ -199,6 +200,61 @@ TEST(Reloader, ThrowingBuildIsAReportedFailure) {
     EXPECT_FALSE(s.last.succeeded);
     ASSERT_TRUE(s.last.diagnostics.hasErrors());
     EXPECT_NE(s.last.diagnostics.items()[0].message.find("boom"), std::string::npos);
+}
+
+// What a build attaches (BuildOutput::prepared) is published with its effect only, a failed
+// build's is dropped, and onWorkerExit runs on the worker thread (where a build's GL context
+// is current) when it stops.
+TEST(Reloader, PreparedTravelsWithItsEffectAndWorkerExitRunsOnTheWorker) {
+    TempDir dir;
+    std::string fx = dir.file("a.fx");
+    ASSERT_TRUE(test::writeFile(fx, "colour red\nend\n"));
+    FakeBuilder builder;
+    std::thread::id buildThread, exitThread;
+    int exits = 0;
+    BuildFunction inner = builder.function();
+    ReloadOptions options = testOptions();
+    options.onWorkerExit = [&] {
+        exitThread = std::this_thread::get_id();
+        ++exits;
+    };
+    Reloader reloader(
+        fx,
+        [&](const std::string& path) {
+            buildThread = std::this_thread::get_id();
+            BuildOutput out = inner(path);
+            out.prepared = std::make_shared<std::string>(out.effect ? "ready" : "from a failed build");
+            out.warmupMilliseconds = 1.5;
+            out.programsWarmed = 2;
+            return out;
+        },
+        options);
+    reloader.start();
+    ASSERT_TRUE(reloader.waitForAttempts(1, 3000ms));
+    ReloadSnapshot s = reloader.snapshot();
+    ASSERT_TRUE(s.prepared);
+    EXPECT_EQ(*static_cast<const std::string*>(s.prepared.get()), "ready");
+    EXPECT_EQ(s.last.warmupMilliseconds, 1.5);
+    EXPECT_EQ(s.last.programsWarmed, 2u);
+    std::weak_ptr<void> first = s.prepared;
+    s = {};
+
+    ASSERT_TRUE(test::writeFile(fx, "broken\n"));
+    ASSERT_TRUE(reloader.waitForAttempts(2, 3000ms));
+    s = reloader.snapshot();
+    EXPECT_FALSE(s.last.succeeded);
+    ASSERT_TRUE(s.prepared) << "the last good build's is kept";
+    EXPECT_EQ(*static_cast<const std::string*>(s.prepared.get()), "ready");
+    s = {};
+
+    ASSERT_TRUE(test::writeFile(fx, "colour blue\nend\n"));
+    ASSERT_TRUE(reloader.waitForAttempts(3, 3000ms));
+    EXPECT_TRUE(first.expired()) << "a superseded build's is released";
+    EXPECT_EQ(exits, 0);
+    reloader.stop();
+    EXPECT_EQ(exits, 1);
+    EXPECT_EQ(exitThread, buildThread);
+    EXPECT_NE(exitThread, std::this_thread::get_id());
 }
 
 TEST(Reloader, SilentFailureGetsADiagnostic) {
