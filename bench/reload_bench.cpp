@@ -103,7 +103,8 @@ struct Case {
     std::string sample;  // samples/<sample>.json
     std::optional<EnvironmentMapping> mapping;
     // The pixel-shader edit: `needle` in the drawn pixel shader's body becomes `replacement`
-    // with %d = 1..9 (a factor of 1.000d: a new value, so new GLSL, an invisible change).
+    // with %d = 1..9 (+10 per pixel-shader row; a factor of 1.000d: a new value, so new GLSL,
+    // an invisible change).
     std::string needle, replacement;
 };
 
@@ -253,7 +254,10 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
             edited = original + "\n// reload_bench edit " + std::to_string(i) + "\n";
         } else {
             char replacement[256];
-            std::snprintf(replacement, sizeof replacement, c.replacement.c_str(), 1 + i % 9);
+            // Each pixel-shader row its own factors (1..9, 11..19, 21..29), so no row finds the
+            // GLSL of another in Mesa's cache (cache on): every row's edits are new to the driver.
+            const int row = kind == EditKind::PixelShaderWarm ? 1 : kind == EditKind::PixelShaderLink ? 2 : 0;
+            std::snprintf(replacement, sizeof replacement, c.replacement.c_str(), 10 * row + 1 + i % 9);
             edited = original.substr(0, editAt) + replacement + original.substr(editAt + c.needle.size());
         }
         const auto saved = Clock::now();

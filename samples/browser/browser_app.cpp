@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -248,17 +249,30 @@ bool BrowserApp::openSample(const SampleDefinition& sample) {
     return true;
 }
 
+// MESA_SHADER_CACHE_DISABLE (or the older MESA_GLSL_CACHE_DISABLE) set to true/1/yes.
+static bool mesaShaderCacheDisabled() {
+    for (const char* name : {"MESA_SHADER_CACHE_DISABLE", "MESA_GLSL_CACHE_DISABLE"}) {
+        const char* v = std::getenv(name);
+        if (!v) continue;
+        const std::string value = v;
+        return value == "true" || value == "1" || value == "yes";
+    }
+    return false;
+}
+
 // New programs are linked (and drawn once) on the reloader's shared context, a hidden window.
 void BrowserApp::applyWarmup(LiveEffectOptions& options) {
     std::string mode = m_options.reloadWarmup;
     if (mode == "auto") {
         // Mesa gives llvmpipe and softpipe one compiled variant per context (no
-        // PIPE_CAP_SHAREABLE_SHADERS): a warm-up draw there would JIT a variant the render
-        // context never uses (reload_bench: pixel+warmup vs pixel+link).
+        // PIPE_CAP_SHAREABLE_SHADERS): the worker's warm-up draw helps the render context only
+        // through Mesa's shader cache, where it leaves the variant the render context then
+        // loads instead of compiling. With the cache off it only costs the worker time
+        // (reload_bench: pixel+warmup vs pixel+link, cache off and on).
         const std::string renderer = m_context->renderer();
         const bool perContextVariants =
             renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
-        mode = perContextVariants ? "link" : "draw";
+        mode = perContextVariants && mesaShaderCacheDisabled() ? "link" : "draw";
     }
     m_warmupMode = mode;
     if (mode == "off") return;

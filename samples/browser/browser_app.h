@@ -28,8 +28,10 @@ struct BrowserOptions {
     std::string script;            // scripted mode
     // Reload warm-up (LiveEffectOptions::warmupContext): "draw" links the new programs and
     // draws once with them on the reloader's shared context, "link" only links there, "off"
-    // links on the render thread; "auto" = link on llvmpipe/softpipe (Mesa keeps their compiled
-    // shader variants per context, so the warm-up draw only costs the worker time), else draw.
+    // links on the render thread; "auto" = link on llvmpipe/softpipe with Mesa's shader cache
+    // off (Mesa keeps their compiled variants per context, so there the warm-up draw only
+    // costs the worker time; with the cache on it leaves the variant for the render context
+    // to load), else draw.
     std::string reloadWarmup = "auto";
 };
 

@@ -200,8 +200,12 @@ TEST_F(BrowserReload, EditBreakAndFixShowUpInTheNextFrame) {
     EXPECT_TRUE(s1["lastSwap"]["frameDrawn"].get<bool>());
     EXPECT_GT(s1["lastSwap"]["saveToFrameMs"].get<double>(), 0.0);
     // The new program was linked on the reloader's shared context (a hidden window); the
-    // render context adopted it and linked nothing. llvmpipe: "auto" means link only.
-    EXPECT_EQ(s1["warmup"]["mode"], "link") << s1.dump(2);
+    // render context adopted it and linked nothing. llvmpipe: "auto" links only when Mesa's
+    // shader cache is off (the browser inherits this environment).
+    const char* cacheOff = std::getenv("MESA_SHADER_CACHE_DISABLE");
+    const bool linkOnly = cacheOff && (std::string(cacheOff) == "true" || std::string(cacheOff) == "1" ||
+                                       std::string(cacheOff) == "yes");
+    EXPECT_EQ(s1["warmup"]["mode"], linkOnly ? "link" : "draw") << s1.dump(2);
     EXPECT_TRUE(s1["warmup"]["active"].get<bool>()) << s1.dump(2);
     EXPECT_EQ(s1["warmup"]["unavailable"], "") << s1.dump(2);
     EXPECT_EQ(s1["lastSwap"]["programsWarmed"].get<int>(), 1) << s1.dump(2);

@@ -10,8 +10,8 @@
 // (the standard mesh streams) and target formats as a real frame, then glFinish: whatever a
 // driver defers to the first draw (llvmpipe: JIT of the state-keyed shader variant) happens
 // on the worker. Every GL call goes to the worker's context: its VAOs, FBOs and state are its
-// own, and the shared objects it creates other than the handed-over programs (textures,
-// buffers, samplers) are deleted before it returns.
+// own, and the shared objects the warm-up effect creates other than the handed-over programs
+// (textures, buffers, samplers, its target) are deleted before it returns.
 //
 // The programs it linked come back as PreparedPrograms (GL names + keys, counted by no
 // Device); the render thread adopts them into its Device (adoptPreparedPrograms), after
@@ -22,8 +22,11 @@
 // What is shared is the *program object*. Whether the driver's compiled variants are shared
 // too is the driver's business: Mesa keeps a gallium shader per context unless the driver
 // reports PIPE_CAP_SHAREABLE_SHADERS; llvmpipe does not (its vertex shaders live in the
-// per-context draw module), so there the render context still JIT-compiles its own variant
-// at its first draw (reload_bench measures both ways).
+// per-context draw module), so there the render context compiles its own variant at its
+// first draw; the warm-up draw still helps through Mesa's shader cache, where it leaves the
+// variant (same state, same key) for the render context to load instead of compiling
+// (reload_bench, cache on: pixel+warmup's first frame is a steady frame; cache off: no help).
+// WarmupOptions::draw = false links only.
 #pragma once
 
 #include <cstdint>
