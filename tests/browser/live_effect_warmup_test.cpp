@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -183,6 +184,47 @@ TEST_P(LiveEffectWarmup, WithoutASharedContextReloadsWorkAndSayWhy) {
     ASSERT_TRUE(live.waitForAttempts(2, 60s));
     EXPECT_EQ(live.swaps(), 2u) << formatGcc(live.diagnostics());
     EXPECT_EQ(draw(live)[1], 255);
+}
+
+// Edits that swap, fail to compile, and fail to link on the worker, in turn: every attempt is
+// seen, the last good effect draws after each failure, and the render Device's GL objects
+// (programs adopted from the worker included) are the same after every swap and back to where
+// they were once the LiveEffect is gone.
+TEST_P(LiveEffectWarmup, EditsThatSwapAndFailLeaveNoGlObjectsBehind) {
+    write(effectSource("float4(1, 0, 0, 1)"));
+    m_device->bufferQuad();  // the Device's own quad (7 buffers), made on first use: not the effect's
+    const uint64_t before = m_device->liveObjects();
+    {
+        LiveEffect live(*m_device, m_path, warmOptions());
+        ASSERT_TRUE(live.waitForAttempts(1, 60s));
+        ASSERT_NE(live.effect(), nullptr) << formatGcc(live.diagnostics());
+        EXPECT_EQ(draw(live)[0], 255);  // the quad's VAO for this input layout, cached on the quad
+        const uint64_t withEffect = m_device->liveObjects();
+        uint64_t attempts = 1, swaps = 1;
+        for (int i = 0; i < 30; ++i) {
+            const int kind = i % 3;
+            if (kind == 0) {
+                char colour[64];
+                std::snprintf(colour, sizeof colour, "float4(%d.0 / 30.0, 1, 0, 1)", i);
+                write(effectSource(colour));
+            } else if (kind == 1) {
+                write(effectSource("float4(1, 0, 0, 1) +"));  // does not compile
+            } else {
+                write(effectSource(kUsesTooLargeBlock, kTooLargeBlock));  // does not link on the worker
+            }
+            ++attempts;
+            ASSERT_TRUE(live.waitForAttempts(attempts, 60s)) << "edit " << i;
+            if (kind == 0) ++swaps;
+            ASSERT_EQ(live.swaps(), swaps) << "edit " << i << ": " << formatGcc(live.diagnostics());
+            EXPECT_EQ(live.failing(), kind != 0) << "edit " << i;
+            EXPECT_EQ(m_device->liveObjects(), withEffect) << "edit " << i;
+            EXPECT_EQ(draw(live)[1], 255) << "edit " << i << ": the last good (green) effect draws";
+        }
+    }
+    // All of the effects' objects are gone; the quad keeps the one VAO drawing it made.
+    EXPECT_EQ(m_device->liveObjects(), before + 1);
+    EXPECT_EQ(m_device->liveObjects(gl::ObjectKind::VertexArray), 1u);
+    EXPECT_EQ(m_device->liveObjects(gl::ObjectKind::Program), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Contexts, LiveEffectWarmup, ::testing::Values(ContextKind::OSMesa, ContextKind::EGL),
