@@ -324,6 +324,8 @@ int child(int edits, const std::vector<std::string>& only) {
         return 2;
     }
 
+    std::printf("%s; GL_KHR/ARB_parallel_shader_compile: %s\n", context->renderer().c_str(),
+                dev.device->hasParallelShaderCompile() ? "yes" : "no");
     // Work on copies: the benchmark edits the files.
     std::string pattern = (fs::temp_directory_path() / "fxrt-reload-bench-XXXXXX").string();
     if (!mkdtemp(pattern.data())) return 2;
