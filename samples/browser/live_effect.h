@@ -9,6 +9,13 @@
 // new file's defaults, so editing a default in the file shows up. The old effect's GL
 // objects are freed on the swap (Device::liveObjects() proves it). Diagnostics of the
 // latest attempt are kept for the overlay; a successful reload clears them.
+//
+// With LiveEffectOptions::warmupContext the reloader's thread also links the build's new
+// programs (and, in draw mode, draws once with them) on a context sharing the render
+// context's objects (gl/program_warmup.h); a pass that does not link there fails the build.
+// update() adopts those programs into the render Device before gl::Effect::create, which
+// then links nothing; the render context's current program keys go back to the worker, so
+// an unchanged pass is not linked there again.
 #pragma once
 
 #include <atomic>
