@@ -15,6 +15,11 @@
 //                recompiles the shaders that reach it and GL links that pass's program anew
 //                (cold whether Mesa's cache is on or off: the GLSL is new, for up to 9
 //                edits); every other pass shares the previous effect's linked program.
+//   pixel+warmup the pixel-shader edit with the reload warm-up (gl/program_warmup.h): the
+//                reloader's thread links the new program on a context sharing the render
+//                context's objects and draws once with it there; the render thread adopts
+//                the program and links nothing;
+//   pixel+link   the same without the warm-up draw (link only on the reloader's thread);
 //   cold-all     the end-of-file edit as every reload was before: all techniques compiled,
 //                no shader reused, every pass linked anew, Boost.Wave over every file
 //                (no PreprocessMemo) — the baseline, same run.
@@ -25,8 +30,9 @@
 // into the last preprocessing instead of a full Wave run), compile (glslang + SPIRV-Cross,
 // with the shaders compiled / reused), GL create (gl::Effect::create: GL compile + link +
 // resources; programs linked: the rest are shared with the previous effect's identical
-// passes), first frame (incl. llvmpipe's lazy shader JIT), a steady frame for
-// comparison, and fxrt's share = save -> new effect swapped in, minus GL create: detect +
+// passes), warmup (on the reloader's thread: link + warm-up draw), first frame (incl.
+// llvmpipe's lazy shader JIT), a steady frame for comparison, blocked (the render thread's
+// frame that swaps the effect in: update() + the first frame), and fxrt's share = save -> new effect swapped in, minus GL create: detect +
 // parse + compile + publishing and swapping (the frame itself is not fxrt's reload work).
 //
 //   reload_bench [--edits N] [--effect NAME]...   (runs itself twice: cache off, cache on)
@@ -97,12 +103,14 @@ struct Case {
     std::string sample;  // samples/<sample>.json
     std::optional<EnvironmentMapping> mapping;
     // The pixel-shader edit: `needle` in the drawn pixel shader's body becomes `replacement`
-    // with %d = 1..9 (a factor of 1.000d: a new value, so new GLSL, an invisible change).
+    // with %d = 1..9 (+10 per pixel-shader row; a factor of 1.000d: a new value, so new GLSL,
+    // an invisible change).
     std::string needle, replacement;
 };
 
 struct Row {
     std::vector<double> total, detect, parse, compile, glCreate, firstFrame, share, faults, compiled, reused, linked;
+    std::vector<double> warmup, blocked;  // worker-side link + warm-up draw; longest render-thread frame of the reload
     int spliced = 0;  // edits whose preprocessing was spliced in (PreprocessMemo), not a full Wave run
     double steadyFrame = 0;
     int failed = 0;
@@ -110,7 +118,10 @@ struct Row {
 
 // Baseline: the end-of-file edit with every technique compiled, no shader reuse and no
 // program sharing: what every reload cost before those existed, measured in the same run.
-enum class EditKind { EndOfFile, PixelShader, Baseline };
+// PixelShaderWarm: the pixel-shader edit with the reload warm-up (a context sharing the render
+// context's objects links the new program and draws once with it on the reloader's thread).
+// PixelShaderLink: the same, linking on that context without the warm-up draw.
+enum class EditKind { EndOfFile, PixelShader, PixelShaderWarm, PixelShaderLink, Baseline };
 
 // The file defining `function` (the effect or one of the files beside it) and the offset of
 // the end of the line holding its body's opening brace; nullopt when it cannot be found.
@@ -173,6 +184,11 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     } else {
         liveOptions.techniques = sample.techniquesDrawnFrom(which->file);
     }
+    if (kind == EditKind::PixelShaderWarm || kind == EditKind::PixelShaderLink) {
+        liveOptions.warmupContext = [&context] { return context.createSharedContext(); };
+        liveOptions.warmupViewport = {640, 480};
+        liveOptions.warmupDraw = kind == EditKind::PixelShaderWarm;
+    }
     LiveEffect live(device, which->file, liveOptions);
     std::unique_ptr<LiveEffect> env;
     if (sample.environment && sample.environment->file != which->file) {
@@ -183,6 +199,11 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     clear.waitForAttempts(1, std::chrono::seconds(120));
     live.waitForAttempts(1, std::chrono::seconds(120));
     if (env) env->waitForAttempts(1, std::chrono::seconds(120));
+    if ((kind == EditKind::PixelShaderWarm || kind == EditKind::PixelShaderLink) && !live.warmupActive()) {
+        std::fprintf(stderr, "%s: reload warm-up is off: %s\n", c.name.c_str(), live.warmupUnavailable().c_str());
+        row.failed = edits;
+        return row;
+    }
     if (!live.effect()) {
         std::fprintf(stderr, "%s: the effect did not build\n", c.name.c_str());
         row.failed = edits;
@@ -205,7 +226,7 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     // What the edit touches: the effect file's end, or the drawn pixel shader's body.
     fs::path editFile = which->file;
     size_t editAt = std::string::npos;  // npos: the end of the file
-    if (kind == EditKind::PixelShader) {
+    if (kind == EditKind::PixelShader || kind == EditKind::PixelShaderWarm || kind == EditKind::PixelShaderLink) {
         std::string technique = which->techniques.reflector.empty() ? which->technique : which->techniques.reflector;
         gl::Technique* t = technique.empty() ? (live.effect()->techniqueCount() ? &live.effect()->technique(0) : nullptr)
                                              : live.effect()->findTechnique(technique);
@@ -233,14 +254,18 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
             edited = original + "\n// reload_bench edit " + std::to_string(i) + "\n";
         } else {
             char replacement[256];
-            std::snprintf(replacement, sizeof replacement, c.replacement.c_str(), 1 + i % 9);
+            // Each pixel-shader row its own factors (1..9, 11..19, 21..29), so no row finds the
+            // GLSL of another in Mesa's cache (cache on): every row's edits are new to the driver.
+            const int row = kind == EditKind::PixelShaderWarm ? 1 : kind == EditKind::PixelShaderLink ? 2 : 0;
+            std::snprintf(replacement, sizeof replacement, c.replacement.c_str(), 10 * row + 1 + i % 9);
             edited = original.substr(0, editAt) + replacement + original.substr(editAt + c.needle.size());
         }
         const auto saved = Clock::now();
         saveViaRename(editFile, edited);
         bool swapped = false;
-        Clock::time_point swapAt;
+        Clock::time_point swapAt, updateStart;
         while (Clock::now() - saved < std::chrono::seconds(60)) {
+            updateStart = Clock::now();
             if (live.update() || live.swaps() != swapsBefore) {
                 swapped = true;
                 swapAt = Clock::now();
@@ -255,6 +280,10 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
         }
         drawFrame(renderer, clear, live, env.get(), sample, settings, target, context);
         const auto done = Clock::now();
+        // The render thread's frame that swaps: update() (GL create) + the first frame. The
+        // reload's work before it ran on the reloader's thread while the render thread was
+        // free to draw the last good effect; this is the one frame it was held up for.
+        const double longest = ms(done - updateStart);
         const SwapTiming& s = live.lastSwap();
         const double total = ms(done - saved);
         const double first = ms(done - swapAt);
@@ -269,6 +298,8 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
         row.compiled.push_back(s.attempt.shadersCompiled);
         row.reused.push_back(s.attempt.shadersReused);
         row.linked.push_back(s.programsLinked);
+        row.warmup.push_back(s.warmupMilliseconds);
+        row.blocked.push_back(longest);
         row.faults.push_back(double(minorFaults() - faultsBefore));
         // Let the watcher see the next edit as a new save.
         std::this_thread::sleep_for(std::chrono::milliseconds(30));
@@ -293,6 +324,8 @@ int child(int edits, const std::vector<std::string>& only) {
         return 2;
     }
 
+    std::printf("%s; GL_KHR/ARB_parallel_shader_compile: %s\n", context->renderer().c_str(),
+                dev.device->hasParallelShaderCompile() ? "yes" : "no");
     // Work on copies: the benchmark edits the files.
     std::string pattern = (fs::temp_directory_path() / "fxrt-reload-bench-XXXXXX").string();
     if (!mkdtemp(pattern.data())) return 2;
@@ -311,31 +344,38 @@ int child(int edits, const std::vector<std::string>& only) {
          "sphereMapCoords(R)) * 1.000%d;"},
         {"basic_lit.fx", "basic_lit", std::nullopt, "* SpecularIntensity;", "* SpecularIntensity * 1.000%d;"},
     };
-    std::printf("%-36s %-12s %7s %7s %7s %7s %7s %9s %8s %7s %8s %7s %7s %7s  (ms, medians of %d edits)\n", "effect",
-                "edit", "total", "detect", "parse", "spliced", "compile", "shaders", "GLcreate", "linked", "1stframe", "steady",
-                "fxrt", "faults", edits);
+    std::printf("%-36s %-12s %7s %7s %7s %7s %7s %9s %7s %8s %7s %8s %7s %7s %7s %7s  (ms, medians of %d edits)\n",
+                "effect", "edit", "total", "detect", "parse", "spliced", "compile", "shaders", "warmup", "GLcreate", "linked",
+                "1stframe", "steady", "blocked", "fxrt", "faults", edits);
     for (const Case& c : cases) {
         if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
-        for (EditKind kind : {EditKind::Baseline, EditKind::EndOfFile, EditKind::PixelShader}) {
+        for (EditKind kind : {EditKind::Baseline, EditKind::EndOfFile, EditKind::PixelShader, EditKind::PixelShaderWarm,
+                              EditKind::PixelShaderLink}) {
             Row r = runCase(c, root, edits, kind, *dev.device, *context, (src / "samples/browser/clear.fx").string());
             char shaders[32];
             std::snprintf(shaders, sizeof shaders, "%.0f+%.0f", median(r.compiled), median(r.reused));
             char spliced[32];
             std::snprintf(spliced, sizeof spliced, "%d/%zu", r.spliced, r.total.size());
-            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7s %7.1f %9s %8.1f %7.0f %8.1f %7.1f %7.1f %7.0f%s\n", c.name.c_str(),
-                        kind == EditKind::Baseline    ? "cold-all"
-                        : kind == EditKind::EndOfFile ? "end-of-file"
-                                                      : "pixel-shader",
-                        median(r.total), median(r.detect),
-                        median(r.parse), spliced, median(r.compile), shaders, median(r.glCreate), median(r.linked), median(r.firstFrame),
-                        r.steadyFrame, median(r.share), median(r.faults),
+            std::printf("%-36s %-12s %7.1f %7.1f %7.1f %7s %7.1f %9s %7.1f %8.1f %7.0f %8.1f %7.1f %7.1f %7.1f %7.0f%s\n",
+                        c.name.c_str(),
+                        kind == EditKind::Baseline      ? "cold-all"
+                        : kind == EditKind::EndOfFile   ? "end-of-file"
+                        : kind == EditKind::PixelShader     ? "pixel-shader"
+                        : kind == EditKind::PixelShaderWarm ? "pixel+warmup"
+                                                            : "pixel+link",
+                        median(r.total), median(r.detect), median(r.parse), spliced, median(r.compile), shaders,
+                        median(r.warmup), median(r.glCreate), median(r.linked), median(r.firstFrame), r.steadyFrame,
+                        median(r.blocked), median(r.share), median(r.faults),
                         r.failed ? ("  (" + std::to_string(r.failed) + " edits not reloaded)").c_str() : "");
             std::fflush(stdout);
         }
     }
     std::printf("(spliced: edits whose preprocessing was spliced into the last one instead of a full Boost.Wave run;\n"
                 " shaders: compiled by glslang + reused from the in-memory cache; linked: GL programs compiled and linked,\n"
-                " the others shared with the previous effect's identical passes; per reload)\n");
+                " the others shared with the previous effect's identical passes; per reload;\n"
+                " warmup: on the reloader's thread, linking and drawing once with the new programs on a context sharing\n"
+                " the render context's objects (pixel+warmup; pixel+link: linking only, no draw); blocked: the render thread's frame that swaps the\n"
+                " new effect in, update() + draw (every frame before it draws the last good effect), to compare with steady)\n");
     dev.device.reset();
     ctx.context.reset();
     std::error_code ec;

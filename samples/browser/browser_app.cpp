@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -105,6 +106,7 @@ private:
     bool openSample(const SampleDefinition& sample);
     void openSampleFile(const std::string& path);
     void reopenEffect();
+    void applyWarmup(LiveEffectOptions& options);
     void drawFrame();
     void requireDrawnTechniques();
     void handleInput();
@@ -117,6 +119,7 @@ private:
     bool waitForFirstBuild();
 
     BrowserOptions m_options;
+    std::string m_warmupMode;  // draw, link or off (auto resolved)
     BrowserRun m_result;
     GlfwWindowContext* m_window = nullptr;
     std::unique_ptr<GraphicsContext> m_context;
@@ -246,6 +249,37 @@ bool BrowserApp::openSample(const SampleDefinition& sample) {
     return true;
 }
 
+// MESA_SHADER_CACHE_DISABLE (or the older MESA_GLSL_CACHE_DISABLE) set to true/1/yes.
+static bool mesaShaderCacheDisabled() {
+    for (const char* name : {"MESA_SHADER_CACHE_DISABLE", "MESA_GLSL_CACHE_DISABLE"}) {
+        const char* v = std::getenv(name);
+        if (!v) continue;
+        const std::string value = v;
+        return value == "true" || value == "1" || value == "yes";
+    }
+    return false;
+}
+
+// New programs are linked (and drawn once) on the reloader's shared context, a hidden window.
+void BrowserApp::applyWarmup(LiveEffectOptions& options) {
+    std::string mode = m_options.reloadWarmup;
+    if (mode == "auto") {
+        // Mesa gives llvmpipe and softpipe one compiled variant per context (no
+        // PIPE_CAP_SHAREABLE_SHADERS): the worker's warm-up draw helps the render context only
+        // through Mesa's shader cache, where it leaves the variant the render context then
+        // loads instead of compiling. With the cache off it only costs the worker time
+        // (reload_bench: pixel+warmup vs pixel+link, cache off and on).
+        const std::string renderer = m_context->renderer();
+        const bool perContextVariants =
+            renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+        mode = perContextVariants && mesaShaderCacheDisabled() ? "link" : "draw";
+    }
+    m_warmupMode = mode;
+    if (mode == "off") return;
+    options.warmupContext = [this] { return m_context->createSharedContext(); };
+    options.warmupDraw = mode == "draw";
+}
+
 void BrowserApp::reopenEffect() {
     const SampleEffect* which = m_sample.currentEffect();
     m_live.reset();
@@ -254,6 +288,7 @@ void BrowserApp::reopenEffect() {
     options.defines = which->defines;
     options.techniques = m_sample.techniquesDrawnFrom(which->file);
     options.onBuild = [] { glfwPostEmptyEvent(); };
+    applyWarmup(options);
     m_live = std::make_unique<LiveEffect>(*m_device, which->file, options);
     for (const ParameterValue& p : m_sample.parameters) m_live->setOverride(p.name, p.numbers);
 
@@ -268,6 +303,7 @@ void BrowserApp::reopenEffect() {
         env.defines = m_sample.environment->defines;
         env.techniques = m_sample.techniquesDrawnFrom(m_sample.environment->file);
         env.onBuild = [] { glfwPostEmptyEvent(); };
+        applyWarmup(env);
         m_environment = std::make_unique<LiveEffect>(*m_device, m_sample.environment->file, env);
         for (const ParameterValue& p : m_sample.parameters) m_environment->setOverride(p.name, p.numbers);
     }
@@ -373,9 +409,15 @@ void BrowserApp::drawUi() {
                             swap.attempt.compileMilliseconds, swap.glCreateMilliseconds);
         ImGui::TextDisabled("  shaders compiled %u, reused %u; GL programs linked %u, reused %u", swap.attempt.shadersCompiled,
                             swap.attempt.shadersReused, swap.programsLinked, swap.programsReused);
+        if (m_live->warmupActive())
+            ImGui::TextDisabled("  warm-up (%s) %.1f ms on the reloader's context (%u programs)", m_warmupMode.c_str(),
+                                swap.warmupMilliseconds,
+                                swap.programsWarmed);
     } else {
         ImGui::TextDisabled("Reload: edit %s to see it", std::filesystem::path(m_live->path()).filename().c_str());
     }
+    if (const std::string off = m_live->warmupUnavailable(); !off.empty())
+        ImGui::TextDisabled("Reload warm-up off: %s", off.c_str());
     ImGui::TextDisabled("Builds %llu, effects swapped %llu, GL objects %llu",
                         (unsigned long long)m_live->attemptsSeen(), (unsigned long long)m_live->swaps(),
                         (unsigned long long)m_device->liveObjects());
@@ -553,7 +595,12 @@ void BrowserApp::writeStatus(const std::string& path) {
                           {"programsLinked", swap.programsLinked},
                           {"programsReused", swap.programsReused},
                           {"glCreateMs", swap.glCreateMilliseconds},
+                          {"warmupMs", swap.warmupMilliseconds},
+                          {"programsWarmed", swap.programsWarmed},
                           {"frameDrawn", swap.frameDrawn}};
+    status["warmup"] = {{"mode", m_warmupMode},
+                        {"active", m_live->warmupActive()},
+                        {"unavailable", m_live->warmupUnavailable()}};
     status["frameMs"] = m_frameMs;
     std::ofstream out(path, std::ios::trunc);
     out << status.dump(2) << "\n";
