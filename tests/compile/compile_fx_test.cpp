@@ -85,6 +85,23 @@ TEST(CompileFixtures, AGlslangCrashCostsOnlyItsOwnTechnique) {
     EXPECT_TRUE(r.effect->techniques[1].runnable);
 }
 
+// What a pass's vertex shader expects to be drawn when the effect has no Script: a shader
+// that reads POSITION and no matrix transforms nothing (a post-processing host's full-screen
+// quad), in pixels when it also reads the viewport size; the scene mesh otherwise.
+TEST(CompileFixtures, ScreenSpaceVertexShadersAreRecognised) {
+    auto screenSpaceOf = [](const std::string& file) {
+        LoadResult loaded = loadEffectFile(std::string(FXRT_SOURCE_DIR) + "/" + file);
+        EXPECT_TRUE(loaded.effect) << file;
+        if (!loaded.effect) return CompiledPass::ScreenSpace::No;
+        CompileResult r = compileEffect(*loaded.effect);
+        EXPECT_FALSE(r.diagnostics.hasErrors()) << file << "\n" << formatGcc(r.diagnostics);
+        return r.effect ? r.effect->techniques.at(0).passes.at(0).screenSpace : CompiledPass::ScreenSpace::No;
+    };
+    EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_pixels.fx"), CompiledPass::ScreenSpace::Pixels);
+    EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_clip.fx"), CompiledPass::ScreenSpace::ClipSpace);
+    EXPECT_EQ(screenSpaceOf("effects/basic_lit.fx"), CompiledPass::ScreenSpace::No);
+}
+
 // Every shipped effect compiles without errors, and what the runtime needs is there.
 TEST(CompileShippedEffects, AllCompile) {
     fs::path dir = fs::path(FXRT_SOURCE_DIR) / "effects";

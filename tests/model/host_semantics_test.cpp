@@ -145,5 +145,29 @@ TEST(HostSemantics, TheHostsLightGivesWayToTheAuthorsDefault) {
     EXPECT_TRUE(hostBindingFor(camera)) << "a camera default is only a placeholder: the host's camera wins";
 }
 
+TEST(HostSemantics, SceneInputTexturesByTheNamesAndSemanticsPostProcessingHostsUse) {
+    auto texture = [](std::string name, std::string semantic = "") {
+        TextureDesc t;
+        t.name = std::move(name);
+        t.semantic = std::move(semantic);
+        return t;
+    };
+    for (const char* name : {"SourceTexture", "SceneTexture", "g_txSceneColor", "g_txSrcColor", "ScreenTexture", "texScene",
+                             "InputTexture", "BackBuffer"})
+        EXPECT_TRUE(isSceneInputTexture(texture(name))) << name;
+    EXPECT_TRUE(isSceneInputTexture(texture("Input", "SOURCETEXTURE")));
+    for (const char* name : {"DiffuseTexture", "NormalMap", "Texture", "SourceTextureSize", "tsceneless", "BloomTexture"})
+        EXPECT_FALSE(isSceneInputTexture(texture(name))) << name;
+    TextureDesc withFile = texture("SceneTexture");
+    withFile.resourceFile = "scene.png";
+    EXPECT_FALSE(isSceneInputTexture(withFile)) << "a file of its own";
+    TextureDesc target = texture("SceneTexture");
+    target.renderTarget = RenderTargetDesc{};
+    EXPECT_FALSE(isSceneInputTexture(target)) << "a render target the effect draws itself";
+    TextureDesc cube = texture("SceneTexture");
+    cube.kind = TextureKind::TextureCube;
+    EXPECT_FALSE(isSceneInputTexture(cube));
+}
+
 }  // namespace
 }  // namespace fxrt

@@ -345,9 +345,16 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     frame.nearPlane = 0.1f;
     frame.farPlane = 100.0f;
 
-    // The scene a post-process effect reads (ScriptExternal=color): --input, else the test card.
-    const bool readsScene = std::any_of(technique->desc().script.begin(), technique->desc().script.end(),
-                                        [](const ScriptStep& s) { return s.op == ScriptStep::Op::DrawScene; });
+    // The scene a post-process effect reads (ScriptExternal=color, or a texture the host fills
+    // with the frame before: isSceneInputTexture): --input, else the test card.
+    const bool scriptReadsScene = std::any_of(technique->desc().script.begin(), technique->desc().script.end(),
+                                              [](const ScriptStep& s) { return s.op == ScriptStep::Op::DrawScene; });
+    std::vector<std::string> sceneTextures;
+    for (const TextureDesc& t : effect.desc().textures)
+        if (isSceneInputTexture(t) &&
+            std::none_of(request.textures.begin(), request.textures.end(), [&](const TextureSetting& s) { return s.name == t.name; }))
+            sceneTextures.push_back(t.name);
+    const bool readsScene = scriptReadsScene || !sceneTextures.empty();
     gl::LoadedTexture sceneImage;
     if (!request.inputImage.empty()) {
         sceneImage = gl::loadTextureFile(device, request.inputImage, TextureKind::Texture2D);
@@ -356,12 +363,16 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
             return out;
         }
         if (!readsScene)
-            d.warning(origin, fmt::format("--input '{}' is not used: technique '{}' has no ScriptExternal=color step (bind the "
-                                          "image to one of its textures with --texture NAME=PATH)",
+            d.warning(origin, fmt::format("--input '{}' is not used: technique '{}' has no ScriptExternal=color step and the "
+                                          "effect no scene texture (bind the image to one of its textures with --texture "
+                                          "NAME=PATH)",
                                           request.inputImage, technique->name()));
     } else if (readsScene) {
         sceneImage = gl::uploadImage(device, makeTestCard(request.width, request.height));
     }
+    for (const std::string& name : sceneTextures)
+        if (!effect.setTexture(name, sceneImage.texture.name()))
+            d.error(origin, fmt::format("could not bind the scene image to texture '{}'", name));
     FrameHost host(mesh, device, sceneImage);
 
     auto drawFrame = [&]() -> bool {

@@ -86,6 +86,14 @@ struct CompiledPass {
     std::vector<VertexInput> vertexInputs;
     std::vector<SamplerBinding> samplers;  // those this pass samples
     std::vector<bool> parameterUsed;       // per EffectDesc::parameters entry
+    // What geometry the pass's vertex shader expects when the effect does not say (no SAS
+    // Script): one that reads POSITION and no matrix parameter, in no stage before the
+    // rasterizer, transforms nothing: it is drawn a full-screen quad, as D3D post-processing
+    // hosts do (XNA/MonoGame and DigitalRune post-processors, the DXSDK PostProcess sample),
+    // in clip space, or in pixels when the vertex shader also reads the viewport size
+    // (`Position.xy /= ViewportSize`).
+    enum class ScreenSpace : uint8_t { No, ClipSpace, Pixels };
+    ScreenSpace screenSpace = ScreenSpace::No;
     bool runnable = true;
     std::vector<Unsupported> notRunnable;  // why not, when !runnable
 };

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "fxrt/compile/hlsl_frontend.h"
+#include "fxrt/model/host_semantics.h"
 #include "fxrt/compile/hlsl_scan.h"
 #include "fxrt/compile/shader_cache.h"
 #include "fxrt/compile/source_lines.h"
@@ -119,6 +120,7 @@ private:
     std::optional<uint32_t> compileStage(const PassDesc& pass, const PassPlan& plan, size_t stageIndex,
                                          std::string& identity, const ShaderArtifact*& artifact);
     void assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& artifacts);
+    CompiledPass::ScreenSpace screenSpaceOf(const CompiledPass& pass) const;
     std::vector<bool> wantedTechniques();  // per technique: compile it (CompileOptions::techniques)
     const detail::FrontendResult& frontend(const StageJob& job);
 
@@ -551,6 +553,29 @@ void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std
         }
     }
     std::sort(out.samplers.begin(), out.samplers.end(), [](const auto& a, const auto& b) { return a.textureUnit < b.textureUnit; });
+    out.screenSpace = screenSpaceOf(out);
+}
+
+CompiledPass::ScreenSpace EffectCompiler::screenSpaceOf(const CompiledPass& pass) const {
+    bool readsPosition = false;
+    for (const auto& in : pass.vertexInputs)
+        if (in.semantic == "POSITION0" || in.semantic == "SV_POSITION0") readsPosition = true;
+    if (!readsPosition) return CompiledPass::ScreenSpace::No;
+    bool readsViewportSize = false;
+    for (uint32_t index : pass.shaders) {
+        const ShaderArtifact& a = m_artifacts[index];
+        if (a.shader.stage == ShaderStage::Pixel) continue;
+        for (const auto& member : a.usedMembers) {
+            const uint32_t p = m_desc.findParameter(member);
+            if (p == kNoIndex) continue;
+            const ParameterDesc& parameter = m_desc.parameters[p];
+            if (parameter.type.isMatrix()) return CompiledPass::ScreenSpace::No;
+            if (a.shader.stage != ShaderStage::Vertex) continue;
+            const auto binding = hostBindingFor(parameter);
+            if (binding && binding->value == HostValue::ViewportSize) readsViewportSize = true;
+        }
+    }
+    return readsViewportSize ? CompiledPass::ScreenSpace::Pixels : CompiledPass::ScreenSpace::ClipSpace;
 }
 
 void EffectCompiler::run() {

@@ -183,6 +183,23 @@ const Mesh& Device::bufferQuad() {
     return *m_bufferQuad;
 }
 
+const Mesh& Device::pixelQuad(uint32_t width, uint32_t height) {
+    if (!m_pixelQuad || m_pixelQuadWidth != width || m_pixelQuadHeight != height) {
+        MeshData triangle = makeFullscreenTriangle();
+        for (auto& stream : triangle.streams) {
+            if (stream.semantic != "POSITION0") continue;
+            for (size_t v = 0; v + 1 < stream.data.size(); v += stream.components) {
+                stream.data[v] = (stream.data[v] + 1.0f) * 0.5f * float(width);
+                stream.data[v + 1] = (1.0f - stream.data[v + 1]) * 0.5f * float(height);
+            }
+        }
+        m_pixelQuad = std::make_unique<Mesh>(Mesh::create(*this, triangle));
+        m_pixelQuadWidth = width;
+        m_pixelQuadHeight = height;
+    }
+    return *m_pixelQuad;
+}
+
 void Device::blitTexture(GLuint texture, uint32_t width, uint32_t height, GLuint framebuffer, uint32_t destWidth,
                          uint32_t destHeight) {
     if (!m_blitReadFramebuffer) m_blitReadFramebuffer = createFramebuffer();

@@ -74,6 +74,10 @@ public:
     // The full-screen quad SAS `Draw=Buffer` passes draw (a triangle covering clip space:
     // POSITION, NORMAL, TEXCOORD0 with (0,0) at the top left, COLOR0, TANGENT0, BINORMAL0).
     const class Mesh& bufferQuad();
+    // The same triangle with POSITION in pixels of a `size` viewport (x right, y down, the
+    // top-left corner at 0,0): what post-processing hosts that map positions through the
+    // viewport size draw (CompiledPass::ScreenSpace::Pixels). Kept until the size changes.
+    const class Mesh& pixelQuad(uint32_t width, uint32_t height);
     // Copies a 2D texture's level 0 (`width` x `height`) into `framebuffer`'s colour
     // attachments, scaled to `destination` with linear filtering (the scene a post-process
     // effect reads, from an image).
@@ -125,6 +129,8 @@ private:
     std::unordered_map<std::string, std::weak_ptr<Object>> m_programs;
     void (*m_maxShaderCompilerThreads)(GLuint) = nullptr;
     Object m_blitReadFramebuffer;
+    std::unique_ptr<class Mesh> m_pixelQuad;
+    uint32_t m_pixelQuadWidth = 0, m_pixelQuadHeight = 0;
     std::unique_ptr<class Mesh> m_bufferQuad;  // last: its objects go back before the counters
 };
 

@@ -29,7 +29,22 @@ namespace {
 bool runPass(Pass& pass, Device& device, const FrameContext& frame, const PassTargets* current, ScriptHost& host) {
     if (!pass.apply(frame, current)) return false;
     switch (pass.desc().draw) {
-        case PassDraw::Geometry: return host.drawGeometry(pass);
+        case PassDraw::Geometry:
+            // A vertex shader that transforms nothing is drawn what a post-processing host
+            // draws, whatever the scene (CompiledPass::screenSpace).
+            switch (pass.compiled().screenSpace) {
+                case CompiledPass::ScreenSpace::ClipSpace: return pass.draw(device.bufferQuad());
+                case CompiledPass::ScreenSpace::Pixels: {
+                    // The viewport VIEWPORTPIXELSIZE gives the pass (Effect::bindSemantics).
+                    glm::uvec2 size = frame.viewportSize;
+                    if (size.x == 0 || size.y == 0)
+                        size = frame.target ? glm::uvec2(frame.target->width(), frame.target->height())
+                                            : glm::uvec2(device.defaultFramebufferWidth(), device.defaultFramebufferHeight());
+                    return pass.draw(device.pixelQuad(size.x, size.y));
+                }
+                case CompiledPass::ScreenSpace::No: break;
+            }
+            return host.drawGeometry(pass);
         case PassDraw::Buffer: return pass.draw(device.bufferQuad());
         case PassDraw::Nothing: return true;
     }

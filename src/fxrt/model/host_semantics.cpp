@@ -194,6 +194,32 @@ bool isMatrixValue(HostValue value) { return value <= HostValue::ParaboloidBasis
 
 std::optional<HostBinding> parseHostSemantic(std::string_view semantic) { return parseUpper(upper(semantic), false); }
 
+bool isSceneInputTexture(const TextureDesc& texture) {
+    if (!texture.resourceFile.empty() || texture.renderTarget) return false;
+    if (texture.kind != TextureKind::Unspecified && texture.kind != TextureKind::Texture2D) return false;
+    const std::string semantic = upper(texture.semantic);
+    for (std::string_view s : {"SOURCETEXTURE", "SCENETEXTURE", "SCREENTEXTURE", "SCENECOLOR", "SCENE"})
+        if (semantic == s) return true;
+    // The name without scope and type prefixes (g_, m_; tx, tex, t before a capital).
+    std::string name = texture.name;
+    for (std::string_view scope : {"g_", "m_", "s_"})
+        if (name.rfind(scope, 0) == 0) {
+            name = name.substr(scope.size());
+            break;
+        }
+    for (std::string_view type : {"tex", "tx", "t"})
+        if (name.size() > type.size() && name.compare(0, type.size(), type) == 0 &&
+            std::isupper(static_cast<unsigned char>(name[type.size()]))) {
+            name = name.substr(type.size());
+            break;
+        }
+    const std::string stem = upper(name);
+    for (std::string_view n : {"SOURCETEXTURE", "SCENETEXTURE", "SCREENTEXTURE", "SCENECOLOR", "SRCCOLOR", "SCENE",
+                               "INPUTTEXTURE", "BACKBUFFER", "SCENEMAP", "SCREENMAP", "FRAMEBUFFER"})
+        if (stem == n) return true;
+    return false;
+}
+
 std::optional<HostBinding> hostBindingFor(const ParameterDesc& p) {
     std::optional<HostBinding> b;
     if (!p.semantic.empty()) {

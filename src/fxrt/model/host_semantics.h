@@ -45,6 +45,11 @@ std::optional<HostBinding> parseHostSemantic(std::string_view semantic);
 // The semantic first, else the parameter name; nullopt when neither names a host value or
 // the type cannot hold it (see the header comment).
 std::optional<HostBinding> hostBindingFor(const ParameterDesc& parameter);
+// A texture the host fills with the frame drawn before the effect (the scene a
+// post-processing effect reads), by semantic (SOURCETEXTURE, SCENETEXTURE, SCREENTEXTURE,
+// SCENECOLOR) or by the name such hosts set (SourceTexture, SceneTexture, g_txSceneColor,
+// g_txSrcColor, ScreenTexture, InputTexture, BackBuffer): no file, not a render target.
+bool isSceneInputTexture(const TextureDesc& texture);
 // Canonical spelling of a binding ("WORLDVIEWPROJECTIONINVERSE"), for tools and messages.
 std::string hostSemanticName(const HostBinding& binding);
 
