@@ -9,6 +9,6 @@ endforeach()
 fxrt_add_module(gl
   SOURCES gl_functions.cpp gl_object.cpp device.cpp state_cache.cpp pipeline_state.cpp
           host_target.cpp mesh.cpp texture_loader.cpp parameter_store.cpp semantic_binding.cpp
-          effect.cpp pass.cpp technique.cpp
+          effect.cpp pass.cpp technique.cpp gpu_query.cpp
   DEPS ${fxrt_gl_deps}
   PRIVATE_DEPS fmt::fmt)

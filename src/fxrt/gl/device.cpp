@@ -193,6 +193,10 @@ Object Device::createBuffer() { GLuint n = 0; m_gl.CreateBuffers(1, &n); return 
 Object Device::createTexture(GLenum target) { GLuint n = 0; m_gl.CreateTextures(target, 1, &n); return Object(*this, ObjectKind::Texture, n); }
 Object Device::createSampler() { GLuint n = 0; m_gl.CreateSamplers(1, &n); return Object(*this, ObjectKind::Sampler, n); }
 Object Device::createFramebuffer() { GLuint n = 0; m_gl.CreateFramebuffers(1, &n); return Object(*this, ObjectKind::Framebuffer, n); }
+// glGenQueries, not glCreateQueries: Mesa 22's glCreateQueries refuses the pipeline-statistics
+// targets (GL_INVALID_ENUM) that glBeginQuery accepts; a generated name takes its target at
+// its first glBeginQuery.
+Object Device::createQuery() { GLuint n = 0; m_gl.GenQueries(1, &n); return Object(*this, ObjectKind::Query, n); }
 Object Device::createVertexArray() { GLuint n = 0; m_gl.CreateVertexArrays(1, &n); return Object(*this, ObjectKind::VertexArray, n); }
 
 void Device::destroyObject(ObjectKind kind, uint32_t name) {
@@ -204,6 +208,7 @@ void Device::destroyObject(ObjectKind kind, uint32_t name) {
         case ObjectKind::VertexArray: m_state.forgetVertexArray(name); m_gl.DeleteVertexArrays(1, &name); break;
         case ObjectKind::Shader: m_gl.DeleteShader(name); break;
         case ObjectKind::Program: m_state.forgetProgram(name); m_gl.DeleteProgram(name); break;
+        case ObjectKind::Query: m_gl.DeleteQueries(1, &name); break;
     }
     --m_live[size_t(kind)];
 }

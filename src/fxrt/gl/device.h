@@ -88,6 +88,7 @@ public:
     Object createSampler();
     Object createFramebuffer();
     Object createVertexArray();
+    Object createQuery();  // a query name (timer or pipeline statistics: its first glBeginQuery decides)
 
     // Called by Object.
     void objectCreated(ObjectKind kind) { ++m_live[size_t(kind)]; }

@@ -13,6 +13,7 @@ std::string_view toString(ObjectKind kind) {
         case ObjectKind::VertexArray: return "VertexArray";
         case ObjectKind::Shader: return "Shader";
         case ObjectKind::Program: return "Program";
+        case ObjectKind::Query: return "Query";
     }
     return "?";
 }

@@ -14,8 +14,8 @@ namespace fxrt::gl {
 
 class Device;
 
-enum class ObjectKind : uint8_t { Buffer, Texture, Sampler, Framebuffer, VertexArray, Shader, Program };
-inline constexpr uint32_t kObjectKindCount = 7;
+enum class ObjectKind : uint8_t { Buffer, Texture, Sampler, Framebuffer, VertexArray, Shader, Program, Query };
+inline constexpr uint32_t kObjectKindCount = 8;
 std::string_view toString(ObjectKind kind);
 
 class Object {
