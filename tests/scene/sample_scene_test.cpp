@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/sample_scene.h"
 #include "fxrt/scene/transforms.h"
@@ -88,6 +91,73 @@ TEST(SampleScene, CubeFaceCullingKeepsEveryObjectInSomeFaceAndDropsMost) {
     EXPECT_FALSE(sphereOutsideCubeFace(glm::mat4(1.0f), 4, {0, 0, 5}, 1.0f)) << "in front of +Z";
     EXPECT_TRUE(sphereOutsideCubeFace(glm::mat4(1.0f), 4, {5, 0, 1}, 1.0f)) << "right of +Z's frustum";
     EXPECT_FALSE(sphereOutsideCubeFace(glm::mat4(1.0f), 4, {5, 0, 4.5f}, 1.0f)) << "straddles +Z's right plane";
+}
+
+
+TEST(SampleScene, LongestEdgeOfAUvSphere) {
+    // 32 slices x 16 stacks on a unit sphere: the quads at the equator have sides of
+    // 2 sin(pi / 32) both ways, and the longest edge is their diagonal.
+    const float side = 2.0f * std::sin(3.14159265f / 32.0f);
+    EXPECT_NEAR(longestEdge(makeUvSphere({1.0f, 32, 16})), std::sqrt(2.0f) * side, 0.002f);
+    EXPECT_EQ(longestEdge(MeshData{}), 0.0f);
+}
+
+// The warp's bow bound: an object enclosing the centre always needs subdivision; one wholly
+// beyond the kept region never does; the same object bows ~4x more at the rim than at the
+// centre (magnification 1 vs 1/2), and 4x more for twice the edge length.
+TEST(SampleScene, SubdivisionBoundGrowsTowardsTheRimAndWithTheEdge) {
+    const glm::mat4 basis(1.0f);
+    const uint32_t n = 512;
+    const float guard = 0.02f;
+    EXPECT_TRUE(std::isinf(paraboloidBowTexels(basis, {0, 0, 0}, 50.0f, 1.0f, 1.0f, n, guard)));
+    EXPECT_TRUE(sphereNeedsSubdivision(basis, {0, 0, 0}, 50.0f, 0.01f, 1.0f, n, guard, 0.25f)) << "the sky";
+    EXPECT_EQ(paraboloidBowTexels(basis, {0, 0, -5}, 0.3f, 0.06f, 1.0f, n, guard), 0.0f) << "behind the front map";
+    const float centre = paraboloidBowTexels(basis, {0, 0, 5}, 0.3f, 0.06f, 1.0f, n, guard);
+    const float rim = paraboloidBowTexels(basis, {5, 0, 0}, 0.3f, 0.06f, 1.0f, n, guard);
+    EXPECT_GT(centre, 0.0f);
+    EXPECT_GT(rim, 3.0f * centre) << "centre " << centre << ", rim " << rim;
+    const float rimLong = paraboloidBowTexels(basis, {5, 0, 0}, 0.3f, 0.12f, 1.0f, n, guard);
+    EXPECT_NEAR(rimLong / rim, 4.0f, 0.3f);
+    // The back map sees +z objects as behind it; its rim is the same.
+    EXPECT_EQ(paraboloidBowTexels(basis, {0, 0, 5}, 0.3f, 0.06f, -1.0f, n, guard), 0.0f);
+    EXPECT_FLOAT_EQ(paraboloidBowTexels(basis, {5, 0, 0}, 0.3f, 0.06f, -1.0f, n, guard), rim);
+    // Bow in disc radii ~ L^2 / 8: an edge of angle 0.1 rad at the rim of N = 512 bows
+    // ~0.1^2 / 8 * 256 = 0.32 texels (a little more: the bound is taken past the rim).
+    const float tenth = paraboloidBowTexels(basis, {10, 0, 0}, 0.01f, 1.0f, 1.0f, n, guard);
+    EXPECT_GT(tenth, 0.32f);
+    EXPECT_LT(tenth, 0.45f);
+}
+
+// The sample scene: its 200 small spheres take the plain pass, the sky the subdividing one.
+TEST(SampleScene, OnlyTheSkyNeedsSubdivisionInTheSampleScene) {
+    SampleScene s = SampleScene::build();
+    const glm::mat4 b = paraboloidBasis(s.reflectorWorld(1.0f));
+    for (size_t i = 0; i < s.environment.size(); ++i) {
+        const SceneObject& o = s.environment[i];
+        const float scale = glm::length(glm::vec3(o.world[0]));
+        for (float dir : {1.0f, -1.0f})
+            EXPECT_EQ(sphereNeedsSubdivision(b, o.boundsCentre, o.boundsRadius, longestEdge(s.meshes[o.mesh]) * scale, dir, 512,
+                                             0.02f, 0.25f),
+                      i + 1 == s.environment.size())
+                << "object " << i;
+    }
+}
+
+TEST(SampleScene, FrontToBackOrderPutsTheNearestFirstAndTheSkyLast) {
+    SampleScene s = SampleScene::build();
+    std::vector<size_t> order = frontToBackOrder(s.environment, s.reflectorCentre);
+    ASSERT_EQ(order.size(), s.environment.size());
+    EXPECT_EQ(order.back(), s.environment.size() - 1) << "the sky encloses the centre: last";
+    float last = 0.0f;
+    for (size_t k = 0; k + 1 < order.size(); ++k) {
+        const SceneObject& o = s.environment[order[k]];
+        const float d = glm::length(o.boundsCentre - s.reflectorCentre) - o.boundsRadius;
+        EXPECT_GE(d, last) << "position " << k;
+        last = d;
+    }
+    std::vector<size_t> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t k = 0; k < sorted.size(); ++k) EXPECT_EQ(sorted[k], k) << "a permutation";
 }
 
 }  // namespace

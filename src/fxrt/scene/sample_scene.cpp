@@ -1,6 +1,8 @@
 #include "fxrt/scene/sample_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/gtc/constants.hpp>
 
@@ -100,6 +102,61 @@ bool sphereOutsideCubeFace(const glm::mat4& basis, uint32_t face, glm::vec3 cent
     if ((f.x - f.z) * k > radius || (-f.x - f.z) * k > radius) return true;
     if ((f.y - f.z) * k > radius || (-f.y - f.z) * k > radius) return true;
     return false;
+}
+
+std::vector<size_t> frontToBackOrder(const std::vector<SceneObject>& objects, glm::vec3 centre) {
+    std::vector<size_t> order(objects.size());
+    std::vector<float> key(objects.size());
+    for (size_t i = 0; i < objects.size(); ++i) {
+        order[i] = i;
+        const float d = glm::length(objects[i].boundsCentre - centre) - objects[i].boundsRadius;
+        key[i] = d > 0.0f ? d : std::numeric_limits<float>::infinity();
+    }
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });
+    return order;
+}
+
+float longestEdge(const MeshData& mesh) {
+    const VertexStream* pos = mesh.stream("POSITION0");
+    if (!pos || pos->components < 3 || mesh.topology != PrimitiveTopology::Triangles) return 0.0f;
+    auto at = [&](uint32_t i) {
+        const float* p = &pos->data[size_t(i) * pos->components];
+        return glm::vec3(p[0], p[1], p[2]);
+    };
+    const uint32_t count = mesh.indices.empty() ? mesh.vertexCount() : uint32_t(mesh.indices.size());
+    auto index = [&](uint32_t k) { return mesh.indices.empty() ? k : mesh.indices[k]; };
+    float longest = 0.0f;
+    for (uint32_t k = 0; k + 2 < count; k += 3) {
+        glm::vec3 a = at(index(k)), b = at(index(k + 1)), c = at(index(k + 2));
+        longest = std::max({longest, glm::length(a - b), glm::length(b - c), glm::length(c - a)});
+    }
+    return longest;
+}
+
+float paraboloidBowTexels(const glm::mat4& basis, glm::vec3 centre, float radius, float edge, float direction, uint32_t n,
+                          float guardBand) {
+    glm::vec3 p(basis * glm::vec4(centre, 1.0f));
+    p.z *= direction;
+    const float d = glm::length(p);
+    if (d <= radius) return std::numeric_limits<float>::infinity();
+    const float pi = glm::pi<float>();
+    // The edge's angle as seen from the centre (at its nearest), the object's angular radius
+    // and the polar angle of its centre from this map's axis.
+    const float edgeAngle = 2.0f * std::asin(std::min(1.0f, edge / (2.0f * (d - radius))));
+    const float angularRadius = std::asin(std::min(1.0f, radius / d));
+    const float polar = std::acos(std::clamp(p.z / d, -1.0f, 1.0f));
+    const float keep = std::acos(std::clamp(-guardBand, -1.0f, 1.0f));  // polar angle where the map stops
+    if (polar - angularRadius - edgeAngle > keep) return 0.0f;             // never drawn into this map
+    // The lowest z a point of a triangle touching both the object and the kept region has.
+    const float worst = std::min({pi, polar + angularRadius + edgeAngle, keep + edgeAngle});
+    const float magnification = 1.0f / std::max(1e-3f, 1.0f + std::cos(worst));
+    const float length = edgeAngle * magnification;  // disc radii
+    return length * length / 8.0f * 0.5f * float(n);  // disc radius = N / 2 texels
+}
+
+bool sphereNeedsSubdivision(const glm::mat4& basis, glm::vec3 centre, float radius, float edge, float direction, uint32_t n,
+                            float guardBand, float bowTexels) {
+    return paraboloidBowTexels(basis, centre, radius, edge, direction, n, guardBand) > bowTexels;
 }
 
 }  // namespace fxrt

@@ -65,4 +65,27 @@ bool sphereBehindHemisphere(const glm::mat4& paraboloidBasis, glm::vec3 centre, 
 // cube map, the counterpart of sphereBehindHemisphere.
 bool sphereOutsideCubeFace(const glm::mat4& environmentBasis, uint32_t face, glm::vec3 centre, float radius);
 
+// Indices of `objects` nearest surface first, as seen from `centre` (for early depth
+// rejection); objects whose bounds enclose the centre (the sky) come last, in scene order.
+std::vector<size_t> frontToBackOrder(const std::vector<SceneObject>& objects, glm::vec3 centre);
+
+// The longest triangle edge of a mesh, in its own units (0 for a mesh without triangles).
+float longestEdge(const MeshData& mesh);
+
+// Whether an object (world bounding sphere, longest world-space triangle edge) needs the
+// subdividing generation in a paraboloid map (direction +1 front, -1 back) of N x N texels
+// whose lookups keep `guardBand` (in z) past the rim. The warp maps a straight edge's
+// directions (a great-circle arc) to a circle arc of radius >= 1 disc radius in the map,
+// while the rasteriser draws the chord: the bow is at most L^2 / 8 disc radii for an arc of
+// map length L, and L is at most the edge's angle times the warp's magnification
+// 1 / (1 + z), which grows from 1/2 at the centre to 1 at the rim and beyond it. The bound
+// is taken at the lowest z any triangle touching the object can reach inside the kept
+// region; the object needs subdivision when it exceeds `bowTexels`. An object enclosing the
+// map's centre (the sky) always does; one wholly outside the kept region never does.
+bool sphereNeedsSubdivision(const glm::mat4& paraboloidBasis, glm::vec3 centre, float radius, float longestEdge,
+                            float direction, uint32_t n, float guardBand, float bowTexels);
+// The bound above in texels (infinity for an object enclosing the centre, 0 outside).
+float paraboloidBowTexels(const glm::mat4& paraboloidBasis, glm::vec3 centre, float radius, float longestEdge,
+                          float direction, uint32_t n, float guardBand);
+
 }  // namespace fxrt
