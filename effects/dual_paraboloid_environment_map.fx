@@ -659,6 +659,73 @@ technique GenerateParaboloidMapsSubdivided
     }
 }
 
+// Selective subdivision: the host draws each object through one of two passes per map.
+// Objects whose triangles the warp can bend by more than a fraction of a texel (those that
+// reach a hemisphere's rim band, where the warp magnifies most, or that enclose the centre,
+// like the sky) take the subdividing GS pass; the rest take the plain vertex-shader pass.
+// Pass order per map: plain (clears the map), then subdivided (draws into the same targets
+// without clearing). The two kinds of draw share no edges, so no crack can open between them.
+technique GenerateParaboloidMapsSelective
+{
+    pass FrontPlain
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 GenerateParaboloidVS(1.0);
+        PixelShader = compile ps_3_0 GenerateParaboloidGuardPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass FrontSubdivided
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideFrontGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass BackPlain
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_3_0 GenerateParaboloidVS(-1.0);
+        PixelShader = compile ps_3_0 GenerateParaboloidGuardPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+
+    pass BackSubdivided
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideBackGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+}
+
 technique GenerateParaboloidAtlas
 {
     pass Both

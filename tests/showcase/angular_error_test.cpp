@@ -34,6 +34,14 @@ protected:
         EXPECT_EQ(p.rgba.size(), 1024u * 1024u * 4u) << formatGcc(s_renderer->takeDiagnostics());
         return errorReport(p.rgba, p.width, p.height);
     }
+    // The same on the mixed scene (useMixedDirectionEnvironment, showcase_renderer.h) for `reflector`.
+    ErrorReport measureMixed(const glm::mat4& reflector, ParaboloidGeneration generation) {
+        useMixedDirectionEnvironment(*s_renderer, reflector, 16, 8);
+        EXPECT_TRUE(s_renderer->generateParaboloid(generation)) << formatGcc(s_renderer->takeDiagnostics());
+        ProbeImage p = s_renderer->probe(Method::Paraboloid, ParaboloidLookup::Seamless, ProbeKind::Error, 1024, 1024);
+        EXPECT_EQ(p.rgba.size(), 1024u * 1024u * 4u) << formatGcc(s_renderer->takeDiagnostics());
+        return errorReport(p.rgba, p.width, p.height);
+    }
     static ShowcaseRenderer* s_renderer;
 };
 ShowcaseRenderer* ShowcaseAngularError::s_renderer = nullptr;
@@ -100,6 +108,51 @@ TEST_F(ShowcaseAngularError, CubeMapStaysWithinOneFaceTexel) {
     ErrorReport e = measure(16, 8, [&] { return r.generateCube(CubeGeneration::SixPass); }, Method::Cube, ParaboloidLookup::Seed);
     EXPECT_LE(e.all.p99, cubeCentreTexelAngle(kM)) << formatStats(e.all);
     EXPECT_EQ(e.all.holes, 0u) << formatStats(e.all);
+}
+
+// Selective subdivision on a scene of both kinds of draw: the coarse 16x8 sky (it encloses
+// the centre: subdivided) and small spheres on both rims and near both centres (their
+// edges bow far below a texel: plain). The rim and centre bounds and the no-hole count of
+// the full subdivision must hold, in three orientations; holes would also show any crack
+// where a plain and a subdivided draw meet (they share no edges: separate meshes).
+TEST_F(ShowcaseAngularError, SelectiveSubdivisionOnAMixedSceneKeepsTheRimBoundAndLeavesNoHoles) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    const glm::mat4 orientations[] = {testing::tiltedReflector(), glm::mat4(1.0f),
+                                      composeTransform(glm::vec3(0.0f), glm::vec3(-0.7f, 0.2f, 0.5f), 2.3f, 1.0f)};
+    for (const glm::mat4& reflector : orientations) {
+        ErrorReport e = measureMixed(reflector, ParaboloidGeneration::Selective);
+        EXPECT_EQ(r.lastSubdividedDrawCount(), 2u) << "the sky, once a map";
+        EXPECT_EQ(r.lastDrawCount(), 2u * r.scene().environment.size()) << "every object into both maps (no host culling)";
+        EXPECT_LE(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
+        EXPECT_LE(e.centre.p99, paraboloidCentreTexelAngle(kN)) << "centre band: " << formatStats(e.centre);
+        EXPECT_EQ(e.all.emptyTouched(), 0u) << "all directions: " << formatStats(e.all);
+    }
+}
+
+// The mixed scene drawn wholly by the plain pass breaks the rim bound and leaves holes, so
+// the selective generation's figures above come from its subdivided draws.
+TEST_F(ShowcaseAngularError, MixedSceneWithoutSubdivisionBreaksTheRimBound) {
+    ASSERT_TRUE(s_renderer);
+    ErrorReport e = measureMixed(testing::tiltedReflector(), ParaboloidGeneration::Seamless);
+    EXPECT_GT(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
+    EXPECT_GT(e.all.emptyTouched(), 0u) << formatStats(e.all);
+}
+
+// Host culling with the selective generation: objects wholly behind a hemisphere are
+// skipped in that map, and the bounds still hold.
+TEST_F(ShowcaseAngularError, SelectiveSubdivisionWithHostCullingKeepsTheRimBound) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    r.setHostCulling(true);
+    r.setFrontToBack(true);
+    ErrorReport e = measureMixed(testing::tiltedReflector(), ParaboloidGeneration::Selective);
+    const uint32_t draws = r.lastDrawCount();
+    r.setHostCulling(false);
+    r.setFrontToBack(false);
+    EXPECT_LT(draws, 2u * r.scene().environment.size()) << "the centre spheres are behind the other map";
+    EXPECT_LE(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
+    EXPECT_EQ(e.all.emptyTouched(), 0u) << formatStats(e.all);
 }
 
 }  // namespace

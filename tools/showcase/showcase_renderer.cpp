@@ -1,11 +1,15 @@
 #include "showcase_renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "fxrt/compile/compiler.h"
 #include "fxrt/parse/load_effect.h"
+#include "fxrt/scene/environment_mapping.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
 
@@ -17,6 +21,7 @@ const char* toString(ParaboloidGeneration g) {
         case ParaboloidGeneration::Seamless: return "two-pass + guard band";
         case ParaboloidGeneration::Subdivided: return "two-pass GS-subdivided";
         case ParaboloidGeneration::Atlas: return "one pass (GS atlas)";
+        case ParaboloidGeneration::Selective: return "two-pass, GS-subdivided where the warp bows";
     }
     return "?";
 }
@@ -140,7 +145,11 @@ void ShowcaseRenderer::setScene(const SampleScene& scene) {
 
 void ShowcaseRenderer::setEnvironment(const std::vector<MeshData>& meshes, const std::vector<SceneObject>& objects) {
     m_meshes.clear();
-    for (const MeshData& m : meshes) m_meshes.push_back(gl::Mesh::create(*m_device, m));
+    m_longestEdge.clear();
+    for (const MeshData& m : meshes) {
+        m_meshes.push_back(gl::Mesh::create(*m_device, m));
+        m_longestEdge.push_back(longestEdge(m));
+    }
     m_scene.meshes = meshes;
     m_scene.environment = objects;
 }
@@ -166,14 +175,43 @@ gl::FrameContext ShowcaseRenderer::frameContext(const gl::HostTarget* target) co
     return f;
 }
 
+namespace {
+// The world matrix's largest axis scale: how much longer a mesh's edges are in the world.
+float largestScale(const glm::mat4& world) {
+    return std::max({glm::length(glm::vec3(world[0])), glm::length(glm::vec3(world[1])), glm::length(glm::vec3(world[2]))});
+}
+}  // namespace
+
+bool ShowcaseRenderer::objectNeedsSubdivision(size_t index, float direction) const {
+    const SceneObject& o = m_scene.environment[index];
+    const float edge = m_longestEdge[o.mesh] * largestScale(o.world);
+    float guard = 0.02f;  // the effect's default, unless the effect says otherwise
+    if (gl::ParameterHandle h = m_effects[size_t(Method::Paraboloid)]->effect->parameter("ParaboloidGuardBand"))
+        if (auto v = m_effects[size_t(Method::Paraboloid)]->effect->get(h); v && !v->numbers.empty()) guard = float(v->numbers[0]);
+    return sphereNeedsSubdivision(paraboloidBasis(m_reflectorWorld), o.boundsCentre, o.boundsRadius, edge, direction,
+                                  m_options.paraboloidSize, guard, m_options.subdivisionBowTexels);
+}
+
+// Scene order, or nearest surface first (fxrt::frontToBackOrder).
+std::vector<size_t> ShowcaseRenderer::drawOrder() const {
+    if (m_options.frontToBack) return frontToBackOrder(m_scene.environment, glm::vec3(m_reflectorWorld[3]));
+    std::vector<size_t> order(m_scene.environment.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    return order;
+}
+
 bool ShowcaseRenderer::drawEnvironment(Method method, gl::Pass& pass, const glm::mat4* viewProjection, int cullHemisphere,
-                                       int cullFace) {
+                                       int cullFace, int subdivided) {
     EffectSlot& s = *m_effects[size_t(method)];
     const glm::mat4 basis = paraboloidBasis(m_reflectorWorld);
     bool ok = true;
-    for (const SceneObject& o : m_scene.environment) {
-        if (cullHemisphere != 0 && sphereBehindHemisphere(basis, o.boundsCentre, o.boundsRadius, float(cullHemisphere))) continue;
+    for (size_t index : drawOrder()) {
+        const SceneObject& o = m_scene.environment[index];
+        if (cullHemisphere != 0 && m_options.hostCulling &&
+            sphereBehindHemisphere(basis, o.boundsCentre, o.boundsRadius, float(cullHemisphere)))
+            continue;
         if (cullFace >= 0 && sphereOutsideCubeFace(basis, uint32_t(cullFace), o.boundsCentre, o.boundsRadius)) continue;
+        if (subdivided >= 0 && m_subdivide[cullHemisphere > 0 ? 0 : 1][index] != (subdivided == 1)) continue;
         bool set = true;
         if (s.world) set = s.effect->set(s.world, o.world) && set;
         if (viewProjection && s.worldViewProjection) set = s.effect->set(s.worldViewProjection, *viewProjection * o.world) && set;
@@ -183,12 +221,15 @@ bool ShowcaseRenderer::drawEnvironment(Method method, gl::Pass& pass, const glm:
         ok = set && ok;
         ok = pass.draw(m_meshes[o.mesh]) && ok;
         ++m_lastDraws;
+        if (subdivided == 1) ++m_lastSubdividedDraws;
         m_lastTriangles += triangleCount(m_scene.meshes[o.mesh]);
     }
     return ok;
 }
 
-// cullKind: 0 none, 1 per-hemisphere (pass 0 front, pass 1 back), 2 per cube face (pass i).
+// cullKind: 0 none, 1 per-hemisphere (pass 0 front, pass 1 back), 2 per cube face (pass i),
+// 3 selective (passes front plain, front subdivided, back plain, back subdivided; the
+// hemisphere's host culling applies when enabled).
 bool ShowcaseRenderer::runTechnique(Method method, const char* name, const gl::FrameContext& frame, int cullKind) {
     gl::Effect& e = effect(method);
     gl::Technique* t = e.findTechnique(name);
@@ -198,10 +239,21 @@ bool ShowcaseRenderer::runTechnique(Method method, const char* name, const gl::F
     }
     m_lastDraws = 0;
     m_lastTriangles = 0;
+    m_lastSubdividedDraws = 0;
     bool ok = true;
+    if (cullKind == 3)
+        for (int map = 0; map < 2; ++map) {
+            m_subdivide[map].assign(m_scene.environment.size(), false);
+            for (size_t k = 0; k < m_scene.environment.size(); ++k)
+                m_subdivide[map][k] = objectNeedsSubdivision(k, map == 0 ? 1.0f : -1.0f);
+        }
     for (uint32_t i = 0; i < t->passCount(); ++i) {
         gl::Pass& p = t->pass(i);
         if (!p.apply(frame)) { ok = false; continue; }
+        if (cullKind == 3) {
+            ok = drawEnvironment(method, p, nullptr, i < 2 ? 1 : -1, -1, int(i % 2)) && ok;
+            continue;
+        }
         int hemisphere = cullKind == 1 && m_options.hostCulling ? (i == 0 ? 1 : -1) : 0;
         int face = cullKind == 2 && m_options.hostCulling ? int(i) : -1;
         ok = drawEnvironment(method, p, nullptr, hemisphere, face) && ok;
@@ -216,6 +268,7 @@ bool ShowcaseRenderer::generateParaboloid(ParaboloidGeneration g) {
         case ParaboloidGeneration::Seamless: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsSeamless", frame, 1);
         case ParaboloidGeneration::Subdivided: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsSubdivided", frame, 1);
         case ParaboloidGeneration::Atlas: return runTechnique(Method::Paraboloid, "GenerateParaboloidAtlas", frame, 0);
+        case ParaboloidGeneration::Selective: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsSelective", frame, 3);
     }
     return false;
 }
@@ -322,6 +375,60 @@ Diagnostics ShowcaseRenderer::takeDiagnostics() {
     for (auto& s : m_effects)
         if (s) d.append(s->effect->takeDiagnostics());
     return d;
+}
+
+void useMixedDirectionEnvironment(ShowcaseRenderer& r, const glm::mat4& reflector, uint32_t skySlices, uint32_t skyStacks) {
+    const glm::mat4 toWorld = glm::inverse(paraboloidBasis(reflector));
+    std::vector<glm::vec3> centres;
+    for (int k = 0; k < 8; ++k) {
+        const float a = 0.785398f * float(k) + 0.2f;
+        centres.push_back({3.0f * std::cos(a), 3.0f * std::sin(a), 0.0f});
+    }
+    for (int k = 0; k < 4; ++k) {
+        const float a = 1.570796f * float(k) + 0.6f;
+        centres.push_back({3.2f * std::cos(a), 3.2f * std::sin(a), k % 2 ? 0.25f : -0.25f});
+    }
+    for (float z : {1.0f, -1.0f}) {
+        centres.push_back({0.0f, 0.0f, 3.0f * z});
+        centres.push_back({0.9f, -0.7f, 2.6f * z});
+    }
+    SampleScene s = r.scene();
+    s.meshes.clear();
+    s.environment.clear();
+    s.meshes.push_back(makeDirectionSphere(50.0f, skySlices, skyStacks));
+    SceneObject sky;
+    sky.mesh = 0;
+    sky.emissive = 1.0f;
+    sky.boundsRadius = 50.0f;
+    s.environment.push_back(sky);
+    const float radius = 0.4f;
+    for (const glm::vec3& c : centres) {
+        const glm::vec3 world(toWorld * glm::vec4(c, 1.0f));
+        MeshData m = makeUvSphere({radius, 32, 16, glm::vec4(1.0f), false});
+        for (VertexStream& st : m.streams)
+            if (st.semantic == "POSITION0")
+                for (size_t v = 0; v + 2 < st.data.size(); v += 3)
+                    for (int k = 0; k < 3; ++k) st.data[v + k] += world[k];
+        const VertexStream* pos = m.stream("POSITION0");
+        for (VertexStream& st : m.streams)
+            if (st.semantic == "COLOR0")
+                for (size_t v = 0; v < m.vertexCount(); ++v) {
+                    const glm::vec3 p(pos->data[3 * v], pos->data[3 * v + 1], pos->data[3 * v + 2]);
+                    const glm::vec3 e = encodeDirection(glm::normalize(p));
+                    for (int k = 0; k < 3; ++k) st.data[st.components * v + k] = e[k];
+                }
+        SceneObject o;
+        o.mesh = uint32_t(s.meshes.size());
+        o.emissive = 1.0f;
+        o.boundsCentre = world;
+        o.boundsRadius = radius;
+        s.meshes.push_back(std::move(m));
+        s.environment.push_back(o);
+    }
+    s.reflector.mesh = uint32_t(s.meshes.size());
+    s.meshes.push_back(makeUvSphere({1.0f, 64, 32}));
+    r.setScene(s);
+    r.setReflectorWorld(reflector);
 }
 
 }  // namespace fxrt::showcase

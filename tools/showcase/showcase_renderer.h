@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,7 +28,9 @@
 
 namespace fxrt::showcase {
 
-enum class ParaboloidGeneration : uint8_t { Seed, Seamless, Subdivided, Atlas };
+// Selective: per object, the plain vertex-shader pass (guard band) or the subdividing GS
+// pass, by fxrt::sphereNeedsSubdivision (the warp's bow bound) for each map.
+enum class ParaboloidGeneration : uint8_t { Seed, Seamless, Subdivided, Atlas, Selective };
 enum class ParaboloidLookup : uint8_t { Seed, Seamless, Atlas };
 enum class CubeGeneration : uint8_t { SixPass, Layered };
 enum class Method : uint8_t { Paraboloid, Cube, Sphere };
@@ -43,6 +46,8 @@ struct RendererOptions {
     uint32_t paraboloidSize = 512, cubeSize = 256, sphereSize = 512;
     bool floatMaps = false;  // RGBA32F maps (direction-encoding measurements)
     bool hostCulling = false;  // skip objects wholly behind a hemisphere / outside a cube face
+    bool frontToBack = false;  // draw map generations nearest object first (early depth rejection)
+    float subdivisionBowTexels = 0.25f;  // Selective: subdivide where the warp may bow an edge further
     ContextKind context = ContextKind::OSMesa;
 };
 
@@ -65,6 +70,7 @@ public:
     void setReflectorWorld(const glm::mat4& world);
     void setCamera(const glm::mat4& view, const glm::mat4& projection, glm::vec3 position);
     void setHostCulling(bool enabled) { m_options.hostCulling = enabled; }
+    void setFrontToBack(bool enabled) { m_options.frontToBack = enabled; }
     // true (default): the sphere map faces the camera (pictures); false: it uses the
     // paraboloid basis, so probes compare the same directions across methods.
     void setSphereMapViewAligned(bool enabled) { m_sphereViewAligned = enabled; }
@@ -88,6 +94,11 @@ public:
     // Objects drawn by the last generation (after host culling), summed over its passes.
     uint32_t lastDrawCount() const { return m_lastDraws; }
     uint64_t lastTriangleCount() const { return m_lastTriangles; }
+    // Of lastDrawCount(), the draws that went through a subdividing GS pass.
+    uint32_t lastSubdividedDrawCount() const { return m_lastSubdividedDraws; }
+    // Whether the Selective generation sends environment object `index` through the
+    // subdividing pass of the front (+1) or back (-1) map, for the current reflector.
+    bool objectNeedsSubdivision(size_t index, float direction) const;
     const SampleScene& scene() const { return m_scene; }
     gl::Device& device() { return *m_device; }
     GraphicsContext& context() { return *m_context; }
@@ -98,7 +109,11 @@ private:
     struct EffectSlot;
     ShowcaseRenderer() = default;
     bool loadEffects(Diagnostics& diagnostics);
-    bool drawEnvironment(Method method, gl::Pass& pass, const glm::mat4* viewProjection, int cullHemisphere, int cullFace);
+    // subdivided: -1 every object, 0 only those the Selective generation draws plainly in
+    // map cullHemisphere's direction, 1 only those it subdivides.
+    bool drawEnvironment(Method method, gl::Pass& pass, const glm::mat4* viewProjection, int cullHemisphere, int cullFace,
+                         int subdivided = -1);
+    std::vector<size_t> drawOrder() const;
     bool runTechnique(Method method, const char* technique, const gl::FrameContext& frame, int cullKind);
     gl::FrameContext frameContext(const gl::HostTarget* target) const;
 
@@ -116,7 +131,20 @@ private:
     bool m_sphereViewAligned = true;
     uint32_t m_lastDraws = 0;
     uint64_t m_lastTriangles = 0;
+    uint32_t m_lastSubdividedDraws = 0;
+    std::vector<float> m_longestEdge;  // per mesh, in mesh units
+    std::vector<bool> m_subdivide[2];   // Selective: per object, front and back map
     Diagnostics m_diagnostics;
 };
+
+// A direction-encoding environment of several objects, so a generation that treats objects
+// differently (the selective subdivision) is measured on a mix: mesh 0 the coarse sky
+// (fxrt::makeDirectionSphere, radius 50), then small unlit spheres (radius 0.4, 32 x 16),
+// each its own mesh in world space, coloured by the direction of each vertex from the
+// reflector's centre (the origin) as the sky is, so the probe's error stays the lookup's.
+// Their centres lie, in the reflector's paraboloid basis, on both hemispheres' rim ring
+// (eight at z = 0, where the warp magnifies most, four straddling the plane) and near both
+// map centres (four). Used by tests/showcase and the benchmark's quality tables.
+void useMixedDirectionEnvironment(ShowcaseRenderer& r, const glm::mat4& reflector, uint32_t skySlices, uint32_t skyStacks);
 
 }  // namespace fxrt::showcase
