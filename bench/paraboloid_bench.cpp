@@ -1,6 +1,12 @@
 // paraboloid_bench: the dual paraboloid showcase's figures, in one run.
 //
-//   paraboloid_bench [--quick] [--frames K] [--speed | --quality] [--effects DIR]
+//   paraboloid_bench [--quick] [--frames K] [--speed | --quality | --gpu-timed [--sizes N,..] [--objects K]]
+//                    [--context osmesa|egl] [--effects DIR]
+//
+// GPU-timed (--gpu-timed): every method's generation timed by GL_TIME_ELAPSED queries with
+// the pipeline statistics of one generation (vertex invocations, GS primitives, clipper
+// input/output, fragment invocations), at each N of --sizes (cube M = N/2), with --objects
+// environment objects (2000 = the sample scene ten times larger); --context egl for a GPU.
 //
 // Speed: map generation and whole-frame time for every method (paraboloid two-pass as in
 // the article, with host hemisphere culling, with the guard band, GS-subdivided, one-pass
@@ -31,10 +37,12 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "fxrt/gl/gpu_query.h"
 #include "fxrt/gl/mesh.h"
 #include "fxrt/scene/environment_mapping.h"
 #include "fxrt/scene/orbit_camera.h"
 #include "fxrt/scene/primitives.h"
+#include "fxrt/scene/sample_scene.h"
 #include "fxrt/scene/transforms.h"
 #include "paraboloid_hand_gl.h"
 #include "probe_stats.h"
@@ -42,6 +50,9 @@
 
 using namespace fxrt;
 using namespace fxrt::showcase;
+using fxrt::gl::GpuQuery;
+using fxrt::gl::GpuQueryResult;
+using fxrt::gl::PipelineStatistics;
 
 namespace {
 
@@ -57,6 +68,7 @@ long minorFaults() {
 struct RotatedTiming {
     std::vector<double> ms, faults;  // per side: median ms, page faults per frame
     std::vector<double> ratio;       // per side: median of side `reference` / side k (the default) or side k / reference
+    std::vector<double> ratioMin, ratioMax;  // per side: the spread of those per-round ratios
 };
 
 // reference < 0: ratio[k] = median(side 0 / side k) (fxrt against each hand-written side);
@@ -91,6 +103,8 @@ RotatedTiming measureRotated(ShowcaseRenderer& r, const std::vector<std::functio
         out.ms.push_back(median(t[j]));
         out.faults.push_back(double(faults[j]) / rounds);
         out.ratio.push_back(median(ratio[j]));
+        out.ratioMin.push_back(*std::min_element(ratio[j].begin(), ratio[j].end()));
+        out.ratioMax.push_back(*std::max_element(ratio[j].begin(), ratio[j].end()));
     }
     return out;
 }
@@ -116,6 +130,7 @@ ImageDiff diff(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
 // ---------------------------------------------------------------------------------------
 // --effects DIR: measure another copy of the effects (an edit against the committed ones).
 std::string g_effectsDir = std::string(FXRT_SOURCE_DIR) + "/effects";
+ContextKind g_context = ContextKind::OSMesa;  // --context egl: a GPU through EGL
 
 std::unique_ptr<ShowcaseRenderer> makeRenderer(uint32_t n, uint32_t m, bool floatMaps, uint32_t w, uint32_t h) {
     RendererOptions o;
@@ -126,6 +141,7 @@ std::unique_ptr<ShowcaseRenderer> makeRenderer(uint32_t n, uint32_t m, bool floa
     o.floatMaps = floatMaps;
     o.width = w;
     o.height = h;
+    o.context = g_context;
     Diagnostics d;
     auto r = ShowcaseRenderer::create(o, d);
     for (const auto& x : d.items()) std::fprintf(stderr, "%s\n", formatGcc(x).c_str());
@@ -137,6 +153,48 @@ struct SpeedRow {
     std::string name;
     double mapsMs = 0.0, frameMs = 0.0, mapsVsCube6 = 0.0, frameVsCube6 = 0.0, mapsFaults = 0.0, frameFaults = 0.0;
 };
+
+// Every method of the tables, in print order (the speed tables, the GPU-timed table).
+struct Row {
+    std::string name;
+    std::function<void()> gen, frame;
+    bool cull;
+    bench::HandMethod hand;
+    Method method;
+    const char* map;  // a map to compare between the sides
+    bool frontToBack = false;  // nearest object first (early depth rejection)
+};
+
+std::vector<Row> methodRows(ShowcaseRenderer& renderer) {
+    using bench::HandMethod;
+    ShowcaseRenderer* r = &renderer;
+    return {
+        {"paraboloid two-pass (article)", [r] { r->generateParaboloid(ParaboloidGeneration::Seed); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, false, HandMethod::ParaboloidTwoPass, Method::Paraboloid, "FrontMap"},
+        {"paraboloid two-pass + host hemisphere cull", [r] { r->generateParaboloid(ParaboloidGeneration::Seed); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, true, HandMethod::ParaboloidTwoPass, Method::Paraboloid, "BackMap"},
+        {"paraboloid two-pass + guard band (seam fix)", [r] { r->generateParaboloid(ParaboloidGeneration::Seamless); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidGuard, Method::Paraboloid, "FrontMap"},
+        {"paraboloid GS-subdivided (rim fix)", [r] { r->generateParaboloid(ParaboloidGeneration::Subdivided); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSubdivided, Method::Paraboloid, "FrontMap"},
+        {"paraboloid selective subdivision (rim fix) + cull", [r] { r->generateParaboloid(ParaboloidGeneration::Selective); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap"},
+        {"paraboloid selective + cull + front-to-back", [r] { r->generateParaboloid(ParaboloidGeneration::Selective); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap", true},
+        {"paraboloid one pass (GS atlas)", [r] { r->generateParaboloid(ParaboloidGeneration::Atlas); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Atlas); }, false, HandMethod::ParaboloidAtlas, Method::Paraboloid, "ParaboloidAtlas"},
+        {"cube six-pass", [r] { r->generateCube(CubeGeneration::SixPass); }, [r] { r->drawFrame(Method::Cube); }, false,
+         HandMethod::CubeSixPass, Method::Cube, "EnvCube"},
+        {"cube six-pass + host face cull", [r] { r->generateCube(CubeGeneration::SixPass); }, [r] { r->drawFrame(Method::Cube); }, true,
+         HandMethod::CubeSixPass, Method::Cube, "EnvCube"},
+        {"cube six-pass + face cull + front-to-back", [r] { r->generateCube(CubeGeneration::SixPass); }, [r] { r->drawFrame(Method::Cube); }, true,
+         HandMethod::CubeSixPass, Method::Cube, "EnvCube", true},
+        {"cube one pass (GS layered)", [r] { r->generateCube(CubeGeneration::Layered); }, [r] { r->drawFrame(Method::Cube); }, false,
+         HandMethod::CubeLayered, Method::Cube, "EnvCube"},
+        {"sphere map one pass", [r] { r->generateSphere(); }, [r] { r->drawFrame(Method::Sphere); }, false, HandMethod::Sphere,
+         Method::Sphere, "SphereMap"},
+    };
+}
 
 std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint32_t repeats) {
     const uint32_t w = 960, h = 640;
@@ -153,49 +211,24 @@ std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint
 
     std::printf("\n== speed: %s (paraboloid N=%u: %u texels; cube M=%u: %u texels; frame %ux%u; %u triangles a pass)\n", title,
                 n, 2 * n * n, m, 6 * m * m, w, h, r->scene().environmentTriangles());
-    struct Row {
-        std::string name;
-        std::function<void()> gen, frame;
-        bool cull;
-        bench::HandMethod hand;
-        Method method;
-        const char* map;  // a map to compare between the sides
-    };
-    using bench::HandMethod;
-    std::vector<Row> rows = {
-        {"paraboloid two-pass (article)", [&] { r->generateParaboloid(ParaboloidGeneration::Seed); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, false, HandMethod::ParaboloidTwoPass, Method::Paraboloid, "FrontMap"},
-        {"paraboloid two-pass + host hemisphere cull", [&] { r->generateParaboloid(ParaboloidGeneration::Seed); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, true, HandMethod::ParaboloidTwoPass, Method::Paraboloid, "BackMap"},
-        {"paraboloid two-pass + guard band (seam fix)", [&] { r->generateParaboloid(ParaboloidGeneration::Seamless); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidGuard, Method::Paraboloid, "FrontMap"},
-        {"paraboloid GS-subdivided (rim fix)", [&] { r->generateParaboloid(ParaboloidGeneration::Subdivided); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSubdivided, Method::Paraboloid, "FrontMap"},
-        {"paraboloid one pass (GS atlas)", [&] { r->generateParaboloid(ParaboloidGeneration::Atlas); },
-         [&] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Atlas); }, false, HandMethod::ParaboloidAtlas, Method::Paraboloid, "ParaboloidAtlas"},
-        {"cube six-pass", [&] { r->generateCube(CubeGeneration::SixPass); }, [&] { r->drawFrame(Method::Cube); }, false,
-         HandMethod::CubeSixPass, Method::Cube, "EnvCube"},
-        {"cube six-pass + host face cull", [&] { r->generateCube(CubeGeneration::SixPass); }, [&] { r->drawFrame(Method::Cube); }, true,
-         HandMethod::CubeSixPass, Method::Cube, "EnvCube"},
-        {"cube one pass (GS layered)", [&] { r->generateCube(CubeGeneration::Layered); }, [&] { r->drawFrame(Method::Cube); }, false,
-         HandMethod::CubeLayered, Method::Cube, "EnvCube"},
-        {"sphere map one pass", [&] { r->generateSphere(); }, [&] { r->drawFrame(Method::Sphere); }, false, HandMethod::Sphere,
-         Method::Sphere, "SphereMap"},
-    };
+    std::vector<Row> rows = methodRows(*r);
     // Every method rotated round by round with the others, so the ratios against the six-pass
     // cube come from neighbouring frames (separate runs drift too much on a shared machine).
     std::vector<std::function<void()>> genSides, frameSides;
     std::vector<uint32_t> draws;
     for (Row& row : rows) {
-        genSides.push_back([&r, &row] { r->setHostCulling(row.cull); row.gen(); });
-        frameSides.push_back([&r, &row] { r->setHostCulling(row.cull); row.gen(); row.frame(); });
+        genSides.push_back([&r, &row] { r->setHostCulling(row.cull); r->setFrontToBack(row.frontToBack); row.gen(); });
+        frameSides.push_back([&r, &row] { r->setHostCulling(row.cull); r->setFrontToBack(row.frontToBack); row.gen(); row.frame(); });
         genSides.back()();
         draws.push_back(r->lastDrawCount());
     }
-    const int cube6 = 5;
+    int cube6 = 0;
+    for (size_t i = 0; i < rows.size(); ++i)
+        if (rows[i].name == "cube six-pass") cube6 = int(i);
     RotatedTiming gens = measureRotated(*r, genSides, 2 * repeats + 1, cube6);
     RotatedTiming frames = measureRotated(*r, frameSides, 2 * repeats + 1, cube6);
     r->setHostCulling(false);
+    r->setFrontToBack(false);
     std::printf("  %-46s %9s %7s %9s %7s %6s %10s %10s\n", "method", "maps ms", "/cube6", "frame ms", "/cube6", "draws",
                 "faults/map", "faults/fr");
     std::vector<SpeedRow> result;
@@ -217,14 +250,20 @@ std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint
     std::vector<std::string> bakedLines;
     auto fmt3 = [](double v) { char b[16]; std::snprintf(b, sizeof b, "%.3f", v); return std::string(b); };
     std::printf("  fxrt vs the same work by hand-written GL (own GLSL; fxrt's generated GLSL through raw GL calls), rotated\n"
-                "  frame by frame, %u rounds, median of per-round ratios; maps compared after one generation (max channel\n"
-                "  difference, share of pixels off by > 2):\n", rounds);
-    std::printf("  %-46s %8s %8s %8s %9s %9s %9s %9s %7s %7s  %s\n", "method", "fxrt ms", "own ms", "raw ms", "fxrt/own",
-                "fxrt/raw", "frame/own", "frame/raw", "flt/fr", "own", "maps fxrt~own, fxrt~raw");
+                "  frame by frame, %u rounds; ratios: median [min-max] of the per-round ratios; maps compared after one generation\n"
+                "  (max channel difference, share of pixels off by > 2):\n", rounds);
+    std::printf("  %-46s %8s %8s %8s %19s %19s %19s %19s %7s %7s  %s\n", "method", "fxrt ms", "own ms", "raw ms", "fxrt/own maps",
+                "fxrt/raw maps", "fxrt/own frame", "fxrt/raw frame", "flt/fr", "own", "maps fxrt~own, fxrt~raw");
+    double spreadLo = 1e9, spreadHi = 0.0;
     for (size_t i = 0; i < rows.size(); ++i) {
         Row& row = rows[i];
         const bool hasOwn = own->supports(row.hand);
         r->setHostCulling(row.cull);
+        r->setFrontToBack(row.frontToBack);
+        const glm::vec3 centre(reflector[3]);
+        own->setFrontToBack(row.frontToBack, centre);
+        raw->setFrontToBack(row.frontToBack, centre);
+        baked->setFrontToBack(row.frontToBack, centre);
         auto ownGen = [&] { own->generate(row.hand, basis, row.cull); };
         auto rawGen = [&] { raw->generate(row.hand, basis, row.cull); };
         auto ownFrame = [&] { ownGen(); own->drawFrame(row.hand, basis, vp, reflector, cam.position()); };
@@ -233,7 +272,7 @@ std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint
         std::vector<std::function<void()>> genSides = {row.gen, rawGen}, frameSides = {fxrtFrame, rawFrame};
         if (hasOwn) { genSides.push_back(ownGen); frameSides.push_back(ownFrame); }
         // The first baseline's shortcut (light baked in as constants), for the two headline rows.
-        const bool showBaked = hasOwn && (i == 0 || i == 5);
+        const bool showBaked = hasOwn && (i == 0 || int(i) == cube6);
         if (showBaked) {
             genSides.push_back([&] { baked->generate(row.hand, basis, row.cull); });
             frameSides.push_back([&] { baked->generate(row.hand, basis, row.cull); baked->drawFrame(row.hand, basis, vp, reflector, cam.position()); });
@@ -249,26 +288,97 @@ std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint
         ImageDiff dr = diff(mine.bytes(), raw->readMap(row.map, layer));
         ImageDiff dO;
         if (hasOwn) { ownGen(); dO = diff(mine.bytes(), own->readMap(row.map, layer)); }
-        auto cell = [](bool on, double v, const char* fmt) {
-            char b[32];
-            if (on) std::snprintf(b, sizeof b, fmt, v); else std::snprintf(b, sizeof b, "%s", "-");
+        auto spread = [](bool on, const RotatedTiming& t, size_t k) {
+            char b[48];
+            if (on) std::snprintf(b, sizeof b, "%.3f [%.3f-%.3f]", t.ratio[k], t.ratioMin[k], t.ratioMax[k]);
+            else std::snprintf(b, sizeof b, "%s", "-");
             return std::string(b);
         };
         char maps[96];
         std::snprintf(maps, sizeof maps, "%s%d/%.4f%%, %d/%.4f%%", "", hasOwn ? dO.maxDiff : -1, hasOwn ? dO.share * 100 : 0.0,
                       dr.maxDiff, dr.share * 100);
-        std::printf("  %-46s %8.2f %8s %8.2f %9s %9.3f %9s %9.3f %7.0f %7s  %s\n", row.name.c_str(), g.ms[0],
-                    cell(hasOwn, hasOwn ? g.ms[2] : 0, "%.2f").c_str(), g.ms[1], cell(hasOwn, hasOwn ? g.ratio[2] : 0, "%.3f").c_str(),
-                    g.ratio[1], cell(hasOwn, hasOwn ? f.ratio[2] : 0, "%.3f").c_str(), f.ratio[1], f.faults[0],
-                    cell(hasOwn, hasOwn ? f.faults[2] : 0, "%.0f").c_str(), maps);
+        char ownMs[16] = "-", ownFaults[16] = "-";
+        if (hasOwn) {
+            std::snprintf(ownMs, sizeof ownMs, "%.2f", g.ms[2]);
+            std::snprintf(ownFaults, sizeof ownFaults, "%.0f", f.faults[2]);
+            spreadLo = std::min({spreadLo, g.ratio[2], f.ratio[2]});
+            spreadHi = std::max({spreadHi, g.ratio[2], f.ratio[2]});
+        }
+        std::printf("  %-46s %8.2f %8s %8.2f %19s %19s %19s %19s %7.0f %7s  %s\n", row.name.c_str(), g.ms[0], ownMs, g.ms[1],
+                    spread(hasOwn, g, 2).c_str(), spread(true, g, 1).c_str(), spread(hasOwn, f, 2).c_str(), spread(true, f, 1).c_str(),
+                    f.faults[0], ownFaults, maps);
         if (showBaked) bakedLines.push_back(row.name + ": fxrt / own-with-constant-light " + fmt3(g.ratio[3]) + " maps, " + fmt3(f.ratio[3]) +
                                             " frame (own with uniform light: " + fmt3(g.ratio[2]) + ", " + fmt3(f.ratio[2]) + ")");
     }
     for (const std::string& l : bakedLines) std::printf("  %s\n", l.c_str());
+    std::printf("  fxrt/own medians over all rows, maps and frames: %.3f-%.3f (target: each within 1/1.10-1.10)\n", spreadLo, spreadHi);
     r->setHostCulling(false);
+    r->setFrontToBack(false);
+    for (auto* h : {own.get(), raw.get(), baked.get()}) h->setFrontToBack(false, glm::vec3(0.0f));
     Diagnostics d = r->takeDiagnostics();
     for (const auto& x : d.items()) std::fprintf(stderr, "%s\n", formatGcc(x).c_str());
     return result;
+}
+
+// The method table timed on the GPU's own clock (GL_TIME_ELAPSED around one generation,
+// median of `rounds` after a warm-up) with the pipeline statistics of one generation
+// (GL_ARB_pipeline_statistics_query, through gl::GpuQuery): what each method costs the
+// vertex stage, the clipper and the fragment stage. `objects` environment objects (200 is
+// the sample scene; 2000 is "ten times larger").
+void gpuTable(uint32_t n, uint32_t objects, uint32_t rounds) {
+    const uint32_t m = n / 2, w = 960, h = 640;
+    auto r = makeRenderer(n, m, false, w, h);
+    if (!r) { std::printf("  (renderer failed)\n"); return; }
+    SampleSceneOptions so;
+    so.objectCount = objects;
+    r->setScene(SampleScene::build(so));
+    r->setReflectorWorld(r->scene().reflectorWorld(1.0f));
+    gl::GpuQuery q(r->device());
+    std::printf("\n== GPU-timed (GL_TIME_ELAPSED, median of %u generations after a warm-up): paraboloid N=%u, cube M=%u,"
+                " %u objects, %u triangles a pass; renderer %s\n", rounds, n, m, objects, r->scene().environmentTriangles(),
+                r->context().renderer().c_str());
+    std::printf("  pipeline statistics of one generation (all its passes): %s\n",
+                q.hasStatistics() ? "GL_ARB_pipeline_statistics_query" : "not offered by this driver");
+    std::printf("  %-46s %8s %7s %7s %6s %10s %10s %10s %10s %11s\n", "method", "GPU ms", "/cube6", "/cubecull", "draws",
+                "VS invoc", "GS prims", "clip in", "clip out", "FS invoc");
+    std::vector<Row> rows = methodRows(*r);
+    std::vector<double> ms(rows.size());
+    std::vector<GpuQueryResult> stats(rows.size());
+    std::vector<uint32_t> draws(rows.size());
+    for (size_t i = 0; i < rows.size(); ++i) {
+        r->setHostCulling(rows[i].cull);
+        r->setFrontToBack(rows[i].frontToBack);
+        rows[i].gen();  // warm-up: shader variants compile at the first draw
+        r->finish();
+        std::vector<double> t;
+        for (uint32_t k = 0; k < rounds; ++k) {
+            q.begin();
+            rows[i].gen();
+            q.end();
+            GpuQueryResult res = q.read();
+            t.push_back(double(res.elapsedNs) * 1e-6);
+            stats[i] = res;
+        }
+        draws[i] = r->lastDrawCount();
+        std::sort(t.begin(), t.end());
+        ms[i] = t[t.size() / 2];
+    }
+    r->setHostCulling(false);
+    r->setFrontToBack(false);
+    size_t cube6 = 0, cubeCull = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+        if (rows[i].name == "cube six-pass") cube6 = i;
+        if (rows[i].name == "cube six-pass + host face cull") cubeCull = i;
+    }
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const PipelineStatistics& p = stats[i].statistics;
+        std::printf("  %-46s %8.3f %7.2f %9.2f %6u %10llu %10llu %10llu %10llu %11llu\n", rows[i].name.c_str(), ms[i], ms[i] / ms[cube6],
+                    ms[i] / ms[cubeCull], draws[i], (unsigned long long)p.vertexShaderInvocations,
+                    (unsigned long long)p.geometryShaderPrimitives, (unsigned long long)p.clippingInput,
+                    (unsigned long long)p.clippingOutput, (unsigned long long)p.fragmentShaderInvocations);
+    }
+    Diagnostics d = r->takeDiagnostics();
+    for (const auto& x : d.items()) std::fprintf(stderr, "%s\n", formatGcc(x).c_str());
 }
 
 // Every paraboloid generation against every cube generation, at both resolutions: the
@@ -279,7 +389,8 @@ void summaryTable(const std::vector<SpeedRow>& worstCase, const std::vector<Spee
             if (r.name == name) return &r;
         return nullptr;
     };
-    const char* cubes[] = {"cube six-pass", "cube six-pass + host face cull", "cube one pass (GS layered)"};
+    const char* cubes[] = {"cube six-pass", "cube six-pass + host face cull", "cube six-pass + face cull + front-to-back",
+                           "cube one pass (GS layered)"};
     std::printf("\n== summary: paraboloid maps time / cube maps time (whole frame in brackets), N = 2M (equal worst-case\n"
                 "   resolution, N=512) and 2N^2 ~ 6M^2 (equal texel count, N=444), M = 256; from the per-round ratios against the\n"
                 "   six-pass cube of each table above\n");
@@ -331,6 +442,7 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
         {"paraboloid article (gen + border/max lookup)", [&] { r->generateParaboloid(ParaboloidGeneration::Seed); }, Method::Paraboloid, ParaboloidLookup::Seed},
         {"paraboloid plain gen + guard band + select", [&] { r->generateParaboloid(ParaboloidGeneration::Seamless); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid GS-subdivided + guard + select", [&] { r->generateParaboloid(ParaboloidGeneration::Subdivided); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid selective subdivision + guard + sel", [&] { r->generateParaboloid(ParaboloidGeneration::Selective); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid one-pass atlas", [&] { r->generateParaboloid(ParaboloidGeneration::Atlas); }, Method::Paraboloid, ParaboloidLookup::Atlas},
         {"cube six-pass", [&] { r->generateCube(CubeGeneration::SixPass); }, Method::Cube, ParaboloidLookup::Seed},
         {"sphere map", [&] { r->generateSphere(); }, Method::Sphere, ParaboloidLookup::Seed},
@@ -350,6 +462,22 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
         }
     }
 
+    std::printf("\n== mixed scene (N=%u): the 16x8 direction sky + 16 small direction-coloured spheres on both rims and near both"
+                " centres (useMixedDirectionEnvironment), tilted reflector\n", n);
+    for (auto [name, g] : {std::pair{"plain gen + guard band + select", ParaboloidGeneration::Seamless},
+                           std::pair{"GS-subdivided + guard + select", ParaboloidGeneration::Subdivided},
+                           std::pair{"selective subdivision + guard + select", ParaboloidGeneration::Selective}}) {
+        useMixedDirectionEnvironment(*r, composeTransform(glm::vec3(0.0f), glm::vec3(0.3f, 1.0f, 0.2f), 0.9f, 1.0f), 16, 8);
+        r->generateParaboloid(g);
+        const uint32_t draws = r->lastDrawCount(), subdivided = r->lastSubdividedDrawCount();
+        ProbeImage p = r->probe(Method::Paraboloid, ParaboloidLookup::Seamless, ProbeKind::Error, pw, ph);
+        if (p.rgba.empty()) { std::printf("  %-46s probe failed\n", name); continue; }
+        ErrorReport e = errorReport(p.rgba, pw, ph);
+        std::printf("  %-46s draws %u (%u subdivided)\n  %-46s centre %s\n  %-46s rim    %s\n  %-46s all    %s\n", name, draws,
+                    g == ParaboloidGeneration::Subdivided ? draws : subdivided, "", formatStats(e.centre).c_str(), "",
+                    formatStats(e.rim).c_str(), "", formatStats(e.all).c_str());
+    }
+
     std::printf("\n== seam (N=%u): white environment 256x128, luminance within |z| < 0.002 of the front/back boundary;"
                 " step = mean |dL| between adjacent probe rows (z step 1/1024) across the boundary vs 0.02 < |z| < 0.1, sky environment\n", n);
     std::printf("  %-46s %9s %9s %12s %12s\n", "lookup", "mean", "min", "step across", "step else");
@@ -358,6 +486,7 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
         {"article (border black + max)", ParaboloidGeneration::Seed, ParaboloidLookup::Seed},
         {"guard band + hemisphere select", ParaboloidGeneration::Seamless, ParaboloidLookup::Seamless},
         {"GS-subdivided + guard + select", ParaboloidGeneration::Subdivided, ParaboloidLookup::Seamless},
+        {"selective subdivision + guard + select", ParaboloidGeneration::Selective, ParaboloidLookup::Seamless},
         {"one-pass atlas", ParaboloidGeneration::Atlas, ParaboloidLookup::Atlas},
     };
     for (const SeamVariant& s : seams) {
@@ -379,15 +508,32 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool quick = false, speed = true, quality = true;
-    uint32_t repeats = 7;
+    bool quick = false, speed = true, quality = true, gpu = false;
+    uint32_t repeats = 7, objects = 200;
+    std::vector<uint32_t> gpuSizes = {512};
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--quick")) { quick = true; repeats = 3; }
         else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) repeats = uint32_t(std::max(1, std::atoi(argv[++i])));
         else if (!std::strcmp(argv[i], "--speed")) quality = false;
         else if (!std::strcmp(argv[i], "--quality")) speed = false;
         else if (!std::strcmp(argv[i], "--effects") && i + 1 < argc) g_effectsDir = argv[++i];
-        else { std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K] [--speed | --quality] [--effects DIR]\n"); return 2; }
+        else if (!std::strcmp(argv[i], "--gpu-timed")) { gpu = true; speed = quality = false; }
+        else if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) {
+            gpuSizes.clear();
+            for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) gpuSizes.push_back(uint32_t(std::atoi(t)));
+        }
+        else if (!std::strcmp(argv[i], "--objects") && i + 1 < argc) objects = uint32_t(std::max(1, std::atoi(argv[++i])));
+        else if (!std::strcmp(argv[i], "--context") && i + 1 < argc) {
+            const char* c = argv[++i];
+            if (!std::strcmp(c, "egl")) g_context = ContextKind::EGL;
+            else if (!std::strcmp(c, "osmesa")) g_context = ContextKind::OSMesa;
+            else { std::fprintf(stderr, "paraboloid_bench: --context osmesa|egl\n"); return 2; }
+        }
+        else {
+            std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K] [--speed | --quality | --gpu-timed [--sizes N,N..]"
+                                 " [--objects K]] [--context osmesa|egl] [--effects DIR]\n");
+            return 2;
+        }
     }
     // Pinned conditions: cold shader compiles, fixed rasterizer threads, no malloc
     // trimming/mmap churn (glibc's defaults make llvmpipe page-fault heavily).
@@ -408,5 +554,7 @@ int main(int argc, char** argv) {
         if (!quick) summaryTable(worstCase, speedTable(444, 256, "equal texel count (2N^2 ~ 6M^2)", repeats));
     }
     if (quality) qualityTables(512, 256, quick);
+    if (gpu)
+        for (uint32_t n : gpuSizes) gpuTable(n, objects, 2 * repeats + 1);
     return 0;
 }

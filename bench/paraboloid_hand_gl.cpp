@@ -283,7 +283,9 @@ void main() {
 })";
 
 const char* kTechniques[] = {"GenerateParaboloidMaps", "GenerateParaboloidMapsSeamless", "GenerateParaboloidMapsSubdivided",
-                             "GenerateParaboloidAtlas", "GenerateCubeMap", "GenerateCubeMapLayered", "GenerateSphereMap"};
+                             "GenerateParaboloidAtlas", "GenerateCubeMap", "GenerateCubeMapLayered", "GenerateSphereMap",
+                             "GenerateParaboloidMapsSelective"};
+constexpr int kMethods = 8;
 int effectOf(HandMethod m) {
     return m == HandMethod::CubeSixPass || m == HandMethod::CubeLayered ? 1 : m == HandMethod::Sphere ? 2 : 0;
 }
@@ -291,7 +293,8 @@ const char* reflectorTechnique(HandMethod m) {
     switch (m) {
         case HandMethod::ParaboloidTwoPass: return "ParaboloidReflection";
         case HandMethod::ParaboloidGuard:
-        case HandMethod::ParaboloidSubdivided: return "ParaboloidReflectionSeamless";
+        case HandMethod::ParaboloidSubdivided:
+        case HandMethod::ParaboloidSelective: return "ParaboloidReflectionSeamless";
         case HandMethod::ParaboloidAtlas: return "ParaboloidReflectionAtlas";
         case HandMethod::CubeSixPass:
         case HandMethod::CubeLayered: return "CubeReflection";
@@ -318,6 +321,8 @@ struct HandGl::PassSpec {
     uint32_t width = 0, height = 0;
     GLenum cull = GL_BACK;
     int hemisphere = 0, face = -1;  // host culling of this pass
+    bool clear = true;
+    int subdivided = -1;  // selective: -1 every object, 0 the plainly drawn ones of this hemisphere, 1 the subdivided ones
 };
 
 // The uniform block of one effect: a CPU copy, the members by name, a dirty range; one
@@ -355,6 +360,14 @@ struct HandGl::Block {
     void set(const std::string& name, const glm::mat4& v) { set(name, glm::value_ptr(v), 16); }
     void set(const std::string& name, const glm::vec4& v) { set(name, glm::value_ptr(v), 4); }
     void set(const std::string& name, float v) { set(name, &v, 1); }
+    // A scalar member's current value (`fallback` when the block has no such member).
+    float get(const std::string& name, float fallback) const {
+        auto it = members.find(name);
+        if (it == members.end() || it->second.offset + 4 > shadow.size()) return fallback;
+        float v;
+        std::memcpy(&v, &shadow[it->second.offset], 4);
+        return v;
+    }
     void commit(const gl::Functions& g) {
         if (dirtyBegin >= dirtyEnd) return;
         g.NamedBufferSubData(buffer, GLintptr(dirtyBegin), GLsizeiptr(dirtyEnd - dirtyBegin), shadow.data() + dirtyBegin);
@@ -527,7 +540,7 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
     };
 
     if (m_shaders == HandShaders::Fxrt) {
-        for (int m = 0; m < 7; ++m) {
+        for (int m = 0; m < kMethods; ++m) {
             const int e = effectOf(HandMethod(m));
             const CompiledEffect& c = fx[e]->compiled();
             for (const auto& t : c.techniques)
@@ -545,6 +558,12 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
             own(std::string("GenerateParaboloidMapsSeamless.") + char('0' + i), 0, dir + guard,
                 {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
             own(std::string("GenerateParaboloidMapsSubdivided.") + char('0' + i), 0,
+                dir + guard + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
+                {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            // Selective: the same two programs per map (plain guard band, subdivided).
+            own(std::string("GenerateParaboloidMapsSelective.") + char('0' + 2 * i), 0, dir + guard,
+                {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            own(std::string("GenerateParaboloidMapsSelective.") + char('1' + 2 * i), 0,
                 dir + guard + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
                 {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
         }
@@ -619,6 +638,7 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
         gm->buffers.push_back(gm->indices);
         gm->count = GLsizei(mesh.indices.size());
         m_meshes.push_back(std::move(gm));
+        m_longestEdge.push_back(longestEdge(mesh));
     }
     m_device.state().invalidate();
     return true;
@@ -657,6 +677,15 @@ std::vector<HandGl::PassSpec> HandGl::passes(HandMethod method) const {
             out.push_back({program(std::string(t) + ".1"), "BackMap", -1, "", n, n, GL_BACK, -1, -1});
             break;
         }
+        case HandMethod::ParaboloidSelective:
+            for (int i = 0; i < 4; ++i) {
+                PassSpec p{program("GenerateParaboloidMapsSelective." + std::to_string(i)), i < 2 ? "FrontMap" : "BackMap", -1, "",
+                           n, n, i < 2 ? GLenum(GL_FRONT) : GLenum(GL_BACK), i < 2 ? 1 : -1, -1};
+                p.clear = i % 2 == 0;
+                p.subdivided = i % 2;
+                out.push_back(p);
+            }
+            break;
         case HandMethod::ParaboloidAtlas:
             out.push_back({program("GenerateParaboloidAtlas.0"), "ParaboloidAtlas", -1, "", 2 * n, n, GL_FRONT, 0, -1});
             break;
@@ -724,8 +753,10 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
     g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     g.DepthMask(GL_TRUE);
     const float clear[4] = {0, 0, 0, 0}, frameClear[4] = {0.05f, 0.05f, 0.08f, 1.0f}, depth = 1.0f;
-    g.ClearNamedFramebufferfv(fbo, GL_COLOR, 0, pass.target == "Frame" ? frameClear : clear);
-    g.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &depth);
+    if (pass.clear) {
+        g.ClearNamedFramebufferfv(fbo, GL_COLOR, 0, pass.target == "Frame" ? frameClear : clear);
+        g.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &depth);
+    }
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LEQUAL);
     g.Enable(GL_CULL_FACE);
@@ -736,9 +767,20 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
     g.BindBufferBase(GL_UNIFORM_BUFFER, b.binding, b.buffer);
     b.set("ParaboloidBasis", basis);
     b.set("SphereMapBasis", basis);
-    for (const SceneObject& o : m_scene.environment) {
+    std::vector<size_t> order(m_scene.environment.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    if (m_frontToBack) order = frontToBackOrder(m_scene.environment, m_centre);
+    for (size_t index : order) {
+        const SceneObject& o = m_scene.environment[index];
         if (hemisphere != 0 && sphereBehindHemisphere(basis, o.boundsCentre, o.boundsRadius, float(hemisphere))) continue;
         if (face >= 0 && sphereOutsideCubeFace(basis, uint32_t(face), o.boundsCentre, o.boundsRadius)) continue;
+        if (pass.subdivided >= 0) {
+            const glm::mat4& w = o.world;
+            const float scale = std::max({glm::length(glm::vec3(w[0])), glm::length(glm::vec3(w[1])), glm::length(glm::vec3(w[2]))});
+            const bool sub = sphereNeedsSubdivision(basis, o.boundsCentre, o.boundsRadius, m_longestEdge[o.mesh] * scale,
+                                                    float(pass.hemisphere), m_sizes.paraboloid, b.get("ParaboloidGuardBand", 0.02f), m_bowTexels);
+            if (sub != (pass.subdivided == 1)) continue;
+        }
         b.set("World", o.world);
         if (viewProjection) b.set("WorldViewProjection", *viewProjection * o.world);
         b.set("MaterialColor", o.color);

@@ -34,7 +34,10 @@ namespace fxrt::showcase::bench {
 enum class HandShaders : uint8_t { Own, OwnConstantLight, Fxrt };
 
 // The showcase's generation methods (ShowcaseRenderer's techniques), one per row.
-enum class HandMethod : uint8_t { ParaboloidTwoPass, ParaboloidGuard, ParaboloidSubdivided, ParaboloidAtlas, CubeSixPass, CubeLayered, Sphere };
+// ParaboloidSelective: per object the guard-band pass or the subdividing pass, by
+// fxrt::sphereNeedsSubdivision, as ShowcaseRenderer's Selective generation.
+enum class HandMethod : uint8_t { ParaboloidTwoPass, ParaboloidGuard, ParaboloidSubdivided, ParaboloidAtlas, CubeSixPass, CubeLayered, Sphere,
+                                  ParaboloidSelective };
 
 struct HandSizes {
     uint32_t paraboloid = 512, cube = 256, sphere = 512, width = 960, height = 640;
@@ -59,6 +62,10 @@ public:
     // Whether this side has programs for the method (all of them, today).
     bool supports(HandMethod method) const;
     void generate(HandMethod method, const glm::mat4& basis, bool hostCull);
+    // Draw order of every pass: scene order, or fxrt::frontToBackOrder from the reflector.
+    void setFrontToBack(bool enabled, glm::vec3 reflectorCentre) { m_frontToBack = enabled; m_centre = reflectorCentre; }
+    // ParaboloidSelective's bow threshold (ShowcaseRenderer's RendererOptions::subdivisionBowTexels).
+    void setSubdivisionBowTexels(float texels) { m_bowTexels = texels; }
     void drawFrame(HandMethod method, const glm::mat4& basis, const glm::mat4& viewProjection, const glm::mat4& reflectorWorld,
                    glm::vec3 eye);
     // RGBA8 of a generated map: "FrontMap", "BackMap", "ParaboloidAtlas", "SphereMap", "EnvCube" (layer = face).
@@ -90,6 +97,10 @@ private:
     std::vector<std::unique_ptr<GpuMesh>> m_meshes;
     std::unique_ptr<Block> m_blocks[3];                          // per effect (paraboloid, cube, sphere)
     GLuint m_border = 0, m_clamp = 0;
+    bool m_frontToBack = false;
+    glm::vec3 m_centre{0.0f};
+    float m_bowTexels = 0.25f;
+    std::vector<float> m_longestEdge;  // per mesh
 };
 
 }  // namespace fxrt::showcase::bench
