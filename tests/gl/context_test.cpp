@@ -7,12 +7,18 @@
 namespace fxrt::test {
 namespace {
 
+// (With FXRT_TEST_CONTEXT=egl the suite's context is EGL surfaceless: no default framebuffer.)
 TEST_F(GlTest, OsMesaContextIsGl45Core) {
-    ASSERT_EQ(s_context->kind(), ContextKind::OSMesa);
-    EXPECT_TRUE(s_context->hasDefaultFramebuffer());
-    EXPECT_EQ(s_context->width(), kSize);
+    ASSERT_EQ(s_context->kind(), testContextKind());
+    if (testContextKind() == ContextKind::OSMesa) {
+        EXPECT_TRUE(s_context->hasDefaultFramebuffer());
+        EXPECT_EQ(s_context->width(), kSize);
+    }
     const std::string renderer = s_context->renderer();
-    EXPECT_NE(renderer.find("4.5"), std::string::npos) << renderer;
+    GLint major = 0, minor = 0;
+    glf().GetIntegerv(GL_MAJOR_VERSION, &major);
+    glf().GetIntegerv(GL_MINOR_VERSION, &minor);
+    EXPECT_GE(major * 10 + minor, 45) << renderer;
     GLint profile = 0;
     glf().GetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
     EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT) << "not a core profile: " << renderer;

@@ -7,6 +7,8 @@
 // syntax, parameters, textures, samplers, passes) and compiled by the real compileEffect.
 #pragma once
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -109,20 +111,27 @@ private:
     EffectDesc m_desc;
 };
 
+// The context the GL tests run on: OSMesa (llvmpipe), or EGL when FXRT_TEST_CONTEXT=egl
+// (a GPU driver; the GPU runs of the README's paraboloid section use it).
+inline ContextKind testContextKind() {
+    const char* c = std::getenv("FXRT_TEST_CONTEXT");
+    return c && std::string(c) == "egl" ? ContextKind::EGL : ContextKind::OSMesa;
+}
+
 class GlTest : public ::testing::Test {
 protected:
     static constexpr uint32_t kSize = 64;
 
     void SetUp() override {
         if (!s_context && s_noGlMessage.empty()) {
-            auto r = createHeadlessContext(ContextKind::OSMesa, kSize, kSize);
+            auto r = createHeadlessContext(testContextKind(), kSize, kSize);
             if (!r.context) {
                 s_noGlMessage = noContextMessage(formatGcc(r.diagnostics), s_glAbsent);
             } else {
                 s_context = std::move(r.context);
                 auto d = gl::Device::create([](const char* n) { return s_context->getProcAddress(n); });
                 if (d.device) s_device = std::move(d.device);
-                else s_noGlMessage = "gl::Device::create failed on fxrt's OSMesa context: " + formatGcc(d.diagnostics);
+                else s_noGlMessage = "gl::Device::create failed on fxrt's own context: " + formatGcc(d.diagnostics);
             }
         }
         if (!s_device) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -24,6 +25,8 @@ inline std::unique_ptr<ShowcaseRenderer> makeRenderer(bool floatMaps, uint32_t n
     o.paraboloidSize = n;
     o.cubeSize = m;
     o.floatMaps = floatMaps;
+    // FXRT_TEST_CONTEXT=egl: a GPU through EGL instead of OSMesa's llvmpipe.
+    if (const char* c = std::getenv("FXRT_TEST_CONTEXT"); c && std::string(c) == "egl") o.context = ContextKind::EGL;
     Diagnostics d;
     auto r = ShowcaseRenderer::create(o, d);
     EXPECT_TRUE(r) << "showcase renderer could not start:\n" << formatGcc(d);
