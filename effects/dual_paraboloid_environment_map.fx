@@ -11,7 +11,7 @@
 //                           texels instead of the black border (the seam treatment).
 //   GenerateParaboloidMapsSubdivided the improved generation: a geometry shader splits
 //                           each triangle by its projected edge length in paraboloid space
-//                           (up to 8 x 8) before the warp, so edges follow the curved
+//                           (up to 7 x 7) before the warp, so edges follow the curved
 //                           image of the scene and the rim has no straight-edge holes; each
 //                           edge splits by its own length, so neighbours meet without cracks.
 //   GenerateParaboloidAtlas one pass fills both maps: a geometry shader emits each
@@ -266,7 +266,7 @@ bool pointBefore(float3 a, float3 b)
 int edgeLevel(float2 a, float2 b)
 {
     float texels = length(a - b) * 0.5 * PARABOLOID_SIZE;
-    return (int)clamp(ceil(texels / SubdivisionEdgeTexels), 1.0, 8.0);
+    return (int)clamp(ceil(texels / SubdivisionEdgeTexels), 1.0, 7.0);
 }
 
 // Point m of n along edge p -> q (grid step of the triangle's n x n split), snapped to the
@@ -293,11 +293,13 @@ WORLD_VERTEX edgePoint(WORLD_VERTEX p, WORLD_VERTEX q, int level, int m, int n)
     return v;
 }
 
-// Splits the triangle into n x n (n <= 8, from its longest edge in paraboloid texels) and
+// Splits the triangle into n x n (n <= 7, from its longest edge in paraboloid texels) and
 // warps every new vertex; vertices on an edge snap to that edge's own split (edgeLevel),
 // so neighbours that split at other levels still meet without cracks (the snapped grid
-// has some zero-area triangles, which rasterise nothing). 80 vertices of 12 floats fit
-// GL's 1024-component GS output minimum.
+// has some zero-area triangles, which rasterise nothing). n x n in row strips is n^2 + 2n
+// vertices: 63 for n = 7, and 63 vertices of GS_OUTPUT's 14 floats (882) fit GL's minimum
+// MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS of 1024. (n = 8 needed 80 x 14 = 1120: llvmpipe
+// took it, NVIDIA's driver refused to link it, "can only emit 73 vertices of this size".)
 void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<GS_OUTPUT> stream)
 {
     GS_OUTPUT a = paraboloidVertex(IN[0].worldPosition.xyz, IN[0].color, IN[0].normal, direction);
@@ -348,13 +350,13 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
     }
 }
 
-[maxvertexcount(80)]
+[maxvertexcount(63)]
 void SubdivideFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
 {
     subdivideTriangle(IN, 1.0, stream);
 }
 
-[maxvertexcount(80)]
+[maxvertexcount(63)]
 void SubdivideBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
 {
     subdivideTriangle(IN, -1.0, stream);
