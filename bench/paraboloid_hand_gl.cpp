@@ -155,11 +155,11 @@ void main() {
 // The improved generation: the effect's crack-free split (edge levels from each edge's own
 // warped length, edge points in lexicographic endpoint order, grid vertices snapped onto them).
 const char* kSubdivideGs = R"(
-layout(triangles) in; layout(triangle_strip, max_vertices = 63) out;
+layout(triangles) in; layout(triangle_strip, max_vertices = 80) out;
 layout(location = 0) in vec4 wPosition[]; layout(location = 1) in vec4 wColor[]; layout(location = 2) in vec3 wNormal[];
 layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal; layout(location = 2) out float vClip;
 bool before(vec3 a, vec3 b) { return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z; }
-int edgeLevel(vec2 a, vec2 b) { return int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / SubdivisionEdgeTexels), 1.0, 7.0)); }
+int edgeLevel(vec2 a, vec2 b) { return int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / SubdivisionEdgeTexels), 1.0, 8.0)); }
 void emitPoint(vec4 p, vec4 c, vec3 n) {
     float h;
     gl_Position = warp(p.xyz, DIRECTION, h);

@@ -11,7 +11,7 @@
 //                           texels instead of the black border (the seam treatment).
 //   GenerateParaboloidMapsSubdivided the improved generation: a geometry shader splits
 //                           each triangle by its projected edge length in paraboloid space
-//                           (up to 7 x 7) before the warp, so edges follow the curved
+//                           (up to 8 x 8) before the warp, so edges follow the curved
 //                           image of the scene and the rim has no straight-edge holes; each
 //                           edge splits by its own length, so neighbours meet without cracks.
 //   GenerateParaboloidAtlas one pass fills both maps: a geometry shader emits each
@@ -252,6 +252,29 @@ GS_OUTPUT paraboloidVertex(float3 worldPosition, float4 color, float3 normal, fl
     return OUT;
 }
 
+// What the subdividing GS emits: GS_OUTPUT without inSquare (only the atlas needs it), 12
+// floats a vertex, so 80 vertices (n = 8) fit GL's minimum of 1024 output components
+// (80 x 14 did not: NVIDIA refused to link it). Each shader is compiled from the source its
+// entry point reaches, so no translation unit holds streams of both types.
+struct SUBDIVIDED_OUTPUT
+{
+    float4 position   : POSITION;
+    float4 color      : COLOR0;
+    float3 normal     : TEXCOORD0;
+    float  hemisphere : TEXCOORD1;
+};
+
+SUBDIVIDED_OUTPUT subdividedVertex(float3 worldPosition, float4 color, float3 normal, float direction)
+{
+    GS_OUTPUT v = paraboloidVertex(worldPosition, color, normal, direction);
+    SUBDIVIDED_OUTPUT OUT;
+    OUT.position = v.position;
+    OUT.color = v.color;
+    OUT.normal = v.normal;
+    OUT.hemisphere = v.hemisphere;
+    return OUT;
+}
+
 // Lexicographic order of two points: the two triangles that share an edge see its
 // endpoints in opposite order, and must still compute the same points along it.
 bool pointBefore(float3 a, float3 b)
@@ -266,7 +289,7 @@ bool pointBefore(float3 a, float3 b)
 int edgeLevel(float2 a, float2 b)
 {
     float texels = length(a - b) * 0.5 * PARABOLOID_SIZE;
-    return (int)clamp(ceil(texels / SubdivisionEdgeTexels), 1.0, 7.0);
+    return (int)clamp(ceil(texels / SubdivisionEdgeTexels), 1.0, 8.0);
 }
 
 // Point m of n along edge p -> q (grid step of the triangle's n x n split), snapped to the
@@ -293,14 +316,14 @@ WORLD_VERTEX edgePoint(WORLD_VERTEX p, WORLD_VERTEX q, int level, int m, int n)
     return v;
 }
 
-// Splits the triangle into n x n (n <= 7, from its longest edge in paraboloid texels) and
+// Splits the triangle into n x n (n <= 8, from its longest edge in paraboloid texels) and
 // warps every new vertex; vertices on an edge snap to that edge's own split (edgeLevel),
 // so neighbours that split at other levels still meet without cracks (the snapped grid
 // has some zero-area triangles, which rasterise nothing). n x n in row strips is n^2 + 2n
-// vertices: 63 for n = 7, and 63 vertices of GS_OUTPUT's 14 floats (882) fit GL's minimum
-// MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS of 1024. (n = 8 needed 80 x 14 = 1120: llvmpipe
-// took it, NVIDIA's driver refused to link it, "can only emit 73 vertices of this size".)
-void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<GS_OUTPUT> stream)
+// vertices: 80 for n = 8, of SUBDIVIDED_OUTPUT's 12 floats (960), within GL's minimum
+// MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS of 1024. (With GS_OUTPUT's 14 floats, 80 x 14 = 1120:
+// llvmpipe took it, NVIDIA's driver refused to link it, "can only emit 73 vertices of this size".)
+void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
     GS_OUTPUT a = paraboloidVertex(IN[0].worldPosition.xyz, IN[0].color, IN[0].normal, direction);
     GS_OUTPUT b = paraboloidVertex(IN[1].worldPosition.xyz, IN[1].color, IN[1].normal, direction);
@@ -343,21 +366,21 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
                     v.color = wA * IN[0].color + wB * IN[1].color + wC * IN[2].color;
                     v.normal = wA * IN[0].normal + wB * IN[1].normal + wC * IN[2].normal;
                 }
-                stream.Append(paraboloidVertex(v.worldPosition.xyz, v.color, v.normal, direction));
+                stream.Append(subdividedVertex(v.worldPosition.xyz, v.color, v.normal, direction));
             }
         }
         stream.RestartStrip();
     }
 }
 
-[maxvertexcount(63)]
-void SubdivideFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
+[maxvertexcount(80)]
+void SubdivideFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
     subdivideTriangle(IN, 1.0, stream);
 }
 
-[maxvertexcount(63)]
-void SubdivideBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
+[maxvertexcount(80)]
+void SubdivideBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
     subdivideTriangle(IN, -1.0, stream);
 }
@@ -402,7 +425,7 @@ void AtlasGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream
     emitAtlasCopy(IN, -1.0, stream);
 }
 
-float4 SubdividedPS(GS_OUTPUT IN) : COLOR0
+float4 SubdividedPS(SUBDIVIDED_OUTPUT IN) : COLOR0
 {
     clip(IN.hemisphere + ParaboloidGuardBand);
     return fxrtShade(IN.color, IN.normal);
