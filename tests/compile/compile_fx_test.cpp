@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "fxrt/compile/compiler.h"
@@ -100,6 +101,47 @@ TEST(CompileShippedEffects, AllCompile) {
 }
 
 // Real effect files (not in the repo): compile never crashes, every diagnostic has a position.
+// Every geometry shader of the shipped effects must fit what GL guarantees on any driver:
+// max_vertices x the components a vertex emits (gl_Position included) <= 1024
+// (GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS' minimum) and max_vertices <= 256. llvmpipe allows
+// more; NVIDIA 580 refused to link the subdividing GS at 80 x 14 = 1120 ("can only emit 73
+// vertices of this size"), which this catches without a GPU.
+TEST(CompileShippedEffects, GeometryShadersFitGlsMinimumOutputLimits) {
+    const std::regex maxVertices(R"(max_vertices\s*=\s*(\d+))");
+    const std::regex output(R"(layout\(location = \d+\)\s+(?:flat\s+|noperspective\s+|smooth\s+)*out\s+(\w+)\s+\w+(?:\[(\d+)\])?\s*;)");
+    auto components = [](const std::string& type) -> uint32_t {
+        if (type == "float" || type == "int" || type == "uint" || type == "bool") return 1;
+        if (type.size() == 4 && (type.rfind("vec", 0) == 0)) return uint32_t(type[3] - '0');
+        if (type.size() == 5 && type[1] == 'v') return uint32_t(type[4] - '0');  // ivecN, uvecN, bvecN
+        if (type == "mat4") return 16;
+        if (type == "mat3") return 9;
+        return 16;  // anything else counted at its worst
+    };
+    int checked = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(FXRT_SOURCE_DIR) / "effects")) {
+        if (entry.path().extension() != ".fx") continue;
+        LoadResult loaded = loadEffectFile(entry.path().string());
+        ASSERT_TRUE(loaded.effect) << entry.path();
+        CompileResult compiled = compileEffect(*loaded.effect);
+        ASSERT_TRUE(compiled.effect) << entry.path();
+        for (const CompiledShader& sh : compiled.effect->shaders) {
+            if (sh.stage != ShaderStage::Geometry) continue;
+            std::smatch m;
+            ASSERT_TRUE(std::regex_search(sh.glsl, m, maxVertices)) << sh.entryPoint;
+            const uint32_t vertices = uint32_t(std::stoul(m[1]));
+            uint32_t perVertex = sh.glsl.find("gl_Position") != std::string::npos ? 4 : 0;
+            for (auto it = std::sregex_iterator(sh.glsl.begin(), sh.glsl.end(), output); it != std::sregex_iterator(); ++it)
+                perVertex += components((*it)[1]) * ((*it)[2].matched ? uint32_t(std::stoul((*it)[2])) : 1u);
+            EXPECT_LE(vertices, 256u) << entry.path().filename() << " " << sh.entryPoint;
+            EXPECT_LE(vertices * perVertex, 1024u) << entry.path().filename() << " " << sh.entryPoint << ": " << vertices
+                                                   << " vertices x " << perVertex << " components";
+            EXPECT_GT(perVertex, 4u) << sh.entryPoint << ": no outputs found, the count would be vacuous";
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 4) << "the paraboloid's subdivide/atlas GSs and the cube's layered GS";
+}
+
 TEST(CompileCorpus, NeverCrashesAndPositionsEveryMessage) {
     fs::path dir = fs::path(FXRT_SOURCE_DIR) / ".." / "shared" / "corpus" / "fx";
     if (!fs::exists(dir)) GTEST_SKIP() << "no corpus at " << dir;
