@@ -175,6 +175,8 @@ std::vector<Row> methodRows(ShowcaseRenderer& renderer) {
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seed); }, true, HandMethod::ParaboloidTwoPass, Method::Paraboloid, "BackMap"},
         {"paraboloid two-pass + guard band (seam fix)", [r] { r->generateParaboloid(ParaboloidGeneration::Seamless); },
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidGuard, Method::Paraboloid, "FrontMap"},
+        {"paraboloid guard band, clipper-cut + cull", [r] { r->generateParaboloid(ParaboloidGeneration::Clipped); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidClipped, Method::Paraboloid, "FrontMap"},
         {"paraboloid GS-subdivided (rim fix)", [r] { r->generateParaboloid(ParaboloidGeneration::Subdivided); },
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSubdivided, Method::Paraboloid, "FrontMap"},
         {"paraboloid selective subdivision (rim fix) + cull", [r] { r->generateParaboloid(ParaboloidGeneration::Selective); },
@@ -441,6 +443,7 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
     std::vector<Variant> variants = {
         {"paraboloid article (gen + border/max lookup)", [&] { r->generateParaboloid(ParaboloidGeneration::Seed); }, Method::Paraboloid, ParaboloidLookup::Seed},
         {"paraboloid plain gen + guard band + select", [&] { r->generateParaboloid(ParaboloidGeneration::Seamless); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid plain gen, clipper-cut guard band", [&] { r->generateParaboloid(ParaboloidGeneration::Clipped); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid GS-subdivided + guard + select", [&] { r->generateParaboloid(ParaboloidGeneration::Subdivided); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid selective subdivision + guard + sel", [&] { r->generateParaboloid(ParaboloidGeneration::Selective); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid one-pass atlas", [&] { r->generateParaboloid(ParaboloidGeneration::Atlas); }, Method::Paraboloid, ParaboloidLookup::Atlas},
@@ -485,6 +488,7 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
     std::vector<SeamVariant> seams = {
         {"article (border black + max)", ParaboloidGeneration::Seed, ParaboloidLookup::Seed},
         {"guard band + hemisphere select", ParaboloidGeneration::Seamless, ParaboloidLookup::Seamless},
+        {"clipper-cut guard band + select", ParaboloidGeneration::Clipped, ParaboloidLookup::Seamless},
         {"GS-subdivided + guard + select", ParaboloidGeneration::Subdivided, ParaboloidLookup::Seamless},
         {"selective subdivision + guard + select", ParaboloidGeneration::Selective, ParaboloidLookup::Seamless},
         {"one-pass atlas", ParaboloidGeneration::Atlas, ParaboloidLookup::Atlas},

@@ -65,6 +65,9 @@ void main() {
     float L = length(P.xyz);
     P.xyz /= L;
     vClip = P.z;
+#ifdef HW_CLIP
+    gl_ClipDistance[0] = P.z + ParaboloidGuardBand;  // the clipper cuts past the guard band
+#endif
     P.z += 1.0;
     P.xy /= P.z;
     gl_Position = vec4(P.xy, L / ParaboloidFar, 1.0);
@@ -157,13 +160,21 @@ void main() {
 const char* kSubdivideGs = R"(
 layout(triangles) in; layout(triangle_strip, max_vertices = 80) out;
 layout(location = 0) in vec4 wPosition[]; layout(location = 1) in vec4 wColor[]; layout(location = 2) in vec3 wNormal[];
-layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal; layout(location = 2) out float vClip;
+layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal;
+#ifndef HW_CLIP
+layout(location = 2) out float vClip;
+#endif
 bool before(vec3 a, vec3 b) { return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z; }
 int edgeLevel(vec2 a, vec2 b) { return int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / SubdivisionEdgeTexels), 1.0, 8.0)); }
 void emitPoint(vec4 p, vec4 c, vec3 n) {
     float h;
     gl_Position = warp(p.xyz, DIRECTION, h);
-    vColor = c; vNormal = n; vClip = h;
+    vColor = c; vNormal = n;
+#ifdef HW_CLIP
+    gl_ClipDistance[0] = h + ParaboloidGuardBand;
+#else
+    vClip = h;
+#endif
     EmitVertex();
 }
 // Endpoints by value (dynamic indexing of the GS inputs is slow on llvmpipe); the caller
@@ -284,8 +295,8 @@ void main() {
 
 const char* kTechniques[] = {"GenerateParaboloidMaps", "GenerateParaboloidMapsSeamless", "GenerateParaboloidMapsSubdivided",
                              "GenerateParaboloidAtlas", "GenerateCubeMap", "GenerateCubeMapLayered", "GenerateSphereMap",
-                             "GenerateParaboloidMapsSelective"};
-constexpr int kMethods = 8;
+                             "GenerateParaboloidMapsSelective", "GenerateParaboloidMapsClipped"};
+constexpr int kMethods = 9;
 int effectOf(HandMethod m) {
     return m == HandMethod::CubeSixPass || m == HandMethod::CubeLayered ? 1 : m == HandMethod::Sphere ? 2 : 0;
 }
@@ -294,7 +305,8 @@ const char* reflectorTechnique(HandMethod m) {
         case HandMethod::ParaboloidTwoPass: return "ParaboloidReflection";
         case HandMethod::ParaboloidGuard:
         case HandMethod::ParaboloidSubdivided:
-        case HandMethod::ParaboloidSelective: return "ParaboloidReflectionSeamless";
+        case HandMethod::ParaboloidSelective:
+        case HandMethod::ParaboloidClipped: return "ParaboloidReflectionSeamless";
         case HandMethod::ParaboloidAtlas: return "ParaboloidReflectionAtlas";
         case HandMethod::CubeSixPass:
         case HandMethod::CubeLayered: return "CubeReflection";
@@ -307,6 +319,7 @@ const char* reflectorTechnique(HandMethod m) {
 
 struct HandGl::Program {
     GLuint name = 0;
+    bool clipDistance = false;  // writes gl_ClipDistance[0]: GL_CLIP_DISTANCE0 on while it draws
     std::vector<std::pair<std::string, GLuint>> inputs;  // semantic, location
     struct TextureUse { GLuint unit; std::string texture; bool border; };
     std::vector<TextureUse> textures;
@@ -505,6 +518,7 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
         for (auto& [type, body] : stages) body = "#version 450\n" + prefix + defines + kOwnCommon + (type == GL_VERTEX_SHADER ? kInputs : "") + body;
         auto p = std::make_unique<Program>();
         p->name = compileProgram(key, stages);
+        p->clipDistance = defines.find("#define HW_CLIP") != std::string::npos;
         p->inputs = ownInputs;
         p->textures = std::move(textures);
         p->effect = effect;
@@ -525,6 +539,9 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
                 stages.push_back({type, sh.glsl});
             }
             auto p = std::make_unique<Program>();
+            for (uint32_t si : pass.shaders)
+                if (c.shaders[si].stage != ShaderStage::Pixel && c.shaders[si].glsl.find("gl_ClipDistance") != std::string::npos)
+                    p->clipDistance = true;
             p->name = compileProgram(key, stages);
             for (const VertexInput& in : pass.vertexInputs) p->inputs.push_back({in.semantic, in.location});
             for (const SamplerBinding& sb : pass.samplers) {
@@ -557,14 +574,18 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
                 {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
             own(std::string("GenerateParaboloidMapsSeamless.") + char('0' + i), 0, dir + guard,
                 {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            // The subdivided GS cuts the guard band by gl_ClipDistance, as the effect's does.
+            const std::string hw = "#define HW_CLIP\n";
             own(std::string("GenerateParaboloidMapsSubdivided.") + char('0' + i), 0,
-                dir + guard + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
+                dir + hw + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
                 {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
             // Selective: the same two programs per map (plain guard band, subdivided).
-            own(std::string("GenerateParaboloidMapsSelective.") + char('0' + 2 * i), 0, dir + guard,
+            own(std::string("GenerateParaboloidMapsClipped.") + char('0' + i), 0, dir + hw,
+                {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            own(std::string("GenerateParaboloidMapsSelective.") + char('0' + 2 * i), 0, dir + hw,
                 {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
             own(std::string("GenerateParaboloidMapsSelective.") + char('1' + 2 * i), 0,
-                dir + guard + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
+                dir + hw + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
                 {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
         }
         own("GenerateParaboloidAtlas.0", 0, "",
@@ -671,7 +692,8 @@ std::vector<HandGl::PassSpec> HandGl::passes(HandMethod method) const {
     switch (method) {
         case HandMethod::ParaboloidTwoPass:
         case HandMethod::ParaboloidGuard:
-        case HandMethod::ParaboloidSubdivided: {
+        case HandMethod::ParaboloidSubdivided:
+        case HandMethod::ParaboloidClipped: {
             const char* t = kTechniques[int(method)];
             out.push_back({program(std::string(t) + ".0"), "FrontMap", -1, "", n, n, GL_FRONT, 1, -1});
             out.push_back({program(std::string(t) + ".1"), "BackMap", -1, "", n, n, GL_BACK, -1, -1});
@@ -762,6 +784,7 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
     g.Enable(GL_CULL_FACE);
     g.FrontFace(GL_CW);
     g.CullFace(pass.cull);
+    pass.program->clipDistance ? g.Enable(GL_CLIP_DISTANCE0) : g.Disable(GL_CLIP_DISTANCE0);
     g.UseProgram(pass.program->name);
     Block& b = *m_blocks[pass.program->effect];
     g.BindBufferBase(GL_UNIFORM_BUFFER, b.binding, b.buffer);
@@ -801,6 +824,7 @@ void HandGl::drawFrame(HandMethod method, const glm::mat4& basis, const glm::mat
     m_blocks[0]->set("CameraPosition", glm::vec4(eye, 1.0f));
     runPass(scene, basis, &viewProjection, 0, -1);
     const Program& p = reflectorProgram(method);
+    g.Disable(GL_CLIP_DISTANCE0);
     g.UseProgram(p.name);
     Block& b = *m_blocks[p.effect];
     g.BindBufferBase(GL_UNIFORM_BUFFER, b.binding, b.buffer);

@@ -34,10 +34,11 @@ namespace fxrt::showcase::bench {
 enum class HandShaders : uint8_t { Own, OwnConstantLight, Fxrt };
 
 // The showcase's generation methods (ShowcaseRenderer's techniques), one per row.
+// ParaboloidClipped: the guard band cut by gl_ClipDistance instead of a discard.
 // ParaboloidSelective: per object the guard-band pass or the subdividing pass, by
 // fxrt::sphereNeedsSubdivision, as ShowcaseRenderer's Selective generation.
 enum class HandMethod : uint8_t { ParaboloidTwoPass, ParaboloidGuard, ParaboloidSubdivided, ParaboloidAtlas, CubeSixPass, CubeLayered, Sphere,
-                                  ParaboloidSelective };
+                                  ParaboloidSelective, ParaboloidClipped };
 
 struct HandSizes {
     uint32_t paraboloid = 512, cube = 256, sphere = 512, width = 960, height = 640;

@@ -201,6 +201,39 @@ float4 GenerateParaboloidGuardPS(GENERATE_VS_OUTPUT IN) : COLOR0
     return fxrtShade(IN.color, IN.normal);
 }
 
+// The guard band cut by the clipper instead of per pixel: the hemisphere + guard band leaves
+// the vertex shader as a clip distance, so what lies past the guard band (triangles that
+// cross behind the map project across the whole square) is never rasterised, and the pixel
+// shader has no discard (early depth testing stays possible). Same coverage as the clip()
+// above: both interpolate the same linear value (w = 1).
+struct GENERATE_CLIPPED_VS_OUTPUT
+{
+    float4 position   : POSITION;
+    float4 color      : COLOR0;
+    float3 normal     : TEXCOORD0;
+    float  hemisphere : TEXCOORD1;
+    float  guardClip  : SV_ClipDistance0;
+};
+
+GENERATE_CLIPPED_VS_OUTPUT GenerateParaboloidClippedVS(FxrtVertex IN, uniform float direction)
+{
+    GENERATE_VS_OUTPUT v = GenerateParaboloidVS(IN, direction);
+    GENERATE_CLIPPED_VS_OUTPUT OUT;
+    OUT.position = v.position;
+    OUT.color = v.color;
+    OUT.normal = v.normal;
+    OUT.hemisphere = v.hemisphere;
+    OUT.guardClip = v.hemisphere + ParaboloidGuardBand;
+    return OUT;
+}
+
+// (Its input is GENERATE_VS_OUTPUT, without the clip distance: glslang 12 crashes on a stage
+// input struct with an SV_ClipDistance member.)
+float4 GenerateParaboloidClippedPS(GENERATE_VS_OUTPUT IN) : COLOR0
+{
+    return fxrtShade(IN.color, IN.normal);
+}
+
 // --- geometry-shader generations ------------------------------------------------------
 struct WORLD_VERTEX
 {
@@ -252,8 +285,9 @@ GS_OUTPUT paraboloidVertex(float3 worldPosition, float4 color, float3 normal, fl
     return OUT;
 }
 
-// What the subdividing GS emits: GS_OUTPUT without inSquare (only the atlas needs it), 12
-// floats a vertex, so 80 vertices (n = 8) fit GL's minimum of 1024 output components
+// What the subdividing GS emits: position, colour, normal and the guard band as a clip
+// distance (no atlas inSquare), 12 floats a vertex, so 80 vertices (n = 8) fit GL's minimum
+// of 1024 output components
 // (80 x 14 did not: NVIDIA refused to link it). Each shader is compiled from the source its
 // entry point reaches, so no translation unit holds streams of both types.
 struct SUBDIVIDED_OUTPUT
@@ -261,7 +295,15 @@ struct SUBDIVIDED_OUTPUT
     float4 position   : POSITION;
     float4 color      : COLOR0;
     float3 normal     : TEXCOORD0;
-    float  hemisphere : TEXCOORD1;
+    float  guardClip  : SV_ClipDistance0;  // hemisphere + guard band: the clipper cuts the rest
+};
+
+// What SubdividedPS reads (no clip distance in a stage input: see GenerateParaboloidClippedPS).
+struct SUBDIVIDED_PS_INPUT
+{
+    float4 position   : POSITION;
+    float4 color      : COLOR0;
+    float3 normal     : TEXCOORD0;
 };
 
 SUBDIVIDED_OUTPUT subdividedVertex(float3 worldPosition, float4 color, float3 normal, float direction)
@@ -271,7 +313,7 @@ SUBDIVIDED_OUTPUT subdividedVertex(float3 worldPosition, float4 color, float3 no
     OUT.position = v.position;
     OUT.color = v.color;
     OUT.normal = v.normal;
-    OUT.hemisphere = v.hemisphere;
+    OUT.guardClip = v.hemisphere + ParaboloidGuardBand;
     return OUT;
 }
 
@@ -425,10 +467,9 @@ void AtlasGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream
     emitAtlasCopy(IN, -1.0, stream);
 }
 
-float4 SubdividedPS(SUBDIVIDED_OUTPUT IN) : COLOR0
+float4 SubdividedPS(SUBDIVIDED_PS_INPUT IN) : COLOR0
 {
-    clip(IN.hemisphere + ParaboloidGuardBand);
-    return fxrtShade(IN.color, IN.normal);
+    return fxrtShade(IN.color, IN.normal);  // past the guard band the clipper cut it
 }
 
 float4 AtlasPS(GS_OUTPUT IN) : COLOR0
@@ -684,12 +725,44 @@ technique GenerateParaboloidMapsSubdivided
     }
 }
 
+// The seam treatment with the guard band cut by the clipper (GenerateParaboloidClippedVS).
+technique GenerateParaboloidMapsClipped
+{
+    pass Front
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass Back
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(-1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+}
+
 // Selective subdivision: the host draws each object through one of two passes per map.
 // Objects whose triangles the warp can bend by more than a fraction of a texel (those that
 // reach a hemisphere's rim band, where the warp magnifies most, or that enclose the centre,
 // like the sky) take the subdividing GS pass; the rest take the plain vertex-shader pass.
 // Pass order per map: plain (clears the map), then subdivided (draws into the same targets
-// without clearing). The two kinds of draw share no edges, so no crack can open between them.
+// without clearing); both cut the guard band by a clip distance. The two kinds of draw share no edges, so no crack can open between them.
 technique GenerateParaboloidMapsSelective
 {
     pass FrontPlain
@@ -697,8 +770,8 @@ technique GenerateParaboloidMapsSelective
         string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
     >
     {
-        VertexShader = compile vs_3_0 GenerateParaboloidVS(1.0);
-        PixelShader = compile ps_3_0 GenerateParaboloidGuardPS();
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;
@@ -726,8 +799,8 @@ technique GenerateParaboloidMapsSelective
         string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
     >
     {
-        VertexShader = compile vs_3_0 GenerateParaboloidVS(-1.0);
-        PixelShader = compile ps_3_0 GenerateParaboloidGuardPS();
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(-1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
         ZEnable = true;
         ZWriteEnable = true;
         ZFunc = LessEqual;

@@ -201,5 +201,56 @@ TEST_F(GlTest, IdenticalPassesShareOneLinkedProgramAcrossEffects) {
     EXPECT_EQ(device().liveObjects(gl::ObjectKind::Program), before);
 }
 
+// A vertex shader that writes SV_ClipDistance0 clips by it, as on D3D: fxrt enables
+// GL_CLIP_DISTANCE0 for that pass (GL clips only by enabled distances) and disables it for a
+// pass that writes none. The distance is x in clip space, so the left half is cut away.
+TEST_F(GlTest, ClipDistanceWrittenByTheVertexShaderClips) {
+    const char* hlsl = R"(
+struct VS_CLIPPED { float4 position : POSITION; float clipX : SV_ClipDistance0; };
+VS_CLIPPED ClippedVS(float3 position : POSITION)
+{
+    VS_CLIPPED o;
+    o.position = float4(position.xy, 0.5, 1.0);
+    o.clipX = position.x;
+    return o;
+}
+float4 PlainVS(float3 position : POSITION) : POSITION { return float4(position.xy, 0.5, 1.0); }
+float4 GreenPS() : COLOR0 { return float4(0.0, 1.0, 0.0, 1.0); }
+)";
+    EffectBuilder b(hlsl);
+    for (auto [technique, vs] : {std::pair{"Clipped", "ClippedVS"}, std::pair{"Plain", "PlainVS"}}) {
+        PassDesc& p = b.pass(technique, "P", vs, "GreenPS");
+        p.renderState.cullMode = CullMode::None;
+        p.renderState.zEnable = false;
+    }
+    auto effect = build(b.desc());
+    ASSERT_TRUE(effect);
+    gl::HostTarget host = gl::HostTarget::create(device(), kSize, kSize);
+    gl::FrameContext frame;
+    frame.target = &host;
+    const float black[4] = {0, 0, 0, 1};
+
+    glf().ClearNamedFramebufferfv(host.framebuffer(), GL_COLOR, 0, black);
+    gl::Pass& clipped = effect->findTechnique("Clipped")->pass(0);
+    ASSERT_TRUE(clipped.apply(frame)) << formatGcc(effect->diagnostics());
+    EXPECT_EQ(clipped.pipelineState().clipDistances, 1u);
+    EXPECT_EQ(glf().IsEnabled(GL_CLIP_DISTANCE0), GL_TRUE);
+    ASSERT_TRUE(clipped.draw(device().bufferQuad()));
+    auto img = host.readRgba8();
+    EXPECT_TRUE(near(pixel(img, kSize, 2, kSize / 2), 0, 0, 0, 0)) << "left half clipped, got " << str(pixel(img, kSize, 2, kSize / 2));
+    EXPECT_TRUE(near(pixel(img, kSize, kSize - 3, kSize / 2), 0, 255, 0, 0)) << "right half drawn, got "
+                                                                                << str(pixel(img, kSize, kSize - 3, kSize / 2));
+
+    glf().ClearNamedFramebufferfv(host.framebuffer(), GL_COLOR, 0, black);
+    gl::Pass& plain = effect->findTechnique("Plain")->pass(0);
+    ASSERT_TRUE(plain.apply(frame));
+    EXPECT_EQ(plain.pipelineState().clipDistances, 0u);
+    EXPECT_EQ(glf().IsEnabled(GL_CLIP_DISTANCE0), GL_FALSE) << "a pass without clip distances must not inherit the enable";
+    ASSERT_TRUE(plain.draw(device().bufferQuad()));
+    img = host.readRgba8();
+    EXPECT_TRUE(near(pixel(img, kSize, 2, kSize / 2), 0, 255, 0, 0)) << "nothing clipped, got " << str(pixel(img, kSize, 2, kSize / 2));
+    EXPECT_TRUE(effect->diagnostics().empty()) << formatGcc(effect->diagnostics());
+}
+
 }  // namespace
 }  // namespace fxrt::test

@@ -22,6 +22,7 @@ const char* toString(ParaboloidGeneration g) {
         case ParaboloidGeneration::Subdivided: return "two-pass GS-subdivided";
         case ParaboloidGeneration::Atlas: return "one pass (GS atlas)";
         case ParaboloidGeneration::Selective: return "two-pass, GS-subdivided where the warp bows";
+        case ParaboloidGeneration::Clipped: return "two-pass + guard band cut by the clipper";
     }
     return "?";
 }
@@ -269,6 +270,7 @@ bool ShowcaseRenderer::generateParaboloid(ParaboloidGeneration g) {
         case ParaboloidGeneration::Subdivided: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsSubdivided", frame, 1);
         case ParaboloidGeneration::Atlas: return runTechnique(Method::Paraboloid, "GenerateParaboloidAtlas", frame, 0);
         case ParaboloidGeneration::Selective: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsSelective", frame, 3);
+        case ParaboloidGeneration::Clipped: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsClipped", frame, 1);
     }
     return false;
 }

@@ -30,7 +30,8 @@ namespace fxrt::showcase {
 
 // Selective: per object, the plain vertex-shader pass (guard band) or the subdividing GS
 // pass, by fxrt::sphereNeedsSubdivision (the warp's bow bound) for each map.
-enum class ParaboloidGeneration : uint8_t { Seed, Seamless, Subdivided, Atlas, Selective };
+// Clipped: Seamless with the guard band cut by a clip distance instead of per pixel.
+enum class ParaboloidGeneration : uint8_t { Seed, Seamless, Subdivided, Atlas, Selective, Clipped };
 enum class ParaboloidLookup : uint8_t { Seed, Seamless, Atlas };
 enum class CubeGeneration : uint8_t { SixPass, Layered };
 enum class Method : uint8_t { Paraboloid, Cube, Sphere };

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -198,6 +199,25 @@ void Effect::Impl::clear(Device& device, GLuint fbo, size_t colorTargets, const 
     else if (stencil) gl.ClearNamedFramebufferiv(fbo, GL_STENCIL, 0, &st);
 }
 
+// How many clip distances the last stage before the rasteriser (geometry, else domain, else
+// vertex) writes: the size of its gl_ClipDistance declaration in the generated GLSL.
+static uint8_t clipDistancesOf(const CompiledEffect& ce, const CompiledPass& cp) {
+    const CompiledShader* last = nullptr;
+    int rank = -1;
+    for (uint32_t si : cp.shaders) {
+        if (si >= ce.shaders.size()) continue;
+        const CompiledShader& cs = ce.shaders[si];
+        const int r = cs.stage == ShaderStage::Geometry ? 3 : cs.stage == ShaderStage::Domain ? 2 : cs.stage == ShaderStage::Vertex ? 1 : -1;
+        if (r > rank) { rank = r; last = &cs; }
+    }
+    if (!last) return 0;
+    const char* key = "float gl_ClipDistance[";
+    const size_t at = last->glsl.find(key);
+    if (at == std::string::npos) return 0;
+    const unsigned long n = std::strtoul(last->glsl.c_str() + at + std::strlen(key), nullptr, 10);
+    return uint8_t(std::min<unsigned long>(n, StateCache::kMaxClipDistances));
+}
+
 EffectResult Effect::create(Device& device, const CompiledEffect& compiled, const EffectOptions& options) {
     EffectResult result;
     std::unique_ptr<Effect> effect(new Effect(device, compiled));
@@ -374,6 +394,7 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
             pass.m_compiled = &cp;
             pass.m_techniqueName = tech.m_desc->name;
             pass.m_pipeline = resolvePipelineState(pd.renderState);
+            pass.m_pipeline.clipDistances = clipDistancesOf(ce, cp);
             if (pd.targets && (!pd.targets->colorTargets.empty() || pd.targets->depthTarget)) {
                 bool valid = true;
                 for (const auto& b : pd.targets->colorTargets)

@@ -48,6 +48,10 @@ struct PipelineState {
     bool stencilTest = false;
     StencilFaceState stencilFront, stencilBack;
     bool framebufferSrgb = false;
+    // GL_CLIP_DISTANCE0 .. n-1 enabled: the pass's last stage before the rasteriser writes
+    // n clip distances (HLSL SV_ClipDistance; D3D clips by them whenever they are written,
+    // GL only where enabled). Set from the pass's GLSL, not from render state.
+    uint8_t clipDistances = 0;
     friend bool operator==(const PipelineState&, const PipelineState&) = default;
 };
 

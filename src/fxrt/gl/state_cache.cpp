@@ -17,6 +17,10 @@ void StateCache::setPipeline(const PipelineState& p) {
     set(m_e.m_depthWrite, p.depthWrite, [&] { m_gl.DepthMask(p.depthWrite ? GL_TRUE : GL_FALSE); });
     if (p.depthTest) set(m_e.m_depthFunc, p.depthFunc, [&] { m_gl.DepthFunc(p.depthFunc); });
     setCap(m_e.m_depthClamp, GL_DEPTH_CLAMP, p.depthClamp);
+    set(m_e.m_clipDistances, p.clipDistances, [&] {
+        for (uint32_t i = 0; i < kMaxClipDistances; ++i)
+            i < p.clipDistances ? m_gl.Enable(GL_CLIP_DISTANCE0 + i) : m_gl.Disable(GL_CLIP_DISTANCE0 + i);
+    });
 
     const bool offset = p.polygonOffsetFactor != 0.0f || p.polygonOffsetUnits != 0.0f;
     setCap(m_e.m_polygonOffsetFill, GL_POLYGON_OFFSET_FILL, offset);

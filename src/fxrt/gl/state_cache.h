@@ -20,6 +20,7 @@ class StateCache {
 public:
     static constexpr uint32_t kTextureUnits = 32;
     static constexpr uint32_t kUniformBufferBindings = 16;
+    static constexpr uint32_t kMaxClipDistances = 8;  // GL's minimum GL_MAX_CLIP_DISTANCES
 
     explicit StateCache(const Functions& gl) : m_gl(gl) {}
 
@@ -77,6 +78,7 @@ private:
             m_polygonOffsetPoint, m_scissorTest, m_blend, m_alphaToCoverage, m_stencilTest, m_framebufferSrgb;
         std::optional<GLenum> m_cullFace, m_frontFace, m_polygonMode, m_depthFunc;
         std::optional<bool> m_depthWrite;
+        std::optional<uint8_t> m_clipDistances;
         std::optional<std::array<float, 2>> m_polygonOffset;
         std::optional<std::array<GLenum, 4>> m_blendFunc;
         std::optional<std::array<GLenum, 2>> m_blendEquation;
