@@ -65,6 +65,9 @@ void main() {
     float L = length(P.xyz);
     P.xyz /= L;
     vClip = P.z;
+#ifdef HW_CLIP
+    gl_ClipDistance[0] = P.z + ParaboloidGuardBand;  // the clipper cuts past the guard band
+#endif
     P.z += 1.0;
     P.xy /= P.z;
     gl_Position = vec4(P.xy, L / ParaboloidFar, 1.0);
@@ -157,13 +160,21 @@ void main() {
 const char* kSubdivideGs = R"(
 layout(triangles) in; layout(triangle_strip, max_vertices = 80) out;
 layout(location = 0) in vec4 wPosition[]; layout(location = 1) in vec4 wColor[]; layout(location = 2) in vec3 wNormal[];
-layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal; layout(location = 2) out float vClip;
+layout(location = 0) out vec4 vColor; layout(location = 1) out vec3 vNormal;
+#ifndef HW_CLIP
+layout(location = 2) out float vClip;
+#endif
 bool before(vec3 a, vec3 b) { return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z; }
 int edgeLevel(vec2 a, vec2 b) { return int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / SubdivisionEdgeTexels), 1.0, 8.0)); }
 void emitPoint(vec4 p, vec4 c, vec3 n) {
     float h;
     gl_Position = warp(p.xyz, DIRECTION, h);
-    vColor = c; vNormal = n; vClip = h;
+    vColor = c; vNormal = n;
+#ifdef HW_CLIP
+    gl_ClipDistance[0] = h + ParaboloidGuardBand;
+#else
+    vClip = h;
+#endif
     EmitVertex();
 }
 // Endpoints by value (dynamic indexing of the GS inputs is slow on llvmpipe); the caller
@@ -283,7 +294,9 @@ void main() {
 })";
 
 const char* kTechniques[] = {"GenerateParaboloidMaps", "GenerateParaboloidMapsSeamless", "GenerateParaboloidMapsSubdivided",
-                             "GenerateParaboloidAtlas", "GenerateCubeMap", "GenerateCubeMapLayered", "GenerateSphereMap"};
+                             "GenerateParaboloidAtlas", "GenerateCubeMap", "GenerateCubeMapLayered", "GenerateSphereMap",
+                             "GenerateParaboloidMapsSelective", "GenerateParaboloidMapsClipped"};
+constexpr int kMethods = 9;
 int effectOf(HandMethod m) {
     return m == HandMethod::CubeSixPass || m == HandMethod::CubeLayered ? 1 : m == HandMethod::Sphere ? 2 : 0;
 }
@@ -291,7 +304,9 @@ const char* reflectorTechnique(HandMethod m) {
     switch (m) {
         case HandMethod::ParaboloidTwoPass: return "ParaboloidReflection";
         case HandMethod::ParaboloidGuard:
-        case HandMethod::ParaboloidSubdivided: return "ParaboloidReflectionSeamless";
+        case HandMethod::ParaboloidSubdivided:
+        case HandMethod::ParaboloidSelective:
+        case HandMethod::ParaboloidClipped: return "ParaboloidReflectionSeamless";
         case HandMethod::ParaboloidAtlas: return "ParaboloidReflectionAtlas";
         case HandMethod::CubeSixPass:
         case HandMethod::CubeLayered: return "CubeReflection";
@@ -304,6 +319,7 @@ const char* reflectorTechnique(HandMethod m) {
 
 struct HandGl::Program {
     GLuint name = 0;
+    bool clipDistance = false;  // writes gl_ClipDistance[0]: GL_CLIP_DISTANCE0 on while it draws
     std::vector<std::pair<std::string, GLuint>> inputs;  // semantic, location
     struct TextureUse { GLuint unit; std::string texture; bool border; };
     std::vector<TextureUse> textures;
@@ -318,6 +334,8 @@ struct HandGl::PassSpec {
     uint32_t width = 0, height = 0;
     GLenum cull = GL_BACK;
     int hemisphere = 0, face = -1;  // host culling of this pass
+    bool clear = true;
+    int subdivided = -1;  // selective: -1 every object, 0 the plainly drawn ones of this hemisphere, 1 the subdivided ones
 };
 
 // The uniform block of one effect: a CPU copy, the members by name, a dirty range; one
@@ -355,6 +373,14 @@ struct HandGl::Block {
     void set(const std::string& name, const glm::mat4& v) { set(name, glm::value_ptr(v), 16); }
     void set(const std::string& name, const glm::vec4& v) { set(name, glm::value_ptr(v), 4); }
     void set(const std::string& name, float v) { set(name, &v, 1); }
+    // A scalar member's current value (`fallback` when the block has no such member).
+    float get(const std::string& name, float fallback) const {
+        auto it = members.find(name);
+        if (it == members.end() || it->second.offset + 4 > shadow.size()) return fallback;
+        float v;
+        std::memcpy(&v, &shadow[it->second.offset], 4);
+        return v;
+    }
     void commit(const gl::Functions& g) {
         if (dirtyBegin >= dirtyEnd) return;
         g.NamedBufferSubData(buffer, GLintptr(dirtyBegin), GLsizeiptr(dirtyEnd - dirtyBegin), shadow.data() + dirtyBegin);
@@ -492,6 +518,7 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
         for (auto& [type, body] : stages) body = "#version 450\n" + prefix + defines + kOwnCommon + (type == GL_VERTEX_SHADER ? kInputs : "") + body;
         auto p = std::make_unique<Program>();
         p->name = compileProgram(key, stages);
+        p->clipDistance = defines.find("#define HW_CLIP") != std::string::npos;
         p->inputs = ownInputs;
         p->textures = std::move(textures);
         p->effect = effect;
@@ -512,6 +539,9 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
                 stages.push_back({type, sh.glsl});
             }
             auto p = std::make_unique<Program>();
+            for (uint32_t si : pass.shaders)
+                if (c.shaders[si].stage != ShaderStage::Pixel && c.shaders[si].glsl.find("gl_ClipDistance") != std::string::npos)
+                    p->clipDistance = true;
             p->name = compileProgram(key, stages);
             for (const VertexInput& in : pass.vertexInputs) p->inputs.push_back({in.semantic, in.location});
             for (const SamplerBinding& sb : pass.samplers) {
@@ -527,7 +557,7 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
     };
 
     if (m_shaders == HandShaders::Fxrt) {
-        for (int m = 0; m < 7; ++m) {
+        for (int m = 0; m < kMethods; ++m) {
             const int e = effectOf(HandMethod(m));
             const CompiledEffect& c = fx[e]->compiled();
             for (const auto& t : c.techniques)
@@ -544,8 +574,18 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
                 {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
             own(std::string("GenerateParaboloidMapsSeamless.") + char('0' + i), 0, dir + guard,
                 {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            // The subdivided GS cuts the guard band by gl_ClipDistance, as the effect's does.
+            const std::string hw = "#define HW_CLIP\n";
             own(std::string("GenerateParaboloidMapsSubdivided.") + char('0' + i), 0,
-                dir + guard + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
+                dir + hw + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
+                {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            // Selective: the same two programs per map (plain guard band, subdivided).
+            own(std::string("GenerateParaboloidMapsClipped.") + char('0' + i), 0, dir + hw,
+                {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            own(std::string("GenerateParaboloidMapsSelective.") + char('0' + 2 * i), 0, dir + hw,
+                {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            own(std::string("GenerateParaboloidMapsSelective.") + char('1' + 2 * i), 0,
+                dir + hw + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
                 {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
         }
         own("GenerateParaboloidAtlas.0", 0, "",
@@ -619,6 +659,7 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
         gm->buffers.push_back(gm->indices);
         gm->count = GLsizei(mesh.indices.size());
         m_meshes.push_back(std::move(gm));
+        m_longestEdge.push_back(longestEdge(mesh));
     }
     m_device.state().invalidate();
     return true;
@@ -651,12 +692,22 @@ std::vector<HandGl::PassSpec> HandGl::passes(HandMethod method) const {
     switch (method) {
         case HandMethod::ParaboloidTwoPass:
         case HandMethod::ParaboloidGuard:
-        case HandMethod::ParaboloidSubdivided: {
+        case HandMethod::ParaboloidSubdivided:
+        case HandMethod::ParaboloidClipped: {
             const char* t = kTechniques[int(method)];
             out.push_back({program(std::string(t) + ".0"), "FrontMap", -1, "", n, n, GL_FRONT, 1, -1});
             out.push_back({program(std::string(t) + ".1"), "BackMap", -1, "", n, n, GL_BACK, -1, -1});
             break;
         }
+        case HandMethod::ParaboloidSelective:
+            for (int i = 0; i < 4; ++i) {
+                PassSpec p{program("GenerateParaboloidMapsSelective." + std::to_string(i)), i < 2 ? "FrontMap" : "BackMap", -1, "",
+                           n, n, i < 2 ? GLenum(GL_FRONT) : GLenum(GL_BACK), i < 2 ? 1 : -1, -1};
+                p.clear = i % 2 == 0;
+                p.subdivided = i % 2;
+                out.push_back(p);
+            }
+            break;
         case HandMethod::ParaboloidAtlas:
             out.push_back({program("GenerateParaboloidAtlas.0"), "ParaboloidAtlas", -1, "", 2 * n, n, GL_FRONT, 0, -1});
             break;
@@ -724,21 +775,35 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
     g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     g.DepthMask(GL_TRUE);
     const float clear[4] = {0, 0, 0, 0}, frameClear[4] = {0.05f, 0.05f, 0.08f, 1.0f}, depth = 1.0f;
-    g.ClearNamedFramebufferfv(fbo, GL_COLOR, 0, pass.target == "Frame" ? frameClear : clear);
-    g.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &depth);
+    if (pass.clear) {
+        g.ClearNamedFramebufferfv(fbo, GL_COLOR, 0, pass.target == "Frame" ? frameClear : clear);
+        g.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &depth);
+    }
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LEQUAL);
     g.Enable(GL_CULL_FACE);
     g.FrontFace(GL_CW);
     g.CullFace(pass.cull);
+    pass.program->clipDistance ? g.Enable(GL_CLIP_DISTANCE0) : g.Disable(GL_CLIP_DISTANCE0);
     g.UseProgram(pass.program->name);
     Block& b = *m_blocks[pass.program->effect];
     g.BindBufferBase(GL_UNIFORM_BUFFER, b.binding, b.buffer);
     b.set("ParaboloidBasis", basis);
     b.set("SphereMapBasis", basis);
-    for (const SceneObject& o : m_scene.environment) {
+    std::vector<size_t> order(m_scene.environment.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    if (m_frontToBack) order = frontToBackOrder(m_scene.environment, m_centre);
+    for (size_t index : order) {
+        const SceneObject& o = m_scene.environment[index];
         if (hemisphere != 0 && sphereBehindHemisphere(basis, o.boundsCentre, o.boundsRadius, float(hemisphere))) continue;
         if (face >= 0 && sphereOutsideCubeFace(basis, uint32_t(face), o.boundsCentre, o.boundsRadius)) continue;
+        if (pass.subdivided >= 0) {
+            const glm::mat4& w = o.world;
+            const float scale = std::max({glm::length(glm::vec3(w[0])), glm::length(glm::vec3(w[1])), glm::length(glm::vec3(w[2]))});
+            const bool sub = sphereNeedsSubdivision(basis, o.boundsCentre, o.boundsRadius, m_longestEdge[o.mesh] * scale,
+                                                    float(pass.hemisphere), m_sizes.paraboloid, b.get("ParaboloidGuardBand", 0.02f), m_bowTexels);
+            if (sub != (pass.subdivided == 1)) continue;
+        }
         b.set("World", o.world);
         if (viewProjection) b.set("WorldViewProjection", *viewProjection * o.world);
         b.set("MaterialColor", o.color);
@@ -759,6 +824,7 @@ void HandGl::drawFrame(HandMethod method, const glm::mat4& basis, const glm::mat
     m_blocks[0]->set("CameraPosition", glm::vec4(eye, 1.0f));
     runPass(scene, basis, &viewProjection, 0, -1);
     const Program& p = reflectorProgram(method);
+    g.Disable(GL_CLIP_DISTANCE0);
     g.UseProgram(p.name);
     Block& b = *m_blocks[p.effect];
     g.BindBufferBase(GL_UNIFORM_BUFFER, b.binding, b.buffer);

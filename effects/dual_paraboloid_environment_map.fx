@@ -201,6 +201,39 @@ float4 GenerateParaboloidGuardPS(GENERATE_VS_OUTPUT IN) : COLOR0
     return fxrtShade(IN.color, IN.normal);
 }
 
+// The guard band cut by the clipper instead of per pixel: the hemisphere + guard band leaves
+// the vertex shader as a clip distance, so what lies past the guard band (triangles that
+// cross behind the map project across the whole square) is never rasterised, and the pixel
+// shader has no discard (early depth testing stays possible). Same coverage as the clip()
+// above: both interpolate the same linear value (w = 1).
+struct GENERATE_CLIPPED_VS_OUTPUT
+{
+    float4 position   : POSITION;
+    float4 color      : COLOR0;
+    float3 normal     : TEXCOORD0;
+    float  hemisphere : TEXCOORD1;
+    float  guardClip  : SV_ClipDistance0;
+};
+
+GENERATE_CLIPPED_VS_OUTPUT GenerateParaboloidClippedVS(FxrtVertex IN, uniform float direction)
+{
+    GENERATE_VS_OUTPUT v = GenerateParaboloidVS(IN, direction);
+    GENERATE_CLIPPED_VS_OUTPUT OUT;
+    OUT.position = v.position;
+    OUT.color = v.color;
+    OUT.normal = v.normal;
+    OUT.hemisphere = v.hemisphere;
+    OUT.guardClip = v.hemisphere + ParaboloidGuardBand;
+    return OUT;
+}
+
+// (Its input is GENERATE_VS_OUTPUT, without the clip distance: glslang 12 crashes on a stage
+// input struct with an SV_ClipDistance member.)
+float4 GenerateParaboloidClippedPS(GENERATE_VS_OUTPUT IN) : COLOR0
+{
+    return fxrtShade(IN.color, IN.normal);
+}
+
 // --- geometry-shader generations ------------------------------------------------------
 struct WORLD_VERTEX
 {
@@ -252,6 +285,38 @@ GS_OUTPUT paraboloidVertex(float3 worldPosition, float4 color, float3 normal, fl
     return OUT;
 }
 
+// What the subdividing GS emits: position, colour, normal and the guard band as a clip
+// distance (no atlas inSquare), 12 floats a vertex, so 80 vertices (n = 8) fit GL's minimum
+// of 1024 output components
+// (80 x 14 did not: NVIDIA refused to link it). Each shader is compiled from the source its
+// entry point reaches, so no translation unit holds streams of both types.
+struct SUBDIVIDED_OUTPUT
+{
+    float4 position   : POSITION;
+    float4 color      : COLOR0;
+    float3 normal     : TEXCOORD0;
+    float  guardClip  : SV_ClipDistance0;  // hemisphere + guard band: the clipper cuts the rest
+};
+
+// What SubdividedPS reads (no clip distance in a stage input: see GenerateParaboloidClippedPS).
+struct SUBDIVIDED_PS_INPUT
+{
+    float4 position   : POSITION;
+    float4 color      : COLOR0;
+    float3 normal     : TEXCOORD0;
+};
+
+SUBDIVIDED_OUTPUT subdividedVertex(float3 worldPosition, float4 color, float3 normal, float direction)
+{
+    GS_OUTPUT v = paraboloidVertex(worldPosition, color, normal, direction);
+    SUBDIVIDED_OUTPUT OUT;
+    OUT.position = v.position;
+    OUT.color = v.color;
+    OUT.normal = v.normal;
+    OUT.guardClip = v.hemisphere + ParaboloidGuardBand;
+    return OUT;
+}
+
 // Lexicographic order of two points: the two triangles that share an edge see its
 // endpoints in opposite order, and must still compute the same points along it.
 bool pointBefore(float3 a, float3 b)
@@ -296,9 +361,11 @@ WORLD_VERTEX edgePoint(WORLD_VERTEX p, WORLD_VERTEX q, int level, int m, int n)
 // Splits the triangle into n x n (n <= 8, from its longest edge in paraboloid texels) and
 // warps every new vertex; vertices on an edge snap to that edge's own split (edgeLevel),
 // so neighbours that split at other levels still meet without cracks (the snapped grid
-// has some zero-area triangles, which rasterise nothing). 80 vertices of 12 floats fit
-// GL's 1024-component GS output minimum.
-void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<GS_OUTPUT> stream)
+// has some zero-area triangles, which rasterise nothing). n x n in row strips is n^2 + 2n
+// vertices: 80 for n = 8, of SUBDIVIDED_OUTPUT's 12 floats (960), within GL's minimum
+// MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS of 1024. (With GS_OUTPUT's 14 floats, 80 x 14 = 1120:
+// llvmpipe took it, NVIDIA's driver refused to link it, "can only emit 73 vertices of this size".)
+void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
     GS_OUTPUT a = paraboloidVertex(IN[0].worldPosition.xyz, IN[0].color, IN[0].normal, direction);
     GS_OUTPUT b = paraboloidVertex(IN[1].worldPosition.xyz, IN[1].color, IN[1].normal, direction);
@@ -341,7 +408,7 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
                     v.color = wA * IN[0].color + wB * IN[1].color + wC * IN[2].color;
                     v.normal = wA * IN[0].normal + wB * IN[1].normal + wC * IN[2].normal;
                 }
-                stream.Append(paraboloidVertex(v.worldPosition.xyz, v.color, v.normal, direction));
+                stream.Append(subdividedVertex(v.worldPosition.xyz, v.color, v.normal, direction));
             }
         }
         stream.RestartStrip();
@@ -349,13 +416,13 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
 }
 
 [maxvertexcount(80)]
-void SubdivideFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
+void SubdivideFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
     subdivideTriangle(IN, 1.0, stream);
 }
 
 [maxvertexcount(80)]
-void SubdivideBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream)
+void SubdivideBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
     subdivideTriangle(IN, -1.0, stream);
 }
@@ -400,10 +467,9 @@ void AtlasGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<GS_OUTPUT> stream
     emitAtlasCopy(IN, -1.0, stream);
 }
 
-float4 SubdividedPS(GS_OUTPUT IN) : COLOR0
+float4 SubdividedPS(SUBDIVIDED_PS_INPUT IN) : COLOR0
 {
-    clip(IN.hemisphere + ParaboloidGuardBand);
-    return fxrtShade(IN.color, IN.normal);
+    return fxrtShade(IN.color, IN.normal);  // past the guard band the clipper cut it
 }
 
 float4 AtlasPS(GS_OUTPUT IN) : COLOR0
@@ -646,6 +712,105 @@ technique GenerateParaboloidMapsSubdivided
     pass Back
     <
         string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideBackGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+}
+
+// The seam treatment with the guard band cut by the clipper (GenerateParaboloidClippedVS).
+technique GenerateParaboloidMapsClipped
+{
+    pass Front
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass Back
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(-1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+}
+
+// Selective subdivision: the host draws each object through one of two passes per map.
+// Objects whose triangles the warp can bend by more than a fraction of a texel (those that
+// reach a hemisphere's rim band, where the warp magnifies most, or that enclose the centre,
+// like the sky) take the subdividing GS pass; the rest take the plain vertex-shader pass.
+// Pass order per map: plain (clears the map), then subdivided (draws into the same targets
+// without clearing); both cut the guard band by a clip distance. The two kinds of draw share no edges, so no crack can open between them.
+technique GenerateParaboloidMapsSelective
+{
+    pass FrontPlain
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass FrontSubdivided
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideFrontGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass BackPlain
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(-1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+
+    pass BackSubdivided
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; Draw=Geometry;";
     >
     {
         VertexShader = compile vs_4_0 WorldVertexVS();
