@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     using namespace fxrt;
     using namespace fxrt::detail;
     const int fd = workerSocketFromArguments(argc, argv);
+    restoreDefaultFaultSignals();
     std::string bytes;
     while (fd >= 0 && readFrame(fd, bytes)) {
         DecodedWorkerRequest d;

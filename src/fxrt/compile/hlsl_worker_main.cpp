@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
     using namespace fxrt;
     using namespace fxrt::detail;
     const int fd = workerSocketFromArguments(argc, argv);
+    restoreDefaultFaultSignals();
     if (fd < 0) {
         std::fprintf(stderr, "fxrt-hlsl-worker: started by fxrt to run glslang; not for use by hand\n");
         return 2;

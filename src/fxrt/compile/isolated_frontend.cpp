@@ -187,6 +187,10 @@ bool writeFrame(int fd, std::string_view bytes) {
     return sendAll(fd, f.data(), f.size());
 }
 
+void restoreDefaultFaultSignals() {
+    for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) signal(s, SIG_DFL);
+}
+
 int workerSocketFromArguments(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::strncmp(argv[i], "--socket-fd=", 12) == 0) return std::atoi(argv[i] + 12);

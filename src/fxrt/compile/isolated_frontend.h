@@ -75,5 +75,8 @@ bool readFrame(int fd, std::string& out);
 bool writeFrame(int fd, std::string_view bytes);
 // A worker's socket, from its `--socket-fd=N` argument; -1 when absent.
 int workerSocketFromArguments(int argc, char** argv);
+// A worker's faults end it with their signal, for the host to name: the handlers a sanitizer
+// installed before main are put back to the default.
+void restoreDefaultFaultSignals();
 
 }  // namespace fxrt::detail

@@ -3,6 +3,9 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstdio>
 #include <cstring>
 
@@ -23,8 +26,11 @@ public:
     ~EglContext() override {
         releaseCurrent();  // never the context another object made current on this thread
         eglDestroyContext(m_display, m_context);
-        // A shared context leaves the display to the context it shares with.
+        // A shared context leaves the display to the context it shares with. The thread's EGL
+        // state (Mesa's and glvnd's) goes back with its last context, not while this thread
+        // still has another one current.
         if (m_ownsDisplay) eglTerminate(m_display);
+        if (eglGetCurrentContext() == EGL_NO_CONTEXT) eglReleaseThread();
     }
     ContextResult createSharedContext() override {
         ContextResult result;
@@ -66,6 +72,20 @@ private:
     std::string m_platform;
     bool m_ownsDisplay;
 };
+
+// Mesa's EGL loads its driver (dri/*_dri.so) at eglInitialize and unloads it at the last
+// eglTerminate. Pinned instead: a later context does not load it again, and what the driver
+// keeps for the process stays attributable to it (LeakSanitizer reports an unloaded module's
+// allocations as "<unknown module>", which no suppression can name).
+void pinLoadedGlDrivers() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void*) {
+            if (info->dlpi_name && std::strstr(info->dlpi_name, "/dri/") && std::strstr(info->dlpi_name, "_dri.so"))
+                dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
+}
 
 bool hasExtension(const char* list, const char* name) {
     if (!list) return false;
@@ -110,6 +130,7 @@ ContextResult createEglContext(uint32_t width, uint32_t height) {
         result.diagnostics.error({}, "EGL: eglInitialize failed on the " + platform + " platform");
         return result;
     }
+    pinLoadedGlDrivers();
     const char* displayExtensions = eglQueryString(display, EGL_EXTENSIONS);
     if (!hasExtension(displayExtensions, "EGL_KHR_surfaceless_context")) {
         eglTerminate(display);
