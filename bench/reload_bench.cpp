@@ -35,7 +35,8 @@
 // frame that swaps the effect in: update() + the first frame), and fxrt's share = save -> new effect swapped in, minus GL create: detect +
 // parse + compile + publishing and swapping (the frame itself is not fxrt's reload work).
 //
-//   reload_bench [--edits N] [--effect NAME]...   (runs itself twice: cache off, cache on)
+//   reload_bench [--edits N] [--effect NAME]... [--context osmesa|egl]
+//                (runs itself twice: cache off, cache on; Mesa's and NVIDIA's disk caches)
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -308,11 +309,11 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     return row;
 }
 
-int child(int edits, const std::vector<std::string>& only) {
+int child(int edits, const std::vector<std::string>& only, ContextKind kind) {
     // Benchmarks pin malloc's thresholds: llvmpipe otherwise page-faults in bursts.
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
-    ContextResult ctx = createHeadlessContext(ContextKind::OSMesa, 640, 480);
+    ContextResult ctx = createHeadlessContext(kind, 640, 480);
     if (!ctx.context) {
         for (const auto& d : ctx.diagnostics.items()) std::fprintf(stderr, "%s\n", formatGcc(d).c_str());
         return 2;
@@ -388,6 +389,7 @@ int child(int edits, const std::vector<std::string>& only) {
 int main(int argc, char** argv) {
     int edits = 8;
     bool isChild = false;
+    ContextKind kind = ContextKind::OSMesa;
     std::vector<std::string> only;
     std::vector<std::string> passOn;
     for (int i = 1; i < argc; ++i) {
@@ -400,12 +402,16 @@ int main(int argc, char** argv) {
         } else if (a == "--effect" && i + 1 < argc) {
             only.push_back(argv[++i]);
             passOn.insert(passOn.end(), {"--effect", only.back()});
+        } else if (a == "--context" && i + 1 < argc && (std::string(argv[i + 1]) == "egl" || std::string(argv[i + 1]) == "osmesa")) {
+            // egl: a GPU driver through EGL (the device machine); osmesa: llvmpipe (default).
+            kind = std::string(argv[++i]) == "egl" ? ContextKind::EGL : ContextKind::OSMesa;
+            passOn.insert(passOn.end(), {"--context", kind == ContextKind::EGL ? "egl" : "osmesa"});
         } else {
-            std::fprintf(stderr, "usage: reload_bench [--edits N] [--effect NAME]...\n");
+            std::fprintf(stderr, "usage: reload_bench [--edits N] [--effect NAME]... [--context osmesa|egl]\n");
             return 2;
         }
     }
-    if (isChild) return child(edits, only);
+    if (isChild) return child(edits, only, kind);
 
     // Mesa reads its cache settings at context creation: one process per setting.
     setenv("LP_NUM_THREADS", std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "2", 1);
@@ -417,6 +423,7 @@ int main(int argc, char** argv) {
         pid_t pid = fork();
         if (pid == 0) {
             setenv("MESA_SHADER_CACHE_DISABLE", cacheOn ? "false" : "true", 1);
+            setenv("__GL_SHADER_DISK_CACHE", cacheOn ? "1" : "0", 1);  // NVIDIA's own cache
             setenv("MESA_SHADER_CACHE_DIR", cacheDir.c_str(), 1);
             std::vector<char*> args{argv[0], const_cast<char*>("--child")};
             for (std::string& s : passOn) args.push_back(s.data());
