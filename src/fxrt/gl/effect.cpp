@@ -553,10 +553,7 @@ std::optional<Value> Effect::get(ParameterHandle h) const {
 }
 
 void Effect::bindSemantics(const FrameContext& frame) {
-    glm::uvec2 viewport = frame.viewportSize;
-    if (viewport.x == 0 || viewport.y == 0)
-        viewport = frame.target ? glm::uvec2(frame.target->width(), frame.target->height())
-                                : glm::uvec2(m_device->defaultFramebufferWidth(), m_device->defaultFramebufferHeight());
+    const glm::uvec2 viewport = frameViewport(frame, *m_device);
     m_impl->lastViewport = viewport;
     for (const auto& [index, binding] : m_impl->semantics) {
         const std::vector<float> v = semanticValue(binding, desc().parameters[index].type, frame, viewport);

@@ -7,10 +7,20 @@
 
 #include "fxrt/gl/device.h"
 #include "fxrt/gl/effect.h"
+#include "fxrt/gl/host_target.h"
 #include "fxrt/gl/parameter_store.h"
 #include "fxrt/gl/semantic_binding.h"
 
 namespace fxrt::gl {
+
+// The viewport a frame's passes get (VIEWPORTPIXELSIZE, viewport-sized targets, the pixel
+// quad): FrameContext::viewportSize when set, else the host target's size, else the default
+// framebuffer's.
+inline glm::uvec2 frameViewport(const FrameContext& frame, const Device& device) {
+    if (frame.viewportSize.x != 0 && frame.viewportSize.y != 0) return frame.viewportSize;
+    if (frame.target) return {frame.target->width(), frame.target->height()};
+    return {device.defaultFramebufferWidth(), device.defaultFramebufferHeight()};
+}
 
 struct TextureSlot {
     Object own;          // loaded file or render-target storage

@@ -33,9 +33,7 @@ bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
                    fmt::format("{}: a target of this pass is not a declared render target", where()));
         return false;
     }
-    const uint32_t hostWidth = frame.target ? frame.target->width() : device.defaultFramebufferWidth();
-    const uint32_t hostHeight = frame.target ? frame.target->height() : device.defaultFramebufferHeight();
-    const glm::uvec2 viewport = frame.viewportSize.x && frame.viewportSize.y ? frame.viewportSize : glm::uvec2(hostWidth, hostHeight);
+    const glm::uvec2 viewport = frameViewport(frame, device);
     if (std::string error; !impl.sizeRenderTargets(device, effect.desc(), viewport, error)) {
         reportOnce(effect.m_diagnostics, Severity::Error, m_desc->location, fmt::format("{}: {}", where(), error));
         return false;

@@ -35,11 +35,7 @@ bool runPass(Pass& pass, Device& device, const FrameContext& frame, const PassTa
             switch (pass.compiled().screenSpace) {
                 case CompiledPass::ScreenSpace::ClipSpace: return pass.draw(device.bufferQuad());
                 case CompiledPass::ScreenSpace::Pixels: {
-                    // The viewport VIEWPORTPIXELSIZE gives the pass (Effect::bindSemantics).
-                    glm::uvec2 size = frame.viewportSize;
-                    if (size.x == 0 || size.y == 0)
-                        size = frame.target ? glm::uvec2(frame.target->width(), frame.target->height())
-                                            : glm::uvec2(device.defaultFramebufferWidth(), device.defaultFramebufferHeight());
+                    const glm::uvec2 size = frameViewport(frame, device);  // what VIEWPORTPIXELSIZE says
                     return pass.draw(device.pixelQuad(size.x, size.y));
                 }
                 case CompiledPass::ScreenSpace::No: break;
