@@ -268,25 +268,57 @@ TEST_F(Content, MeshFilesThatCannotBeUsedAreDiagnostics) {
     EXPECT_NE(unknown.err.find("unknown mesh format '.fx'"), std::string::npos) << unknown.err;
 }
 
-// D3D9 draws with an element missing from the vertex declaration (drivers read 0,0,0,1):
-// so does fxrt, with a warning that says what the mesh has. D3D10 samples' own spellings
-// of the standard semantics (POS, TEXTURE0) read the standard streams.
+// D3D9 draws with an element missing from the vertex declaration; a previewing host stands
+// in for the application's data, with a warning that says what the mesh has and what the
+// input reads: skinning data the rest pose, a per-instance matrix the identity, a second set
+// of an attribute the first set, anything else D3D9's (0,0,0,1). D3D10 samples' own
+// spellings of the standard semantics (POS, TEXTURE0) read the standard streams.
 TEST_F(Content, AMissingVertexInputIsAWarningThatSaysWhatTheMeshHas) {
     const std::string effect = (m_dir / "skinned.fx").string();
     std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
-                             "float4 VS(float4 p : POSITION, float4 w : BLENDWEIGHT, inout float4 c : COLOR0) : POSITION {\n"
-                             "  c = float4(w.w, w.x, 0, 1); return mul(p, WVP); }\n"
+                             "float4 VS(float4 p : POSITION, float4 w : BLENDWEIGHT, int4 i : BLENDINDICES, float4 f : FOG,\n"
+                             "          inout float4 c : COLOR0) : POSITION {\n"
+                             "  c = float4(w.x + i.x, w.w, f.w, 1); return mul(p, WVP); }\n"
                              "float4 PS(float4 c : COLOR0) : COLOR { return c; }\n"
                              "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
     ProcessResult r;
     const fxrt::Image out = render({effect, "--size", "16x16"}, "skinned.png", &r);
     EXPECT_NE(r.err.find("warning: technique 'T' pass 'P' reads vertex input BLENDWEIGHT0 which the mesh does not have (it "
-                         "has POSITION0, NORMAL0, TEXCOORD0, COLOR0, TANGENT0, BINORMAL0); it reads (0, 0, 0, 1) there"),
+                         "has POSITION0, NORMAL0, TEXCOORD0, COLOR0, TANGENT0, BINORMAL0); it reads (1, 0, 0, 0), the rest pose "
+                         "there"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("reads vertex input BLENDINDICES0 which the mesh does not have"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("reads vertex input FOG0 which the mesh does not have (it has POSITION0, NORMAL0, TEXCOORD0, COLOR0, "
+                         "TANGENT0, BINORMAL0); it reads (0, 0, 0, 1) there"),
               std::string::npos)
         << r.err;
     const auto centre = out.pixel(8, 8);
-    EXPECT_NEAR(centre[0], 1.0f, 0.01f) << "w = 1";
-    EXPECT_NEAR(centre[1], 0.0f, 0.01f) << "x = 0";
+    EXPECT_NEAR(centre[0], 1.0f, 0.01f) << "weight x = 1 on bone index 0";
+    EXPECT_NEAR(centre[1], 0.0f, 0.01f) << "weight w = 0";
+    EXPECT_NEAR(centre[2], 1.0f, 0.01f) << "an unknown input reads w = 1";
+
+    // XNA/MonoGame instancing: the world matrix in the vertex stream, and a second UV set.
+    const std::string instanced = (m_dir / "instanced.fx").string();
+    std::ofstream(instanced) << "float4x4 VP : VIEWPROJECTION;\n"
+                                "struct VSIn { float4 p : POSITION; float2 uv1 : TEXCOORD1; };\n"
+                                "float4 VS(VSIn v, float4x4 world : TEXCOORD4, out float2 uv : TEXCOORD0) : POSITION {\n"
+                                "  uv = v.uv1; return mul(mul(v.p, transpose(world)), VP); }\n"
+                                "float4 PS(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0, 1); }\n"
+                                "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
+    ProcessResult ri;
+    const fxrt::Image drawn = render({instanced, "--size", "16x16"}, "instanced.png", &ri);
+    EXPECT_NE(ri.err.find("reads vertex input TEXCOORD4 which the mesh does not have (it has POSITION0, NORMAL0, TEXCOORD0, "
+                          "COLOR0, TANGENT0, BINORMAL0); it reads the identity matrix there"),
+              std::string::npos)
+        << ri.err;
+    EXPECT_NE(ri.err.find("reads vertex input TEXCOORD1 which the mesh does not have (it has POSITION0, NORMAL0, TEXCOORD0, "
+                          "COLOR0, TANGENT0, BINORMAL0); it reads the mesh's TEXCOORD0 there"),
+              std::string::npos)
+        << ri.err;
+    EXPECT_FALSE(uniform(drawn)) << "the identity instance transform draws the sphere, coloured by its UVs";
+    EXPECT_EQ(drawn.pixel(0, 0)[2], drawn.pixel(8, 8)[2]);
+    EXPECT_NE(drawn.pixel(0, 0), drawn.pixel(8, 8)) << "the sphere covers the centre, not the corner";
 
     const std::string d3d10 = (m_dir / "d3d10_layout.fx").string();
     std::ofstream(d3d10) << "matrix WVP : WORLDVIEWPROJECTION;\n"

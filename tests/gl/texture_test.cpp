@@ -159,8 +159,9 @@ TEST_F(GlTest, CubeFaceTargetReceivesOnlyItsFace) {
     EXPECT_TRUE(near(pixel(face2, 16, 8, 8), 0, 0, 0)) << "face 2 was written: " << str(pixel(face2, 16, 8, 8));
 }
 
-// D3D9 draws with an element missing from the declaration (drivers read 0,0,0,1); fxrt
-// does too, with a warning naming the input, the pass and what the mesh has.
+// D3D9 draws with an element missing from the declaration; fxrt stands in for the
+// application's data (a colour reads D3D's default white), with a warning naming the input,
+// the pass, what the mesh has and what the input reads.
 TEST_F(GlTest, MissingVertexSemanticIsNamed) {
     EffectBuilder b(kHlsl);
     b.sampler("Samp", b.texture("Unused", TextureKind::Texture2D));
@@ -176,7 +177,7 @@ TEST_F(GlTest, MissingVertexSemanticIsNamed) {
     const std::string text = formatGcc(effect->diagnostics());
     EXPECT_FALSE(effect->diagnostics().hasErrors()) << text;
     EXPECT_NE(text.find("warning: technique 'T' pass 'P' reads vertex input COLOR0 which the mesh does not have (it has "
-                        "POSITION0); it reads (0, 0, 0, 1) there"),
+                        "POSITION0); it reads (1, 1, 1, 1), D3D's default vertex colour there"),
               std::string::npos)
         << text;
 }

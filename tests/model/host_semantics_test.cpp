@@ -169,5 +169,35 @@ TEST(HostSemantics, SceneInputTexturesByTheNamesAndSemanticsPostProcessingHostsU
     EXPECT_FALSE(isSceneInputTexture(cube));
 }
 
+TEST(HostSemantics, PreviewValuesFillWhatTheApplicationWouldHaveSet) {
+    ParameterDesc matrix = param("ShadowMatrix", "");
+    auto identity = previewValue(matrix);
+    ASSERT_TRUE(identity);
+    EXPECT_EQ((*identity)[0], 1.0);
+    EXPECT_EQ((*identity)[1], 0.0);
+    EXPECT_EQ((*identity)[15], 1.0);
+    // A size, time span or scale nobody set: 1, not a zero that divides or collapses.
+    ParameterDesc size = param("HeightMapSize", "", 1, 1);
+    EXPECT_EQ(previewValue(size), std::vector<double>{1.0});
+    ParameterDesc offset = param("Offset", "", 1, 3);
+    EXPECT_EQ(previewValue(offset), (std::vector<double>{1.0, 1.0, 1.0}));
+    // The author's slider range moves it.
+    ParameterDesc exponent = param("Exponent", "", 1, 1);
+    exponent.annotations.push_back(Annotation{"UIMin", Value{exponent.type, {8.0}, ""}, {}});
+    exponent.annotations.push_back(Annotation{"UIMax", Value{exponent.type, {64.0}, ""}, {}});
+    EXPECT_EQ(previewValue(exponent), std::vector<double>{8.0});
+    ParameterDesc fraction = param("Threshold", "", 1, 1);
+    fraction.annotations.push_back(Annotation{"uimax", Value{fraction.type, {0.25}, ""}, {}});
+    EXPECT_EQ(previewValue(fraction), std::vector<double>{0.25});
+    // What stays zero: integers (an index), values with a default, values the host binds.
+    ParameterDesc index = param("shaderIndex", "", 1, 1);
+    index.type.base = BaseType::Int;
+    EXPECT_FALSE(previewValue(index));
+    ParameterDesc withDefault = param("Scale", "", 1, 1);
+    withDefault.defaultValue = Value{withDefault.type, {0.0}, ""};
+    EXPECT_FALSE(previewValue(withDefault));
+    EXPECT_FALSE(previewValue(param("World", "")));
+}
+
 }  // namespace
 }  // namespace fxrt

@@ -405,11 +405,13 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
                 if (!valid) pass.m_badTargets = true;
                 if (!valid) diags.error(pd.location, fmt::format("{}: a target of this pass is not a declared render target", pass.where()));
             }
-            // Vertex layout key: location + semantic of each input.
+            // Vertex layout key: location, semantic and type of each input (the type decides
+            // what an input the mesh lacks reads).
             std::string signature;
             for (const auto& in : cp.vertexInputs) {
-                pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic)});
-                signature += fmt::format("{}={};", in.location, pass.m_inputs.back().semantic);
+                pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic), in.type});
+                signature += fmt::format("{}={}:{}{}x{};", in.location, pass.m_inputs.back().semantic, toString(in.type.base),
+                                         in.type.rows, in.type.columns);
             }
             pass.m_layoutId = device.internLayout(signature);
             for (const auto& sb : cp.samplers) {

@@ -44,14 +44,16 @@ bool Mesh::hasStream(const std::string& semantic) const {
     return false;
 }
 
-uint32_t Mesh::cachedVertexArray(uint32_t layoutId) const {
+const Mesh::VertexArray* Mesh::cachedVertexArray(uint32_t layoutId) const {
     for (const auto& v : m_vaos)
-        if (v.layout == layoutId) return v.vao.name();
-    return 0;
+        if (v.layout == layoutId) return &v.bound;
+    return nullptr;
 }
 
-void Mesh::cacheVertexArray(uint32_t layoutId, Object vao) const {
-    m_vaos.push_back({layoutId, std::move(vao)});
+const Mesh::VertexArray& Mesh::cacheVertexArray(uint32_t layoutId, Object vao, std::vector<ConstantAttribute> constants) const {
+    const uint32_t name = vao.name();
+    m_vaos.push_back({layoutId, std::move(vao), VertexArray{name, std::move(constants)}});
+    return m_vaos.back().bound;
 }
 
 }  // namespace fxrt::gl

@@ -37,9 +37,20 @@ public:
     const std::vector<Stream>& streams() const { return m_streams; }
     uint32_t indexBuffer() const { return m_indices.name(); }
 
-    // The VAO for an interned layout, or 0 when not built yet (the runtime builds it).
-    uint32_t cachedVertexArray(uint32_t layoutId) const;
-    void cacheVertexArray(uint32_t layoutId, Object vao) const;
+    // What a vertex input the mesh has no stream for reads: GL's current attribute value,
+    // which is context state (not vertex array state), so it is set before each draw.
+    struct ConstantAttribute {
+        uint32_t location = 0;
+        bool integer = false;
+        float value[4] = {0, 0, 0, 1};
+    };
+    struct VertexArray {
+        uint32_t vao = 0;
+        std::vector<ConstantAttribute> constants;
+    };
+    // The VAO for an interned layout, or nullptr when not built yet (the runtime builds it).
+    const VertexArray* cachedVertexArray(uint32_t layoutId) const;
+    const VertexArray& cacheVertexArray(uint32_t layoutId, Object vao, std::vector<ConstantAttribute> constants) const;
 
 private:
     Mesh() = default;
@@ -48,7 +59,7 @@ private:
     Object m_indices;
     uint32_t m_vertexCount = 0, m_indexCount = 0;
     PrimitiveTopology m_topology = PrimitiveTopology::Triangles;
-    struct CachedVao { uint32_t layout; Object vao; };
+    struct CachedVao { uint32_t layout; Object vao; VertexArray bound; };
     mutable std::vector<CachedVao> m_vaos;
 };
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 
 #include "fxrt/gl/effect_impl.h"
@@ -72,13 +73,24 @@ bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
 
 void Pass::commit() { m_effect->m_impl->store.commit(); }
 
-// The mesh stream a vertex input reads: its own semantic, else the one D3D10 samples' input
-// layouts spell differently (POS, TEXTURE, TEX, NORM, BITANGENT); "" when the mesh has none.
-static std::string streamFor(const Mesh& mesh, const std::string& semantic) {
-    if (mesh.hasStream(semantic)) return semantic;
+namespace {
+
+struct SemanticParts {
+    std::string base;
+    std::string index;
+};
+
+SemanticParts splitSemantic(const std::string& semantic) {
     size_t digits = semantic.size();
     while (digits > 0 && std::isdigit(static_cast<unsigned char>(semantic[digits - 1]))) --digits;
-    const std::string base = semantic.substr(0, digits), index = semantic.substr(digits);
+    return {semantic.substr(0, digits), semantic.substr(digits)};
+}
+
+// The mesh stream a vertex input reads: its own semantic, else the one D3D10 samples' input
+// layouts spell differently (POS, TEXTURE, TEX, NORM, BITANGENT); "" when the mesh has none.
+std::string streamFor(const Mesh& mesh, const std::string& semantic) {
+    if (mesh.hasStream(semantic)) return semantic;
+    const auto [base, index] = splitSemantic(semantic);
     static const std::pair<const char*, const char*> aliases[] = {
         {"POS", "POSITION"}, {"TEXTURE", "TEXCOORD"}, {"TEX", "TEXCOORD"}, {"NORM", "NORMAL"}, {"BITANGENT", "BINORMAL"}};
     for (const auto& [alias, standard] : aliases)
@@ -86,26 +98,91 @@ static std::string streamFor(const Mesh& mesh, const std::string& semantic) {
     return {};
 }
 
+// Where the mesh lacks a second set of a per-vertex attribute (TEXCOORD3, COLOR1, NORMAL1:
+// lightmap UVs, morph targets, packed sprite data), a previewing host gives it the first set,
+// which varies over the mesh the way the application's data would, instead of one constant.
+std::string firstSetFor(const Mesh& mesh, const std::string& semantic) {
+    const auto [base, index] = splitSemantic(semantic);
+    if (index.empty() || index == "0") return {};
+    for (const char* perVertex : {"POSITION", "NORMAL", "TEXCOORD", "COLOR", "TANGENT", "BINORMAL"})
+        if (base == perVertex && mesh.hasStream(base + "0")) return base + "0";
+    return {};
+}
+
+// What an input the mesh has no stream for reads, by what the application would have fed:
+// a matrix (a per-instance world transform in the vertex stream) the identity, row by row;
+// skinning data the rest pose (all weight on bone 0); a colour white (the fixed-function
+// default); a point size 1; anything else D3D9's
+// (0, 0, 0, 1) for a missing declaration element. `described` says it in words.
+std::vector<Mesh::ConstantAttribute> constantsFor(const ValueType& type, const std::string& semantic, uint32_t location,
+                                                  uint32_t nextLocation, std::string& described) {
+    const bool integer = type.base == BaseType::Int || type.base == BaseType::UInt || type.base == BaseType::Bool;
+    const std::string base = splitSemantic(semantic).base;
+    std::vector<Mesh::ConstantAttribute> out;
+    if (type.isMatrix()) {
+        const uint32_t rows = std::min<uint32_t>(std::max(type.rows, type.columns), nextLocation - location);
+        for (uint32_t r = 0; r < rows; ++r) {
+            Mesh::ConstantAttribute a{location + r, integer, {0, 0, 0, 0}};
+            if (r < 4) a.value[r] = 1.0f;
+            out.push_back(a);
+        }
+        described = "the identity matrix";
+        return out;
+    }
+    Mesh::ConstantAttribute a{location, integer, {0, 0, 0, 1}};
+    if (base == "BLENDWEIGHT") {
+        a.value[0] = 1.0f, a.value[3] = 0.0f;
+        described = "(1, 0, 0, 0), the rest pose";
+    } else if (base == "BLENDINDICES") {
+        a.value[3] = 0.0f;
+        described = "(0, 0, 0, 0), the rest pose";
+    } else if (base == "COLOR") {
+        a.value[0] = a.value[1] = a.value[2] = 1.0f;
+        described = "(1, 1, 1, 1), D3D's default vertex colour";
+    } else if (base == "PSIZE") {
+        a.value[0] = a.value[1] = a.value[2] = 1.0f;
+        described = "1";
+    } else {
+        described = "(0, 0, 0, 1)";
+    }
+    out.push_back(a);
+    return out;
+}
+
+}  // namespace
+
 bool Pass::bindVertexArray(const Mesh& mesh) {
     Device& device = *m_effect->m_device;
-    GLuint vao = mesh.cachedVertexArray(m_layoutId);
-    if (!vao) {
-        const Functions& gl = device.functions();
+    const Mesh::VertexArray* bound = mesh.cachedVertexArray(m_layoutId);
+    const Functions& gl = device.functions();
+    if (!bound) {
         Object obj = device.createVertexArray();
+        std::vector<Mesh::ConstantAttribute> constants;
         uint32_t binding = 0;
         for (const Input& in : m_inputs) {
-            const std::string semantic = streamFor(mesh, in.semantic);
+            std::string semantic = streamFor(mesh, in.semantic);
+            std::string reads;  // what it reads instead, for the warning
+            if (semantic.empty() && !in.type.isMatrix()) {
+                semantic = firstSetFor(mesh, in.semantic);
+                if (!semantic.empty()) reads = "the mesh's " + semantic;
+            }
             if (semantic.empty()) {
-                // D3D9 draws with an element missing from the declaration, and drivers read
-                // (0,0,0,1) there; GL's disabled attribute gives the same. Said, never silent.
+                uint32_t next = UINT32_MAX;
+                for (const Input& other : m_inputs)
+                    if (other.location > in.location) next = std::min(next, other.location);
+                const auto filled = constantsFor(in.type, in.semantic, in.location, next, reads);
+                constants.insert(constants.end(), filled.begin(), filled.end());
+            }
+            if (!reads.empty()) {
+                // D3D9 draws with an element missing from the declaration; a previewing host
+                // stands in for the application's data. Said, never silent.
                 std::string has;
                 for (const auto& s : mesh.streams()) has += (has.empty() ? "" : ", ") + s.semantic;
                 reportOnce(m_effect->m_diagnostics, Severity::Warning, m_desc->location,
-                           fmt::format("{} reads vertex input {} which the mesh does not have (it has {}); it reads "
-                                       "(0, 0, 0, 1) there",
-                                       where(), in.semantic, has.empty() ? "no vertex streams" : has));
-                continue;
+                           fmt::format("{} reads vertex input {} which the mesh does not have (it has {}); it reads {} there",
+                                       where(), in.semantic, has.empty() ? "no vertex streams" : has, reads));
             }
+            if (semantic.empty()) continue;
             for (const auto& s : mesh.streams()) {
                 if (s.semantic != semantic) continue;
                 gl.VertexArrayVertexBuffer(obj.name(), binding, s.buffer.name(), 0, GLsizei(s.components * sizeof(float)));
@@ -117,10 +194,17 @@ bool Pass::bindVertexArray(const Mesh& mesh) {
             }
         }
         if (mesh.indexBuffer()) gl.VertexArrayElementBuffer(obj.name(), mesh.indexBuffer());
-        vao = obj.name();
-        mesh.cacheVertexArray(m_layoutId, std::move(obj));
+        bound = &mesh.cacheVertexArray(m_layoutId, std::move(obj), std::move(constants));
     }
-    device.state().bindVertexArray(vao);
+    device.state().bindVertexArray(bound->vao);
+    for (const Mesh::ConstantAttribute& a : bound->constants) {
+        if (a.integer) {
+            const GLint v[4] = {GLint(a.value[0]), GLint(a.value[1]), GLint(a.value[2]), GLint(a.value[3])};
+            gl.VertexAttribI4iv(a.location, v);
+        } else {
+            gl.VertexAttrib4fv(a.location, a.value);
+        }
+    }
     return true;
 }
 

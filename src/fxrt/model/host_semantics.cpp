@@ -303,11 +303,16 @@ std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
             for (uint32_t d = 0; d < std::min<uint32_t>(t.rows, t.columns); ++d) v[m * perMatrix + d * t.columns + d] = 1.0;
         return v;
     }
-    const std::string text = upper(p.name) + " " + upper(p.semantic);
-    for (std::string_view word : {"DIFFUSE", "COLOR", "COLOUR", "ALBEDO", "TINT", "MATERIAL", "LIGHT", "INTENSITY", "STRENGTH",
-                                  "OPACITY"})
-        if (text.find(word) != std::string::npos) return std::vector<double>(count, 1.0);
-    return std::nullopt;
+    if (t.base != BaseType::Float && t.base != BaseType::Half) return std::nullopt;
+    double value = 1.0;
+    const auto bound = [&](std::string_view name) -> std::optional<double> {
+        const Annotation* a = findAnnotation(p.annotations, name);
+        if (!a || a->value.numbers.empty()) return std::nullopt;
+        return a->value.numbers[0];
+    };
+    if (auto lo = bound("UIMin"); lo && value < *lo) value = *lo;
+    if (auto hi = bound("UIMax"); hi && value > *hi) value = *hi;
+    return std::vector<double>(count, value);
 }
 
 const std::vector<HostSemanticRow>& hostSemanticTable() {

@@ -62,10 +62,12 @@ std::string likelyMisspeltHostSemantic(std::string_view semantic);
 // What a previewing host (fxrt render, fxrt test, the browser) draws a parameter with when
 // nothing sets it: no default, no host binding and no value from the user. HLSL makes such
 // a global zero, which turns most materials black and every matrix into a point; the
-// application that owned the effect would have set it. Matrices get the identity; colours
-// and factors (the name or semantic says DIFFUSE, COLOR/COLOUR, ALBEDO, TINT, MATERIAL,
-// LIGHT, INTENSITY, STRENGTH or OPACITY) get 1 in every component; anything else
-// stays zero (nullopt). Hosts report every value they fill in.
+// application that owned the effect would have set it. Float matrices get the identity;
+// other float values get 1 in every component (the neutral factor: a zero size, time span
+// or scale divides by zero or collapses the geometry; a zero colour draws black), moved
+// into the author's UIMin..UIMax range where the annotations give one; integers and bools
+// stay zero (nullopt: an index or count of 1 can step outside an array). Hosts report every
+// value they fill in.
 std::optional<std::vector<double>> previewValue(const ParameterDesc& parameter);
 
 // One row per base spelling, for the README and `fxrt reflect`.
