@@ -334,6 +334,24 @@ TEST_F(Content, AMissingVertexInputIsAWarningThatSaysWhatTheMeshHas) {
     EXPECT_FALSE(uniform(uv)) << "the UVs came from TEXCOORD0";
 }
 
+// HLSL matrix swizzles (zero- and one-based) read the elements fxc reads: glslang alone
+// compiles them to wrong values with only a warning.
+TEST_F(Content, MatrixSwizzlesReadTheElementsTheyName) {
+    const std::string effect = (m_dir / "swizzle.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "float4x4 M = {1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0.25, 0.5, 0.75, 1};\n"
+                             "float4 VS(float4 p : POSITION) : POSITION { return mul(p, WVP); }\n"
+                             "float4 PS() : COLOR { return float4(M._m30_m31 * 0.5 + M._42_43 * 0.5, M._m32, M._44); }\n"
+                             "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "8x8"}, "swizzle.png", &r);
+    EXPECT_EQ(r.err.find("matrix swizzle"), std::string::npos) << r.err;
+    const auto centre = out.pixel(4, 4);
+    EXPECT_NEAR(centre[0], 0.375f, 0.01f);
+    EXPECT_NEAR(centre[1], 0.625f, 0.01f);
+    EXPECT_NEAR(centre[2], 0.75f, 0.01f);
+}
+
 // DDS as real effects name them: a BC1 2D texture uploaded compressed, an RGBA8 cube map
 // with a colour per face, a volume texture; a cube file sampled as 2D is refused by message.
 TEST_F(Content, DdsTexturesTwoDCubeAndVolume) {

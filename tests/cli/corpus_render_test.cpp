@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured 75.0% (63 of 84 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
-constexpr double kMinimumShare = 73.0;
+// Measured 76.2% (64 of 84 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
+constexpr double kMinimumShare = 75.0;
 
 bool uniform(const fxrt::Image& image) { return fxrt::test::isUniform(image); }
 

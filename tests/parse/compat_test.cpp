@@ -137,6 +137,25 @@ TEST(HlslRewrites, LoopVariableUsedAfterItsLoopIsHoisted) {
     EXPECT_NE(e.hlsl.text.find("  for (int j = 0; j < 2; j++) m += j;"), std::string::npos) << e.hlsl.text;
 }
 
+TEST(HlslRewrites, MatrixSwizzlesAreWrittenAsElementIndexing) {
+    EffectDesc e = test::parseOk("float4x4 World; float4x4 Bones[2]; float3x3 R;\n"
+                                 "float3 F(int i) {\n"
+                                 "  float3 p = World._m30_m31_m32;\n"
+                                 "  float s = length(Bones[i]._11_21_31) + R._m22;\n"
+                                 "  R._m01 = 2;\n"
+                                 "  R._m00_m01 = float2(1, 2);\n"
+                                 "  return p * s + (R)._m11;\n"
+                                 "}\n");
+    const std::string& h = e.hlsl.text;
+    EXPECT_NE(h.find("float3((World)[3][0], (World)[3][1], (World)[3][2])"), std::string::npos) << h;
+    EXPECT_NE(h.find("float3((Bones [ i ])[0][0], (Bones [ i ])[1][0], (Bones [ i ])[2][0])"), std::string::npos) << h;
+    EXPECT_NE(h.find("R [2][2]"), std::string::npos) << h;
+    EXPECT_NE(h.find("R[0][1]= 2"), std::string::npos) << "one element stays assignable\n" << h;
+    EXPECT_NE(h.find("(R)[1][1]"), std::string::npos) << "a parenthesised operand\n" << h;
+    EXPECT_NE(h.find("R._m00_m01 = float2(1, 2);"), std::string::npos) << "an assigned multi-element swizzle stays\n" << h;
+    EXPECT_NE(h.find("\n  R._m00_m01 = float2(1, 2);\n  return"), std::string::npos) << "lines stay where they were\n" << h;
+}
+
 TEST(HlslRewrites, LowerCaseTextureKeywordUsedAsAnObjectIsAD3D10Texture) {
     EffectDesc e = test::parseOk("texture2D tex;\nSamplerState s;\n"
                                  "float4 P(float2 uv : TEXCOORD0) : SV_Target { return tex.SampleLevel(s, uv, 0); }\n");

@@ -1001,6 +1001,7 @@ private:
         m_pos = skipBalanced(m_pos);
         hoistLeakedLoopVariables(m_tokens, body, m_pos);
         expandArrayCasts(m_tokens, body, m_pos);
+        expandMatrixSwizzles(m_tokens, body, m_pos);
         groupFlatInitializers(m_tokens, body, m_pos);
         findAssignedGlobals(m_tokens, body, m_pos, m_copyableNames, m_assignedGlobals);
     }

@@ -1,6 +1,8 @@
 #include "fxrt/parse/hlsl_compat.h"
 
 #include <cstdlib>
+#include <set>
+#include <utility>
 #include <string_view>
 
 namespace fxrt {
@@ -248,6 +250,95 @@ void groupFlatInitializers(std::vector<Token>& t, size_t begin, size_t end) {
             a.generated = b.generated = true;  // the line is no longer laid out column for column
         }
         k = close;
+    }
+}
+
+namespace {
+
+// The (row, column) elements a matrix swizzle names, or none when `text` is not one.
+std::vector<std::pair<int, int>> matrixSwizzleElements(const std::string& text) {
+    std::vector<std::pair<int, int>> out;
+    const bool zeroBased = text.size() >= 4 && text[1] == 'm';
+    const size_t step = zeroBased ? 4 : 3;
+    if (text.empty() || text.size() % step != 0 || text.size() / step > 4) return {};
+    for (size_t i = 0; i < text.size(); i += step) {
+        if (text[i] != '_' || (zeroBased && text[i + 1] != 'm')) return {};
+        const char r = text[i + step - 2], c = text[i + step - 1];
+        const char lo = zeroBased ? '0' : '1', hi = zeroBased ? '3' : '4';
+        if (r < lo || r > hi || c < lo || c > hi) return {};
+        out.emplace_back(r - lo, c - lo);
+    }
+    return out;
+}
+
+// The first token of the postfix expression that ends just before `dot` (a name, then
+// `.member`, `[index]` and `(call)` suffixes, or a parenthesised group); `dot` when there is
+// none.
+size_t postfixOperandStart(const std::vector<Token>& t, size_t begin, size_t dot) {
+    const auto openOf = [&](size_t close) -> size_t {
+        int depth = 0;
+        for (size_t i = close + 1; i-- > begin;) {
+            if (t[i].kind != TokenKind::Punct) continue;
+            const std::string& s = t[i].text;
+            if (s == ")" || s == "]") ++depth;
+            else if ((s == "(" || s == "[") && --depth == 0) return i;
+        }
+        return dot;
+    };
+    size_t j = dot;
+    while (j > begin) {
+        const Token& last = t[j - 1];
+        if (last.kind == TokenKind::Punct && (last.text == ")" || last.text == "]")) {
+            const size_t open = openOf(j - 1);
+            if (open == dot) return dot;
+            j = open;
+            // A call or an index continues leftwards; a bare parenthesised group is the primary.
+            if (j > begin && (isIdentifier(t[j - 1]) || t[j - 1].text == ")" || t[j - 1].text == "]") &&
+                !(t[j].text == "(" && (t[j - 1].text == "return" || t[j - 1].text == "else")))
+                continue;
+            return j;
+        }
+        if (!isIdentifier(last) || last.text == "return" || last.text == "else") return j == dot ? dot : j;
+        --j;
+        if (j >= begin + 2 && t[j - 1].kind == TokenKind::Punct && t[j - 1].text == ".") {
+            --j;
+            continue;
+        }
+        return j;
+    }
+    return j;
+}
+
+}  // namespace
+
+void expandMatrixSwizzles(std::vector<Token>& t, size_t body, size_t end) {
+    for (size_t k = body + 1; k + 1 < end; ++k) {
+        if (!(t[k].kind == TokenKind::Punct && t[k].text == "." && isIdentifier(t[k + 1]))) continue;
+        const auto elements = matrixSwizzleElements(t[k + 1].text);
+        if (elements.empty()) continue;
+        const size_t start = postfixOperandStart(t, body + 1, k);
+        if (start == k) continue;
+        bool plain = true;
+        for (size_t j = start; j < k + 2; ++j) plain = plain && !t[j].generated && !t[j].removed;
+        if (!plain) continue;
+        const auto index = [](std::pair<int, int> e) { return "[" + std::to_string(e.first) + "][" + std::to_string(e.second) + "]"; };
+        if (elements.size() == 1) {
+            t[k].text = index(elements[0]);
+            t[k].generated = true;
+            t[k + 1].removed = true;
+            continue;
+        }
+        const std::string& after = k + 2 < end ? t[k + 2].text : std::string();
+        static const std::set<std::string_view> assignments = {"=", "+=", "-=", "*=", "/=", "%=", "++", "--"};
+        if (assignments.count(after)) continue;
+        std::string operand;
+        for (size_t j = start; j < k; ++j) operand += (j == start ? "" : " ") + t[j].text;
+        std::string written = "float" + std::to_string(elements.size()) + "(";
+        for (size_t e = 0; e < elements.size(); ++e) written += (e ? ", (" : "(") + operand + ")" + index(elements[e]);
+        written += ")";
+        t[start].text = written;
+        t[start].generated = true;
+        for (size_t j = start + 1; j < k + 2; ++j) t[j].removed = true;
     }
 }
 

@@ -32,6 +32,14 @@ void groupFlatInitializers(std::vector<Token>& tokens, size_t begin, size_t end)
 // written out as an initializer list: `{(int)(In.BlendIndices)[0], ..., (int)(...)[3]}`.
 void expandArrayCasts(std::vector<Token>& tokens, size_t body, size_t end);
 
+// HLSL's matrix swizzles (`world._m30_m31_m32`, zero-based; `M._41_42_43`, one-based) reach
+// glslang's SPIR-V generator as "Missing functionality: matrix swizzle", which compiles to
+// wrong values without an error. Each is written out with element indexing on its postfix
+// operand: one element `M[3][0]` (still assignable), several as a constructor
+// `float3(M[3][0], M[3][1], M[3][2])`. A multi-element swizzle that is assigned to is left
+// as it is (glslang's warning stays).
+void expandMatrixSwizzles(std::vector<Token>& tokens, size_t body, size_t end);
+
 // fxc (D3D9 and compatibility mode) lets shader code assign a non-static global: the
 // assignment changes a per-invocation copy that starts as the host's value. glslang makes
 // every such global a uniform and refuses. Names of `globals` that the function body
