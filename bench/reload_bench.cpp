@@ -212,7 +212,8 @@ Row runCase(const Case& c, const fs::path& root, int edits, EditKind kind, gl::D
     }
 
     SampleRenderer renderer(device);
-    renderer.setSample(sample);
+    Diagnostics meshProblems;  // the benchmark's samples use built-in meshes
+    renderer.setSample(sample, meshProblems);
     gl::HostTarget target = gl::HostTarget::create(device, 640, 480);
     FrameSettings settings;
     settings.camera = OrbitCamera(sample.camera.target, sample.camera.distance, sample.camera.yaw, sample.camera.pitch);

@@ -240,7 +240,11 @@ bool BrowserApp::openSample(const SampleDefinition& sample) {
     m_live.reset();  // its GL objects go before the new effect's are made
     m_environment.reset();
     m_sample = sample;
-    m_renderer->setSample(m_sample);
+    Diagnostics meshProblems;
+    m_renderer->setSample(m_sample, meshProblems);
+    const bool meshLoaded = !meshProblems.hasErrors();
+    m_result.diagnostics.append(meshProblems);
+    if (!meshLoaded) return false;
     m_tessellationUi = int(m_renderer->tessellation());
     m_settings = {};
     m_settings.camera = OrbitCamera(sample.camera.target, sample.camera.distance, sample.camera.yaw, sample.camera.pitch);

@@ -1,6 +1,7 @@
 #include "samples/browser/sample_definition.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -111,6 +112,12 @@ private:
     Diagnostics& m_d;
 };
 
+std::string lowerExtension(const std::string& file) {
+    std::string ext = std::filesystem::path(file).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
 std::optional<SampleEffect> readEffect(Reader& r, const Json& json, const std::string& where, bool mapping) {
     if (!json.is_object()) {
         r.error(where, "\"" + where + "\" must be an object");
@@ -215,7 +222,13 @@ SampleResult parseSample(const std::string& text, const std::string& path) {
     if (mesh == "sphere") s.mesh = MeshKind::Sphere;
     else if (mesh == "cube") s.mesh = MeshKind::Cube;
     else if (mesh == "plane") s.mesh = MeshKind::Plane;
-    else r.error("mesh", "\"mesh\" must be \"sphere\", \"cube\" or \"plane\", not \"" + mesh + "\"");
+    else if (const std::string ext = lowerExtension(mesh); ext == ".gltf" || ext == ".glb" || ext == ".obj") {
+        s.mesh = MeshKind::File;
+        s.meshFile = r.resolve(mesh);
+        if (!std::filesystem::is_regular_file(s.meshFile)) r.error("mesh", "mesh file \"" + s.meshFile + "\" not found");
+    } else {
+        r.error("mesh", "\"mesh\" must be \"sphere\", \"cube\", \"plane\" or a .gltf, .glb or .obj file, not \"" + mesh + "\"");
+    }
 
     if (s.scene == SceneKind::Mesh) {
         if (!json.contains("effect")) r.error("", "a mesh sample needs an \"effect\"");

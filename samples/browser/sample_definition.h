@@ -4,7 +4,8 @@
 // at the JSON file, never a silent default. Paths in the file are relative to it.
 //
 // Two kinds of scene:
-//   "mesh"         one effect, its chosen technique drawn on one mesh (sphere, cube, ...)
+//   "mesh"         one effect, its chosen technique drawn on one mesh (sphere, cube, plane,
+//                  or a .gltf/.glb/.obj file as `fxrt render --mesh` reads it)
 //   "environment"  the showcase: a reflector in the sample scene, with one effect per
 //                  environment mapping (paraboloid, cube, sphere) the user switches between.
 #pragma once
@@ -22,7 +23,7 @@
 namespace fxrt::samples {
 
 enum class SceneKind : uint8_t { Mesh, Environment };
-enum class MeshKind : uint8_t { Sphere, Cube, Plane };
+enum class MeshKind : uint8_t { Sphere, Cube, Plane, File };
 enum class EnvironmentMapping : uint8_t { Paraboloid, Cube, Sphere };
 inline constexpr uint32_t kMappingCount = 3;
 
@@ -62,6 +63,7 @@ struct SampleDefinition {
     std::string description;
     SceneKind scene = SceneKind::Mesh;
     MeshKind mesh = MeshKind::Sphere;
+    std::string meshFile;  // MeshKind::File: a glTF 2.0 or OBJ file (absolute), framed to radius 1
     // Mesh scenes use effects[0]; environment scenes one per mapping (absent = unavailable).
     std::vector<SampleEffect> effects;
     std::array<std::optional<SampleEffect>, kMappingCount> mappings;

@@ -4,13 +4,31 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "fxrt/core/path_sandbox.h"
+#include "fxrt/scene/mesh_file.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
 
 namespace fxrt::samples {
 
-void SampleRenderer::setSample(const SampleDefinition& sample) {
+void SampleRenderer::setSample(const SampleDefinition& sample, Diagnostics& diagnostics) {
     m_sample = sample;
+    m_meshFile.reset();
+    m_meshWorld = glm::mat4(1.0f);
+    if (sample.scene == SceneKind::Mesh && sample.mesh == MeshKind::File) {
+        // As `fxrt render --mesh` frames it: its bounding sphere at the origin, radius 1; the
+        // files a glTF names stay in the mesh's folder.
+        const PathSandbox sandbox(sample.meshFile, PathSandbox::folderOf(sample.meshFile), {}, false);
+        MeshFileResult file = loadMeshFile(sample.meshFile, &sandbox);
+        diagnostics.append(file.diagnostics);
+        if (file.mesh) {
+            m_meshFile = std::move(file.mesh);
+            m_meshWorld = glm::scale(glm::mat4(1.0f), glm::vec3(file.radius > 0.0f ? 1.0f / file.radius : 1.0f)) *
+                          glm::translate(glm::mat4(1.0f), -file.center);
+        } else if (!file.diagnostics.hasErrors()) {
+            diagnostics.error({sample.meshFile, 0, 0}, "cannot load the mesh");
+        }
+    }
     setTessellation(sample.tessellation);
 }
 
@@ -38,6 +56,10 @@ void SampleRenderer::setTessellation(uint32_t slices) {
         }
         case MeshKind::Cube: data = makeCube(1.0f); break;
         case MeshKind::Plane: data = makePlane(2.0f, 2.0f, std::max(1u, m_tessellation / 4)); break;
+        case MeshKind::File:
+            if (!m_meshFile) return;  // reported by setSample: nothing to draw
+            data = *m_meshFile;
+            break;
     }
     m_meshes.push_back(gl::Mesh::create(m_device, data));
 }
@@ -90,7 +112,7 @@ void SampleRenderer::drawMesh(gl::Effect& effect, const std::string& technique, 
     gl::Technique* t = technique.empty() ? (effect.techniqueCount() ? &effect.technique(0) : nullptr)
                                          : effect.findTechnique(technique);
     if (!t || !t->compiled() || m_meshes.empty()) return;  // not compiled: its rebuild is on the way
-    frame.world = glm::mat4(1.0f);
+    frame.world = m_meshWorld;
     // As a SAS host runs it: the technique's Script (targets, clears, Pass=, loops) and each
     // pass's Draw= (the mesh, or a full-screen quad for post-processing passes).
     class MeshHost final : public gl::ScriptHost {

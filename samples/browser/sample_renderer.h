@@ -40,8 +40,9 @@ class SampleRenderer {
 public:
     explicit SampleRenderer(gl::Device& device) : m_device(device) {}
 
-    // Builds the sample's meshes (the sample scene for environment samples).
-    void setSample(const SampleDefinition& sample);
+    // Builds the sample's meshes (the sample scene for environment samples). A mesh file
+    // that does not load is an error in `diagnostics` and leaves no mesh to draw.
+    void setSample(const SampleDefinition& sample, Diagnostics& diagnostics);
     // Rebuilds the environment objects with `slices` x slices/2 tessellation.
     void setTessellation(uint32_t slices);
     uint32_t tessellation() const { return m_tessellation; }
@@ -78,6 +79,8 @@ private:
     SampleDefinition m_sample;
     std::optional<SampleScene> m_scene;
     std::vector<gl::Mesh> m_meshes;
+    std::optional<MeshData> m_meshFile;  // a mesh sample's file, framed, loaded once per sample
+    glm::mat4 m_meshWorld{1.0f};
     uint32_t m_tessellation = 32;
 };
 

@@ -267,6 +267,30 @@ TEST_F(BrowserReload, PickingATechniqueCompilesItOnDemand) {
     EXPECT_GT(c1[2], 0.9f) << "the flat magenta technique is drawn";
 }
 
+// A mesh sample may name a glTF or OBJ file ("mesh": "quad.gltf"), framed as `fxrt render
+// --mesh` frames it: the browser draws that mesh, not the sphere.
+TEST_F(BrowserReload, AMeshSampleDrawsItsMeshFile) {
+    BrowserExit sphere = run("frames 2\nscreenshot " + p("sphere.png") + "\nquit\n");
+    ASSERT_EQ(sphere.exitCode, 0) << sphere.log;
+    fs::copy_file(fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/mesh/quad.gltf", m_dir / "quad.gltf");
+    json sample = json::parse(readText(m_dir / "sample.json"));
+    sample["mesh"] = "quad.gltf";
+    writeText(m_dir / "sample.json", sample.dump(2));
+    BrowserExit quad = run("frames 2\nscreenshot " + p("quad.png") + "\nstatus " + p("quad.json") + "\nquit\n");
+    ASSERT_EQ(quad.exitCode, 0) << quad.log;
+    EXPECT_TRUE(status("quad.json")["diagnostics"].empty()) << status("quad.json").dump(2);
+    const Image q = image("quad.png"), sp = image("sphere.png");
+    EXPECT_GT(meanAbsDifference(q, sp), 2.0) << "the quad is drawn, not the sphere";
+    const auto c = centre(q);
+    EXPECT_GT(c[0] + c[1] + c[2], 0.3f) << "the framed quad covers the centre";
+
+    sample["mesh"] = "missing.obj";
+    writeText(m_dir / "sample.json", sample.dump(2));
+    BrowserExit missing = run("frames 1\nquit\n");
+    EXPECT_NE(missing.exitCode, 0) << missing.log;
+    EXPECT_NE(missing.log.find("missing.obj\" not found"), std::string::npos) << missing.log;
+}
+
 TEST_F(BrowserReload, SurvivesALongRunOfEdits) {
     const std::string fx = m_effect.string();
     const char* cycle[] = {"copy v/green.fx", "write v/broken.fx", "write v/half.fx", "remove", "copy v/blue.fx",

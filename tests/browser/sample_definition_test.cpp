@@ -90,6 +90,25 @@ TEST(SampleDefinition, MissingEffectFileIsAnError) {
     EXPECT_NE(r.diagnostics.items()[0].message.find("not found"), std::string::npos);
 }
 
+TEST(SampleDefinition, MeshFilesBesideTheBuiltInMeshes) {
+    const std::string fx = std::string(FXRT_SOURCE_DIR) + "/effects/basic_lit.fx";
+    const std::string dir = std::string(FXRT_SOURCE_DIR) + "/tests/fixtures/mesh/";
+    SampleResult r = parseSample(R"({"scene": "mesh", "mesh": "quad.OBJ", "effect": {"file": ")" + fx + R"("}})",
+                                 dir + "x.json");
+    // quad.OBJ does not exist (the fixture is quad.obj): the kind comes from the extension in
+    // any case, the file must be there.
+    ASSERT_TRUE(r.diagnostics.hasErrors());
+    EXPECT_NE(r.diagnostics.items()[0].message.find("quad.OBJ\" not found"), std::string::npos) << formatGcc(r.diagnostics);
+    r = parseSample(R"({"scene": "mesh", "mesh": "quad.gltf", "effect": {"file": ")" + fx + R"("}})", dir + "x.json");
+    ASSERT_TRUE(r.sample) << formatGcc(r.diagnostics);
+    EXPECT_EQ(r.sample->mesh, MeshKind::File);
+    EXPECT_EQ(r.sample->meshFile, dir + "quad.gltf");
+    r = parseSample(R"({"scene": "mesh", "mesh": "teapot", "effect": {"file": ")" + fx + R"("}})", dir + "x.json");
+    ASSERT_TRUE(r.diagnostics.hasErrors());
+    EXPECT_NE(r.diagnostics.items()[0].message.find("or a .gltf, .glb or .obj file"), std::string::npos)
+        << formatGcc(r.diagnostics);
+}
+
 TEST(SampleDefinition, ParametersAndCamera) {
     std::string fx = std::string(FXRT_SOURCE_DIR) + "/effects/basic_lit.fx";
     SampleResult r = parseSample(R"({"scene": "mesh", "effect": {"file": ")" + fx +
