@@ -106,6 +106,26 @@ TEST_F(Content, ReflectShowsTheScriptStepsAndWhatEachPassDraws) {
     EXPECT_NE(text.out.find("(draws a full-screen quad)"), std::string::npos) << text.out;
 }
 
+// A pass without a Script whose vertex shader transforms nothing is drawn a full-screen
+// quad: reflect says so (text and JSON), and render does not claim it drew the sphere.
+TEST_F(Content, ScreenSpacePassesAreShownAsQuadsByReflectAndRender) {
+    for (const auto& [file, space] : {std::pair{"post_clip.fx", "clipSpace"}, std::pair{"post_pixels.fx", "pixels"}}) {
+        ProcessResult r = runFxrt({"reflect", (kSas / file).string(), "--json"});
+        ASSERT_EQ(r.exitCode, 0) << describe(r);
+        const auto j = nlohmann::json::parse(r.out);
+        EXPECT_EQ(j["techniques"][0]["passes"][0]["screenSpace"], space) << file;
+        EXPECT_EQ(j["techniques"][0]["passes"][0]["draw"], "geometry") << file;
+    }
+    ProcessResult text = runFxrt({"reflect", (kSas / "post_pixels.fx").string()});
+    EXPECT_NE(text.out.find("(screen-space vertex shader: draws a full-screen quad in pixels)"), std::string::npos)
+        << text.out;
+    ProcessResult render = runFxrt({"render", (kSas / "post_clip.fx").string(), "--size", "8x8", "-o", (m_dir / "q.png").string()});
+    ASSERT_EQ(render.exitCode, 0) << describe(render);
+    EXPECT_NE(render.out.find("scene: none (every pass draws a full-screen quad or nothing)"), std::string::npos) << render.out;
+    ProcessResult sphere = runFxrt({"reflect", (fs::path(FXRT_SOURCE_DIR) / "effects" / "basic_lit.fx").string(), "--json"});
+    EXPECT_EQ(nlohmann::json::parse(sphere.out)["techniques"][0]["passes"][0]["screenSpace"], "no");
+}
+
 // A pass Script that only clears clears the targets in force (here the host's, after a pass
 // that drew white): the frame is the clear colour.
 TEST_F(Content, APassScriptThatOnlyClearsClearsTheCurrentTargets) {

@@ -82,7 +82,11 @@ void printText(const Json& r) {
         for (const Json& p : t["passes"]) {
             std::printf("    pass %s%s%s\n", p["name"].get<std::string>().c_str(),
                         p["runnable"].get<bool>() ? "" : " (NOT runnable)",
-                        p["draw"] == "buffer" ? " (draws a full-screen quad)" : p["draw"] == "nothing" ? " (draws nothing)" : "");
+                        p["draw"] == "buffer"             ? " (draws a full-screen quad)"
+                        : p["draw"] == "nothing"          ? " (draws nothing)"
+                        : p["screenSpace"] == "clipSpace" ? " (screen-space vertex shader: draws a full-screen quad in clip space)"
+                        : p["screenSpace"] == "pixels"    ? " (screen-space vertex shader: draws a full-screen quad in pixels)"
+                                                          : "");
             for (const Json& why : p["reasons"])
                 std::printf("      not runnable: %s:%u:%u: %s\n", why["file"].get<std::string>().c_str(),
                             why["line"].get<unsigned>(), why["column"].get<unsigned>(),

@@ -251,8 +251,10 @@ int runRender(const ParsedArgs& args) {
     }
     wrote = outputs.front().first;
     std::printf("renderer: %s\n", session->renderer().c_str());
-    std::printf("technique: %s, scene: %s, %ux%u\n", result.technique.c_str(), request.scene.c_str(), request.width,
-                request.height);
+    const std::string scene = !result.drewMesh           ? std::string("none (every pass draws a full-screen quad or nothing)")
+                              : request.meshPath.empty() ? request.scene
+                                                         : request.meshPath;
+    std::printf("technique: %s, scene: %s, %ux%u\n", result.technique.c_str(), scene.c_str(), request.width, request.height);
     if (request.timedFrames > 0)
         std::printf("frame time: %.2f ms median of %u frames (first frame %.2f ms, includes llvmpipe shader JIT)\n",
                     result.medianFrameMs, request.timedFrames, result.firstFrameMs);

@@ -273,6 +273,12 @@ Json reflectionToJson(const CompiledEffect& effect) {
             pj["reasons"] = reasonsToJson(reasons);
             pj["annotations"] = annotationsToJson(p.annotations);
             pj["draw"] = p.draw == PassDraw::Geometry ? "geometry" : p.draw == PassDraw::Buffer ? "buffer" : "nothing";
+            // A Draw=Geometry pass whose vertex shader transforms nothing is drawn a full-screen
+            // quad by the hosts (CompiledPass::screenSpace): "clipSpace" or "pixels".
+            const auto screen = cp ? cp->screenSpace : CompiledPass::ScreenSpace::No;
+            pj["screenSpace"] = screen == CompiledPass::ScreenSpace::ClipSpace ? "clipSpace"
+                                : screen == CompiledPass::ScreenSpace::Pixels  ? "pixels"
+                                                                                : "no";
 
             Json shaders = Json::array();
             for (const auto& s : p.shaders) {

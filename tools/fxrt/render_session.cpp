@@ -172,7 +172,11 @@ class FrameHost final : public gl::ScriptHost {
 public:
     FrameHost(const gl::Mesh& mesh, gl::Device& device, const gl::LoadedTexture& scene)
         : m_mesh(mesh), m_device(device), m_scene(scene) {}
-    bool drawGeometry(gl::Pass& pass) override { return pass.draw(m_mesh); }
+    bool drawGeometry(gl::Pass& pass) override {
+        ++m_meshDraws;
+        return pass.draw(m_mesh);
+    }
+    uint32_t meshDraws() const { return m_meshDraws; }
     bool drawScene(const gl::DrawTarget& target) override {
         if (m_scene.texture)
             m_device.blitTexture(m_scene.texture.name(), m_scene.width, m_scene.height, target.framebuffer, target.width,
@@ -184,6 +188,7 @@ private:
     const gl::Mesh& m_mesh;
     gl::Device& m_device;
     const gl::LoadedTexture& m_scene;
+    uint32_t m_meshDraws = 0;
 };
 
 RenderOutput RenderSession::render(const RenderRequest& request) {
@@ -384,6 +389,7 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     auto start = std::chrono::steady_clock::now();
     const bool drawn = drawFrame();
     out.firstFrameMs = msSince(start);
+    out.drewMesh = host.meshDraws() > 0;
     std::vector<double> times;
     for (uint32_t i = 0; drawn && i < request.timedFrames; ++i) {
         start = std::chrono::steady_clock::now();

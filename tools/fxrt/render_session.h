@@ -75,6 +75,9 @@ struct RenderOutput {
     std::vector<std::string> inputs;
     Diagnostics diagnostics;
     std::string technique;        // the technique drawn
+    // Whether a pass drew the scene's mesh: false when every pass drew a full-screen quad
+    // (Draw=Buffer, screen-space vertex shaders) or nothing.
+    bool drewMesh = false;
     double firstFrameMs = 0.0;    // includes llvmpipe's shader JIT on first use
     double medianFrameMs = 0.0;   // of timedFrames later frames (0 when none)
 };
