@@ -337,6 +337,23 @@ TEST_F(Content, AMissingVertexInputIsAWarningThatSaysWhatTheMeshHas) {
               std::string::npos)
         << ri.err;
     EXPECT_FALSE(uniform(drawn)) << "the identity instance transform draws the sphere, coloured by its UVs";
+
+    // NVIDIA / FX Composer effects: the tangent frame in texture coordinates, named for it.
+    const std::string nvidia = (m_dir / "nvidia_tangents.fx").string();
+    std::ofstream(nvidia) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "struct VSIn { float4 p : POSITION; float3 Tangent : TEXCOORD6; float3 Binorm : TEXCOORD7; };\n"
+                             "float4 VS(VSIn v, out float3 t : TEXCOORD0) : POSITION {\n"
+                             "  t = abs(v.Tangent) + abs(v.Binorm); return mul(v.p, WVP); }\n"
+                             "float4 PS(float3 t : TEXCOORD0) : COLOR { return float4(t, 1); }\n"
+                             "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
+    ProcessResult rn;
+    render({nvidia, "--size", "8x8"}, "nvidia.png", &rn);
+    EXPECT_NE(rn.err.find("reads vertex input TEXCOORD6 which the mesh does not have (it has POSITION0, NORMAL0, TEXCOORD0, "
+                          "COLOR0, TANGENT0, BINORMAL0); it reads the mesh's TANGENT0 (its name 'v_Tangent' says so) there"),
+              std::string::npos)
+        << rn.err;
+    EXPECT_NE(rn.err.find("reads vertex input TEXCOORD7 which the mesh does not have"), std::string::npos) << rn.err;
+    EXPECT_NE(rn.err.find("it reads the mesh's BINORMAL0 (its name"), std::string::npos) << rn.err;
     EXPECT_EQ(drawn.pixel(0, 0)[2], drawn.pixel(8, 8)[2]);
     EXPECT_NE(drawn.pixel(0, 0), drawn.pixel(8, 8)) << "the sphere covers the centre, not the corner";
 

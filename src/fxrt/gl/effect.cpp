@@ -405,13 +405,13 @@ EffectResult Effect::create(Device& device, const CompiledEffect& compiled, cons
                 if (!valid) pass.m_badTargets = true;
                 if (!valid) diags.error(pd.location, fmt::format("{}: a target of this pass is not a declared render target", pass.where()));
             }
-            // Vertex layout key: location, semantic and type of each input (the type decides
-            // what an input the mesh lacks reads).
+            // Vertex layout key: location, semantic, type and name of each input (type and name
+            // decide what an input the mesh lacks reads).
             std::string signature;
             for (const auto& in : cp.vertexInputs) {
-                pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic), in.type});
-                signature += fmt::format("{}={}:{}{}x{};", in.location, pass.m_inputs.back().semantic, toString(in.type.base),
-                                         in.type.rows, in.type.columns);
+                pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic), in.type, in.name});
+                signature += fmt::format("{}={}:{}{}x{}:{};", in.location, pass.m_inputs.back().semantic,
+                                         toString(in.type.base), in.type.rows, in.type.columns, in.name);
             }
             pass.m_layoutId = device.internLayout(signature);
             for (const auto& sb : cp.samplers) {

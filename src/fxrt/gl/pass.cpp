@@ -98,6 +98,20 @@ std::string streamFor(const Mesh& mesh, const std::string& semantic) {
     return {};
 }
 
+// NVIDIA's and FX Composer's effects pass tangent frames in texture coordinates
+// (`float3 Tangent : TEXCOORD6; float3 Binormal : TEXCOORD7;`): where the mesh has no such set,
+// an input whose name says what it holds reads the mesh's stream of that kind.
+std::string streamNamedBy(const Mesh& mesh, const std::string& semantic, const std::string& name) {
+    if (splitSemantic(semantic).base != "TEXCOORD") return {};
+    std::string lower;
+    for (char c : name) lower += char(std::tolower(static_cast<unsigned char>(c)));
+    static const std::pair<const char*, const char*> kinds[] = {
+        {"binorm", "BINORMAL0"}, {"bitan", "BINORMAL0"}, {"tangent", "TANGENT0"}, {"normal", "NORMAL0"}};
+    for (const auto& [word, stream] : kinds)
+        if (lower.find(word) != std::string::npos) return mesh.hasStream(stream) ? stream : std::string();
+    return {};
+}
+
 // Where the mesh lacks a second set of a per-vertex attribute (TEXCOORD3, COLOR1, NORMAL1:
 // lightmap UVs, morph targets, packed sprite data), a previewing host gives it the first set,
 // which varies over the mesh the way the application's data would, instead of one constant.
@@ -162,6 +176,10 @@ bool Pass::bindVertexArray(const Mesh& mesh) {
         for (const Input& in : m_inputs) {
             std::string semantic = streamFor(mesh, in.semantic);
             std::string reads;  // what it reads instead, for the warning
+            if (semantic.empty() && !in.type.isMatrix()) {
+                semantic = streamNamedBy(mesh, in.semantic, in.name);
+                if (!semantic.empty()) reads = fmt::format("the mesh's {} (its name '{}' says so)", semantic, in.name);
+            }
             if (semantic.empty() && !in.type.isMatrix()) {
                 semantic = firstSetFor(mesh, in.semantic);
                 if (!semantic.empty()) reads = "the mesh's " + semantic;

@@ -74,7 +74,7 @@ private:
     Object m_emptyVao;
     PipelineState m_pipeline;
     uint32_t m_layoutId = 0;
-    struct Input { uint32_t location; std::string semantic; ValueType type; };
+    struct Input { uint32_t location; std::string semantic; ValueType type; std::string name; };
     std::vector<Input> m_inputs;
     struct SamplerUnit { uint32_t unit; uint32_t sampler; uint32_t texture; TextureKind kind; };
     std::vector<SamplerUnit> m_samplerUnits;
