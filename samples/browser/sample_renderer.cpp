@@ -1,10 +1,14 @@
 #include "samples/browser/sample_renderer.h"
 
+#include <algorithm>
+
 #include <GL/glcorearb.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "fxrt/core/path_sandbox.h"
+#include "fxrt/image/test_card.h"
+#include "fxrt/model/host_semantics.h"
 #include "fxrt/scene/mesh_file.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
@@ -113,22 +117,49 @@ void SampleRenderer::drawMesh(gl::Effect& effect, const std::string& technique, 
                                          : effect.findTechnique(technique);
     if (!t || !t->compiled() || m_meshes.empty()) return;  // not compiled: its rebuild is on the way
     frame.world = m_meshWorld;
+    const gl::LoadedTexture* scene = sceneInput(effect, *t, frame);
     // As a SAS host runs it: the technique's Script (targets, clears, Pass=, loops) and each
-    // pass's Draw= (the mesh, or a full-screen quad for post-processing passes).
+    // pass's Draw= (the mesh, or a full-screen quad for post-processing passes); the scene a
+    // post-process effect reads is the test card, as in `fxrt render` without --input.
     class MeshHost final : public gl::ScriptHost {
     public:
-        MeshHost(const gl::Mesh& mesh, FrameStats& stats) : m_mesh(mesh), m_stats(stats) {}
+        MeshHost(const gl::Mesh& mesh, gl::Device& device, const gl::LoadedTexture* scene, FrameStats& stats)
+            : m_mesh(mesh), m_device(device), m_scene(scene), m_stats(stats) {}
         bool drawGeometry(gl::Pass& pass) override {
             const bool ok = pass.draw(m_mesh);
             if (ok) ++m_stats.draws;
             return ok;
         }
+        bool drawScene(const gl::DrawTarget& target) override {
+            if (m_scene)
+                m_device.blitTexture(m_scene->texture.name(), m_scene->width, m_scene->height, target.framebuffer,
+                                     target.width, target.height);
+            return true;
+        }
 
     private:
         const gl::Mesh& m_mesh;
+        gl::Device& m_device;
+        const gl::LoadedTexture* m_scene;
         FrameStats& m_stats;
-    } host(m_meshes[0], stats);
+    } host(m_meshes[0], m_device, scene, stats);
     t->run(frame, host);
+}
+
+const gl::LoadedTexture* SampleRenderer::sceneInput(gl::Effect& effect, const gl::Technique& technique,
+                                                    const gl::FrameContext& frame) {
+    const bool scriptReadsScene = std::any_of(technique.desc().script.begin(), technique.desc().script.end(),
+                                              [](const ScriptStep& s) { return s.op == ScriptStep::Op::DrawScene; });
+    std::vector<std::string> sceneTextures;
+    for (const TextureDesc& texture : effect.desc().textures)
+        if (isSceneInputTexture(texture)) sceneTextures.push_back(texture.name);
+    if (!scriptReadsScene && sceneTextures.empty()) return nullptr;
+    const uint32_t width = frame.target ? frame.target->width() : 1, height = frame.target ? frame.target->height() : 1;
+    if (!m_sceneCard.texture || m_sceneCard.width != width || m_sceneCard.height != height)
+        m_sceneCard = gl::uploadImage(m_device, makeTestCard(width, height));
+    // Every frame: a reload swaps in a new effect whose textures start unbound.
+    for (const std::string& name : sceneTextures) effect.setTexture(name, m_sceneCard.texture.name());
+    return &m_sceneCard;
 }
 
 void SampleRenderer::drawEnvironment(const Effects& effects, const FrameSettings& settings, gl::FrameContext& frame,

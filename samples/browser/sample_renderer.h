@@ -17,6 +17,7 @@
 #include "fxrt/gl/effect.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
+#include "fxrt/gl/texture_loader.h"
 #include "fxrt/scene/orbit_camera.h"
 #include "fxrt/scene/sample_scene.h"
 #include "samples/browser/sample_definition.h"
@@ -72,6 +73,10 @@ private:
     void drawObject(gl::Effect& effect, const Handles& handles, gl::Pass& pass, gl::FrameContext& frame,
                     const SceneObject& object, FrameStats& stats);
     void drawMesh(gl::Effect& effect, const std::string& technique, gl::FrameContext& frame, FrameStats& stats);
+    // The scene a post-process technique reads (ScriptExternal=color, or a texture the host
+    // fills with the frame before: model isSceneInputTexture), bound to those textures; null
+    // when the technique reads none.
+    const gl::LoadedTexture* sceneInput(gl::Effect& effect, const gl::Technique& technique, const gl::FrameContext& frame);
     void drawEnvironment(const Effects& effects, const FrameSettings& settings, gl::FrameContext& frame,
                          FrameStats& stats);
 
@@ -81,6 +86,7 @@ private:
     std::vector<gl::Mesh> m_meshes;
     std::optional<MeshData> m_meshFile;  // a mesh sample's file, framed, loaded once per sample
     glm::mat4 m_meshWorld{1.0f};
+    gl::LoadedTexture m_sceneCard;  // the test card at the target's size
     uint32_t m_tessellation = 32;
 };
 

@@ -23,6 +23,7 @@
 
 #include "fxrt/image/image.h"
 #include "fxrt/image/image_io.h"
+#include "fxrt/image/test_card.h"
 
 namespace fxrt {
 namespace {
@@ -289,6 +290,36 @@ TEST_F(BrowserReload, AMeshSampleDrawsItsMeshFile) {
     BrowserExit missing = run("frames 1\nquit\n");
     EXPECT_NE(missing.exitCode, 0) << missing.log;
     EXPECT_NE(missing.log.find("missing.obj\" not found"), std::string::npos) << missing.log;
+}
+
+// A post-process effect opened in the browser reads the test card as its scene, as
+// `fxrt render` does without --input: the unscripted clip-space post effect shows the card
+// on the top half and its inverse on the bottom half.
+TEST_F(BrowserReload, APostProcessEffectReadsTheTestCard) {
+    fs::copy_file(fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/sas/post_clip.fx", m_dir / "fx/post_clip.fx");
+    json sample = json::parse(readText(m_dir / "sample.json"));
+    sample["effect"] = {{"file", "fx/post_clip.fx"}};
+    writeText(m_dir / "sample.json", sample.dump(2));
+    BrowserExit r = run("frames 2\nscreenshot " + p("post.png") + "\nstatus " + p("post.json") + "\nquit\n");
+    ASSERT_EQ(r.exitCode, 0) << r.log;
+    EXPECT_TRUE(status("post.json")["diagnostics"].empty()) << status("post.json").dump(2);
+    const Image shot = image("post.png");
+    const Image card = fxrt::makeTestCard(shot.width(), shot.height());
+    // Sample points where the card is flat (its lines and labels are a pixel wide) must match.
+    uint32_t topMatches = 0, bottomMatches = 0, n = 0;
+    auto same = [](std::array<float, 4> a, std::array<float, 4> b) {
+        return std::abs(a[0] - b[0]) < 0.05f && std::abs(a[1] - b[1]) < 0.05f && std::abs(a[2] - b[2]) < 0.05f;
+    };
+    for (uint32_t y = 8; y < shot.height() / 2 - 8; y += 16)
+        for (uint32_t x = 8; x < shot.width() - 8; x += 16, ++n) {
+            const uint32_t yb = shot.height() - 1 - y;
+            auto inverted = card.pixel(x, yb);
+            for (int k = 0; k < 3; ++k) inverted[k] = 1.0f - inverted[k];
+            topMatches += same(shot.pixel(x, y), card.pixel(x, y));
+            bottomMatches += same(shot.pixel(x, yb), inverted);
+        }
+    EXPECT_GT(topMatches, n * 8 / 10) << "the top half is the test card: " << topMatches << " of " << n;
+    EXPECT_GT(bottomMatches, n * 8 / 10) << "the bottom half is the inverted test card: " << bottomMatches << " of " << n;
 }
 
 TEST_F(BrowserReload, SurvivesALongRunOfEdits) {
