@@ -100,6 +100,7 @@ TEST(CompileFixtures, ScreenSpaceVertexShadersAreRecognised) {
     };
     EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_pixels.fx"), CompiledPass::ScreenSpace::Pixels);
     EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_clip.fx"), CompiledPass::ScreenSpace::ClipSpace);
+    EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_vertex_id.fx"), CompiledPass::ScreenSpace::FromVertexId);
     EXPECT_EQ(screenSpaceOf("effects/basic_lit.fx"), CompiledPass::ScreenSpace::No);
 }
 

@@ -86,6 +86,7 @@ void printText(const Json& r) {
                         : p["draw"] == "nothing"          ? " (draws nothing)"
                         : p["screenSpace"] == "clipSpace" ? " (screen-space vertex shader: draws a full-screen quad in clip space)"
                         : p["screenSpace"] == "pixels"    ? " (screen-space vertex shader: draws a full-screen quad in pixels)"
+                        : p["screenSpace"] == "vertexId"  ? " (vertex shader reads no vertex input: draws 4 vertices as a strip)"
                                                           : "");
             for (const Json& why : p["reasons"])
                 std::printf("      not runnable: %s:%u:%u: %s\n", why["file"].get<std::string>().c_str(),

@@ -274,11 +274,12 @@ Json reflectionToJson(const CompiledEffect& effect) {
             pj["annotations"] = annotationsToJson(p.annotations);
             pj["draw"] = p.draw == PassDraw::Geometry ? "geometry" : p.draw == PassDraw::Buffer ? "buffer" : "nothing";
             // A Draw=Geometry pass whose vertex shader transforms nothing is drawn a full-screen
-            // quad by the hosts (CompiledPass::screenSpace): "clipSpace" or "pixels".
+            // quad by the hosts (CompiledPass::screenSpace): "clipSpace", "pixels" or "vertexId".
             const auto screen = cp ? cp->screenSpace : CompiledPass::ScreenSpace::No;
-            pj["screenSpace"] = screen == CompiledPass::ScreenSpace::ClipSpace ? "clipSpace"
-                                : screen == CompiledPass::ScreenSpace::Pixels  ? "pixels"
-                                                                                : "no";
+            pj["screenSpace"] = screen == CompiledPass::ScreenSpace::ClipSpace      ? "clipSpace"
+                                : screen == CompiledPass::ScreenSpace::Pixels       ? "pixels"
+                                : screen == CompiledPass::ScreenSpace::FromVertexId ? "vertexId"
+                                                                                     : "no";
 
             Json shaders = Json::array();
             for (const auto& s : p.shaders) {

@@ -91,8 +91,11 @@ struct CompiledPass {
     // rasterizer, transforms nothing: it is drawn a full-screen quad, as D3D post-processing
     // hosts do (XNA/MonoGame and DigitalRune post-processors, the DXSDK PostProcess sample),
     // in clip space, or in pixels when the vertex shader also reads the viewport size
-    // (`Position.xy /= ViewportSize`).
-    enum class ScreenSpace : uint8_t { No, ClipSpace, Pixels };
+    // (`Position.xy /= ViewportSize`). One that reads no vertex input at all (positions made
+    // from SV_VertexID, the D3D11 full-screen idiom) and feeds no geometry or tessellation
+    // stage is drawn four vertices as a triangle strip: a quad from ids 0-3, or the
+    // oversized-triangle trick's ids 0-2 (the fourth triangle falls outside the screen).
+    enum class ScreenSpace : uint8_t { No, ClipSpace, Pixels, FromVertexId };
     ScreenSpace screenSpace = ScreenSpace::No;
     bool runnable = true;
     std::vector<Unsupported> notRunnable;  // why not, when !runnable

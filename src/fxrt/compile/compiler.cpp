@@ -557,6 +557,14 @@ void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std
 }
 
 CompiledPass::ScreenSpace EffectCompiler::screenSpaceOf(const CompiledPass& pass) const {
+    bool hasVertexShader = false, feedsLaterStages = false;
+    for (uint32_t index : pass.shaders) {
+        const ShaderStage stage = m_artifacts[index].shader.stage;
+        hasVertexShader = hasVertexShader || stage == ShaderStage::Vertex;
+        feedsLaterStages = feedsLaterStages || stage == ShaderStage::Geometry || stage == ShaderStage::Hull ||
+                           stage == ShaderStage::Domain;
+    }
+    if (hasVertexShader && !feedsLaterStages && pass.vertexInputs.empty()) return CompiledPass::ScreenSpace::FromVertexId;
     bool readsPosition = false;
     for (const auto& in : pass.vertexInputs)
         if (in.semantic == "POSITION0" || in.semantic == "SV_POSITION0") readsPosition = true;

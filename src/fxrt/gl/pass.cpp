@@ -251,15 +251,19 @@ bool Pass::draw(const Mesh& mesh) {
     return afterDraw("draw");
 }
 
-bool Pass::drawVertices(uint32_t vertexCount) {
+bool Pass::drawVertices(uint32_t vertexCount) { return drawAttributeless(GL_TRIANGLES, vertexCount, "drawVertices"); }
+
+bool Pass::drawVertexIdQuad() { return drawAttributeless(GL_TRIANGLE_STRIP, 4, "drawVertexIdQuad"); }
+
+bool Pass::drawAttributeless(uint32_t mode, uint32_t vertexCount, const char* what) {
     if (!runnable()) return false;
     commit();
     Device& device = *m_effect->m_device;
     // An attribute-less draw still needs a bound VAO in core GL.
     if (!m_emptyVao) m_emptyVao = device.createVertexArray();
     device.state().bindVertexArray(m_emptyVao.name());
-    device.functions().DrawArrays(GL_TRIANGLES, 0, GLsizei(vertexCount));
-    return afterDraw("drawVertices");
+    device.functions().DrawArrays(GLenum(mode), 0, GLsizei(vertexCount));
+    return afterDraw(what);
 }
 
 bool Pass::afterDraw(const char* what) {

@@ -52,6 +52,9 @@ public:
     bool draw(const Mesh& mesh);
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
     bool drawVertices(uint32_t vertexCount);
+    // Four attribute-less vertices as a triangle strip: what a host draws for a vertex shader
+    // that makes a full-screen quad from SV_VertexID (CompiledPass::ScreenSpace::FromVertexId).
+    bool drawVertexIdQuad();
 
     Pass(Pass&&) noexcept = default;
     Pass& operator=(Pass&&) noexcept = default;
@@ -62,6 +65,7 @@ private:
     Pass() = default;
     bool bindVertexArray(const Mesh& mesh);
     bool afterDraw(const char* what);
+    bool drawAttributeless(uint32_t glMode, uint32_t vertexCount, const char* what);
     std::string where() const;
 
     Effect* m_effect = nullptr;

@@ -38,6 +38,7 @@ bool runPass(Pass& pass, Device& device, const FrameContext& frame, const PassTa
                     const glm::uvec2 size = frameViewport(frame, device);  // what VIEWPORTPIXELSIZE says
                     return pass.draw(device.pixelQuad(size.x, size.y));
                 }
+                case CompiledPass::ScreenSpace::FromVertexId: return pass.drawVertexIdQuad();
                 case CompiledPass::ScreenSpace::No: break;
             }
             return host.drawGeometry(pass);

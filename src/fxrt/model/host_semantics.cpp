@@ -198,7 +198,7 @@ bool isSceneInputTexture(const TextureDesc& texture) {
     if (!texture.resourceFile.empty() || texture.renderTarget) return false;
     if (texture.kind != TextureKind::Unspecified && texture.kind != TextureKind::Texture2D) return false;
     const std::string semantic = upper(texture.semantic);
-    for (std::string_view s : {"SOURCETEXTURE", "SCENETEXTURE", "SCREENTEXTURE", "SCENECOLOR", "SCENE"})
+    for (std::string_view s : {"SOURCETEXTURE", "SCENETEXTURE", "SCREENTEXTURE", "SCENECOLOR", "CURRENTSCENECOLOR", "SCENE"})
         if (semantic == s) return true;
     // The name without scope and type prefixes (g_, m_; tx, tex, t before a capital).
     std::string name = texture.name;
