@@ -389,6 +389,28 @@ TEST_F(Content, MatrixSwizzlesReadTheElementsTheyName) {
     EXPECT_NEAR(centre[2], 0.75f, 0.01f);
 }
 
+// An array member of a varying struct (`float4 Offset[3] : TEXCOORD1`, as SMAA passes its
+// offsets): element i is TEXCOORD(1 + i) on both sides, so the program links and each element
+// arrives where it was written.
+TEST_F(Content, ArrayVaryingsLinkElementByElement) {
+    const std::string effect = (m_dir / "array_varying.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "struct V { float2 uv : TEXCOORD0; float4 offset[3] : TEXCOORD1; float4 pos : SV_Position; };\n"
+                             "struct P { float2 uv : TEXCOORD0; float4 offset[3] : TEXCOORD1; };\n"
+                             "V VS(float4 p : POSITION) { V v; v.uv = 0; v.pos = mul(p, WVP);\n"
+                             "  v.offset[0] = float4(0.1, 0, 0, 0); v.offset[1] = float4(0, 0.5, 0, 0);\n"
+                             "  v.offset[2] = float4(0, 0, 0.9, 1); return v; }\n"
+                             "float4 PS(P i) : SV_Target { return float4(i.offset[0].x, i.offset[1].y, i.offset[2].z, 1); }\n"
+                             "technique10 T { pass P0 { SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(NULL);\n"
+                             "  SetPixelShader(CompileShader(ps_4_0, PS())); } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "8x8"}, "array_varying.png", &r);
+    const auto centre = out.pixel(4, 4);
+    EXPECT_NEAR(centre[0], 0.1f, 0.01f) << r.err;
+    EXPECT_NEAR(centre[1], 0.5f, 0.01f);
+    EXPECT_NEAR(centre[2], 0.9f, 0.01f);
+}
+
 // DDS as real effects name them: a BC1 2D texture uploaded compressed, an RGBA8 cube map
 // with a colour per face, a volume texture; a cube file sampled as 2D is refused by message.
 TEST_F(Content, DdsTexturesTwoDCubeAndVolume) {

@@ -336,6 +336,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         uint32_t unusedLocation = 0;
         if (request.producerOutputs)
             for (const auto& o : *request.producerOutputs) unusedLocation = std::max(unusedLocation, o.location + o.locationCount);
+        std::map<std::string, uint32_t> inputSemanticUses;
         for (const auto& r : byLocation(res.stage_inputs)) {
             std::string sem = semanticOf(r.id);
             const SPIRType& type = compiler.get_type(r.type_id);
@@ -346,6 +347,14 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
                 out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type), loc, locationCount(type, false), false});
                 inputIds.push_back(r.id);
                 continue;
+            }
+            // As for outputs: an array member of an input struct (`float4 Offset[3] : TEXCOORD1`,
+            // SMAA's) reaches here split into one input per element, all with the array's
+            // semantic; element i is TEXCOORD(1 + i), where its producer wrote it.
+            if (uint32_t seen = inputSemanticUses[sem]++; seen > 0) {
+                std::string stem;
+                const uint32_t index = semanticIndex(sem, stem) + seen;
+                sem = stem + std::to_string(index);
             }
             if (stage == ShaderStage::Pixel && (sem == "POSITION0" || sem == "VPOS0" || sem == "SV_POSITION0") &&
                 type.vecsize == 4 && type.array.empty()) {
