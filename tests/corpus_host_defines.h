@@ -47,14 +47,6 @@ inline std::filesystem::path corpusDir() {
 // CliCorpus.CheckPassesMostRealEffectsAndExplainsTheRest.
 inline const std::map<std::string, std::string>& corpusNoRunnableTechniques() {
     static const std::map<std::string, std::string> files = {
-        // D3D9 fixed-function vertex processing (pretransformed XYZRHW quads or sprites): GL
-        // core has no fixed-function pipeline and fxrt writes no stand-in vertex shader.
-        {"MonoGame__MonoGame/Tests/Assets/Effects/CustomSpriteBatchEffectComparisonSampler.fx",
-         "its one pass has no vertex shader (SpriteBatch's fixed-function vertex processing)"},
-        {"MonoGame__MonoGame.Samples/NeonShooter/NeonShooter.Core/Content/Shaders/BloomCombine.fx",
-         "its one pass has no vertex shader (SpriteBatch's fixed-function vertex processing)"},
-        {"walbourn__directx-sdk-legacy-samples/Direct3D/PostProcess/PP_ColorBloomH.fx",
-         "its one pass has no vertex shader (fixed-function pretransformed quad)"},
         // D3D9 fixed-function texture stages instead of a pixel shader.
         {"studio-nine__Engine-Nine/Source/Nine.Graphics/Shaders/ThickLine.fx",
          "its one pass has no pixel shader (fixed-function texture stages)"},

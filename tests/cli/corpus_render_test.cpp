@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured 77.4% (65 of 84 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
+// Measured 77.0% (67 of 87 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
 constexpr double kMinimumShare = 76.0;
 
 bool uniform(const fxrt::Image& image) { return fxrt::test::isUniform(image); }

@@ -101,6 +101,9 @@ TEST(CompileFixtures, ScreenSpaceVertexShadersAreRecognised) {
     EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_pixels.fx"), CompiledPass::ScreenSpace::Pixels);
     EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_clip.fx"), CompiledPass::ScreenSpace::ClipSpace);
     EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/post_vertex_id.fx"), CompiledPass::ScreenSpace::FromVertexId);
+    // A D3D9 pass with only a pixel shader gets the stand-in for fixed-function vertex
+    // processing, which passes the host's clip-space quad through.
+    EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/sprite_ps_only.fx"), CompiledPass::ScreenSpace::ClipSpace);
     EXPECT_EQ(screenSpaceOf("effects/basic_lit.fx"), CompiledPass::ScreenSpace::No);
 }
 
@@ -201,7 +204,7 @@ TEST(CompileCorpus, NeverCrashesAndPositionsEveryMessage) {
     // (fixed-function passes, asm, stream output). Measured 150 of 174 (86.2%, no host
     // defines); the threshold is that minus a small margin (3 techniques), so losing a few
     // runnable techniques fails here instead of going unnoticed.
-    EXPECT_GE(runnable * 100, techniques * 84) << runnable << " of " << techniques << " techniques runnable (want >= 84%)";
+    EXPECT_GE(runnable * 100, techniques * 87) << runnable << " of " << techniques << " techniques runnable (want >= 87%)";
     std::printf("corpus: %d files, %d of %d techniques runnable (%.1f%%)\n", files, runnable, techniques,
                 techniques ? 100.0 * runnable / techniques : 0.0);
 }

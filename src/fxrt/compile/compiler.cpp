@@ -150,7 +150,38 @@ private:
     std::map<std::string, uint32_t> m_shaderByIdentity;                       // final shader dedupe
     std::deque<ShaderArtifact> m_artifacts;  // parallel to effect.shaders; deque: producers are referenced while growing
     std::set<std::string> m_failedIdentities;
+    // Vertex shaders fxrt writes for D3D9 passes that have only a pixel shader; deque: plans
+    // point into it.
+    std::deque<ShaderDesc> m_standInShaders;
+    bool m_standInWritten = false;
+    const ShaderDesc* standInVertexShader(const PassDesc& pass, const ShaderDesc& pixel);
 };
+
+// D3D9 draws a pass without a vertex shader with fixed-function vertex processing: SpriteBatch
+// (XNA/MonoGame custom sprite effects are pixel shaders only) and the DXSDK's post-processing
+// quads send pretransformed positions, a vertex colour and one texture coordinate. Such a pass
+// gets this stand-in, which passes the host's quad through (clip-space position, white, its
+// UV), so the host draws it a full-screen quad (CompiledPass::ScreenSpace::ClipSpace) over the
+// scene input, as a sprite over the whole target.
+constexpr const char* kStandInVertexEntry = "fxrtFixedFunctionVS";
+
+const ShaderDesc* EffectCompiler::standInVertexShader(const PassDesc& pass, const ShaderDesc& pixel) {
+    if (!m_standInWritten) {
+        m_wrappers += "struct FxrtFixedFunctionVertex { float4 position : POSITION; float4 color : COLOR0; "
+                      "float2 uv : TEXCOORD0; };\n"
+                      "FxrtFixedFunctionVertex fxrtFixedFunctionVS(float4 position : POSITION, float2 uv : TEXCOORD0) {\n"
+                      "  FxrtFixedFunctionVertex o; o.position = position; o.color = float4(1, 1, 1, 1); o.uv = uv;\n"
+                      "  return o; }\n";
+        m_standInWritten = true;
+    }
+    ShaderDesc& vs = m_standInShaders.emplace_back();
+    vs.stage = ShaderStage::Vertex;
+    vs.entryPoint = kStandInVertexEntry;
+    // The pixel shader's model (ps_2_0 -> vs_2_0, ps_4_0_level_9_1 -> vs_4_0_level_9_1).
+    vs.profile = "vs" + pixel.profile.substr(std::min<size_t>(2, pixel.profile.size()));
+    vs.location = pass.location;
+    return &vs;
+}
 
 void EffectCompiler::planBindings() {
     m_plan.blockBindings["$Global"] = 0;
@@ -336,6 +367,21 @@ void EffectCompiler::planPasses() {
                 plan.notRunnable.push_back({pass.location, "a shader of pass '" + pass.name + "' is invalid"});
                 continue;
             }
+            const ShaderDesc* pixel = pass.shader(ShaderStage::Pixel);
+            const ShaderDesc* vertex = pass.shader(ShaderStage::Vertex);
+            const bool fixedFunctionVertices = t.syntax == TechniqueSyntax::D3D9 && pixel &&
+                                               pixel->kind == ShaderSourceKind::Hlsl && !plan.stages.empty() &&
+                                               (!vertex || vertex->kind == ShaderSourceKind::Null);
+            if (fixedFunctionVertices) {
+                StageJob job;
+                job.desc = standInVertexShader(pass, *pixel);
+                if (std::optional<Profile> profile = parseProfile(job.desc->profile)) {
+                    job.profile = *profile;
+                    job.profile.dx9 = plan.stages.front().profile.dx9;
+                    job.glslangEntry = kStandInVertexEntry;
+                    plan.stages.insert(plan.stages.begin(), job);
+                }
+            }
             if (const ShaderDesc* cs = pass.shader(ShaderStage::Compute); cs && cs->kind != ShaderSourceKind::Null)
                 notRunnable(plan, t, cs->location, "pass '" + pass.name + "' sets a compute shader");
             auto has = [&](ShaderStage st) {
@@ -345,7 +391,7 @@ void EffectCompiler::planPasses() {
             auto missing = [&](ShaderStage st) { return !pass.shader(st) || pass.shader(st)->kind == ShaderSourceKind::Null; };
             if (missing(ShaderStage::Vertex) && missing(ShaderStage::Pixel))
                 notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex or pixel shader (fixed-function pipeline)");
-            else if (missing(ShaderStage::Vertex))
+            else if (missing(ShaderStage::Vertex) && (plan.stages.empty() || plan.stages.front().desc->stage != ShaderStage::Vertex))
                 notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex shader (fixed-function vertex processing)");
             else if (missing(ShaderStage::Pixel))
                 notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no pixel shader (fixed-function texture stages)");

@@ -2089,8 +2089,8 @@ private:
         if (tech.syntax == TechniqueSyntax::D3D9) {
             if (!usable(ShaderStage::Vertex) && !usable(ShaderStage::Pixel))
                 pass.unsupported.push_back({pass.location, "pass has no shaders (fixed-function pipeline)"});
-            else if (!usable(ShaderStage::Vertex))
-                pass.unsupported.push_back({pass.location, "pass has no vertex shader (fixed-function vertex processing)"});
+            // A pixel shader alone is drawn with the compiler's stand-in for fixed-function
+            // vertex processing (a pretransformed quad: SpriteBatch effects, post-processing).
             else if (!usable(ShaderStage::Pixel))
                 pass.unsupported.push_back({pass.location, "pass has no pixel shader (fixed-function texture stages)"});
         } else if (!usable(ShaderStage::Vertex)) {
