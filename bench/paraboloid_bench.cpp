@@ -163,7 +163,19 @@ struct Row {
     Method method;
     const char* map;  // a map to compare between the sides
     bool frontToBack = false;  // nearest object first (early depth rejection)
+    bool noHand = false;  // no hand-written GL counterpart (the comparison skips the row)
 };
+
+// A generation with the effect's split length at `texels`: SubdivisionEdgeTexels (default
+// 12) or, for the chunked generation, ChunkedEdgeTexels (default 24); restored afterwards.
+void withEdgeTexels(ShowcaseRenderer& r, float texels, ParaboloidGeneration g) {
+    gl::Effect& e = r.effect(Method::Paraboloid);
+    const bool chunked = g == ParaboloidGeneration::Chunked;
+    const gl::ParameterHandle h = e.parameter(chunked ? "ChunkedEdgeTexels" : "SubdivisionEdgeTexels");
+    e.set(h, texels);
+    r.generateParaboloid(g);
+    e.set(h, chunked ? 24.0f : 12.0f);
+}
 
 std::vector<Row> methodRows(ShowcaseRenderer& renderer) {
     using bench::HandMethod;
@@ -183,6 +195,15 @@ std::vector<Row> methodRows(ShowcaseRenderer& renderer) {
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap"},
         {"paraboloid selective + cull + front-to-back", [r] { r->generateParaboloid(ParaboloidGeneration::Selective); },
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap", true},
+        {"paraboloid selective, split 24 texels + cull", [r] { withEdgeTexels(*r, 24.0f, ParaboloidGeneration::Selective); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap",
+         false, true},
+        {"paraboloid chunked, split 12 texels + cull", [r] { withEdgeTexels(*r, 12.0f, ParaboloidGeneration::Chunked); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap",
+         false, true},
+        {"paraboloid chunked selective (24 texels) + cull", [r] { r->generateParaboloid(ParaboloidGeneration::Chunked); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap",
+         false, true},
         {"paraboloid one pass (GS atlas)", [r] { r->generateParaboloid(ParaboloidGeneration::Atlas); },
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Atlas); }, false, HandMethod::ParaboloidAtlas, Method::Paraboloid, "ParaboloidAtlas"},
         {"cube six-pass", [r] { r->generateCube(CubeGeneration::SixPass); }, [r] { r->drawFrame(Method::Cube); }, false,
@@ -259,6 +280,10 @@ std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint
     double spreadLo = 1e9, spreadHi = 0.0;
     for (size_t i = 0; i < rows.size(); ++i) {
         Row& row = rows[i];
+        if (row.noHand) {
+            std::printf("  %-46s (no hand-written GL counterpart)\n", row.name.c_str());
+            continue;
+        }
         const bool hasOwn = own->supports(row.hand);
         r->setHostCulling(row.cull);
         r->setFrontToBack(row.frontToBack);
@@ -446,6 +471,9 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
         {"paraboloid plain gen, clipper-cut guard band", [&] { r->generateParaboloid(ParaboloidGeneration::Clipped); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid GS-subdivided + guard + select", [&] { r->generateParaboloid(ParaboloidGeneration::Subdivided); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid selective subdivision + guard + sel", [&] { r->generateParaboloid(ParaboloidGeneration::Selective); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid selective, split 24 texels", [&] { withEdgeTexels(*r, 24.0f, ParaboloidGeneration::Selective); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid chunked, split 12 texels", [&] { withEdgeTexels(*r, 12.0f, ParaboloidGeneration::Chunked); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid chunked selective (24 texels)", [&] { r->generateParaboloid(ParaboloidGeneration::Chunked); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid one-pass atlas", [&] { r->generateParaboloid(ParaboloidGeneration::Atlas); }, Method::Paraboloid, ParaboloidLookup::Atlas},
         {"cube six-pass", [&] { r->generateCube(CubeGeneration::SixPass); }, Method::Cube, ParaboloidLookup::Seed},
         {"sphere map", [&] { r->generateSphere(); }, Method::Sphere, ParaboloidLookup::Seed},
@@ -469,7 +497,8 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
                 " centres (useMixedDirectionEnvironment), tilted reflector\n", n);
     for (auto [name, g] : {std::pair{"plain gen + guard band + select", ParaboloidGeneration::Seamless},
                            std::pair{"GS-subdivided + guard + select", ParaboloidGeneration::Subdivided},
-                           std::pair{"selective subdivision + guard + select", ParaboloidGeneration::Selective}}) {
+                           std::pair{"selective subdivision + guard + select", ParaboloidGeneration::Selective},
+                           std::pair{"chunked selective (24 texels) + guard + select", ParaboloidGeneration::Chunked}}) {
         useMixedDirectionEnvironment(*r, composeTransform(glm::vec3(0.0f), glm::vec3(0.3f, 1.0f, 0.2f), 0.9f, 1.0f), 16, 8);
         r->generateParaboloid(g);
         const uint32_t draws = r->lastDrawCount(), subdivided = r->lastSubdividedDrawCount();
@@ -491,6 +520,7 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
         {"clipper-cut guard band + select", ParaboloidGeneration::Clipped, ParaboloidLookup::Seamless},
         {"GS-subdivided + guard + select", ParaboloidGeneration::Subdivided, ParaboloidLookup::Seamless},
         {"selective subdivision + guard + select", ParaboloidGeneration::Selective, ParaboloidLookup::Seamless},
+        {"chunked selective (24 texels) + guard + sel", ParaboloidGeneration::Chunked, ParaboloidLookup::Seamless},
         {"one-pass atlas", ParaboloidGeneration::Atlas, ParaboloidLookup::Atlas},
     };
     for (const SeamVariant& s : seams) {

@@ -93,6 +93,24 @@ float SubdivisionEdgeTexels : SUBDIVISIONEDGETEXELS <
     float UIMin = 2.0; float UIMax = 256.0; float UIStep = 1.0;
 > = 12.0;
 
+// The chunked selective generation's split length (SubdivisionEdgeTexels for its GS): 24
+// texels, half the GS output of 12 on the sample scene and still within one rim texel at a
+// 16x8 environment (tests/showcase).
+float ChunkedEdgeTexels : CHUNKEDEDGETEXELS <
+    string UIName = "Chunked subdivision edge length (texels)";
+    string UIWidget = "Slider";
+    float UIMin = 2.0; float UIMax = 256.0; float UIStep = 1.0;
+> = 24.0;
+
+// The chunked selective generation splits an edge only where the warp may bow it by more
+// than this (texels; the host passes RendererOptions::subdivisionBowTexels, and draws a chunk
+// plainly when its own bound is below it: see SubdivideBowFrontGS).
+float SubdivisionBowTexels : SUBDIVISIONBOWTEXELS <
+    string UIName = "Subdivision bow threshold (texels)";
+    string UIWidget = "Slider";
+    float UIMin = 0.01; float UIMax = 4.0; float UIStep = 0.01;
+> = 0.25;
+
 texture FrontMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = PARABOLOID_FORMAT; >;
 texture BackMap : RENDERCOLORTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = PARABOLOID_FORMAT; >;
 texture ParaboloidDepth : RENDERDEPTHSTENCILTARGET < int2 Dimensions = {PARABOLOID_SIZE, PARABOLOID_SIZE}; string Format = "D24S8"; >;
@@ -328,10 +346,59 @@ bool pointBefore(float3 a, float3 b)
 
 // How many pieces an edge is split into: from its own two warped endpoints only, so both
 // triangles that share it split it alike (no T-junctions, so no cracks).
-int edgeLevel(float2 a, float2 b)
+int edgeLevelFor(float2 a, float2 b, float edgeTexels)
 {
     float texels = length(a - b) * 0.5 * PARABOLOID_SIZE;
-    return (int)clamp(ceil(texels / SubdivisionEdgeTexels), 1.0, 8.0);
+    return (int)clamp(ceil(texels / edgeTexels), 1.0, 8.0);
+}
+
+int edgeLevel(float2 a, float2 b)
+{
+    return edgeLevelFor(a, b, SubdivisionEdgeTexels);
+}
+
+// fxrt::paraboloidBowTexels (src/fxrt/scene/sample_scene.cpp) in the shader: the bound on
+// how far the warp bows a straight edge of length `edge` inside the world sphere
+// (centre, radius), in texels of this map (direction +1 front, -1 back).
+float paraboloidBowTexels(float3 centre, float radius, float edge, float direction)
+{
+    float3 p = mul(float4(centre, 1.0), ParaboloidBasis).xyz;
+    p.z *= direction;
+    float d = length(p);
+    if (d <= radius)
+        return 1e30;  // encloses the centre
+    const float pi = 3.14159265;
+    float edgeAngle = 2.0 * asin(min(1.0, edge / (2.0 * (d - radius))));
+    float angularRadius = asin(min(1.0, radius / d));
+    float polar = acos(clamp(p.z / d, -1.0, 1.0));
+    float keep = acos(clamp(-ParaboloidGuardBand, -1.0, 1.0));
+    if (polar - angularRadius - edgeAngle > keep)
+        return 0.0;
+    float worst = min(pi, min(polar + angularRadius + edgeAngle, keep + edgeAngle));
+    float magnification = 1.0 / max(1e-3, 1.0 + cos(worst));
+    float len = edgeAngle * magnification;
+    return len * len / 8.0 * 0.5 * PARABOLOID_SIZE;
+}
+
+// edgeLevel at ChunkedEdgeTexels, but 1 (the edge stays straight) where the bound above, taken on the edge's
+// own sphere, says the warp bows it by at most SubdivisionBowTexels (with 1% to spare for
+// the shader's float and trig rounding against the host's). An edge inside a chunk that
+// the host draws plainly lies in the chunk's bounding sphere and is no longer than its
+// longest edge, so its own bound is at most the chunk's: the subdivided neighbour keeps
+// the shared edge straight too, and plain and subdivided chunks meet without T-junctions.
+// The endpoints go in lexicographic order, so both triangles of an edge compute alike.
+int edgeLevelBow(WORLD_VERTEX p, WORLD_VERTEX q, float2 a, float2 b, float direction)
+{
+    float3 lo = p.worldPosition.xyz;
+    float3 hi = q.worldPosition.xyz;
+    if (pointBefore(hi, lo))
+    {
+        lo = q.worldPosition.xyz;
+        hi = p.worldPosition.xyz;
+    }
+    float e = length(hi - lo);
+    float bow = paraboloidBowTexels(0.5 * (lo + hi), 0.5 * e, e, direction);
+    return bow > SubdivisionBowTexels * 1.01 ? edgeLevelFor(a, b, ChunkedEdgeTexels) : 1;
 }
 
 // Point m of n along edge p -> q (grid step of the triangle's n x n split), snapped to the
@@ -365,7 +432,7 @@ WORLD_VERTEX edgePoint(WORLD_VERTEX p, WORLD_VERTEX q, int level, int m, int n)
 // vertices: 80 for n = 8, of SUBDIVIDED_OUTPUT's 12 floats (960), within GL's minimum
 // MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS of 1024. (With GS_OUTPUT's 14 floats, 80 x 14 = 1120:
 // llvmpipe took it, NVIDIA's driver refused to link it, "can only emit 73 vertices of this size".)
-void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
+void subdivideTriangle(WORLD_VERTEX IN[3], float direction, bool bowLimited, inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
     GS_OUTPUT a = paraboloidVertex(IN[0].worldPosition.xyz, IN[0].color, IN[0].normal, direction);
     GS_OUTPUT b = paraboloidVertex(IN[1].worldPosition.xyz, IN[1].color, IN[1].normal, direction);
@@ -373,9 +440,19 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
     float guard = -ParaboloidGuardBand;
     if (a.hemisphere < guard && b.hemisphere < guard && c.hemisphere < guard)
         return;  // wholly in the other map
-    int levelAB = edgeLevel(a.position.xy, b.position.xy);
-    int levelCB = edgeLevel(c.position.xy, b.position.xy);
-    int levelAC = edgeLevel(a.position.xy, c.position.xy);
+    int levelAB, levelCB, levelAC;
+    if (bowLimited)
+    {
+        levelAB = edgeLevelBow(IN[0], IN[1], a.position.xy, b.position.xy, direction);
+        levelCB = edgeLevelBow(IN[2], IN[1], c.position.xy, b.position.xy, direction);
+        levelAC = edgeLevelBow(IN[0], IN[2], a.position.xy, c.position.xy, direction);
+    }
+    else
+    {
+        levelAB = edgeLevel(a.position.xy, b.position.xy);
+        levelCB = edgeLevel(c.position.xy, b.position.xy);
+        levelAC = edgeLevel(a.position.xy, c.position.xy);
+    }
     int n = max(levelAB, max(levelCB, levelAC));
     float invN = 1.0 / n;
 
@@ -418,13 +495,26 @@ void subdivideTriangle(WORLD_VERTEX IN[3], float direction, inout TriangleStream
 [maxvertexcount(80)]
 void SubdivideFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
-    subdivideTriangle(IN, 1.0, stream);
+    subdivideTriangle(IN, 1.0, false, stream);
 }
 
 [maxvertexcount(80)]
 void SubdivideBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
 {
-    subdivideTriangle(IN, -1.0, stream);
+    subdivideTriangle(IN, -1.0, false, stream);
+}
+
+// The chunked selective generation's GS: edges split only where they bow (edgeLevelBow).
+[maxvertexcount(80)]
+void SubdivideBowFrontGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
+{
+    subdivideTriangle(IN, 1.0, true, stream);
+}
+
+[maxvertexcount(80)]
+void SubdivideBowBackGS(triangle WORLD_VERTEX IN[3], inout TriangleStream<SUBDIVIDED_OUTPUT> stream)
+{
+    subdivideTriangle(IN, -1.0, true, stream);
 }
 
 // Atlas: one pass, each triangle to both halves (front left, back right). The back copy
@@ -815,6 +905,72 @@ technique GenerateParaboloidMapsSelective
     {
         VertexShader = compile vs_4_0 WorldVertexVS();
         GeometryShader = compile gs_4_0 SubdivideBackGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+}
+
+// Chunked selective subdivision: the same four passes, but the host decides per chunk of a
+// mesh (fxrt::splitMeshIntoChunks: compact groups of triangles with their own bounding
+// spheres), so only the chunks of a big object (the sky) that reach the rim band take the
+// subdividing pass, and its GS splits only the edges that bow (edgeLevelBow), which keeps
+// every edge a plain chunk shares with a subdivided one straight on both sides.
+technique GenerateParaboloidMapsChunked
+{
+    pass FrontPlain
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass FrontSubdivided
+    <
+        string Script = "RenderColorTarget0=FrontMap; RenderDepthStencilTarget=ParaboloidDepth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideBowFrontGS();
+        PixelShader = compile ps_4_0 SubdividedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CW;
+        AlphaBlendEnable = false;
+    }
+
+    pass BackPlain
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; ClearSetColor=ParaboloidClearColor; ClearSetDepth=ParaboloidClearDepth; Clear=Color; Clear=Depth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 GenerateParaboloidClippedVS(-1.0);
+        PixelShader = compile ps_4_0 GenerateParaboloidClippedPS();
+        ZEnable = true;
+        ZWriteEnable = true;
+        ZFunc = LessEqual;
+        CullMode = CCW;
+        AlphaBlendEnable = false;
+    }
+
+    pass BackSubdivided
+    <
+        string Script = "RenderColorTarget0=BackMap; RenderDepthStencilTarget=ParaboloidDepth; Draw=Geometry;";
+    >
+    {
+        VertexShader = compile vs_4_0 WorldVertexVS();
+        GeometryShader = compile gs_4_0 SubdivideBowBackGS();
         PixelShader = compile ps_4_0 SubdividedPS();
         ZEnable = true;
         ZWriteEnable = true;

@@ -143,6 +143,64 @@ TEST(SampleScene, OnlyTheSkyNeedsSubdivisionInTheSampleScene) {
     }
 }
 
+// Chunks: every triangle once, at most maxTriangles each, every stream copied exactly,
+// bounds that hold the chunk's vertices.
+TEST(SampleScene, SplitMeshIntoChunksCoversTheMeshWithBoundedChunks) {
+    const MeshData sky = makeUvSphere({50.0f, 64, 32});
+    const std::vector<MeshChunk> chunks = splitMeshIntoChunks(sky, 128);
+    uint32_t triangles = 0;
+    for (const MeshChunk& c : chunks) {
+        const uint32_t t = uint32_t(c.mesh.indices.size() / 3);
+        EXPECT_LE(t, 128u);
+        EXPECT_GE(t, 32u) << "median splits keep chunks of similar size";
+        triangles += t;
+        ASSERT_EQ(c.mesh.streams.size(), sky.streams.size());
+        const VertexStream* pos = c.mesh.stream("POSITION0");
+        for (size_t v = 0; v < c.mesh.vertexCount(); ++v) {
+            const glm::vec3 p(pos->data[3 * v], pos->data[3 * v + 1], pos->data[3 * v + 2]);
+            EXPECT_LE(glm::length(p - c.centre), c.radius);
+        }
+        EXPECT_EQ(c.longestEdge, longestEdge(c.mesh));
+        EXPECT_LT(c.radius, 35.0f) << "a patch of the radius-50 sphere, not a ring (radius ~50)";
+    }
+    EXPECT_EQ(triangles, triangleCount(sky));
+    EXPECT_EQ(splitMeshIntoChunks(sky, 100000).size(), 1u);
+    EXPECT_EQ(splitMeshIntoChunks(sky, 100000)[0].mesh.indices, sky.indices);
+}
+
+// What keeps plain and subdivided chunks crack-free: the bound taken on one edge's own
+// sphere (centre its midpoint, radius half its length) never exceeds the bound of the chunk
+// that holds it (chunkBowTexels, nor its bounding sphere's), so an edge of a chunk drawn
+// plainly is never split by the subdividing GS of its neighbour
+// (effects/dual_paraboloid_environment_map.fx, edgeLevelBow). Two skies (the sample's and a
+// coarse one, centred and off the reflector's centre), two orientations, both maps.
+TEST(SampleScene, AnEdgesBowBoundNeverExceedsItsChunks) {
+    for (const MeshData& sky : {makeUvSphere({50.0f, 64, 32}), makeUvSphere({50.0f, 16, 8})})
+    for (const glm::mat4& basis : {glm::mat4(1.0f), paraboloidBasis(composeTransform(glm::vec3(0.0f), glm::vec3(0.3f, 1.0f, 0.2f), 0.9f, 1.0f)),
+                                   paraboloidBasis(composeTransform(glm::vec3(4.0f, -3.0f, 10.0f), glm::vec3(-0.7f, 0.2f, 0.5f), 2.3f, 1.0f))})
+        for (float dir : {1.0f, -1.0f}) {
+            const std::vector<MeshChunk> chunks = splitMeshIntoChunks(sky, 64);
+            uint32_t plain = 0, subdivided = 0;
+            for (const MeshChunk& c : chunks) {
+                // Both bounds hold, so the host takes the smaller (ShowcaseRenderer's Chunked).
+                const float chunk = std::min(chunkBowTexels(basis, c.points, c.longestEdge, dir, 512, 0.02f),
+                                             paraboloidBowTexels(basis, c.centre, c.radius, c.longestEdge, dir, 512, 0.02f));
+                (chunk > 0.25f ? subdivided : plain)++;
+                const VertexStream* pos = c.mesh.stream("POSITION0");
+                auto at = [&](uint32_t i) { return glm::vec3(pos->data[3 * i], pos->data[3 * i + 1], pos->data[3 * i + 2]); };
+                for (size_t k = 0; k + 2 < c.mesh.indices.size(); k += 3)
+                    for (int e = 0; e < 3; ++e) {
+                        const glm::vec3 a = at(c.mesh.indices[k + e]), b = at(c.mesh.indices[k + (e + 1) % 3]);
+                        const float len = glm::length(a - b);
+                        const float edge = paraboloidBowTexels(basis, 0.5f * (a + b), 0.5f * len, len, dir, 512, 0.02f);
+                        EXPECT_LE(edge, chunk * 1.0001f + 1e-6f);
+                    }
+            }
+            if (sky.indices.size() > 1000) EXPECT_GT(plain, 0u) << "the chunks near the map's centre";
+            EXPECT_GT(subdivided, 0u) << "the chunks along the rim";
+        }
+}
+
 TEST(SampleScene, FrontToBackOrderPutsTheNearestFirstAndTheSkyLast) {
     SampleScene s = SampleScene::build();
     std::vector<size_t> order = frontToBackOrder(s.environment, s.reflectorCentre);

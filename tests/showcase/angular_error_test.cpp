@@ -35,8 +35,9 @@ protected:
         return errorReport(p.rgba, p.width, p.height);
     }
     // The same on the mixed scene (useMixedDirectionEnvironment, showcase_renderer.h) for `reflector`.
-    ErrorReport measureMixed(const glm::mat4& reflector, ParaboloidGeneration generation) {
-        useMixedDirectionEnvironment(*s_renderer, reflector, 16, 8);
+    ErrorReport measureMixed(const glm::mat4& reflector, ParaboloidGeneration generation, uint32_t skySlices = 16,
+                             uint32_t skyStacks = 8) {
+        useMixedDirectionEnvironment(*s_renderer, reflector, skySlices, skyStacks);
         EXPECT_TRUE(s_renderer->generateParaboloid(generation)) << formatGcc(s_renderer->takeDiagnostics());
         ProbeImage p = s_renderer->probe(Method::Paraboloid, ParaboloidLookup::Seamless, ProbeKind::Error, 1024, 1024);
         EXPECT_EQ(p.rgba.size(), 1024u * 1024u * 4u) << formatGcc(s_renderer->takeDiagnostics());
@@ -153,6 +154,63 @@ TEST_F(ShowcaseAngularError, SelectiveSubdivisionWithHostCullingKeepsTheRimBound
     EXPECT_LT(draws, 2u * r.scene().environment.size()) << "the centre spheres are behind the other map";
     EXPECT_LE(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
     EXPECT_EQ(e.all.emptyTouched(), 0u) << formatStats(e.all);
+}
+
+// Chunked selective subdivision on the mixed scene: the sky is split into chunks, those
+// that reach a rim band take the subdividing pass and the rest the plain one. At 16x8 every
+// chunk of the coarse sky needs subdivision (subdivided chunks meet subdivided chunks); at
+// 48x24 the chunks near the map centres are drawn plainly, so plain and subdivided chunks
+// share edges. A T-junction where they meet would leave holes (the negative control below
+// shows that it does); the rim and centre bounds must hold too. Chunks of 16 and 128
+// triangles, three orientations at 16x8, with and without host culling and front-to-back.
+TEST_F(ShowcaseAngularError, ChunkedSelectiveSubdivisionKeepsTheRimBoundAndLeavesNoHolesAtChunkBorders) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    const glm::mat4 orientations[] = {testing::tiltedReflector(), glm::mat4(1.0f),
+                                      composeTransform(glm::vec3(0.0f), glm::vec3(-0.7f, 0.2f, 0.5f), 2.3f, 1.0f)};
+    for (uint32_t slices : {16u, 48u})
+        for (uint32_t chunk : {16u, 128u})
+            for (bool cull : {false, true})
+                for (const glm::mat4& reflector : orientations) {
+                    if (slices != 16u && &reflector != &orientations[0]) continue;
+                    r.setChunkTriangles(chunk);
+                    r.setHostCulling(cull);
+                    r.setFrontToBack(cull);
+                    ErrorReport e = measureMixed(reflector, ParaboloidGeneration::Chunked, slices, slices / 2);
+                    const uint32_t draws = r.lastDrawCount(), subdivided = r.lastSubdividedDrawCount();
+                    r.setHostCulling(false);
+                    r.setFrontToBack(false);
+                    SCOPED_TRACE("sky " + std::to_string(slices) + " x " + std::to_string(slices / 2) + ", chunks of " +
+                                 std::to_string(chunk) + (cull ? ", host culling" : ""));
+                    const uint32_t smallSpheres = 2u * uint32_t(r.scene().environment.size() - 1);
+                    EXPECT_GT(subdivided, 0u);
+                    if (!cull) EXPECT_GT(draws, smallSpheres + 2u) << "the sky drawn in chunks";
+                    if (slices == 48u && !cull) EXPECT_LT(subdivided, draws - smallSpheres) << "some sky chunks drawn plainly";
+                    EXPECT_LE(e.rim.p99, kRimTexel) << "rim band: " << formatStats(e.rim);
+                    EXPECT_LE(e.centre.p99, paraboloidCentreTexelAngle(kN)) << "centre band: " << formatStats(e.centre);
+                    EXPECT_EQ(e.all.emptyTouched(), 0u) << "all directions: " << formatStats(e.all);
+                }
+    r.setChunkTriangles(128);
+}
+
+// The negative control of the test above: with a loose host threshold (4 texels: plain
+// chunks reach far towards the rim) and a GS that splits every edge that bows at all
+// (threshold 0.01), the subdivided chunks split edges that their plain neighbours draw
+// straight, and the T-junctions leave holes; with the GS's threshold equal to the host's
+// (the chunked generation as shipped) the same scene has none.
+TEST_F(ShowcaseAngularError, ChunkBordersCrackWhenTheShaderSplitsEdgesThatPlainChunksDrawStraight) {
+    ASSERT_TRUE(s_renderer);
+    ShowcaseRenderer& r = *s_renderer;
+    r.setChunkTriangles(16);
+    r.setSubdivisionBowTexels(4.0f);
+    r.setShaderBowTexels(0.01f);
+    ErrorReport cracked = measureMixed(testing::tiltedReflector(), ParaboloidGeneration::Chunked, 32, 16);
+    r.setShaderBowTexels(0.0f);
+    ErrorReport agreed = measureMixed(testing::tiltedReflector(), ParaboloidGeneration::Chunked, 32, 16);
+    r.setSubdivisionBowTexels(0.25f);
+    r.setChunkTriangles(128);
+    EXPECT_GT(cracked.all.emptyTouched(), 0u) << formatStats(cracked.all);
+    EXPECT_EQ(agreed.all.emptyTouched(), 0u) << formatStats(agreed.all);
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ TEST_F(ShowcaseSeam, SeamTreatmentKeepsTheSeamWhite) {
     for (auto [g, lookup, name] : {std::tuple{ParaboloidGeneration::Seamless, ParaboloidLookup::Seamless, "guard band"},
                                    std::tuple{ParaboloidGeneration::Subdivided, ParaboloidLookup::Seamless, "subdivided"},
                                    std::tuple{ParaboloidGeneration::Selective, ParaboloidLookup::Seamless, "selective"},
+                                   std::tuple{ParaboloidGeneration::Chunked, ParaboloidLookup::Seamless, "chunked selective"},
                                    std::tuple{ParaboloidGeneration::Clipped, ParaboloidLookup::Seamless, "clipper-cut guard band"},
                                    std::tuple{ParaboloidGeneration::Atlas, ParaboloidLookup::Atlas, "atlas"}}) {
         SeamReport s = measure(g, lookup);

@@ -23,6 +23,7 @@ const char* toString(ParaboloidGeneration g) {
         case ParaboloidGeneration::Atlas: return "one pass (GS atlas)";
         case ParaboloidGeneration::Selective: return "two-pass, GS-subdivided where the warp bows";
         case ParaboloidGeneration::Clipped: return "two-pass + guard band cut by the clipper";
+        case ParaboloidGeneration::Chunked: return "two-pass, GS-subdivided per chunk where the warp bows";
     }
     return "?";
 }
@@ -153,6 +154,26 @@ void ShowcaseRenderer::setEnvironment(const std::vector<MeshData>& meshes, const
     }
     m_scene.meshes = meshes;
     m_scene.environment = objects;
+    splitChunks();
+}
+
+void ShowcaseRenderer::setChunkTriangles(uint32_t triangles) {
+    m_options.chunkTriangles = triangles;
+    splitChunks();
+}
+
+void ShowcaseRenderer::splitChunks() {
+    m_chunks.clear();
+    m_chunkMeshes.clear();
+    for (const MeshData& m : m_scene.meshes) {
+        m_chunks.push_back(splitMeshIntoChunks(m, m_options.chunkTriangles));
+        m_chunkMeshes.emplace_back();
+        if (m_chunks.back().size() > 1)
+            for (MeshChunk& c : m_chunks.back()) {
+                m_chunkMeshes.back().push_back(gl::Mesh::create(*m_device, c.mesh));
+                c.mesh = MeshData();  // the bounds and points are what the host keeps
+            }
+    }
 }
 
 void ShowcaseRenderer::setReflectorWorld(const glm::mat4& world) {
@@ -185,12 +206,59 @@ float largestScale(const glm::mat4& world) {
 
 bool ShowcaseRenderer::objectNeedsSubdivision(size_t index, float direction) const {
     const SceneObject& o = m_scene.environment[index];
-    const float edge = m_longestEdge[o.mesh] * largestScale(o.world);
+    return boundsNeedSubdivision(o.boundsCentre, o.boundsRadius, m_longestEdge[o.mesh] * largestScale(o.world), direction);
+}
+
+float ShowcaseRenderer::guardBand() const {
     float guard = 0.02f;  // the effect's default, unless the effect says otherwise
     if (gl::ParameterHandle h = m_effects[size_t(Method::Paraboloid)]->effect->parameter("ParaboloidGuardBand"))
         if (auto v = m_effects[size_t(Method::Paraboloid)]->effect->get(h); v && !v->numbers.empty()) guard = float(v->numbers[0]);
-    return sphereNeedsSubdivision(paraboloidBasis(m_reflectorWorld), o.boundsCentre, o.boundsRadius, edge, direction,
-                                  m_options.paraboloidSize, guard, m_options.subdivisionBowTexels);
+    return guard;
+}
+
+bool ShowcaseRenderer::boundsNeedSubdivision(glm::vec3 centre, float radius, float edge, float direction) const {
+    return sphereNeedsSubdivision(paraboloidBasis(m_reflectorWorld), centre, radius, edge, direction, m_options.paraboloidSize,
+                                  guardBand(), m_options.subdivisionBowTexels);
+}
+
+bool ShowcaseRenderer::drawChunked(gl::Pass& pass, int direction, int subdivided) {
+    EffectSlot& s = *m_effects[size_t(Method::Paraboloid)];
+    const glm::mat4 basis = paraboloidBasis(m_reflectorWorld);
+    const int map = direction > 0 ? 0 : 1;
+    bool ok = true;
+    auto setObject = [&](const SceneObject& o) {
+        bool set = true;
+        if (s.world) set = s.effect->set(s.world, o.world) && set;
+        if (s.material) set = s.effect->set(s.material, o.color) && set;
+        if (s.emissive) set = s.effect->set(s.emissive, o.emissive) && set;
+        if (!set && ok) m_diagnostics.error({}, "showcase: per-object parameters of " + pass.name() + " could not be set");
+        ok = set && ok;
+    };
+    for (size_t index : drawOrder()) {
+        const SceneObject& o = m_scene.environment[index];
+        if (m_options.hostCulling && sphereBehindHemisphere(basis, o.boundsCentre, o.boundsRadius, float(direction))) continue;
+        const std::vector<uint8_t>& passes = m_chunkSubdivide[map][index];
+        if (passes.empty()) {  // the whole object plainly
+            if (subdivided == 1) continue;
+            setObject(o);
+            ok = pass.draw(m_meshes[o.mesh]) && ok;
+            ++m_lastDraws;
+            m_lastTriangles += triangleCount(m_scene.meshes[o.mesh]);
+            continue;
+        }
+        bool objectSet = false;
+        for (size_t c = 0; c < passes.size(); ++c) {
+            if (passes[c] == 2 || passes[c] != uint8_t(subdivided)) continue;  // 2: culled
+            if (!objectSet) { setObject(o); objectSet = true; }
+            const bool whole = m_chunkMeshes[o.mesh].empty();
+            ok = pass.draw(whole ? m_meshes[o.mesh] : m_chunkMeshes[o.mesh][c]) && ok;
+            const uint64_t tris = whole ? triangleCount(m_scene.meshes[o.mesh]) : m_chunkMeshes[o.mesh][c].indexCount() / 3;
+            ++m_lastDraws;
+            m_lastTriangles += tris;
+            if (subdivided == 1) { ++m_lastSubdividedDraws; m_lastSubdividedTriangles += tris; }
+        }
+    }
+    return ok;
 }
 
 // Scene order, or nearest surface first (fxrt::frontToBackOrder).
@@ -241,7 +309,36 @@ bool ShowcaseRenderer::runTechnique(Method method, const char* name, const gl::F
     m_lastDraws = 0;
     m_lastTriangles = 0;
     m_lastSubdividedDraws = 0;
+    m_lastSubdividedTriangles = 0;
     bool ok = true;
+    if (cullKind == 4) {
+        // Per map and object: no entry where the whole object is drawn plainly; else per
+        // chunk 0 plain, 1 subdivided, 2 culled (behind the hemisphere, with host culling).
+        const glm::mat4 basis = paraboloidBasis(m_reflectorWorld);
+        for (int map = 0; map < 2; ++map) {
+            const float direction = map == 0 ? 1.0f : -1.0f;
+            m_chunkSubdivide[map].assign(m_scene.environment.size(), {});
+            for (size_t k = 0; k < m_scene.environment.size(); ++k) {
+                if (!objectNeedsSubdivision(k, direction)) continue;
+                const SceneObject& o = m_scene.environment[k];
+                const float scale = largestScale(o.world);
+                const glm::mat4 toParaboloid = basis * o.world;
+                for (const MeshChunk& c : m_chunks[o.mesh]) {
+                    const glm::vec3 centre(o.world * glm::vec4(c.centre, 1.0f));
+                    const float radius = c.radius * scale;
+                    // Two bounds on every edge's own bound (what the GS tests): take the smaller.
+                    const float bow = std::min(chunkBowTexels(toParaboloid, c.points, c.longestEdge * scale, direction,
+                                                              m_options.paraboloidSize, guardBand()),
+                                               paraboloidBowTexels(basis, centre, radius, c.longestEdge * scale, direction,
+                                                                   m_options.paraboloidSize, guardBand()));
+                    uint8_t v = bow > m_options.subdivisionBowTexels ? 1 : 0;
+                    if (m_options.hostCulling && sphereBehindHemisphere(basis, centre, radius, direction)) v = 2;
+                    m_chunkSubdivide[map][k].push_back(v);
+                }
+            }
+        }
+        if (gl::ParameterHandle h = e.parameter("SubdivisionBowTexels")) e.set(h, m_options.shaderBowTexels > 0.0f ? m_options.shaderBowTexels : m_options.subdivisionBowTexels);
+    }
     if (cullKind == 3)
         for (int map = 0; map < 2; ++map) {
             m_subdivide[map].assign(m_scene.environment.size(), false);
@@ -253,6 +350,10 @@ bool ShowcaseRenderer::runTechnique(Method method, const char* name, const gl::F
         if (!p.apply(frame)) { ok = false; continue; }
         if (cullKind == 3) {
             ok = drawEnvironment(method, p, nullptr, i < 2 ? 1 : -1, -1, int(i % 2)) && ok;
+            continue;
+        }
+        if (cullKind == 4) {
+            ok = drawChunked(p, i < 2 ? 1 : -1, int(i % 2)) && ok;
             continue;
         }
         int hemisphere = cullKind == 1 && m_options.hostCulling ? (i == 0 ? 1 : -1) : 0;
@@ -271,6 +372,7 @@ bool ShowcaseRenderer::generateParaboloid(ParaboloidGeneration g) {
         case ParaboloidGeneration::Atlas: return runTechnique(Method::Paraboloid, "GenerateParaboloidAtlas", frame, 0);
         case ParaboloidGeneration::Selective: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsSelective", frame, 3);
         case ParaboloidGeneration::Clipped: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsClipped", frame, 1);
+        case ParaboloidGeneration::Chunked: return runTechnique(Method::Paraboloid, "GenerateParaboloidMapsChunked", frame, 4);
     }
     return false;
 }

@@ -31,7 +31,10 @@ namespace fxrt::showcase {
 // Selective: per object, the plain vertex-shader pass (guard band) or the subdividing GS
 // pass, by fxrt::sphereNeedsSubdivision (the warp's bow bound) for each map.
 // Clipped: Seamless with the guard band cut by a clip distance instead of per pixel.
-enum class ParaboloidGeneration : uint8_t { Seed, Seamless, Subdivided, Atlas, Selective, Clipped };
+// Chunked: Selective decided per chunk of each mesh (fxrt::splitMeshIntoChunks, at most
+// RendererOptions::chunkTriangles a chunk) for objects that need subdivision as a whole, with
+// a GS that splits only the edges that bow (crack-free where plain and subdivided chunks meet).
+enum class ParaboloidGeneration : uint8_t { Seed, Seamless, Subdivided, Atlas, Selective, Clipped, Chunked };
 enum class ParaboloidLookup : uint8_t { Seed, Seamless, Atlas };
 enum class CubeGeneration : uint8_t { SixPass, Layered };
 enum class Method : uint8_t { Paraboloid, Cube, Sphere };
@@ -49,6 +52,10 @@ struct RendererOptions {
     bool hostCulling = false;  // skip objects wholly behind a hemisphere / outside a cube face
     bool frontToBack = false;  // draw map generations nearest object first (early depth rejection)
     float subdivisionBowTexels = 0.25f;  // Selective: subdivide where the warp may bow an edge further
+    uint32_t chunkTriangles = 128;  // Chunked: triangles a chunk at most (read when the scene is set)
+    // Chunked: the GS's edge threshold (SubdivisionBowTexels); 0: subdivisionBowTexels. Only
+    // the crack test's negative control sets it below the host's (edges of plain chunks split).
+    float shaderBowTexels = 0.0f;
     ContextKind context = ContextKind::OSMesa;
 };
 
@@ -72,6 +79,10 @@ public:
     void setCamera(const glm::mat4& view, const glm::mat4& projection, glm::vec3 position);
     void setHostCulling(bool enabled) { m_options.hostCulling = enabled; }
     void setFrontToBack(bool enabled) { m_options.frontToBack = enabled; }
+    // Chunked: the largest chunk; re-splits the current scene's meshes.
+    void setChunkTriangles(uint32_t triangles);
+    void setSubdivisionBowTexels(float texels) { m_options.subdivisionBowTexels = texels; }
+    void setShaderBowTexels(float texels) { m_options.shaderBowTexels = texels; }
     // true (default): the sphere map faces the camera (pictures); false: it uses the
     // paraboloid basis, so probes compare the same directions across methods.
     void setSphereMapViewAligned(bool enabled) { m_sphereViewAligned = enabled; }
@@ -97,6 +108,7 @@ public:
     uint64_t lastTriangleCount() const { return m_lastTriangles; }
     // Of lastDrawCount(), the draws that went through a subdividing GS pass.
     uint32_t lastSubdividedDrawCount() const { return m_lastSubdividedDraws; }
+    uint64_t lastSubdividedTriangleCount() const { return m_lastSubdividedTriangles; }
     // Whether the Selective generation sends environment object `index` through the
     // subdividing pass of the front (+1) or back (-1) map, for the current reflector.
     bool objectNeedsSubdivision(size_t index, float direction) const;
@@ -114,6 +126,12 @@ private:
     // map cullHemisphere's direction, 1 only those it subdivides.
     bool drawEnvironment(Method method, gl::Pass& pass, const glm::mat4* viewProjection, int cullHemisphere, int cullFace,
                          int subdivided = -1);
+    // Chunked: object by object, the whole mesh plainly where the object needs no subdivision
+    // in this map, else chunk by chunk into the pass its own bounds pick (subdivided 0 or 1).
+    bool drawChunked(gl::Pass& pass, int direction, int subdivided);
+    bool boundsNeedSubdivision(glm::vec3 centre, float radius, float edge, float direction) const;
+    float guardBand() const;  // the effect's ParaboloidGuardBand
+    void splitChunks();
     std::vector<size_t> drawOrder() const;
     bool runTechnique(Method method, const char* technique, const gl::FrameContext& frame, int cullKind);
     gl::FrameContext frameContext(const gl::HostTarget* target) const;
@@ -133,8 +151,14 @@ private:
     uint32_t m_lastDraws = 0;
     uint64_t m_lastTriangles = 0;
     uint32_t m_lastSubdividedDraws = 0;
+    uint64_t m_lastSubdividedTriangles = 0;
     std::vector<float> m_longestEdge;  // per mesh, in mesh units
     std::vector<bool> m_subdivide[2];   // Selective: per object, front and back map
+    // Chunked: per mesh its chunks (bounds in mesh units) and their GL meshes (none where
+    // the mesh is one chunk: the whole mesh is drawn), per map and object the chunks' passes.
+    std::vector<std::vector<MeshChunk>> m_chunks;
+    std::vector<std::vector<gl::Mesh>> m_chunkMeshes;
+    std::vector<std::vector<uint8_t>> m_chunkSubdivide[2];
     Diagnostics m_diagnostics;
 };
 

@@ -133,6 +133,90 @@ float longestEdge(const MeshData& mesh) {
     return longest;
 }
 
+std::vector<MeshChunk> splitMeshIntoChunks(const MeshData& mesh, uint32_t maxTriangles) {
+    auto boundsOf = [](MeshChunk& c) {
+        const VertexStream* pos = c.mesh.stream("POSITION0");
+        if (!pos || pos->components < 3 || c.mesh.vertexCount() == 0) return;
+        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        for (size_t v = 0; v < c.mesh.vertexCount(); ++v) {
+            const glm::vec3 p(pos->data[v * pos->components], pos->data[v * pos->components + 1], pos->data[v * pos->components + 2]);
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        c.centre = 0.5f * (lo + hi);
+        for (size_t v = 0; v < c.mesh.vertexCount(); ++v) {
+            const glm::vec3 p(pos->data[v * pos->components], pos->data[v * pos->components + 1], pos->data[v * pos->components + 2]);
+            c.radius = std::max(c.radius, glm::length(p - c.centre));
+        }
+        c.radius *= 1.0f + 1e-5f;  // rounding of the distances above
+        c.points.clear();
+        for (size_t v = 0; v < c.mesh.vertexCount(); ++v)
+            c.points.push_back({pos->data[v * pos->components], pos->data[v * pos->components + 1], pos->data[v * pos->components + 2]});
+        c.longestEdge = longestEdge(c.mesh);
+    };
+    const VertexStream* pos = mesh.stream("POSITION0");
+    const uint32_t count = mesh.indices.empty() ? mesh.vertexCount() : uint32_t(mesh.indices.size());
+    const uint32_t triangles = count / 3;
+    std::vector<MeshChunk> out;
+    if (!pos || pos->components < 3 || mesh.topology != PrimitiveTopology::Triangles || maxTriangles == 0 ||
+        triangles <= maxTriangles) {
+        out.push_back({mesh});
+        boundsOf(out.back());
+        return out;
+    }
+    auto index = [&](uint32_t k) { return mesh.indices.empty() ? k : mesh.indices[k]; };
+    auto at = [&](uint32_t i) {
+        const float* p = &pos->data[size_t(i) * pos->components];
+        return glm::vec3(p[0], p[1], p[2]);
+    };
+    std::vector<glm::vec3> centroid(triangles);
+    for (uint32_t t = 0; t < triangles; ++t) centroid[t] = (at(index(3 * t)) + at(index(3 * t + 1)) + at(index(3 * t + 2))) / 3.0f;
+    std::vector<uint32_t> order(triangles);
+    for (uint32_t t = 0; t < triangles; ++t) order[t] = t;
+    // Ranges [begin, end) of `order`, split until each holds at most maxTriangles.
+    std::vector<std::pair<uint32_t, uint32_t>> todo{{0, triangles}}, leaves;
+    while (!todo.empty()) {
+        auto [b, e] = todo.back();
+        todo.pop_back();
+        if (e - b <= maxTriangles) { leaves.push_back({b, e}); continue; }
+        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        for (uint32_t k = b; k < e; ++k) {
+            lo = glm::min(lo, centroid[order[k]]);
+            hi = glm::max(hi, centroid[order[k]]);
+        }
+        const glm::vec3 extent = hi - lo;
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+        const uint32_t mid = b + (e - b) / 2;
+        std::nth_element(order.begin() + b, order.begin() + mid, order.begin() + e,
+                         [&](uint32_t x, uint32_t y) { return centroid[x][axis] < centroid[y][axis] || (centroid[x][axis] == centroid[y][axis] && x < y); });
+        todo.push_back({mid, e});
+        todo.push_back({b, mid});
+    }
+    for (auto [b, e] : leaves) {
+        std::sort(order.begin() + b, order.begin() + e);  // the mesh's own triangle order within a chunk
+        MeshChunk c;
+        c.mesh.topology = mesh.topology;
+        std::vector<uint32_t> remap(mesh.vertexCount(), UINT32_MAX);
+        std::vector<uint32_t> used;
+        for (uint32_t k = b; k < e; ++k)
+            for (uint32_t j = 0; j < 3; ++j) {
+                const uint32_t v = index(3 * order[k] + j);
+                if (remap[v] == UINT32_MAX) { remap[v] = uint32_t(used.size()); used.push_back(v); }
+                c.mesh.indices.push_back(remap[v]);
+            }
+        for (const VertexStream& st : mesh.streams) {
+            VertexStream copy{st.semantic, st.components, {}};
+            copy.data.reserve(used.size() * st.components);
+            for (uint32_t v : used)
+                copy.data.insert(copy.data.end(), st.data.begin() + size_t(v) * st.components, st.data.begin() + size_t(v + 1) * st.components);
+            c.mesh.streams.push_back(std::move(copy));
+        }
+        boundsOf(c);
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
 float paraboloidBowTexels(const glm::mat4& basis, glm::vec3 centre, float radius, float edge, float direction, uint32_t n,
                           float guardBand) {
     glm::vec3 p(basis * glm::vec4(centre, 1.0f));
@@ -152,6 +236,31 @@ float paraboloidBowTexels(const glm::mat4& basis, glm::vec3 centre, float radius
     const float magnification = 1.0f / std::max(1e-3f, 1.0f + std::cos(worst));
     const float length = edgeAngle * magnification;  // disc radii
     return length * length / 8.0f * 0.5f * float(n);  // disc radius = N / 2 texels
+}
+
+float chunkBowTexels(const glm::mat4& toParaboloid, const std::vector<glm::vec3>& points, float edge, float direction, uint32_t n,
+                     float guardBand) {
+    float nearest = std::numeric_limits<float>::infinity(), cosMin = 1.0f, cosMax = -1.0f;
+    for (const glm::vec3& point : points) {
+        glm::vec3 p(toParaboloid * glm::vec4(point, 1.0f));
+        p.z *= direction;
+        const float d = glm::length(p);
+        nearest = std::min(nearest, d);
+        const float c = d > 0.0f ? p.z / d : 1.0f;
+        cosMin = std::min(cosMin, c);
+        cosMax = std::max(cosMax, c);
+    }
+    if (points.empty()) return 0.0f;
+    if (nearest <= edge) return std::numeric_limits<float>::infinity();
+    const float pi = glm::pi<float>();
+    const float edgeAngle = 2.0f * std::asin(std::min(1.0f, edge / (2.0f * (nearest - edge))));
+    const float polarMin = std::acos(std::clamp(cosMax, -1.0f, 1.0f)), polarMax = std::acos(std::clamp(cosMin, -1.0f, 1.0f));
+    const float keep = std::acos(std::clamp(-guardBand, -1.0f, 1.0f));
+    if (polarMin - 2.0f * edgeAngle > keep) return 0.0f;  // every edge's own bound is 0
+    const float worst = std::min({pi, polarMax + 2.0f * edgeAngle, keep + edgeAngle});
+    const float magnification = 1.0f / std::max(1e-3f, 1.0f + std::cos(worst));
+    const float length = edgeAngle * magnification;
+    return length * length / 8.0f * 0.5f * float(n);
 }
 
 bool sphereNeedsSubdivision(const glm::mat4& basis, glm::vec3 centre, float radius, float edge, float direction, uint32_t n,

@@ -72,6 +72,34 @@ std::vector<size_t> frontToBackOrder(const std::vector<SceneObject>& objects, gl
 // The longest triangle edge of a mesh, in its own units (0 for a mesh without triangles).
 float longestEdge(const MeshData& mesh);
 
+// A compact group of a mesh's triangles with its own bounds (in the mesh's units): a mesh of
+// its own (the vertices it uses, every stream copied bit for bit, so chunks that share an
+// edge share its exact vertex values), its bounding sphere and its longest edge.
+struct MeshChunk {
+    MeshData mesh;
+    std::vector<glm::vec3> points;  // the chunk's vertex positions (what chunkBowTexels reads)
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f;
+    float longestEdge = 0.0f;
+};
+
+// Splits a triangle mesh into chunks of at most maxTriangles triangles by recursive median
+// splits of the triangles' centroids along the longest axis of their box (spatially compact
+// chunks for any mesh, a sphere's cap-like patches). A mesh that fits (or is not a triangle
+// list) comes back as one chunk.
+std::vector<MeshChunk> splitMeshIntoChunks(const MeshData& mesh, uint32_t maxTriangles);
+
+// paraboloidBowTexels for a chunk, from its points (mesh units, `toParaboloid` = the
+// paraboloid basis times the object's world matrix) and its longest edge in the world: a
+// bound on the bound that paraboloidBowTexels gives each of its edges on the edge's own
+// sphere (centre its midpoint, radius half its length), which is what the subdividing GS of
+// the chunked generation evaluates per edge. With D the nearest point's distance and E the
+// longest edge, every edge's angle is at most 2 asin(E / 2(D - E)) and its sphere's polar
+// reach at most the farthest point's polar angle plus two of those: tighter than the
+// chunk's bounding sphere (a cap of a sky sphere is far from its sphere's centre).
+float chunkBowTexels(const glm::mat4& toParaboloid, const std::vector<glm::vec3>& points, float longestEdge, float direction,
+                     uint32_t n, float guardBand);
+
 // Whether an object (world bounding sphere, longest world-space triangle edge) needs the
 // subdividing generation in a paraboloid map (direction +1 front, -1 back) of N x N texels
 // whose lookups keep `guardBand` (in z) past the rim. The warp maps a straight edge's
