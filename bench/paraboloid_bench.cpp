@@ -177,7 +177,25 @@ void withEdgeTexels(ShowcaseRenderer& r, float texels, ParaboloidGeneration g) {
     e.set(h, chunked ? 24.0f : 12.0f);
 }
 
+// --rows A,B,..: only the rows whose name contains one of these (the six-pass cube and the
+// culled cube stay: the ratios are taken against them), for more rounds of a few methods.
+std::vector<std::string> g_rowFilter;
+
+std::vector<Row> allMethodRows(ShowcaseRenderer& renderer);
+
 std::vector<Row> methodRows(ShowcaseRenderer& renderer) {
+    std::vector<Row> rows = allMethodRows(renderer);
+    if (g_rowFilter.empty()) return rows;
+    std::vector<Row> kept;
+    for (Row& row : rows) {
+        bool keep = row.name == "cube six-pass" || row.name == "cube six-pass + host face cull";
+        for (const std::string& f : g_rowFilter) keep = keep || row.name.find(f) != std::string::npos;
+        if (keep) kept.push_back(std::move(row));
+    }
+    return kept;
+}
+
+std::vector<Row> allMethodRows(ShowcaseRenderer& renderer) {
     using bench::HandMethod;
     ShowcaseRenderer* r = &renderer;
     return {
@@ -366,12 +384,13 @@ void gpuTable(uint32_t n, uint32_t objects, uint32_t rounds) {
                 r->context().renderer().c_str());
     std::printf("  pipeline statistics of one generation (all its passes): %s\n",
                 q.hasStatistics() ? "GL_ARB_pipeline_statistics_query" : "not offered by this driver");
-    std::printf("  %-46s %8s %7s %7s %6s %10s %10s %10s %10s %11s\n", "method", "GPU ms", "/cube6", "/cubecull", "draws",
-                "VS invoc", "GS prims", "clip in", "clip out", "FS invoc");
+    std::printf("  %-46s %8s %7s %7s %6s %10s %10s %10s %10s %11s %9s\n", "method", "GPU ms", "/cube6", "/cubecull", "draws",
+                "VS invoc", "GS prims", "clip in", "clip out", "FS invoc", "GS in");
     std::vector<Row> rows = methodRows(*r);
     std::vector<double> ms(rows.size());
     std::vector<GpuQueryResult> stats(rows.size());
     std::vector<uint32_t> draws(rows.size());
+    std::vector<uint64_t> gsIn(rows.size());  // triangles into the selective generations' GS passes
     for (size_t i = 0; i < rows.size(); ++i) {
         r->setHostCulling(rows[i].cull);
         r->setFrontToBack(rows[i].frontToBack);
@@ -387,6 +406,7 @@ void gpuTable(uint32_t n, uint32_t objects, uint32_t rounds) {
             stats[i] = res;
         }
         draws[i] = r->lastDrawCount();
+        gsIn[i] = r->lastSubdividedTriangleCount();
         std::sort(t.begin(), t.end());
         ms[i] = t[t.size() / 2];
     }
@@ -399,10 +419,10 @@ void gpuTable(uint32_t n, uint32_t objects, uint32_t rounds) {
     }
     for (size_t i = 0; i < rows.size(); ++i) {
         const PipelineStatistics& p = stats[i].statistics;
-        std::printf("  %-46s %8.3f %7.2f %9.2f %6u %10llu %10llu %10llu %10llu %11llu\n", rows[i].name.c_str(), ms[i], ms[i] / ms[cube6],
+        std::printf("  %-46s %8.3f %7.2f %9.2f %6u %10llu %10llu %10llu %10llu %11llu %9llu\n", rows[i].name.c_str(), ms[i], ms[i] / ms[cube6],
                     ms[i] / ms[cubeCull], draws[i], (unsigned long long)p.vertexShaderInvocations,
                     (unsigned long long)p.geometryShaderPrimitives, (unsigned long long)p.clippingInput,
-                    (unsigned long long)p.clippingOutput, (unsigned long long)p.fragmentShaderInvocations);
+                    (unsigned long long)p.clippingOutput, (unsigned long long)p.fragmentShaderInvocations, (unsigned long long)gsIn[i]);
     }
     Diagnostics d = r->takeDiagnostics();
     for (const auto& x : d.items()) std::fprintf(stderr, "%s\n", formatGcc(x).c_str());
@@ -556,6 +576,9 @@ int main(int argc, char** argv) {
             gpuSizes.clear();
             for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) gpuSizes.push_back(uint32_t(std::atoi(t)));
         }
+        else if (!std::strcmp(argv[i], "--rows") && i + 1 < argc) {
+            for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) g_rowFilter.push_back(t);
+        }
         else if (!std::strcmp(argv[i], "--objects") && i + 1 < argc) objects = uint32_t(std::max(1, std::atoi(argv[++i])));
         else if (!std::strcmp(argv[i], "--context") && i + 1 < argc) {
             const char* c = argv[++i];
@@ -565,7 +588,7 @@ int main(int argc, char** argv) {
         }
         else {
             std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K] [--speed | --quality | --gpu-timed [--sizes N,N..]"
-                                 " [--objects K]] [--context osmesa|egl] [--effects DIR]\n");
+                                 " [--objects K]] [--rows NAME,NAME..] [--context osmesa|egl] [--effects DIR]\n");
             return 2;
         }
     }

@@ -290,7 +290,10 @@ bool ShowcaseRenderer::drawEnvironment(Method method, gl::Pass& pass, const glm:
         ok = set && ok;
         ok = pass.draw(m_meshes[o.mesh]) && ok;
         ++m_lastDraws;
-        if (subdivided == 1) ++m_lastSubdividedDraws;
+        if (subdivided == 1) {
+            ++m_lastSubdividedDraws;
+            m_lastSubdividedTriangles += triangleCount(m_scene.meshes[o.mesh]);
+        }
         m_lastTriangles += triangleCount(m_scene.meshes[o.mesh]);
     }
     return ok;

@@ -108,6 +108,7 @@ public:
     uint64_t lastTriangleCount() const { return m_lastTriangles; }
     // Of lastDrawCount(), the draws that went through a subdividing GS pass.
     uint32_t lastSubdividedDrawCount() const { return m_lastSubdividedDraws; }
+    // Of lastTriangleCount(), those drawn through the selective generations' subdividing pass.
     uint64_t lastSubdividedTriangleCount() const { return m_lastSubdividedTriangles; }
     // Whether the Selective generation sends environment object `index` through the
     // subdividing pass of the front (+1) or back (-1) map, for the current reflector.

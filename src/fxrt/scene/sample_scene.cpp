@@ -251,13 +251,18 @@ float chunkBowTexels(const glm::mat4& toParaboloid, const std::vector<glm::vec3>
         cosMax = std::max(cosMax, c);
     }
     if (points.empty()) return 0.0f;
-    if (nearest <= edge) return std::numeric_limits<float>::infinity();
+    // An edge's midpoint lies at least `middle` from the centre (its endpoints at least
+    // `nearest`), its own sphere's nearest point at least middle - edge / 2.
+    const float middle = std::sqrt(std::max(0.0f, nearest * nearest - 0.25f * edge * edge));
+    if (middle - 0.5f * edge <= 0.0f) return std::numeric_limits<float>::infinity();
     const float pi = glm::pi<float>();
-    const float edgeAngle = 2.0f * std::asin(std::min(1.0f, edge / (2.0f * (nearest - edge))));
+    const float edgeAngle = 2.0f * std::asin(std::min(1.0f, edge / (2.0f * (middle - 0.5f * edge))));
+    // The edge sphere's angular radius, and how far its midpoint's polar angle lies from an endpoint's.
+    const float half = std::asin(std::min(1.0f, 0.5f * edge / middle));
     const float polarMin = std::acos(std::clamp(cosMax, -1.0f, 1.0f)), polarMax = std::acos(std::clamp(cosMin, -1.0f, 1.0f));
     const float keep = std::acos(std::clamp(-guardBand, -1.0f, 1.0f));
-    if (polarMin - 2.0f * edgeAngle > keep) return 0.0f;  // every edge's own bound is 0
-    const float worst = std::min({pi, polarMax + 2.0f * edgeAngle, keep + edgeAngle});
+    if (polarMin - 2.0f * half - edgeAngle > keep) return 0.0f;  // every edge's own bound is 0
+    const float worst = std::min({pi, polarMax + 2.0f * half + edgeAngle, keep + edgeAngle});
     const float magnification = 1.0f / std::max(1e-3f, 1.0f + std::cos(worst));
     const float length = edgeAngle * magnification;
     return length * length / 8.0f * 0.5f * float(n);

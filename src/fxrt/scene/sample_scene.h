@@ -94,9 +94,10 @@ std::vector<MeshChunk> splitMeshIntoChunks(const MeshData& mesh, uint32_t maxTri
 // bound on the bound that paraboloidBowTexels gives each of its edges on the edge's own
 // sphere (centre its midpoint, radius half its length), which is what the subdividing GS of
 // the chunked generation evaluates per edge. With D the nearest point's distance and E the
-// longest edge, every edge's angle is at most 2 asin(E / 2(D - E)) and its sphere's polar
-// reach at most the farthest point's polar angle plus two of those: tighter than the
-// chunk's bounding sphere (a cap of a sky sphere is far from its sphere's centre).
+// longest edge, an edge's midpoint lies at least M = sqrt(D^2 - E^2/4) away, its angle is at
+// most 2 asin(E / 2(M - E/2)), and its sphere's polar reach at most the farthest point's
+// polar angle plus 2 asin(E / 2M) plus that angle: often tighter than the chunk's bounding
+// sphere (a cap of a sky sphere lies far from its sphere's centre).
 float chunkBowTexels(const glm::mat4& toParaboloid, const std::vector<glm::vec3>& points, float longestEdge, float direction,
                      uint32_t n, float guardBand);
 
