@@ -103,7 +103,8 @@ public:
     Image mapImage(Method method, const std::string& texture, uint32_t layer = 0);
     Image cubeCrossImage();  // the six faces in a horizontal cross (4M x 3M)
 
-    // Objects drawn by the last generation (after host culling), summed over its passes.
+    // Draws of the last generation (after host culling), summed over its passes: objects, and
+    // in the chunked generation the chunks of the objects it draws chunk by chunk.
     uint32_t lastDrawCount() const { return m_lastDraws; }
     uint64_t lastTriangleCount() const { return m_lastTriangles; }
     // Of lastDrawCount(), the draws that went through a subdividing GS pass.
