@@ -295,8 +295,8 @@ void main() {
 
 const char* kTechniques[] = {"GenerateParaboloidMaps", "GenerateParaboloidMapsSeamless", "GenerateParaboloidMapsSubdivided",
                              "GenerateParaboloidAtlas", "GenerateCubeMap", "GenerateCubeMapLayered", "GenerateSphereMap",
-                             "GenerateParaboloidMapsSelective", "GenerateParaboloidMapsClipped"};
-constexpr int kMethods = 9;
+                             "GenerateParaboloidMapsSelective", "GenerateParaboloidMapsClipped", "GenerateParaboloidMapsChunked"};
+constexpr int kMethods = 10;
 int effectOf(HandMethod m) {
     return m == HandMethod::CubeSixPass || m == HandMethod::CubeLayered ? 1 : m == HandMethod::Sphere ? 2 : 0;
 }
@@ -306,6 +306,7 @@ const char* reflectorTechnique(HandMethod m) {
         case HandMethod::ParaboloidGuard:
         case HandMethod::ParaboloidSubdivided:
         case HandMethod::ParaboloidSelective:
+        case HandMethod::ParaboloidChunked:
         case HandMethod::ParaboloidClipped: return "ParaboloidReflectionSeamless";
         case HandMethod::ParaboloidAtlas: return "ParaboloidReflectionAtlas";
         case HandMethod::CubeSixPass:
@@ -336,6 +337,7 @@ struct HandGl::PassSpec {
     int hemisphere = 0, face = -1;  // host culling of this pass
     bool clear = true;
     int subdivided = -1;  // selective: -1 every object, 0 the plainly drawn ones of this hemisphere, 1 the subdivided ones
+    bool chunked = false;  // selective per chunk (ParaboloidChunked)
 };
 
 // The uniform block of one effect: a CPU copy, the members by name, a dirty range; one
@@ -645,24 +647,40 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
     g.SamplerParameterfv(m_border, GL_TEXTURE_BORDER_COLOR, black);
 
     for (const MeshData& mesh : m_scene.meshes) {
-        auto gm = std::make_unique<GpuMesh>();
-        for (const VertexStream& st : mesh.streams) {
-            GLuint buf;
-            g.CreateBuffers(1, &buf);
-            g.NamedBufferStorage(buf, GLsizeiptr(st.data.size() * sizeof(float)), st.data.data(), 0);
-            gm->buffers.push_back(buf);
-            gm->streams.push_back({st.semantic, buf});
-            gm->components.push_back(st.components);
-        }
-        g.CreateBuffers(1, &gm->indices);
-        g.NamedBufferStorage(gm->indices, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(), 0);
-        gm->buffers.push_back(gm->indices);
-        gm->count = GLsizei(mesh.indices.size());
-        m_meshes.push_back(std::move(gm));
+        upload(mesh);
         m_longestEdge.push_back(longestEdge(mesh));
+    }
+    // ParaboloidChunked's chunks, as ShowcaseRenderer splits them (its default chunk size).
+    for (const MeshData& mesh : m_scene.meshes) {
+        m_chunks.push_back(splitMeshIntoChunks(mesh, 128));
+        m_chunkMeshes.emplace_back();
+        if (m_chunks.back().size() > 1)
+            for (MeshChunk& c : m_chunks.back()) {
+                m_chunkMeshes.back().push_back(upload(c.mesh));
+                c.mesh = MeshData();
+            }
     }
     m_device.state().invalidate();
     return true;
+}
+
+uint32_t HandGl::upload(const MeshData& mesh) {
+    const gl::Functions& g = m_gl;
+    auto gm = std::make_unique<GpuMesh>();
+    for (const VertexStream& st : mesh.streams) {
+        GLuint buf;
+        g.CreateBuffers(1, &buf);
+        g.NamedBufferStorage(buf, GLsizeiptr(st.data.size() * sizeof(float)), st.data.data(), 0);
+        gm->buffers.push_back(buf);
+        gm->streams.push_back({st.semantic, buf});
+        gm->components.push_back(st.components);
+    }
+    g.CreateBuffers(1, &gm->indices);
+    g.NamedBufferStorage(gm->indices, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(), 0);
+    gm->buffers.push_back(gm->indices);
+    gm->count = GLsizei(mesh.indices.size());
+    m_meshes.push_back(std::move(gm));
+    return uint32_t(m_meshes.size() - 1);
 }
 
 GLuint HandGl::framebuffer(const std::string& color, int layer) {
@@ -700,11 +718,13 @@ std::vector<HandGl::PassSpec> HandGl::passes(HandMethod method) const {
             break;
         }
         case HandMethod::ParaboloidSelective:
+        case HandMethod::ParaboloidChunked:
             for (int i = 0; i < 4; ++i) {
-                PassSpec p{program("GenerateParaboloidMapsSelective." + std::to_string(i)), i < 2 ? "FrontMap" : "BackMap", -1, "",
+                PassSpec p{program(std::string(kTechniques[int(method)]) + "." + std::to_string(i)), i < 2 ? "FrontMap" : "BackMap", -1, "",
                            n, n, i < 2 ? GLenum(GL_FRONT) : GLenum(GL_BACK), i < 2 ? 1 : -1, -1};
                 p.clear = i % 2 == 0;
                 p.subdivided = i % 2;
+                p.chunked = method == HandMethod::ParaboloidChunked;
                 out.push_back(p);
             }
             break;
@@ -790,6 +810,7 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
     g.BindBufferBase(GL_UNIFORM_BUFFER, b.binding, b.buffer);
     b.set("ParaboloidBasis", basis);
     b.set("SphereMapBasis", basis);
+    if (pass.chunked) b.set("SubdivisionBowTexels", m_bowTexels);
     std::vector<size_t> order(m_scene.environment.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     if (m_frontToBack) order = frontToBackOrder(m_scene.environment, m_centre);
@@ -800,8 +821,25 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
         if (pass.subdivided >= 0) {
             const glm::mat4& w = o.world;
             const float scale = std::max({glm::length(glm::vec3(w[0])), glm::length(glm::vec3(w[1])), glm::length(glm::vec3(w[2]))});
-            const bool sub = sphereNeedsSubdivision(basis, o.boundsCentre, o.boundsRadius, m_longestEdge[o.mesh] * scale,
-                                                    float(pass.hemisphere), m_sizes.paraboloid, b.get("ParaboloidGuardBand", 0.02f), m_bowTexels);
+            const float guard = b.get("ParaboloidGuardBand", 0.02f), dir = float(pass.hemisphere);
+            const bool sub = sphereNeedsSubdivision(basis, o.boundsCentre, o.boundsRadius, m_longestEdge[o.mesh] * scale, dir,
+                                                    m_sizes.paraboloid, guard, m_bowTexels);
+            if (pass.chunked && sub) {  // chunk by chunk, each into the pass its own bounds pick
+                b.set("World", o.world);
+                b.set("MaterialColor", o.color);
+                b.set("Emissive", o.emissive);
+                const std::vector<MeshChunk>& chunks = m_chunks[o.mesh];
+                for (size_t c = 0; c < chunks.size(); ++c) {
+                    const glm::vec3 centre(w * glm::vec4(chunks[c].centre, 1.0f));
+                    const float radius = chunks[c].radius * scale, edge = chunks[c].longestEdge * scale;
+                    if (hemisphere != 0 && sphereBehindHemisphere(basis, centre, radius, float(hemisphere))) continue;
+                    const float bow = std::min(chunkBowTexels(basis * w, chunks[c].points, edge, dir, m_sizes.paraboloid, guard),
+                                               paraboloidBowTexels(basis, centre, radius, edge, dir, m_sizes.paraboloid, guard));
+                    if ((bow > m_bowTexels) != (pass.subdivided == 1)) continue;
+                    drawMesh(*pass.program, m_chunkMeshes[o.mesh].empty() ? o.mesh : m_chunkMeshes[o.mesh][c]);
+                }
+                continue;
+            }
             if (sub != (pass.subdivided == 1)) continue;
         }
         b.set("World", o.world);

@@ -37,8 +37,11 @@ enum class HandShaders : uint8_t { Own, OwnConstantLight, Fxrt };
 // ParaboloidClipped: the guard band cut by gl_ClipDistance instead of a discard.
 // ParaboloidSelective: per object the guard-band pass or the subdividing pass, by
 // fxrt::sphereNeedsSubdivision, as ShowcaseRenderer's Selective generation.
+// ParaboloidChunked: ShowcaseRenderer's Chunked generation (the objects that need subdivision
+// drawn chunk by chunk, fxrt::splitMeshIntoChunks at 128 triangles); fxrt's GLSL only (no own
+// GLSL for its bow-limited GS yet).
 enum class HandMethod : uint8_t { ParaboloidTwoPass, ParaboloidGuard, ParaboloidSubdivided, ParaboloidAtlas, CubeSixPass, CubeLayered, Sphere,
-                                  ParaboloidSelective, ParaboloidClipped };
+                                  ParaboloidSelective, ParaboloidClipped, ParaboloidChunked };
 
 struct HandSizes {
     uint32_t paraboloid = 512, cube = 256, sphere = 512, width = 960, height = 640;
@@ -60,7 +63,7 @@ public:
 
     // hostCull: skip objects wholly behind a paraboloid hemisphere / outside a cube face,
     // with fxrt::scene's tests as the showcase renderer does.
-    // Whether this side has programs for the method (all of them, today).
+    // Whether this side has programs for the method (all but ParaboloidChunked with own GLSL).
     bool supports(HandMethod method) const;
     void generate(HandMethod method, const glm::mat4& basis, bool hostCull);
     // Draw order of every pass: scene order, or fxrt::frontToBackOrder from the reflector.
@@ -84,6 +87,7 @@ private:
     const Program& reflectorProgram(HandMethod method) const;
     void runPass(const PassSpec& pass, const glm::mat4& basis, const glm::mat4* viewProjection, int hemisphere, int face);
     void drawMesh(const Program& program, uint32_t mesh);
+    uint32_t upload(const MeshData& mesh);  // a GpuMesh; its index in m_meshes
     GLuint framebuffer(const std::string& color, int layer);
     void bindTextures(const Program& program);
 
@@ -102,6 +106,8 @@ private:
     glm::vec3 m_centre{0.0f};
     float m_bowTexels = 0.25f;
     std::vector<float> m_longestEdge;  // per mesh
+    std::vector<std::vector<MeshChunk>> m_chunks;        // per mesh (ParaboloidChunked)
+    std::vector<std::vector<uint32_t>> m_chunkMeshes;    // per mesh, its chunks' GpuMeshes (none: one chunk)
 };
 
 }  // namespace fxrt::showcase::bench
