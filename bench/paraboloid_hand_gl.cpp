@@ -19,6 +19,7 @@ layout(std140, binding = 0) uniform Object {
     vec4 MaterialColor; vec4 LightDirection; vec4 LightColor; vec4 AmbientColor; vec4 CameraPosition;
     float Emissive; float ParaboloidFar; float ParaboloidGuardBand; float CubeNear;
     float CubeFar; float SphereMapFar; float SphereMapBackCap; float SubdivisionEdgeTexels;
+    float ChunkedEdgeTexels; float SubdivisionBowTexels;
 };
 vec3 worldNormal(vec3 n) { return normalize(mat3(World) * n); }
 // fxrtShade: Lambert + ambient from uniforms, blended towards unlit by Emissive. With
@@ -47,8 +48,9 @@ const OwnMember kOwnMembers[] = {
     {"LightColor", 288, 3, false}, {"AmbientColor", 304, 3, false}, {"CameraPosition", 320, 3, false},
     {"Emissive", 336, 1, false}, {"ParaboloidFar", 340, 1, false}, {"ParaboloidGuardBand", 344, 1, false},
     {"CubeNear", 348, 1, false}, {"CubeFar", 352, 1, false}, {"SphereMapFar", 356, 1, false},
-    {"SphereMapBackCap", 360, 1, false}, {"SubdivisionEdgeTexels", 364, 1, false}};
-constexpr uint32_t kOwnBlockSize = 368;
+    {"SphereMapBackCap", 360, 1, false}, {"SubdivisionEdgeTexels", 364, 1, false}, {"ChunkedEdgeTexels", 368, 1, false},
+    {"SubdivisionBowTexels", 372, 1, false}};
+constexpr uint32_t kOwnBlockSize = 384;
 
 const char* kInputs = R"(
 layout(location = 0) in vec3 position; layout(location = 1) in vec3 normal; layout(location = 3) in vec4 color;
@@ -166,6 +168,30 @@ layout(location = 2) out float vClip;
 #endif
 bool before(vec3 a, vec3 b) { return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z; }
 int edgeLevel(vec2 a, vec2 b) { return int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / SubdivisionEdgeTexels), 1.0, 8.0)); }
+#ifdef BOW_LIMITED
+// The chunked generation's edge test (the effect's paraboloidBowTexels on the edge's own sphere).
+float bowTexels(vec3 centre, float radius, float edge) {
+    vec3 p = (ParaboloidBasis * vec4(centre, 1.0)).xyz;
+    p.z *= DIRECTION;
+    float d = length(p);
+    if (d <= radius) return 1e30;
+    float edgeAngle = 2.0 * asin(min(1.0, edge / (2.0 * (d - radius))));
+    float angularRadius = asin(min(1.0, radius / d));
+    float polar = acos(clamp(p.z / d, -1.0, 1.0));
+    float keep = acos(clamp(-ParaboloidGuardBand, -1.0, 1.0));
+    if (polar - angularRadius - edgeAngle > keep) return 0.0;
+    float worst = min(3.14159265, min(polar + angularRadius + edgeAngle, keep + edgeAngle));
+    float len = edgeAngle / max(1e-3, 1.0 + cos(worst));
+    return len * len / 8.0 * 0.5 * PARABOLOID_SIZE;
+}
+int edgeLevelBow(vec3 p, vec3 q, vec2 a, vec2 b) {
+    bool swap = before(q, p);
+    vec3 lo = swap ? q : p, hi = swap ? p : q;
+    float e = length(hi - lo);
+    return bowTexels(0.5 * (lo + hi), 0.5 * e, e) > SubdivisionBowTexels * 1.01
+               ? int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / ChunkedEdgeTexels), 1.0, 8.0)) : 1;
+}
+#endif
 void emitPoint(vec4 p, vec4 c, vec3 n) {
     float h;
     gl_Position = warp(p.xyz, DIRECTION, h);
@@ -199,7 +225,13 @@ void main() {
     c[2] = warp(wPosition[2].xyz, DIRECTION, h[2]);
     float guard = -ParaboloidGuardBand;
     if (h[0] < guard && h[1] < guard && h[2] < guard) return;
+#ifdef BOW_LIMITED
+    int levelAB = edgeLevelBow(wPosition[0].xyz, wPosition[1].xyz, c[0].xy, c[1].xy);
+    int levelCB = edgeLevelBow(wPosition[2].xyz, wPosition[1].xyz, c[2].xy, c[1].xy);
+    int levelAC = edgeLevelBow(wPosition[0].xyz, wPosition[2].xyz, c[0].xy, c[2].xy);
+#else
     int levelAB = edgeLevel(c[0].xy, c[1].xy), levelCB = edgeLevel(c[2].xy, c[1].xy), levelAC = edgeLevel(c[0].xy, c[2].xy);
+#endif
     int n = max(levelAB, max(levelCB, levelAC));
     float invN = 1.0 / float(n);
     for (int i = 0; i < n; ++i) {
@@ -588,6 +620,12 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
                 {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
             own(std::string("GenerateParaboloidMapsSelective.") + char('1' + 2 * i), 0,
                 dir + hw + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
+                {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            // Chunked: the same plain program, a GS that splits only the edges that bow.
+            own(std::string("GenerateParaboloidMapsChunked.") + char('0' + 2 * i), 0, dir + hw,
+                {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            own(std::string("GenerateParaboloidMapsChunked.") + char('1' + 2 * i), 0,
+                dir + hw + "#define BOW_LIMITED\n#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
                 {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
         }
         own("GenerateParaboloidAtlas.0", 0, "",

@@ -38,8 +38,7 @@ enum class HandShaders : uint8_t { Own, OwnConstantLight, Fxrt };
 // ParaboloidSelective: per object the guard-band pass or the subdividing pass, by
 // fxrt::sphereNeedsSubdivision, as ShowcaseRenderer's Selective generation.
 // ParaboloidChunked: ShowcaseRenderer's Chunked generation (the objects that need subdivision
-// drawn chunk by chunk, fxrt::splitMeshIntoChunks at 128 triangles); fxrt's GLSL only (no own
-// GLSL for its bow-limited GS yet).
+// drawn chunk by chunk, fxrt::splitMeshIntoChunks at 128 triangles).
 enum class HandMethod : uint8_t { ParaboloidTwoPass, ParaboloidGuard, ParaboloidSubdivided, ParaboloidAtlas, CubeSixPass, CubeLayered, Sphere,
                                   ParaboloidSelective, ParaboloidClipped, ParaboloidChunked };
 
@@ -63,7 +62,7 @@ public:
 
     // hostCull: skip objects wholly behind a paraboloid hemisphere / outside a cube face,
     // with fxrt::scene's tests as the showcase renderer does.
-    // Whether this side has programs for the method (all but ParaboloidChunked with own GLSL).
+    // Whether this side has programs for the method (all of them, today).
     bool supports(HandMethod method) const;
     void generate(HandMethod method, const glm::mat4& basis, bool hostCull);
     // Draw order of every pass: scene order, or fxrt::frontToBackOrder from the reflector.
