@@ -163,9 +163,39 @@ struct Row {
     Method method;
     const char* map;  // a map to compare between the sides
     bool frontToBack = false;  // nearest object first (early depth rejection)
+    bool noHand = false;  // no hand-written GL counterpart (the comparison skips the row)
 };
 
+// A generation with the effect's split length at `texels`: SubdivisionEdgeTexels (default
+// 12) or, for the chunked generation, ChunkedEdgeTexels (default 24); restored afterwards.
+void withEdgeTexels(ShowcaseRenderer& r, float texels, ParaboloidGeneration g) {
+    gl::Effect& e = r.effect(Method::Paraboloid);
+    const bool chunked = g == ParaboloidGeneration::Chunked;
+    const gl::ParameterHandle h = e.parameter(chunked ? "ChunkedEdgeTexels" : "SubdivisionEdgeTexels");
+    e.set(h, texels);
+    r.generateParaboloid(g);
+    e.set(h, chunked ? 24.0f : 12.0f);
+}
+
+// --rows A,B,..: only the rows whose name contains one of these (the six-pass cube and the
+// culled cube stay: the ratios are taken against them), for more rounds of a few methods.
+std::vector<std::string> g_rowFilter;
+
+std::vector<Row> allMethodRows(ShowcaseRenderer& renderer);
+
 std::vector<Row> methodRows(ShowcaseRenderer& renderer) {
+    std::vector<Row> rows = allMethodRows(renderer);
+    if (g_rowFilter.empty()) return rows;
+    std::vector<Row> kept;
+    for (Row& row : rows) {
+        bool keep = row.name == "cube six-pass" || row.name == "cube six-pass + host face cull";
+        for (const std::string& f : g_rowFilter) keep = keep || row.name.find(f) != std::string::npos;
+        if (keep) kept.push_back(std::move(row));
+    }
+    return kept;
+}
+
+std::vector<Row> allMethodRows(ShowcaseRenderer& renderer) {
     using bench::HandMethod;
     ShowcaseRenderer* r = &renderer;
     return {
@@ -183,6 +213,14 @@ std::vector<Row> methodRows(ShowcaseRenderer& renderer) {
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap"},
         {"paraboloid selective + cull + front-to-back", [r] { r->generateParaboloid(ParaboloidGeneration::Selective); },
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap", true},
+        {"paraboloid selective, split 24 texels + cull", [r] { withEdgeTexels(*r, 24.0f, ParaboloidGeneration::Selective); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap",
+         false, true},
+        {"paraboloid chunked, split 12 texels + cull", [r] { withEdgeTexels(*r, 12.0f, ParaboloidGeneration::Chunked); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidSelective, Method::Paraboloid, "FrontMap",
+         false, true},
+        {"paraboloid chunked selective (24 texels) + cull", [r] { r->generateParaboloid(ParaboloidGeneration::Chunked); },
+         [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Seamless); }, true, HandMethod::ParaboloidChunked, Method::Paraboloid, "FrontMap"},
         {"paraboloid one pass (GS atlas)", [r] { r->generateParaboloid(ParaboloidGeneration::Atlas); },
          [r] { r->drawFrame(Method::Paraboloid, ParaboloidLookup::Atlas); }, false, HandMethod::ParaboloidAtlas, Method::Paraboloid, "ParaboloidAtlas"},
         {"cube six-pass", [r] { r->generateCube(CubeGeneration::SixPass); }, [r] { r->drawFrame(Method::Cube); }, false,
@@ -259,6 +297,10 @@ std::vector<SpeedRow> speedTable(uint32_t n, uint32_t m, const char* title, uint
     double spreadLo = 1e9, spreadHi = 0.0;
     for (size_t i = 0; i < rows.size(); ++i) {
         Row& row = rows[i];
+        if (row.noHand) {
+            std::printf("  %-46s (no hand-written GL counterpart)\n", row.name.c_str());
+            continue;
+        }
         const bool hasOwn = own->supports(row.hand);
         r->setHostCulling(row.cull);
         r->setFrontToBack(row.frontToBack);
@@ -341,12 +383,13 @@ void gpuTable(uint32_t n, uint32_t objects, uint32_t rounds) {
                 r->context().renderer().c_str());
     std::printf("  pipeline statistics of one generation (all its passes): %s\n",
                 q.hasStatistics() ? "GL_ARB_pipeline_statistics_query" : "not offered by this driver");
-    std::printf("  %-46s %8s %7s %7s %6s %10s %10s %10s %10s %11s\n", "method", "GPU ms", "/cube6", "/cubecull", "draws",
-                "VS invoc", "GS prims", "clip in", "clip out", "FS invoc");
+    std::printf("  %-46s %8s %7s %7s %6s %10s %10s %10s %10s %11s %9s\n", "method", "GPU ms", "/cube6", "/cubecull", "draws",
+                "VS invoc", "GS prims", "clip in", "clip out", "FS invoc", "GS in");
     std::vector<Row> rows = methodRows(*r);
     std::vector<double> ms(rows.size());
     std::vector<GpuQueryResult> stats(rows.size());
     std::vector<uint32_t> draws(rows.size());
+    std::vector<uint64_t> gsIn(rows.size());  // triangles into the selective generations' GS passes
     for (size_t i = 0; i < rows.size(); ++i) {
         r->setHostCulling(rows[i].cull);
         r->setFrontToBack(rows[i].frontToBack);
@@ -362,6 +405,7 @@ void gpuTable(uint32_t n, uint32_t objects, uint32_t rounds) {
             stats[i] = res;
         }
         draws[i] = r->lastDrawCount();
+        gsIn[i] = r->lastSubdividedTriangleCount();
         std::sort(t.begin(), t.end());
         ms[i] = t[t.size() / 2];
     }
@@ -374,10 +418,10 @@ void gpuTable(uint32_t n, uint32_t objects, uint32_t rounds) {
     }
     for (size_t i = 0; i < rows.size(); ++i) {
         const PipelineStatistics& p = stats[i].statistics;
-        std::printf("  %-46s %8.3f %7.2f %9.2f %6u %10llu %10llu %10llu %10llu %11llu\n", rows[i].name.c_str(), ms[i], ms[i] / ms[cube6],
+        std::printf("  %-46s %8.3f %7.2f %9.2f %6u %10llu %10llu %10llu %10llu %11llu %9llu\n", rows[i].name.c_str(), ms[i], ms[i] / ms[cube6],
                     ms[i] / ms[cubeCull], draws[i], (unsigned long long)p.vertexShaderInvocations,
                     (unsigned long long)p.geometryShaderPrimitives, (unsigned long long)p.clippingInput,
-                    (unsigned long long)p.clippingOutput, (unsigned long long)p.fragmentShaderInvocations);
+                    (unsigned long long)p.clippingOutput, (unsigned long long)p.fragmentShaderInvocations, (unsigned long long)gsIn[i]);
     }
     Diagnostics d = r->takeDiagnostics();
     for (const auto& x : d.items()) std::fprintf(stderr, "%s\n", formatGcc(x).c_str());
@@ -446,6 +490,9 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
         {"paraboloid plain gen, clipper-cut guard band", [&] { r->generateParaboloid(ParaboloidGeneration::Clipped); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid GS-subdivided + guard + select", [&] { r->generateParaboloid(ParaboloidGeneration::Subdivided); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid selective subdivision + guard + sel", [&] { r->generateParaboloid(ParaboloidGeneration::Selective); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid selective, split 24 texels", [&] { withEdgeTexels(*r, 24.0f, ParaboloidGeneration::Selective); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid chunked, split 12 texels", [&] { withEdgeTexels(*r, 12.0f, ParaboloidGeneration::Chunked); }, Method::Paraboloid, ParaboloidLookup::Seamless},
+        {"paraboloid chunked selective (24 texels)", [&] { r->generateParaboloid(ParaboloidGeneration::Chunked); }, Method::Paraboloid, ParaboloidLookup::Seamless},
         {"paraboloid one-pass atlas", [&] { r->generateParaboloid(ParaboloidGeneration::Atlas); }, Method::Paraboloid, ParaboloidLookup::Atlas},
         {"cube six-pass", [&] { r->generateCube(CubeGeneration::SixPass); }, Method::Cube, ParaboloidLookup::Seed},
         {"sphere map", [&] { r->generateSphere(); }, Method::Sphere, ParaboloidLookup::Seed},
@@ -469,7 +516,8 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
                 " centres (useMixedDirectionEnvironment), tilted reflector\n", n);
     for (auto [name, g] : {std::pair{"plain gen + guard band + select", ParaboloidGeneration::Seamless},
                            std::pair{"GS-subdivided + guard + select", ParaboloidGeneration::Subdivided},
-                           std::pair{"selective subdivision + guard + select", ParaboloidGeneration::Selective}}) {
+                           std::pair{"selective subdivision + guard + select", ParaboloidGeneration::Selective},
+                           std::pair{"chunked selective (24 texels) + guard + select", ParaboloidGeneration::Chunked}}) {
         useMixedDirectionEnvironment(*r, composeTransform(glm::vec3(0.0f), glm::vec3(0.3f, 1.0f, 0.2f), 0.9f, 1.0f), 16, 8);
         r->generateParaboloid(g);
         const uint32_t draws = r->lastDrawCount(), subdivided = r->lastSubdividedDrawCount();
@@ -491,6 +539,7 @@ void qualityTables(uint32_t n, uint32_t m, bool quick) {
         {"clipper-cut guard band + select", ParaboloidGeneration::Clipped, ParaboloidLookup::Seamless},
         {"GS-subdivided + guard + select", ParaboloidGeneration::Subdivided, ParaboloidLookup::Seamless},
         {"selective subdivision + guard + select", ParaboloidGeneration::Selective, ParaboloidLookup::Seamless},
+        {"chunked selective (24 texels) + guard + sel", ParaboloidGeneration::Chunked, ParaboloidLookup::Seamless},
         {"one-pass atlas", ParaboloidGeneration::Atlas, ParaboloidLookup::Atlas},
     };
     for (const SeamVariant& s : seams) {
@@ -526,6 +575,9 @@ int main(int argc, char** argv) {
             gpuSizes.clear();
             for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) gpuSizes.push_back(uint32_t(std::atoi(t)));
         }
+        else if (!std::strcmp(argv[i], "--rows") && i + 1 < argc) {
+            for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) g_rowFilter.push_back(t);
+        }
         else if (!std::strcmp(argv[i], "--objects") && i + 1 < argc) objects = uint32_t(std::max(1, std::atoi(argv[++i])));
         else if (!std::strcmp(argv[i], "--context") && i + 1 < argc) {
             const char* c = argv[++i];
@@ -535,7 +587,7 @@ int main(int argc, char** argv) {
         }
         else {
             std::fprintf(stderr, "usage: paraboloid_bench [--quick] [--frames K] [--speed | --quality | --gpu-timed [--sizes N,N..]"
-                                 " [--objects K]] [--context osmesa|egl] [--effects DIR]\n");
+                                 " [--objects K]] [--rows NAME,NAME..] [--context osmesa|egl] [--effects DIR]\n");
             return 2;
         }
     }

@@ -19,6 +19,7 @@ layout(std140, binding = 0) uniform Object {
     vec4 MaterialColor; vec4 LightDirection; vec4 LightColor; vec4 AmbientColor; vec4 CameraPosition;
     float Emissive; float ParaboloidFar; float ParaboloidGuardBand; float CubeNear;
     float CubeFar; float SphereMapFar; float SphereMapBackCap; float SubdivisionEdgeTexels;
+    float ChunkedEdgeTexels; float SubdivisionBowTexels;
 };
 vec3 worldNormal(vec3 n) { return normalize(mat3(World) * n); }
 // fxrtShade: Lambert + ambient from uniforms, blended towards unlit by Emissive. With
@@ -47,8 +48,9 @@ const OwnMember kOwnMembers[] = {
     {"LightColor", 288, 3, false}, {"AmbientColor", 304, 3, false}, {"CameraPosition", 320, 3, false},
     {"Emissive", 336, 1, false}, {"ParaboloidFar", 340, 1, false}, {"ParaboloidGuardBand", 344, 1, false},
     {"CubeNear", 348, 1, false}, {"CubeFar", 352, 1, false}, {"SphereMapFar", 356, 1, false},
-    {"SphereMapBackCap", 360, 1, false}, {"SubdivisionEdgeTexels", 364, 1, false}};
-constexpr uint32_t kOwnBlockSize = 368;
+    {"SphereMapBackCap", 360, 1, false}, {"SubdivisionEdgeTexels", 364, 1, false}, {"ChunkedEdgeTexels", 368, 1, false},
+    {"SubdivisionBowTexels", 372, 1, false}};
+constexpr uint32_t kOwnBlockSize = 384;
 
 const char* kInputs = R"(
 layout(location = 0) in vec3 position; layout(location = 1) in vec3 normal; layout(location = 3) in vec4 color;
@@ -166,6 +168,30 @@ layout(location = 2) out float vClip;
 #endif
 bool before(vec3 a, vec3 b) { return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z; }
 int edgeLevel(vec2 a, vec2 b) { return int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / SubdivisionEdgeTexels), 1.0, 8.0)); }
+#ifdef BOW_LIMITED
+// The chunked generation's edge test (the effect's paraboloidBowTexels on the edge's own sphere).
+float bowTexels(vec3 centre, float radius, float edge) {
+    vec3 p = (ParaboloidBasis * vec4(centre, 1.0)).xyz;
+    p.z *= DIRECTION;
+    float d = length(p);
+    if (d <= radius) return 1e30;
+    float edgeAngle = 2.0 * asin(min(1.0, edge / (2.0 * (d - radius))));
+    float angularRadius = asin(min(1.0, radius / d));
+    float polar = acos(clamp(p.z / d, -1.0, 1.0));
+    float keep = acos(clamp(-ParaboloidGuardBand, -1.0, 1.0));
+    if (polar - angularRadius - edgeAngle > keep) return 0.0;
+    float worst = min(3.14159265, min(polar + angularRadius + edgeAngle, keep + edgeAngle));
+    float len = edgeAngle / max(1e-3, 1.0 + cos(worst));
+    return len * len / 8.0 * 0.5 * PARABOLOID_SIZE;
+}
+int edgeLevelBow(vec3 p, vec3 q, vec2 a, vec2 b) {
+    bool swap = before(q, p);
+    vec3 lo = swap ? q : p, hi = swap ? p : q;
+    float e = length(hi - lo);
+    return bowTexels(0.5 * (lo + hi), 0.5 * e, e) > SubdivisionBowTexels * 1.01
+               ? int(clamp(ceil(length(a - b) * 0.5 * PARABOLOID_SIZE / ChunkedEdgeTexels), 1.0, 8.0)) : 1;
+}
+#endif
 void emitPoint(vec4 p, vec4 c, vec3 n) {
     float h;
     gl_Position = warp(p.xyz, DIRECTION, h);
@@ -199,7 +225,13 @@ void main() {
     c[2] = warp(wPosition[2].xyz, DIRECTION, h[2]);
     float guard = -ParaboloidGuardBand;
     if (h[0] < guard && h[1] < guard && h[2] < guard) return;
+#ifdef BOW_LIMITED
+    int levelAB = edgeLevelBow(wPosition[0].xyz, wPosition[1].xyz, c[0].xy, c[1].xy);
+    int levelCB = edgeLevelBow(wPosition[2].xyz, wPosition[1].xyz, c[2].xy, c[1].xy);
+    int levelAC = edgeLevelBow(wPosition[0].xyz, wPosition[2].xyz, c[0].xy, c[2].xy);
+#else
     int levelAB = edgeLevel(c[0].xy, c[1].xy), levelCB = edgeLevel(c[2].xy, c[1].xy), levelAC = edgeLevel(c[0].xy, c[2].xy);
+#endif
     int n = max(levelAB, max(levelCB, levelAC));
     float invN = 1.0 / float(n);
     for (int i = 0; i < n; ++i) {
@@ -295,8 +327,8 @@ void main() {
 
 const char* kTechniques[] = {"GenerateParaboloidMaps", "GenerateParaboloidMapsSeamless", "GenerateParaboloidMapsSubdivided",
                              "GenerateParaboloidAtlas", "GenerateCubeMap", "GenerateCubeMapLayered", "GenerateSphereMap",
-                             "GenerateParaboloidMapsSelective", "GenerateParaboloidMapsClipped"};
-constexpr int kMethods = 9;
+                             "GenerateParaboloidMapsSelective", "GenerateParaboloidMapsClipped", "GenerateParaboloidMapsChunked"};
+constexpr int kMethods = 10;
 int effectOf(HandMethod m) {
     return m == HandMethod::CubeSixPass || m == HandMethod::CubeLayered ? 1 : m == HandMethod::Sphere ? 2 : 0;
 }
@@ -306,6 +338,7 @@ const char* reflectorTechnique(HandMethod m) {
         case HandMethod::ParaboloidGuard:
         case HandMethod::ParaboloidSubdivided:
         case HandMethod::ParaboloidSelective:
+        case HandMethod::ParaboloidChunked:
         case HandMethod::ParaboloidClipped: return "ParaboloidReflectionSeamless";
         case HandMethod::ParaboloidAtlas: return "ParaboloidReflectionAtlas";
         case HandMethod::CubeSixPass:
@@ -336,6 +369,7 @@ struct HandGl::PassSpec {
     int hemisphere = 0, face = -1;  // host culling of this pass
     bool clear = true;
     int subdivided = -1;  // selective: -1 every object, 0 the plainly drawn ones of this hemisphere, 1 the subdivided ones
+    bool chunked = false;  // selective per chunk (ParaboloidChunked)
 };
 
 // The uniform block of one effect: a CPU copy, the members by name, a dirty range; one
@@ -587,6 +621,12 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
             own(std::string("GenerateParaboloidMapsSelective.") + char('1' + 2 * i), 0,
                 dir + hw + "#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
                 {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            // Chunked: the same plain program, a GS that splits only the edges that bow.
+            own(std::string("GenerateParaboloidMapsChunked.") + char('0' + 2 * i), 0, dir + hw,
+                {{GL_VERTEX_SHADER, std::string(kShadedOut) + kParaboloidVs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
+            own(std::string("GenerateParaboloidMapsChunked.") + char('1' + 2 * i), 0,
+                dir + hw + "#define BOW_LIMITED\n#define PARABOLOID_SIZE " + std::to_string(m_sizes.paraboloid) + ".0\n",
+                {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kSubdivideGs}, {GL_FRAGMENT_SHADER, kShadeFs}}, {});
         }
         own("GenerateParaboloidAtlas.0", 0, "",
             {{GL_VERTEX_SHADER, kWorldVs}, {GL_GEOMETRY_SHADER, std::string(kGsWarp) + kAtlasGs}, {GL_FRAGMENT_SHADER, kAtlasFs}}, {});
@@ -645,24 +685,40 @@ bool HandGl::build(const HandEffects& effects, std::string& error) {
     g.SamplerParameterfv(m_border, GL_TEXTURE_BORDER_COLOR, black);
 
     for (const MeshData& mesh : m_scene.meshes) {
-        auto gm = std::make_unique<GpuMesh>();
-        for (const VertexStream& st : mesh.streams) {
-            GLuint buf;
-            g.CreateBuffers(1, &buf);
-            g.NamedBufferStorage(buf, GLsizeiptr(st.data.size() * sizeof(float)), st.data.data(), 0);
-            gm->buffers.push_back(buf);
-            gm->streams.push_back({st.semantic, buf});
-            gm->components.push_back(st.components);
-        }
-        g.CreateBuffers(1, &gm->indices);
-        g.NamedBufferStorage(gm->indices, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(), 0);
-        gm->buffers.push_back(gm->indices);
-        gm->count = GLsizei(mesh.indices.size());
-        m_meshes.push_back(std::move(gm));
+        upload(mesh);
         m_longestEdge.push_back(longestEdge(mesh));
+    }
+    // ParaboloidChunked's chunks, as ShowcaseRenderer splits them (its default chunk size).
+    for (const MeshData& mesh : m_scene.meshes) {
+        m_chunks.push_back(splitMeshIntoChunks(mesh, 128));
+        m_chunkMeshes.emplace_back();
+        if (m_chunks.back().size() > 1)
+            for (MeshChunk& c : m_chunks.back()) {
+                m_chunkMeshes.back().push_back(upload(c.mesh));
+                c.mesh = MeshData();
+            }
     }
     m_device.state().invalidate();
     return true;
+}
+
+uint32_t HandGl::upload(const MeshData& mesh) {
+    const gl::Functions& g = m_gl;
+    auto gm = std::make_unique<GpuMesh>();
+    for (const VertexStream& st : mesh.streams) {
+        GLuint buf;
+        g.CreateBuffers(1, &buf);
+        g.NamedBufferStorage(buf, GLsizeiptr(st.data.size() * sizeof(float)), st.data.data(), 0);
+        gm->buffers.push_back(buf);
+        gm->streams.push_back({st.semantic, buf});
+        gm->components.push_back(st.components);
+    }
+    g.CreateBuffers(1, &gm->indices);
+    g.NamedBufferStorage(gm->indices, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(), 0);
+    gm->buffers.push_back(gm->indices);
+    gm->count = GLsizei(mesh.indices.size());
+    m_meshes.push_back(std::move(gm));
+    return uint32_t(m_meshes.size() - 1);
 }
 
 GLuint HandGl::framebuffer(const std::string& color, int layer) {
@@ -700,11 +756,13 @@ std::vector<HandGl::PassSpec> HandGl::passes(HandMethod method) const {
             break;
         }
         case HandMethod::ParaboloidSelective:
+        case HandMethod::ParaboloidChunked:
             for (int i = 0; i < 4; ++i) {
-                PassSpec p{program("GenerateParaboloidMapsSelective." + std::to_string(i)), i < 2 ? "FrontMap" : "BackMap", -1, "",
+                PassSpec p{program(std::string(kTechniques[int(method)]) + "." + std::to_string(i)), i < 2 ? "FrontMap" : "BackMap", -1, "",
                            n, n, i < 2 ? GLenum(GL_FRONT) : GLenum(GL_BACK), i < 2 ? 1 : -1, -1};
                 p.clear = i % 2 == 0;
                 p.subdivided = i % 2;
+                p.chunked = method == HandMethod::ParaboloidChunked;
                 out.push_back(p);
             }
             break;
@@ -790,6 +848,7 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
     g.BindBufferBase(GL_UNIFORM_BUFFER, b.binding, b.buffer);
     b.set("ParaboloidBasis", basis);
     b.set("SphereMapBasis", basis);
+    if (pass.chunked) b.set("SubdivisionBowTexels", m_bowTexels);
     std::vector<size_t> order(m_scene.environment.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     if (m_frontToBack) order = frontToBackOrder(m_scene.environment, m_centre);
@@ -800,8 +859,25 @@ void HandGl::runPass(const PassSpec& pass, const glm::mat4& basis, const glm::ma
         if (pass.subdivided >= 0) {
             const glm::mat4& w = o.world;
             const float scale = std::max({glm::length(glm::vec3(w[0])), glm::length(glm::vec3(w[1])), glm::length(glm::vec3(w[2]))});
-            const bool sub = sphereNeedsSubdivision(basis, o.boundsCentre, o.boundsRadius, m_longestEdge[o.mesh] * scale,
-                                                    float(pass.hemisphere), m_sizes.paraboloid, b.get("ParaboloidGuardBand", 0.02f), m_bowTexels);
+            const float guard = b.get("ParaboloidGuardBand", 0.02f), dir = float(pass.hemisphere);
+            const bool sub = sphereNeedsSubdivision(basis, o.boundsCentre, o.boundsRadius, m_longestEdge[o.mesh] * scale, dir,
+                                                    m_sizes.paraboloid, guard, m_bowTexels);
+            if (pass.chunked && sub) {  // chunk by chunk, each into the pass its own bounds pick
+                b.set("World", o.world);
+                b.set("MaterialColor", o.color);
+                b.set("Emissive", o.emissive);
+                const std::vector<MeshChunk>& chunks = m_chunks[o.mesh];
+                for (size_t c = 0; c < chunks.size(); ++c) {
+                    const glm::vec3 centre(w * glm::vec4(chunks[c].centre, 1.0f));
+                    const float radius = chunks[c].radius * scale, edge = chunks[c].longestEdge * scale;
+                    if (hemisphere != 0 && sphereBehindHemisphere(basis, centre, radius, float(hemisphere))) continue;
+                    const float bow = std::min(chunkBowTexels(basis * w, chunks[c].points, edge, dir, m_sizes.paraboloid, guard),
+                                               paraboloidBowTexels(basis, centre, radius, edge, dir, m_sizes.paraboloid, guard));
+                    if ((bow > m_bowTexels) != (pass.subdivided == 1)) continue;
+                    drawMesh(*pass.program, m_chunkMeshes[o.mesh].empty() ? o.mesh : m_chunkMeshes[o.mesh][c]);
+                }
+                continue;
+            }
             if (sub != (pass.subdivided == 1)) continue;
         }
         b.set("World", o.world);
