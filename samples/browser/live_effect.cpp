@@ -98,7 +98,9 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
       m_selection(std::make_shared<TechniqueSelection>()),
       m_shaderCache(options.reuseShaders ? std::make_shared<ShaderMemoryCache>() : nullptr),
       m_preprocessMemo(options.incrementalPreprocess ? std::make_shared<PreprocessMemo>() : nullptr) {
-    m_effectOptions.shareLinkedPrograms = options.sharePrograms;
+    m_buildOptions.gpu.shareLinkedPrograms = options.sharePrograms;
+    m_buildOptions.load.defines = options.defines;
+    m_buildOptions.compile.cacheDir = options.compileCacheDir;
     m_selection->techniques = normalized(std::move(options.techniques));
     if (options.warmupContext && options.sharePrograms) {
         m_warmup = std::make_shared<Warmup>();
@@ -111,17 +113,14 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
             m_warmup->fail(why);
         }
     }
-    EffectBuildOptions base;
-    base.load.defines = options.defines;
-    base.compile.cacheDir = options.compileCacheDir;
     gl::WarmupOptions warmupOptions;
-    warmupOptions.effect = m_effectOptions;
+    warmupOptions.effect = effectOptionsFor(m_buildOptions);
     warmupOptions.viewport = options.warmupViewport;
     warmupOptions.draw = options.warmupDraw;
-    BuildFunction build = [base = std::move(base), selection = m_selection, cache = m_shaderCache,
+    BuildFunction build = [base = m_buildOptions, selection = m_selection, cache = m_shaderCache,
                            memo = m_preprocessMemo, cancel = m_cancel, warmup = m_warmup,
                            warmupOptions = std::move(warmupOptions)](const std::string& effectPath) {
-        EffectBuildOptions build = base;
+        BuildOptions build = base;
         build.compile.cancel = cancel.get();  // quitting abandons a long compile between shaders
         build.compile.memoryCache = cache.get();  // null: none
         build.load.preprocessMemo = memo.get();   // null: none
@@ -129,7 +128,7 @@ LiveEffect::LiveEffect(gl::Device& device, std::string path, LiveEffectOptions o
             std::lock_guard lock(selection->mutex);
             build.compile.techniques = selection->techniques;
         }
-        BuildOutput out = buildEffect(effectPath, build);
+        BuildOutput out = buildForReload(effectPath, build);
         if (!warmup) return out;
         if (out.effect && warmup->ready()) {
             gl::WarmupOptions o = warmupOptions;
@@ -214,7 +213,7 @@ bool LiveEffect::update() {
     std::vector<std::shared_ptr<gl::Object>> warmed;
     if (auto* prepared = static_cast<gl::PreparedPrograms*>(snap.prepared.get()))
         warmed = gl::adoptPreparedPrograms(m_device, *prepared);
-    gl::EffectResult created = gl::Effect::create(m_device, *snap.effect, m_effectOptions);
+    gl::EffectResult created = createStage(m_device, *snap.effect, m_buildOptions);
     double createMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m_diagnostics.append(created.diagnostics);
     if (!created.effect) {

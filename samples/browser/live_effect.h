@@ -142,7 +142,8 @@ private:
     std::shared_ptr<ShaderMemoryCache> m_shaderCache;  // null when !reuseShaders
     // The last preprocessing, for the next edit to be spliced into; used on the reloader's thread only.
     std::shared_ptr<PreprocessMemo> m_preprocessMemo;  // null when !incrementalPreprocess
-    gl::EffectOptions m_effectOptions;
+    // One value for both sides of a reload: the reloader's load + compile and create() here.
+    BuildOptions m_buildOptions;
     std::shared_ptr<std::atomic<bool>> m_cancel = std::make_shared<std::atomic<bool>>(false);
     std::unique_ptr<Reloader> m_reloader;
     std::unique_ptr<gl::Effect> m_effect;

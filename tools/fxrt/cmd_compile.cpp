@@ -9,7 +9,8 @@
 #include "commands.h"
 #include "fxrt/core/output_policy.h"
 #include "fxrt/image/image_io.h"
-#include "pipeline.h"
+#include "diagnostics_output.h"
+#include "fxrt/pipeline/build_effect.h"
 #include "reflection_json.h"
 
 namespace fxrt::cli {
@@ -44,8 +45,12 @@ int runCompile(const ParsedArgs& args) {
         format = *parsed;
     }
     DiagnosticReporter reporter(format);
-    PipelineResult r = loadAndCompile(args.positionals[0], loadOptionsFrom(args), false, reporter, args.all("technique"));
-    if (r.hasErrors || !r.effect) {
+    BuildOptions options;
+    options.load = loadOptionsFrom(args);
+    options.compile.techniques = args.all("technique");
+    const BuildResult r = buildEffect(args.positionals[0], options);
+    reporter.report(r.diagnostics);
+    if (!r.succeeded()) {
         std::fprintf(stderr, "fxrt compile: nothing written (the effect has errors)\n");
         return kExitError;
     }
@@ -55,7 +60,7 @@ int runCompile(const ParsedArgs& args) {
         reporter.report(Diagnostic{Severity::Error, {*outDir, 0, 0}, "cannot create folder: " + ec.message()});
         return kExitError;
     }
-    const CompiledEffect& effect = *r.effect;
+    const CompiledEffect& effect = *r.compiled();
     Diagnostics writeDiagnostics;
     size_t written = 0;
     auto write = [&](const fs::path& path, std::string_view bytes) {

@@ -5,7 +5,8 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "pipeline.h"
+#include "diagnostics_output.h"
+#include "fxrt/pipeline/build_effect.h"
 #include "reflection_json.h"
 
 namespace fxrt::cli {
@@ -122,17 +123,20 @@ void printText(const Json& r) {
 int runReflect(const ParsedArgs& args) {
     if (args.positionals.size() != 1) return usageError("reflect", "give exactly one effect file");
     DiagnosticReporter reporter(DiagnosticsFormat::Gcc);
-    PipelineResult r = loadAndCompile(args.positionals[0], loadOptionsFrom(args), false, reporter);
+    BuildOptions options;
+    options.load = loadOptionsFrom(args);
+    const BuildResult r = buildEffect(args.positionals[0], options);
+    reporter.report(r.diagnostics);
     // A partly failed compile still has a model worth showing (which passes broke and
     // why), but the exit code says it failed.
-    if (r.effect) {
-        const Json doc = reflectionToJson(*r.effect);
+    if (const CompiledEffect* compiled = r.compiled()) {
+        const Json doc = reflectionToJson(*compiled);
         if (args.has("json"))
             std::printf("%s\n", doc.dump(2, ' ', false, Json::error_handler_t::replace).c_str());
         else
             printText(doc);
     }
-    return r.hasErrors ? kExitError : kExitOk;
+    return r.succeeded() ? kExitOk : kExitError;
 }
 
 }  // namespace fxrt::cli

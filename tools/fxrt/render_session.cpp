@@ -12,7 +12,6 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "fxrt/compile/compiler.h"
 #include "fxrt/core/path_sandbox.h"
 #include "fxrt/gl/device.h"
 #include "fxrt/gl/effect.h"
@@ -20,7 +19,7 @@
 #include "fxrt/gl/mesh.h"
 #include "fxrt/gl/texture_loader.h"
 #include "fxrt/image/test_card.h"
-#include "fxrt/parse/load_effect.h"
+#include "fxrt/pipeline/build_effect.h"
 #include "fxrt/scene/mesh_file.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
@@ -225,29 +224,20 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     out.inputs.push_back(request.effectPath);
     if (!request.inputImage.empty()) out.inputs.push_back(request.inputImage);
     for (const auto& t : request.textures) out.inputs.push_back(t.path);
-    LoadResult loaded = loadEffectFile(request.effectPath, request.loadOptions);
-    d.append(loaded.diagnostics);
-    if (loaded.effect) {
-        out.inputs.insert(out.inputs.end(), loaded.effect->hlsl.files.begin(), loaded.effect->hlsl.files.end());
-        const std::filesystem::path dir = std::filesystem::path(request.effectPath).parent_path();
-        for (const auto& t : loaded.effect->textures)
-            if (!t.resourceFile.empty()) out.inputs.push_back((dir / t.resourceFile).string());
-    }
-    if (!loaded.effect || loaded.diagnostics.hasErrors()) return out;
-    CompileResult compiled = compileEffect(*loaded.effect);
-    d.append(compiled.diagnostics);
-    if (!compiled.effect || compiled.diagnostics.hasErrors()) return out;
-
     m_impl->context->makeCurrent();
     gl::Device& device = *m_impl->device;
-    gl::EffectOptions effectOptions;
-    effectOptions.assetDirs = request.loadOptions.assetDirs;
-    effectOptions.root = request.loadOptions.root;
-    effectOptions.allowPathsOutside = request.loadOptions.allowPathsOutside;
-    gl::EffectResult created = gl::Effect::create(device, *compiled.effect, effectOptions);
-    d.append(created.diagnostics);
-    if (!created.effect || created.diagnostics.hasErrors()) return out;
-    gl::Effect& effect = *created.effect;
+    BuildOptions buildOptions;
+    buildOptions.load = request.loadOptions;  // the sandbox holds for the includes and the textures alike
+    BuildResult built = buildEffect(request.effectPath, buildOptions, &device);
+    d.append(built.diagnostics);
+    if (const EffectDesc* model = built.model()) {
+        out.inputs.insert(out.inputs.end(), model->hlsl.files.begin(), model->hlsl.files.end());
+        const std::filesystem::path dir = std::filesystem::path(request.effectPath).parent_path();
+        for (const auto& t : model->textures)
+            if (!t.resourceFile.empty()) out.inputs.push_back((dir / t.resourceFile).string());
+    }
+    if (!built.succeeded()) return out;
+    gl::Effect& effect = *built.effect;
 
     gl::Technique* technique = nullptr;
     if (!request.technique.empty()) {

@@ -4,7 +4,7 @@
 add_library(fxrt_showcase STATIC showcase_renderer.cpp probe_stats.cpp)
 target_include_directories(fxrt_showcase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fxrt_showcase PUBLIC fxrt::gl fxrt::context fxrt::scene fxrt::image
-                                    PRIVATE fxrt::parse fxrt::compile)
+                                    PRIVATE fxrt::pipeline)
 target_compile_options(fxrt_showcase PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(fxrt_showcase PUBLIC FXRT_EFFECTS_DIR="${PROJECT_SOURCE_DIR}/effects")
 

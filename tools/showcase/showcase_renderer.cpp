@@ -7,8 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "fxrt/compile/compiler.h"
-#include "fxrt/parse/load_effect.h"
+#include "fxrt/pipeline/build_effect.h"
 #include "fxrt/scene/environment_mapping.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
@@ -112,20 +111,13 @@ bool ShowcaseRenderer::loadEffects(Diagnostics& diagnostics) {
     }
     bool ok = true;
     for (size_t i = 0; i < 3; ++i) {
-        LoadOptions lo;
-        lo.defines = defines[i];
-        const std::string path = m_options.effectsDir + "/" + kEffectFiles[i];
-        LoadResult loaded = loadEffectFile(path, lo);
-        diagnostics.append(loaded.diagnostics);
-        if (!loaded.effect || loaded.diagnostics.hasErrors()) { ok = false; m_effects.push_back(nullptr); continue; }
-        CompileResult compiled = compileEffect(*loaded.effect);
-        diagnostics.append(compiled.diagnostics);
-        if (!compiled.effect || compiled.diagnostics.hasErrors()) { ok = false; m_effects.push_back(nullptr); continue; }
-        gl::EffectResult created = gl::Effect::create(*m_device, *compiled.effect);
-        diagnostics.append(created.diagnostics);
-        if (!created.effect || created.diagnostics.hasErrors()) { ok = false; m_effects.push_back(nullptr); continue; }
+        BuildOptions build;
+        build.load.defines = defines[i];
+        BuildResult built = buildEffect(m_options.effectsDir + "/" + kEffectFiles[i], build, m_device.get());
+        diagnostics.append(built.diagnostics);
+        if (!built.succeeded()) { ok = false; m_effects.push_back(nullptr); continue; }
         auto slot = std::make_unique<EffectSlot>();
-        slot->effect = std::move(created.effect);
+        slot->effect = std::move(built.effect);
         slot->world = slot->effect->parameter("World");
         slot->worldViewProjection = slot->effect->parameter("WorldViewProjection");
         slot->material = slot->effect->parameter("MaterialColor");

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <filesystem>
 
-#include "fxrt/parse/load_effect.h"
 #include "fxrt/parse/preprocess_memo.h"
 
 namespace fxrt {
@@ -16,16 +15,17 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions& options) {
+BuildOutput buildForReload(const std::string& effectPath, const BuildOptions& options) {
     BuildOutput out;
     DiskFileSystem disk;
     RecordingFileSystem recorder(options.load.fileSystem ? *options.load.fileSystem : disk);
-    LoadOptions load = options.load;
-    load.fileSystem = &recorder;
+    BuildOptions recorded = options;
+    recorded.load.fileSystem = &recorder;
+    const LoadOptions& load = recorded.load;
 
     const uint64_t splicedBefore = load.preprocessMemo ? load.preprocessMemo->stats().incrementalRuns : 0;
     auto start = std::chrono::steady_clock::now();
-    LoadResult loaded = loadEffectFile(effectPath, load);
+    LoadResult loaded = loadStage(effectPath, recorded);
     out.loadMilliseconds = millisecondsSince(start);
     out.preprocessSpliced = load.preprocessMemo && load.preprocessMemo->stats().incrementalRuns != splicedBefore;
     out.diagnostics.append(loaded.diagnostics);
@@ -61,7 +61,7 @@ BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions&
     }
 
     start = std::chrono::steady_clock::now();
-    CompileResult compiled = compileEffect(*loaded.effect, options.compile);
+    CompileResult compiled = compileStage(*loaded.effect, recorded);
     out.compileMilliseconds = millisecondsSince(start);
     out.shadersCompiled = compiled.stats.shadersCompiled;
     out.shadersReused = compiled.stats.shadersFromCache + compiled.stats.shadersFromMemory;
@@ -71,8 +71,8 @@ BuildOutput buildEffect(const std::string& effectPath, const EffectBuildOptions&
     return out;
 }
 
-BuildFunction makeEffectBuilder(EffectBuildOptions options) {
-    return [options = std::move(options)](const std::string& path) { return buildEffect(path, options); };
+BuildFunction makeEffectBuilder(BuildOptions options) {
+    return [options = std::move(options)](const std::string& path) { return buildForReload(path, options); };
 }
 
 }  // namespace fxrt

@@ -1,15 +1,15 @@
-// Uses the installed fxrt package the way an application would: load and compile a tiny
-// effect, run it on a headless OSMesa context, read the frame back and check it.
+// Uses the installed fxrt package the way an application would: build a tiny effect through
+// the pipeline (load, compile, GL create), run it on a headless OSMesa context, read the
+// frame back and check it.
 // Exit 0 only when every stage succeeded and the drawn colour is where it should be.
 #include <cstdio>
 
-#include <fxrt/compile/compiler.h>
 #include <fxrt/context/graphics_context.h>
 #include <fxrt/gl/device.h>
 #include <fxrt/gl/effect.h>
 #include <fxrt/gl/host_target.h>
 #include <fxrt/gl/mesh.h>
-#include <fxrt/parse/load_effect.h>
+#include <fxrt/pipeline/build_effect.h>
 #include <fxrt/scene/primitives.h>
 #include <fxrt/scene/transforms.h>
 
@@ -27,11 +27,6 @@ static bool report(const fxrt::Diagnostics& diagnostics) {
 }
 
 int main() {
-    fxrt::LoadResult loaded = fxrt::parseFxEffect(kEffect, "consumer.fx");
-    if (!report(loaded.diagnostics) || !loaded.effect) return 1;
-    fxrt::CompileResult compiled = fxrt::compileEffect(*loaded.effect);
-    if (!report(compiled.diagnostics) || !compiled.effect) return 1;
-
     fxrt::ContextResult context = fxrt::createHeadlessContext(fxrt::ContextKind::OSMesa, 32, 32);
     if (!report(context.diagnostics) || !context.context) return 1;
     fxrt::GraphicsContext* ctx = context.context.get();
@@ -39,8 +34,12 @@ int main() {
     if (!report(device.diagnostics) || !device.device) return 1;
     int status = 1;
     {
-        fxrt::gl::EffectResult effect = fxrt::gl::Effect::create(*device.device, *compiled.effect);
-        if (!report(effect.diagnostics) || !effect.effect) return 1;
+        fxrt::MemoryFileSystem files;
+        files.set("consumer.fx", kEffect);
+        fxrt::BuildOptions options;
+        options.load.fileSystem = &files;
+        fxrt::BuildResult effect = fxrt::buildEffect("consumer.fx", options, device.device.get());
+        if (!report(effect.diagnostics) || !effect.succeeded()) return 1;
         fxrt::gl::Technique* technique = effect.effect->findTechnique("Main");
         if (!technique) return 1;
         fxrt::gl::Mesh mesh = fxrt::gl::Mesh::create(*device.device, fxrt::makeUvSphere(fxrt::SphereOptions{}));

@@ -1,0 +1,92 @@
+#include "fxrt/pipeline/build_effect.h"
+
+#include "fxrt/parse/load_effect.h"
+
+namespace fxrt {
+
+const char* buildStageName(BuildStage stage) {
+    switch (stage) {
+        case BuildStage::Load: return "load";
+        case BuildStage::Compile: return "compile";
+        case BuildStage::Create: return "create";
+    }
+    return "?";
+}
+
+const EffectDesc* BuildResult::model() const {
+    if (effect) return &effect->desc();
+    if (compiledEffect) return &compiledEffect->desc;
+    return desc ? &*desc : nullptr;
+}
+
+const CompiledEffect* BuildResult::compiled() const {
+    if (effect) return &effect->compiled();
+    return compiledEffect ? &*compiledEffect : nullptr;
+}
+
+LoadResult loadStage(const std::string& effectPath, const BuildOptions& options) {
+    LoadResult loaded = loadEffectFile(effectPath, options.load);
+    if (options.strict) loaded.diagnostics.promoteWarningsToErrors();
+    return loaded;
+}
+
+CompileResult compileStage(const EffectDesc& effect, const BuildOptions& options) {
+    CompileOptions compile = options.compile;
+    compile.strict = compile.strict || options.strict;
+    CompileResult compiled = compileEffect(effect, compile);
+    if (compile.strict) compiled.diagnostics.promoteWarningsToErrors();
+    return compiled;
+}
+
+gl::EffectOptions effectOptionsFor(const BuildOptions& options) {
+    gl::EffectOptions effect = options.gpu;
+    effect.root = options.load.root;
+    effect.assetDirs = options.load.assetDirs;
+    effect.allowPathsOutside = options.load.allowPathsOutside;
+    effect.maxRenderTargetBytes = options.load.limits.maxRenderTargetBytes;
+    return effect;
+}
+
+gl::EffectResult createStage(gl::Device& device, const CompiledEffect& compiled, const BuildOptions& options) {
+    gl::EffectResult created = gl::Effect::create(device, compiled, effectOptionsFor(options));
+    if (options.strict) created.diagnostics.promoteWarningsToErrors();
+    return created;
+}
+
+BuildResult buildEffect(const std::string& effectPath, const BuildOptions& options, gl::Device* device) {
+    BuildResult result;
+    LoadResult loaded = loadStage(effectPath, options);
+    result.diagnostics.append(loaded.diagnostics);
+    result.desc = std::move(loaded.effect);
+    if (!result.desc || loaded.diagnostics.hasErrors()) {
+        result.failedAt = BuildStage::Load;
+        return result;
+    }
+
+    CompileResult compiled = compileStage(*result.desc, options);
+    result.diagnostics.append(compiled.diagnostics);
+    result.compileStats = compiled.stats;
+    if (!compiled.effect || compiled.diagnostics.hasErrors()) {
+        // The compiled effect (techniques marked not runnable) is kept for tools that show why.
+        if (compiled.effect) result.compiledEffect = std::move(compiled.effect);
+        result.failedAt = BuildStage::Compile;
+        return result;
+    }
+    result.compiledEffect = std::move(compiled.effect);
+    result.desc.reset();  // the compiled effect carries the same model
+    if (!device) return result;
+
+    gl::EffectResult created = createStage(*device, *result.compiledEffect, options);
+    result.diagnostics.append(created.diagnostics);
+    result.programsLinked = created.programsLinked;
+    result.programsReused = created.programsReused;
+    if (!created.effect || created.diagnostics.hasErrors()) {
+        result.failedAt = BuildStage::Create;
+        return result;
+    }
+    result.effect = std::move(created.effect);
+    result.compiledEffect.reset();  // the GL effect carries the same compiled effect
+    return result;
+}
+
+}  // namespace fxrt
