@@ -218,248 +218,310 @@ static uint8_t clipDistancesOf(const CompiledEffect& ce, const CompiledPass& cp)
     return uint8_t(std::min<unsigned long>(n, StateCache::kMaxClipDistances));
 }
 
-EffectResult Effect::create(Device& device, const CompiledEffect& compiled, const EffectOptions& options) {
-    EffectResult result;
-    std::unique_ptr<Effect> effect(new Effect(device, compiled));
-    effect->m_impl = std::make_unique<Impl>();
-    Impl& impl = *effect->m_impl;
-    impl.renderTargetBudget = options.maxRenderTargetBytes;
-    const EffectDesc& desc = effect->m_compiled.desc;
-    const CompiledEffect& ce = effect->m_compiled;
-    const Functions& gl = device.functions();
-    Diagnostics& diags = result.diagnostics;
+// create() in named stages, the way FX11's LoadEffect is staged: each makes one kind of GL
+// object from the compiled effect and reports into the one result; the GL error check runs
+// once, after all of them. The order is the order a pass needs them in: samplers and
+// textures (a pass's targets must be declared render targets), then techniques and programs.
+class Effect::Loader {
+public:
+    Loader(Device& device, Effect& effect, const EffectOptions& options, EffectResult& result)
+        : m_device(device), m_effect(effect), m_impl(*effect.m_impl), m_desc(effect.m_compiled.desc),
+          m_ce(effect.m_compiled), m_options(options), m_gl(device.functions()), m_result(result),
+          m_diags(result.diagnostics) {}
 
-    impl.store.init(device, ce);
-    for (uint32_t i = 0; i < desc.parameters.size(); ++i)
-        if (auto b = hostBindingFor(desc.parameters[i])) impl.semantics.emplace_back(i, *b);
+    // Uniform buffers filled with the file's defaults, and which parameters the host binds.
+    void createParameters() {
+        m_impl.store.init(m_device, m_ce);
+        for (uint32_t i = 0; i < m_desc.parameters.size(); ++i)
+            if (auto b = hostBindingFor(m_desc.parameters[i])) m_impl.semantics.emplace_back(i, *b);
+    }
 
     // Sampler objects: every sampler state, resolved to its D3D default when unset.
-    for (const SamplerDesc& s : desc.samplers) {
-        Object obj = device.createSampler();
-        const SamplerState st = resolveSamplerState(s);
-        const GLuint n = obj.name();
-        gl.SamplerParameteri(n, GL_TEXTURE_MIN_FILTER, GLint(st.minFilter));
-        gl.SamplerParameteri(n, GL_TEXTURE_MAG_FILTER, GLint(st.magFilter));
-        gl.SamplerParameteri(n, GL_TEXTURE_WRAP_S, GLint(st.wrapS));
-        gl.SamplerParameteri(n, GL_TEXTURE_WRAP_T, GLint(st.wrapT));
-        gl.SamplerParameteri(n, GL_TEXTURE_WRAP_R, GLint(st.wrapR));
-        gl.SamplerParameterfv(n, GL_TEXTURE_BORDER_COLOR, st.borderColor.data());
-        gl.SamplerParameterf(n, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, st.maxAnisotropy);
-        gl.SamplerParameterf(n, GL_TEXTURE_LOD_BIAS, st.lodBias);
-        gl.SamplerParameterf(n, GL_TEXTURE_MIN_LOD, st.minLod);
-        gl.SamplerParameteri(n, GL_TEXTURE_COMPARE_MODE, st.compare ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
-        gl.SamplerParameteri(n, GL_TEXTURE_COMPARE_FUNC, GLint(st.compareFunc));
-        impl.samplers.push_back(std::move(obj));
+    void createSamplers() {
+        for (const SamplerDesc& s : m_desc.samplers) {
+            Object obj = m_device.createSampler();
+            const SamplerState st = resolveSamplerState(s);
+            const GLuint n = obj.name();
+            m_gl.SamplerParameteri(n, GL_TEXTURE_MIN_FILTER, GLint(st.minFilter));
+            m_gl.SamplerParameteri(n, GL_TEXTURE_MAG_FILTER, GLint(st.magFilter));
+            m_gl.SamplerParameteri(n, GL_TEXTURE_WRAP_S, GLint(st.wrapS));
+            m_gl.SamplerParameteri(n, GL_TEXTURE_WRAP_T, GLint(st.wrapT));
+            m_gl.SamplerParameteri(n, GL_TEXTURE_WRAP_R, GLint(st.wrapR));
+            m_gl.SamplerParameterfv(n, GL_TEXTURE_BORDER_COLOR, st.borderColor.data());
+            m_gl.SamplerParameterf(n, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, st.maxAnisotropy);
+            m_gl.SamplerParameterf(n, GL_TEXTURE_LOD_BIAS, st.lodBias);
+            m_gl.SamplerParameterf(n, GL_TEXTURE_MIN_LOD, st.minLod);
+            m_gl.SamplerParameteri(n, GL_TEXTURE_COMPARE_MODE, st.compare ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
+            m_gl.SamplerParameteri(n, GL_TEXTURE_COMPARE_FUNC, GLint(st.compareFunc));
+            m_impl.samplers.push_back(std::move(obj));
+        }
     }
 
-    // Textures: the kind the shaders sample them as, when the declaration does not say.
-    std::vector<TextureKind> kinds(desc.textures.size(), TextureKind::Unspecified);
-    for (size_t i = 0; i < desc.textures.size(); ++i) kinds[i] = desc.textures[i].kind;
-    for (const auto& t : ce.techniques)
-        for (const auto& p : t.passes)
-            for (const auto& sb : p.samplers) {
-                uint32_t tex = sb.texture != kNoIndex ? sb.texture
-                               : sb.sampler < desc.samplers.size() ? desc.samplers[sb.sampler].texture : kNoIndex;
-                if (tex < kinds.size() && kinds[tex] == TextureKind::Unspecified) kinds[tex] = sb.kind;
-            }
-    for (size_t i = 0; i < desc.samplers.size(); ++i) {
-        const uint32_t tex = desc.samplers[i].texture;
-        if (tex < kinds.size() && kinds[tex] == TextureKind::Unspecified && desc.samplers[i].kind != TextureKind::Unspecified)
-            kinds[tex] = desc.samplers[i].kind;
+    // Textures from their files (sandboxed) and render-target storage (fixed sizes now,
+    // viewport-sized ones at the first frame).
+    void createTextures() {
+        const std::vector<TextureKind> kinds = textureKinds();
+        const fs::path effectDir = m_desc.path.empty() ? fs::current_path() : fs::absolute(fs::path(m_desc.path)).parent_path();
+        const PathSandbox sandbox(m_desc.path.empty() ? (effectDir / "effect").string() : m_desc.path, m_options.root,
+                                  m_options.assetDirs, m_options.allowPathsOutside);
+        m_impl.textures.resize(m_desc.textures.size());
+        for (size_t i = 0; i < m_desc.textures.size(); ++i) {
+            const TextureDesc& td = m_desc.textures[i];
+            TextureSlot& slot = m_impl.textures[i];
+            slot.kind = kinds[i] == TextureKind::Unspecified ? TextureKind::Texture2D : kinds[i];
+            if (td.renderTarget) createRenderTarget(td, slot);
+            else if (td.resourceFile.empty()) slot.error = true;  // until the host binds one
+            else loadTextureFile(td, slot, effectDir, sandbox);
+        }
     }
 
-    const fs::path effectDir = desc.path.empty() ? fs::current_path() : fs::absolute(fs::path(desc.path)).parent_path();
-    const PathSandbox sandbox(desc.path.empty() ? (effectDir / "effect").string() : desc.path, options.root,
-                              options.assetDirs, options.allowPathsOutside);
-
-    impl.textures.resize(desc.textures.size());
-    for (size_t i = 0; i < desc.textures.size(); ++i) {
-        const TextureDesc& td = desc.textures[i];
-        TextureSlot& slot = impl.textures[i];
-        slot.kind = kinds[i] == TextureKind::Unspecified ? TextureKind::Texture2D : kinds[i];
-        if (td.renderTarget) {
-            const RenderTargetDesc& rt = *td.renderTarget;
-            slot.renderTarget = true;
-            const FormatInfo f = glFormat(rt.format);
-            slot.format = f.internal;
-            slot.depth = f.depth || rt.kind == RenderTargetKind::DepthStencil;
-            slot.layers = std::max(1u, rt.layers);
-            slot.levels = std::max(1u, rt.mipLevels);
-            const bool cube = td.kind == TextureKind::TextureCube || (slot.layers == 6 && slot.kind == TextureKind::TextureCube);
-            slot.target = cube ? GL_TEXTURE_CUBE_MAP : slot.layers > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
-            slot.kind = cube ? TextureKind::TextureCube : slot.layers > 1 ? TextureKind::Texture2DArray : TextureKind::Texture2D;
-            if (cube) slot.layers = 6;
-            if (!rt.sizeFromViewport) {
-                slot.width = rt.width;
-                slot.height = rt.height;
-                if (slot.width == 0 || slot.height == 0)
-                    diags.error(td.location, fmt::format("render target '{}' has no size (Dimensions or ViewportRatio)", td.name));
-                else
-                    impl.createRenderTarget(device, slot);
+    // Techniques and their passes: pipeline state, targets, vertex layout, sampler units,
+    // and the linked program.
+    void createTechniques() {
+        for (size_t t = 0; t < m_ce.techniques.size(); ++t) m_effect.m_techniques.push_back(Technique());
+        for (size_t t = 0; t < m_ce.techniques.size() && t < m_desc.techniques.size(); ++t) {
+            Technique& tech = m_effect.m_techniques[t];
+            tech.m_desc = &m_desc.techniques[t];
+            tech.m_compiledRunnable = m_ce.techniques[t].runnable;
+            tech.m_compiled = m_ce.techniques[t].compiled;
+            const auto& cpasses = m_ce.techniques[t].passes;
+            for (size_t p = 0; p < cpasses.size(); ++p) tech.m_passes.push_back(Pass());
+            for (size_t p = 0; p < cpasses.size() && p < m_desc.techniques[t].passes.size(); ++p) {
+                Pass& pass = tech.m_passes[p];
+                const PassDesc& pd = m_desc.techniques[t].passes[p];
+                const CompiledPass& cp = cpasses[p];
+                setUpPass(pass, tech, pd, cp);
+                if (cp.runnable && !cp.shaders.empty()) createProgram(pass, pd, cp);
             }
-            continue;
         }
-        if (td.resourceFile.empty()) {
-            slot.error = true;  // until the host binds one
-            continue;
+    }
+
+    // One check for every GL call of the stages above.
+    void verify() {
+        if (GLenum e = m_gl.GetError(); e != GL_NO_ERROR)
+            m_diags.error({m_desc.path, 0, 0}, fmt::format("GL error 0x{:X} while creating the effect's GL objects", e));
+    }
+
+private:
+    // The kind the shaders sample each texture as, when its declaration does not say.
+    std::vector<TextureKind> textureKinds() const {
+        std::vector<TextureKind> kinds(m_desc.textures.size(), TextureKind::Unspecified);
+        for (size_t i = 0; i < m_desc.textures.size(); ++i) kinds[i] = m_desc.textures[i].kind;
+        for (const auto& t : m_ce.techniques)
+            for (const auto& p : t.passes)
+                for (const auto& sb : p.samplers) {
+                    uint32_t tex = sb.texture != kNoIndex ? sb.texture
+                                   : sb.sampler < m_desc.samplers.size() ? m_desc.samplers[sb.sampler].texture : kNoIndex;
+                    if (tex < kinds.size() && kinds[tex] == TextureKind::Unspecified) kinds[tex] = sb.kind;
+                }
+        for (size_t i = 0; i < m_desc.samplers.size(); ++i) {
+            const uint32_t tex = m_desc.samplers[i].texture;
+            if (tex < kinds.size() && kinds[tex] == TextureKind::Unspecified && m_desc.samplers[i].kind != TextureKind::Unspecified)
+                kinds[tex] = m_desc.samplers[i].kind;
         }
+        return kinds;
+    }
+
+    void createRenderTarget(const TextureDesc& td, TextureSlot& slot) {
+        const RenderTargetDesc& rt = *td.renderTarget;
+        slot.renderTarget = true;
+        const FormatInfo f = glFormat(rt.format);
+        slot.format = f.internal;
+        slot.depth = f.depth || rt.kind == RenderTargetKind::DepthStencil;
+        slot.layers = std::max(1u, rt.layers);
+        slot.levels = std::max(1u, rt.mipLevels);
+        const bool cube = td.kind == TextureKind::TextureCube || (slot.layers == 6 && slot.kind == TextureKind::TextureCube);
+        slot.target = cube ? GL_TEXTURE_CUBE_MAP : slot.layers > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
+        slot.kind = cube ? TextureKind::TextureCube : slot.layers > 1 ? TextureKind::Texture2DArray : TextureKind::Texture2D;
+        if (cube) slot.layers = 6;
+        if (rt.sizeFromViewport) return;
+        slot.width = rt.width;
+        slot.height = rt.height;
+        if (slot.width == 0 || slot.height == 0)
+            m_diags.error(td.location, fmt::format("render target '{}' has no size (Dimensions or ViewportRatio)", td.name));
+        else
+            m_impl.createRenderTarget(m_device, slot);
+    }
+
+    // The file relative to the effect, else to an asset folder; a refused or unloadable file
+    // leaves the slot on the error texture with a diagnostic.
+    void loadTextureFile(const TextureDesc& td, TextureSlot& slot, const fs::path& effectDir, const PathSandbox& sandbox) {
         fs::path file(td.resourceFile);
         fs::path resolved = file.is_absolute() ? file : effectDir / file;
         if (!file.is_absolute() && !fs::exists(resolved))
-            for (const auto& d : options.assetDirs)
+            for (const auto& d : m_options.assetDirs)
                 if (fs::exists(fs::path(d) / file)) { resolved = fs::path(d) / file; break; }
         resolved = fs::weakly_canonical(fs::absolute(resolved));
         if (!sandbox.allows(resolved.string())) {
-            diags.error(td.location, fmt::format("texture '{}': '{}' is outside the sandbox root ({}) and the asset folders "
-                                                 "(allow it explicitly to load it); using the error texture",
-                                                 td.name, td.resourceFile, sandbox.root()));
+            m_diags.error(td.location, fmt::format("texture '{}': '{}' is outside the sandbox root ({}) and the asset folders "
+                                                   "(allow it explicitly to load it); using the error texture",
+                                                   td.name, td.resourceFile, sandbox.root()));
             slot.error = true;
             slot.fileFailed = true;
-            continue;
+            return;
         }
-        if (!options.loadTextures) { slot.error = true; continue; }
-        LoadedTexture lt = loadTextureFile(device, resolved.string(), slot.kind, &sandbox);
+        if (!m_options.loadTextures) { slot.error = true; return; }
+        LoadedTexture lt = gl::loadTextureFile(m_device, resolved.string(), slot.kind, &sandbox);
         if (!lt.texture) {
-            diags.warning(td.location, fmt::format("texture '{}': {}; using the error texture", td.name, lt.error));
+            m_diags.warning(td.location, fmt::format("texture '{}': {}; using the error texture", td.name, lt.error));
             slot.error = true;
             slot.fileFailed = true;
-            continue;
+            return;
         }
         slot.own = std::move(lt.texture);
     }
 
-    // Programs: each shader compiles once, each pass links its own program.
-    std::map<uint32_t, Object> shaderObjects;
-    std::map<uint32_t, std::string> shaderErrors;
-    auto shaderObject = [&](uint32_t index) -> GLuint {
-        if (auto it = shaderObjects.find(index); it != shaderObjects.end()) return it->second.name();
-        if (shaderErrors.count(index)) return 0;
-        const CompiledShader& cs = ce.shaders[index];
-        Object sh(device, ObjectKind::Shader, gl.CreateShader(shaderType(cs.stage)));
+    // Everything a pass needs besides its program.
+    void setUpPass(Pass& pass, const Technique& tech, const PassDesc& pd, const CompiledPass& cp) {
+        pass.m_effect = &m_effect;
+        pass.m_desc = &pd;
+        pass.m_compiled = &cp;
+        pass.m_techniqueName = tech.m_desc->name;
+        pass.m_pipeline = resolvePipelineState(pd.renderState);
+        pass.m_pipeline.clipDistances = clipDistancesOf(m_ce, cp);
+        if (pd.targets && (!pd.targets->colorTargets.empty() || pd.targets->depthTarget)) {
+            bool valid = true;
+            for (const auto& b : pd.targets->colorTargets)
+                valid = valid && b.texture < m_desc.textures.size() && m_impl.textures[b.texture].renderTarget;
+            if (pd.targets->depthTarget)
+                valid = valid && pd.targets->depthTarget->texture < m_desc.textures.size() &&
+                        m_impl.textures[pd.targets->depthTarget->texture].renderTarget;
+            if (!valid) pass.m_badTargets = true;
+            if (!valid) m_diags.error(pd.location, fmt::format("{}: a target of this pass is not a declared render target", pass.where()));
+        }
+        // Vertex layout key: location + semantic of each input.
+        std::string signature;
+        for (const auto& in : cp.vertexInputs) {
+            pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic)});
+            signature += fmt::format("{}={};", in.location, pass.m_inputs.back().semantic);
+        }
+        pass.m_layoutId = m_device.internLayout(signature);
+        for (const auto& sb : cp.samplers) {
+            uint32_t tex = sb.texture;
+            if (tex == kNoIndex && sb.sampler < m_desc.samplers.size()) tex = m_desc.samplers[sb.sampler].texture;
+            pass.m_samplerUnits.push_back({sb.textureUnit, sb.sampler, tex, sb.kind});
+        }
+    }
+
+    // What the linked program is made of: another effect's program with this key is reused.
+    std::string programKey(const CompiledPass& cp) const {
+        std::string key;
+        for (uint32_t si : cp.shaders)
+            if (si < m_ce.shaders.size())
+                key += fmt::format("{}:{}\n{}\n", toString(m_ce.shaders[si].stage), m_ce.shaders[si].glsl.size(),
+                                   m_ce.shaders[si].glsl);
+        for (const auto& block : m_ce.blocks) key += fmt::format("block {}={}\n", block.glslName, block.binding);
+        for (const auto& sb : cp.samplers) key += fmt::format("sampler {}={}\n", sb.glslName, sb.textureUnit);
+        return key;
+    }
+
+    // The pass's program: shared, skipped (warm-up) or linked here, then bound to the
+    // effect's uniform blocks and texture units.
+    void createProgram(Pass& pass, const PassDesc& pd, const CompiledPass& cp) {
+        pass.m_programKey = programKey(cp);
+        std::shared_ptr<Object> program = m_options.shareLinkedPrograms ? m_device.sharedProgram(pass.m_programKey) : nullptr;
+        if (program) {
+            ++m_result.programsReused;
+        } else if (m_options.skipProgram && m_options.skipProgram(pass.m_programKey)) {
+            return;  // the render context has it already (warm-up)
+        } else {
+            pass.m_linkedHere = true;
+            program = std::make_shared<Object>(m_device, ObjectKind::Program, m_gl.CreateProgram());
+            if (!linkProgram(*program, pass, pd, cp)) return;
+            if (m_options.shareLinkedPrograms) m_device.shareProgram(pass.m_programKey, program);
+            ++m_result.programsLinked;
+        }
+        // Bindings by name as well as by layout qualifier, so both GLSL styles work.
+        for (uint32_t b = 0; b < m_ce.blocks.size(); ++b) {
+            const GLuint index = m_gl.GetUniformBlockIndex(program->name(), m_ce.blocks[b].glslName.c_str());
+            if (index != GL_INVALID_INDEX) {
+                m_gl.UniformBlockBinding(program->name(), index, m_ce.blocks[b].binding);
+                pass.m_blocks.push_back(b);
+            }
+        }
+        for (const auto& sb : cp.samplers) {
+            const GLint loc = m_gl.GetUniformLocation(program->name(), sb.glslName.c_str());
+            if (loc >= 0) m_gl.ProgramUniform1i(program->name(), loc, GLint(sb.textureUnit));
+            if (sb.textureUnit >= StateCache::kTextureUnits)
+                m_diags.error(pd.location, fmt::format("{}: sampler '{}' uses texture unit {} (max {})", pass.where(),
+                                                       sb.glslName, sb.textureUnit, StateCache::kTextureUnits - 1));
+        }
+        pass.m_program = std::move(program);
+    }
+
+    // Each shader compiles once for the whole effect; 0 when GL rejected it.
+    GLuint shaderObject(uint32_t index) {
+        if (auto it = m_shaderObjects.find(index); it != m_shaderObjects.end()) return it->second.name();
+        if (m_shaderErrors.count(index)) return 0;
+        const CompiledShader& cs = m_ce.shaders[index];
+        Object sh(m_device, ObjectKind::Shader, m_gl.CreateShader(shaderType(cs.stage)));
         const char* src = cs.glsl.c_str();
-        gl.ShaderSource(sh.name(), 1, &src, nullptr);
-        gl.CompileShader(sh.name());
+        m_gl.ShaderSource(sh.name(), 1, &src, nullptr);
+        m_gl.CompileShader(sh.name());
         GLint ok = 0;
-        gl.GetShaderiv(sh.name(), GL_COMPILE_STATUS, &ok);
+        m_gl.GetShaderiv(sh.name(), GL_COMPILE_STATUS, &ok);
         if (!ok) {
-            shaderErrors[index] = shaderLog(gl, sh.name());
+            m_shaderErrors[index] = shaderLog(m_gl, sh.name());
             return 0;
         }
-        return shaderObjects.emplace(index, std::move(sh)).first->second.name();
-    };
+        return m_shaderObjects.emplace(index, std::move(sh)).first->second.name();
+    }
 
     // Attaches a pass's shaders and links; false (with a diagnostic) when GL refuses.
-    auto linkProgram = [&](Object& program, const Pass& pass, const PassDesc& pd, const CompiledPass& cp) {
+    bool linkProgram(Object& program, const Pass& pass, const PassDesc& pd, const CompiledPass& cp) {
         bool compiledAll = true;
         for (uint32_t si : cp.shaders) {
-            if (si >= ce.shaders.size()) { compiledAll = false; continue; }
+            if (si >= m_ce.shaders.size()) { compiledAll = false; continue; }
             const GLuint sh = shaderObject(si);
             if (!sh) {
                 compiledAll = false;
-                const ShaderDesc* sd = pd.shader(ce.shaders[si].stage);
-                diags.error(sd ? sd->location : pd.location,
-                            fmt::format("{}: GL rejected the generated {} shader '{}': {}", pass.where(),
-                                        toString(ce.shaders[si].stage), ce.shaders[si].entryPoint, shaderErrors[si]));
+                const ShaderDesc* sd = pd.shader(m_ce.shaders[si].stage);
+                m_diags.error(sd ? sd->location : pd.location,
+                              fmt::format("{}: GL rejected the generated {} shader '{}': {}", pass.where(),
+                                          toString(m_ce.shaders[si].stage), m_ce.shaders[si].entryPoint, m_shaderErrors[si]));
                 continue;
             }
-            gl.AttachShader(program.name(), sh);
+            m_gl.AttachShader(program.name(), sh);
         }
         if (!compiledAll) return false;
-        gl.LinkProgram(program.name());
+        m_gl.LinkProgram(program.name());
         GLint linked = 0;
-        gl.GetProgramiv(program.name(), GL_LINK_STATUS, &linked);
+        m_gl.GetProgramiv(program.name(), GL_LINK_STATUS, &linked);
         for (uint32_t si : cp.shaders)
-            if (auto it = shaderObjects.find(si); it != shaderObjects.end()) gl.DetachShader(program.name(), it->second.name());
+            if (auto it = m_shaderObjects.find(si); it != m_shaderObjects.end()) m_gl.DetachShader(program.name(), it->second.name());
         if (!linked) {
-            diags.error(pd.location, fmt::format("{}: GL link failed: {}", pass.where(), programLog(gl, program.name())));
+            m_diags.error(pd.location, fmt::format("{}: GL link failed: {}", pass.where(), programLog(m_gl, program.name())));
             return false;
         }
         return true;
-    };
-
-    for (size_t t = 0; t < ce.techniques.size(); ++t) effect->m_techniques.push_back(Technique());
-    for (size_t t = 0; t < ce.techniques.size() && t < desc.techniques.size(); ++t) {
-        Technique& tech = effect->m_techniques[t];
-        tech.m_desc = &desc.techniques[t];
-        tech.m_compiledRunnable = ce.techniques[t].runnable;
-        tech.m_compiled = ce.techniques[t].compiled;
-        const auto& cpasses = ce.techniques[t].passes;
-        for (size_t p = 0; p < cpasses.size(); ++p) tech.m_passes.push_back(Pass());
-        for (size_t p = 0; p < cpasses.size() && p < desc.techniques[t].passes.size(); ++p) {
-            Pass& pass = tech.m_passes[p];
-            const PassDesc& pd = desc.techniques[t].passes[p];
-            const CompiledPass& cp = cpasses[p];
-            pass.m_effect = effect.get();
-            pass.m_desc = &pd;
-            pass.m_compiled = &cp;
-            pass.m_techniqueName = tech.m_desc->name;
-            pass.m_pipeline = resolvePipelineState(pd.renderState);
-            pass.m_pipeline.clipDistances = clipDistancesOf(ce, cp);
-            if (pd.targets && (!pd.targets->colorTargets.empty() || pd.targets->depthTarget)) {
-                bool valid = true;
-                for (const auto& b : pd.targets->colorTargets)
-                    valid = valid && b.texture < desc.textures.size() && impl.textures[b.texture].renderTarget;
-                if (pd.targets->depthTarget)
-                    valid = valid && pd.targets->depthTarget->texture < desc.textures.size() &&
-                            impl.textures[pd.targets->depthTarget->texture].renderTarget;
-                if (!valid) pass.m_badTargets = true;
-                if (!valid) diags.error(pd.location, fmt::format("{}: a target of this pass is not a declared render target", pass.where()));
-            }
-            // Vertex layout key: location + semantic of each input.
-            std::string signature;
-            for (const auto& in : cp.vertexInputs) {
-                pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic)});
-                signature += fmt::format("{}={};", in.location, pass.m_inputs.back().semantic);
-            }
-            pass.m_layoutId = device.internLayout(signature);
-            for (const auto& sb : cp.samplers) {
-                uint32_t tex = sb.texture;
-                if (tex == kNoIndex && sb.sampler < desc.samplers.size()) tex = desc.samplers[sb.sampler].texture;
-                pass.m_samplerUnits.push_back({sb.textureUnit, sb.sampler, tex, sb.kind});
-            }
-            if (!cp.runnable || cp.shaders.empty()) continue;
-
-            // What the linked program is made of: another effect's identical program is reused.
-            std::string programKey;
-            for (uint32_t si : cp.shaders)
-                if (si < ce.shaders.size())
-                    programKey += fmt::format("{}:{}\n{}\n", toString(ce.shaders[si].stage), ce.shaders[si].glsl.size(),
-                                              ce.shaders[si].glsl);
-            for (const auto& block : ce.blocks) programKey += fmt::format("block {}={}\n", block.glslName, block.binding);
-            for (const auto& sb : cp.samplers) programKey += fmt::format("sampler {}={}\n", sb.glslName, sb.textureUnit);
-            pass.m_programKey = programKey;
-            std::shared_ptr<Object> program = options.shareLinkedPrograms ? device.sharedProgram(programKey) : nullptr;
-            if (program) {
-                ++result.programsReused;
-            } else if (options.skipProgram && options.skipProgram(programKey)) {
-                continue;  // the render context has it already (warm-up)
-            } else {
-                pass.m_linkedHere = true;
-                program = std::make_shared<Object>(device, ObjectKind::Program, gl.CreateProgram());
-                if (!linkProgram(*program, pass, pd, cp)) continue;
-                if (options.shareLinkedPrograms) device.shareProgram(programKey, program);
-                ++result.programsLinked;
-            }
-            // Bindings by name as well as by layout qualifier, so both GLSL styles work.
-            for (uint32_t b = 0; b < ce.blocks.size(); ++b) {
-                const GLuint index = gl.GetUniformBlockIndex(program->name(), ce.blocks[b].glslName.c_str());
-                if (index != GL_INVALID_INDEX) {
-                    gl.UniformBlockBinding(program->name(), index, ce.blocks[b].binding);
-                    pass.m_blocks.push_back(b);
-                }
-            }
-            for (const auto& sb : cp.samplers) {
-                const GLint loc = gl.GetUniformLocation(program->name(), sb.glslName.c_str());
-                if (loc >= 0) gl.ProgramUniform1i(program->name(), loc, GLint(sb.textureUnit));
-                if (sb.textureUnit >= StateCache::kTextureUnits)
-                    diags.error(pd.location, fmt::format("{}: sampler '{}' uses texture unit {} (max {})", pass.where(),
-                                                         sb.glslName, sb.textureUnit, StateCache::kTextureUnits - 1));
-            }
-            pass.m_program = std::move(program);
-        }
     }
-    if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
-        diags.error({desc.path, 0, 0}, fmt::format("GL error 0x{:X} while creating the effect's GL objects", e));
+
+    Device& m_device;
+    Effect& m_effect;
+    Impl& m_impl;
+    const EffectDesc& m_desc;
+    const CompiledEffect& m_ce;
+    const EffectOptions& m_options;
+    const Functions& m_gl;
+    EffectResult& m_result;
+    Diagnostics& m_diags;
+    std::map<uint32_t, Object> m_shaderObjects;       // compiled shaders, shared by the passes' programs
+    std::map<uint32_t, std::string> m_shaderErrors;  // GL's log for each shader it rejected
+};
+
+EffectResult Effect::create(Device& device, const CompiledEffect& compiled, const EffectOptions& options) {
+    EffectResult result;
+    std::unique_ptr<Effect> effect(new Effect(device, compiled));
+    effect->m_impl = std::make_unique<Impl>();
+    effect->m_impl->renderTargetBudget = options.maxRenderTargetBytes;
+    {
+        Loader loader(device, *effect, options, result);
+        loader.createParameters();
+        loader.createSamplers();
+        loader.createTextures();
+        loader.createTechniques();
+        loader.verify();
+    }
     result.effect = std::move(effect);
     return result;
 }

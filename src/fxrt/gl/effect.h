@@ -150,6 +150,7 @@ private:
     friend class Technique;
     Effect(Device& device, CompiledEffect compiled);
     struct Impl;
+    class Loader;  // create()'s stages (effect.cpp)
 
     Device* m_device;
     CompiledEffect m_compiled;
