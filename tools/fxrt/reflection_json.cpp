@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "fxrt/model/host_semantics.h"
+#include "fxrt/parse/json_effect.h"
 #include "fxrt/parse/sas_script.h"
 
 namespace fxrt::cli {
@@ -45,56 +46,6 @@ template <class T> Json optionalToJson(const std::optional<T>& v) {
 Json floats4(const std::optional<std::array<float, 4>>& v) {
     if (!v) return nullptr;
     return Json::array({(*v)[0], (*v)[1], (*v)[2], (*v)[3]});
-}
-
-// Only states the file set: the runtime resolves the rest to D3D9 defaults.
-Json renderStateToJson(const RenderState& s) {
-    Json j = Json::object();
-    auto put = [&](const char* name, Json value) {
-        if (!value.is_null()) j[name] = std::move(value);
-    };
-    put("cullMode", optionalToJson(s.cullMode));
-    put("fillMode", optionalToJson(s.fillMode));
-    put("zEnable", optionalToJson(s.zEnable));
-    put("zWriteEnable", optionalToJson(s.zWriteEnable));
-    put("zFunc", optionalToJson(s.zFunc));
-    put("depthBias", optionalToJson(s.depthBias));
-    put("slopeScaleDepthBias", optionalToJson(s.slopeScaleDepthBias));
-    put("depthClipEnable", optionalToJson(s.depthClipEnable));
-    put("scissorTestEnable", optionalToJson(s.scissorTestEnable));
-    put("alphaBlendEnable", optionalToJson(s.alphaBlendEnable));
-    put("separateAlphaBlendEnable", optionalToJson(s.separateAlphaBlendEnable));
-    put("srcBlend", optionalToJson(s.srcBlend));
-    put("destBlend", optionalToJson(s.destBlend));
-    put("srcBlendAlpha", optionalToJson(s.srcBlendAlpha));
-    put("destBlendAlpha", optionalToJson(s.destBlendAlpha));
-    put("blendOp", optionalToJson(s.blendOp));
-    put("blendOpAlpha", optionalToJson(s.blendOpAlpha));
-    put("blendFactor", floats4(s.blendFactor));
-    if (s.colorWriteMask) j["colorWriteMask"] = unsigned(*s.colorWriteMask);
-    put("alphaToCoverageEnable", optionalToJson(s.alphaToCoverageEnable));
-    put("alphaTestEnable", optionalToJson(s.alphaTestEnable));
-    put("alphaFunc", optionalToJson(s.alphaFunc));
-    put("alphaRef", optionalToJson(s.alphaRef));
-    put("stencilEnable", optionalToJson(s.stencilEnable));
-    put("twoSidedStencilMode", optionalToJson(s.twoSidedStencilMode));
-    put("stencilRef", optionalToJson(s.stencilRef));
-    put("stencilMask", optionalToJson(s.stencilMask));
-    put("stencilWriteMask", optionalToJson(s.stencilWriteMask));
-    auto face = [&](const char* name, const StencilFace& f) {
-        Json fj = Json::object();
-        if (f.func) fj["func"] = std::string(toString(*f.func));
-        if (f.fail) fj["fail"] = std::string(toString(*f.fail));
-        if (f.depthFail) fj["depthFail"] = std::string(toString(*f.depthFail));
-        if (f.pass) fj["pass"] = std::string(toString(*f.pass));
-        if (!fj.empty()) j[name] = fj;
-    };
-    face("stencilFront", s.stencilFront);
-    face("stencilBack", s.stencilBack);
-    put("srgbWriteEnable", optionalToJson(s.srgbWriteEnable));
-    put("multisampleEnable", optionalToJson(s.multisampleEnable));
-    put("antialiasedLineEnable", optionalToJson(s.antialiasedLineEnable));
-    return j;
 }
 
 Json indexName(const EffectDesc& desc, uint32_t texture) {
@@ -286,7 +237,9 @@ Json reflectionToJson(const CompiledEffect& effect) {
                 shaders.push_back(std::move(sj));
             }
             pj["shaders"] = std::move(shaders);
-            pj["renderState"] = renderStateToJson(p.renderState);
+            // Only states the file set (the runtime resolves the rest to D3D9 defaults), spelled
+            // as the model's own JSON writer spells them.
+            pj["renderState"] = Json::parse(writeJsonRenderState(p.renderState));
             if (p.targets) {
                 const PassTargets& tg = *p.targets;
                 Json targets;

@@ -1528,6 +1528,12 @@ LoadResult parseJsonEffect(std::string_view text, const std::string& path, const
     return result;
 }
 
+std::string writeJsonRenderState(const RenderState& state) {
+    std::string out;
+    print(writeRenderState(state), 0, 0, out);
+    return out;
+}
+
 std::string writeJsonEffect(const EffectDesc& effect) {
     Out root = Out::object();
     root.add("$schema", str("fxrt-effect.schema.json"));

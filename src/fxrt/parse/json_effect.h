@@ -18,4 +18,8 @@ LoadResult parseJsonEffect(std::string_view text, const std::string& path, const
 // that is set is written; unset optionals are omitted.
 std::string writeJsonEffect(const EffectDesc& effect);
 
+// One pass's render state as writeJsonEffect writes it (only the states the file set, one
+// spelling of each), for the other writers of the model (`fxrt reflect`) to embed.
+std::string writeJsonRenderState(const RenderState& state);
+
 }  // namespace fxrt
