@@ -30,6 +30,7 @@
 #include "fxrt/gl/effect.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
+#include "fxrt/model/semantics.h"
 #include "fxrt/scene/primitives.h"
 
 using namespace fxrt;
@@ -180,7 +181,7 @@ HandState& handState(World& w) {
     uint32_t binding = 0;
     for (const auto& in : ce.techniques[0].passes[0].vertexInputs)
         for (const auto& s : w.mesh->streams())
-            if (s.semantic == gl::normalizeSemantic(in.semantic)) {
+            if (s.semantic == streamSemantic(in.semantic)) {
                 gl.VertexArrayVertexBuffer(h.vao.name(), binding, s.buffer.name(), 0, GLsizei(s.components * 4));
                 gl.VertexArrayAttribFormat(h.vao.name(), in.location, GLint(s.components), GL_FLOAT, GL_FALSE, 0);
                 gl.VertexArrayAttribBinding(h.vao.name(), in.location, binding++);

@@ -10,6 +10,8 @@
 #include <map>
 #include <unordered_map>
 
+#include "fxrt/model/semantics.h"
+
 #ifndef FXRT_SPIRV_CROSS_VERSION
 #define FXRT_SPIRV_CROSS_VERSION "unknown"
 #endif
@@ -132,7 +134,7 @@ std::vector<std::string> readInputSemantics(const std::vector<uint32_t>& spirv) 
     auto active = compiler.get_active_interface_variables();
     for (const auto& r : compiler.get_shader_resources().stage_inputs)
         if (active.count(r.id))
-            semantics.push_back(normaliseSemantic(compiler.get_decoration_string(r.id, spv::DecorationHlslSemanticGOOGLE)));
+            semantics.push_back(normalizeSemantic(compiler.get_decoration_string(r.id, spv::DecorationHlslSemanticGOOGLE)));
     return semantics;
 }
 
@@ -227,17 +229,6 @@ void fixGlslForMesa(std::string& glsl) {
     glsl = std::move(out);
 }
 
-std::string normaliseSemantic(std::string_view semantic) {
-    std::string s(semantic);
-    for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    // D3D9's interpolation modifiers (`TEXCOORD0_centroid`) name the same varying.
-    for (std::string_view modifier : {"_CENTROID", "_SAMPLE"})
-        if (s.size() > modifier.size() && s.compare(s.size() - modifier.size(), modifier.size(), modifier) == 0)
-            s.resize(s.size() - modifier.size());
-    if (s.empty() || !std::isdigit(static_cast<unsigned char>(s.back()))) s += '0';
-    return s;
-}
-
 std::string spirvCrossVersionString() { return std::string("SPIRV-Cross ") + FXRT_SPIRV_CROSS_VERSION; }
 
 bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnostics& diagnostics,
@@ -268,7 +259,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         auto active = compiler.get_active_interface_variables();
 
         auto semanticOf = [&](uint32_t id) {
-            return normaliseSemantic(compiler.get_decoration_string(id, spv::DecorationHlslSemanticGOOGLE));
+            return normalizeSemantic(compiler.get_decoration_string(id, spv::DecorationHlslSemanticGOOGLE));
         };
         auto byLocation = [&](spirv_cross::SmallVector<spirv_cross::Resource> list) {
             std::vector<spirv_cross::Resource> v(list.begin(), list.end());

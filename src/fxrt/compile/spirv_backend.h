@@ -48,7 +48,4 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
 
 std::string spirvCrossVersionString();
 
-// "texcoord" -> "TEXCOORD0", "COLOR1" stays: upper case with an index.
-std::string normaliseSemantic(std::string_view semantic);
-
 }  // namespace fxrt::detail

@@ -10,6 +10,7 @@
 
 #include "fxrt/core/path_sandbox.h"
 #include "fxrt/model/pixel_formats.h"
+#include "fxrt/model/semantics.h"
 #include "fxrt/gl/effect_impl.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
@@ -392,7 +393,7 @@ private:
         // Vertex layout key: location + semantic of each input.
         std::string signature;
         for (const auto& in : cp.vertexInputs) {
-            pass.m_inputs.push_back({in.location, normalizeSemantic(in.semantic)});
+            pass.m_inputs.push_back({in.location, streamSemantic(in.semantic)});
             signature += fmt::format("{}={};", in.location, pass.m_inputs.back().semantic);
         }
         pass.m_layoutId = m_device.internLayout(signature);

@@ -3,16 +3,9 @@
 #include <cctype>
 
 #include "fxrt/gl/device.h"
+#include "fxrt/model/semantics.h"
 
 namespace fxrt::gl {
-
-std::string normalizeSemantic(std::string_view semantic) {
-    std::string s;
-    for (char c : semantic) s += char(std::toupper(static_cast<unsigned char>(c)));
-    if (s.rfind("SV_", 0) == 0) s = s.substr(3);
-    if (s.empty() || !std::isdigit(static_cast<unsigned char>(s.back()))) s += '0';
-    return s;
-}
 
 Mesh Mesh::create(Device& device, const MeshData& data) {
     const Functions& gl = device.functions();
@@ -22,7 +15,7 @@ Mesh Mesh::create(Device& device, const MeshData& data) {
     m.m_vertexCount = data.vertexCount();
     for (const auto& s : data.streams) {
         Stream stream;
-        stream.semantic = normalizeSemantic(s.semantic);
+        stream.semantic = streamSemantic(s.semantic);
         stream.components = s.components;
         stream.buffer = device.createBuffer();
         gl.NamedBufferStorage(stream.buffer.name(), GLsizeiptr(s.data.size() * sizeof(float)),
@@ -38,7 +31,7 @@ Mesh Mesh::create(Device& device, const MeshData& data) {
 }
 
 bool Mesh::hasStream(const std::string& semantic) const {
-    const std::string n = normalizeSemantic(semantic);
+    const std::string n = streamSemantic(semantic);
     for (const auto& s : m_streams)
         if (s.semantic == n) return true;
     return false;

@@ -52,8 +52,4 @@ private:
     mutable std::vector<CachedVao> m_vaos;
 };
 
-// Normalised semantic: upper case, index appended ("texcoord" -> "TEXCOORD0",
-// "SV_Position" -> "POSITION0").
-std::string normalizeSemantic(std::string_view semantic);
-
 }  // namespace fxrt::gl
