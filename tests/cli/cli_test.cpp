@@ -304,6 +304,30 @@ TEST_F(Cli, ConvertWritesNothingWhenTheInputHasErrors) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// fxrt reflect embeds a pass's render state as the JSON effect form writes it: one spelling
+// of every state (floats in their shortest form, whole numbers without ".0").
+TEST_F(Cli, ReflectSpellsRenderStatesAsTheJsonEffectForm) {
+    const std::string fx = write("states.fx", "float4 VS(float3 p : POSITION) : POSITION { return float4(p, 1); }\n"
+                                              "float4 PS() : COLOR0 { return 1; }\n"
+                                              "technique T { pass P { VertexShader = compile vs_3_0 VS(); "
+                                              "PixelShader = compile ps_3_0 PS(); DepthBias = 0.1; "
+                                              "SlopeScaleDepthBias = 2.0; CullMode = None; ColorWriteEnable = 7; } }\n");
+    const std::string json = (m_dir / "states.json").string();
+    ProcessResult converted = runFxrt({"convert", fx, "-o", json});
+    ASSERT_EQ(converted.exitCode, 0) << describe(converted);
+    ProcessResult reflected = runFxrt({"reflect", "--json", fx});
+    ASSERT_EQ(reflected.exitCode, 0) << describe(reflected);
+    std::ifstream in(json);
+    const Json effect = Json::parse(in, nullptr, false);
+    const Json reflection = Json::parse(reflected.out, nullptr, false);
+    ASSERT_FALSE(effect.is_discarded());
+    ASSERT_FALSE(reflection.is_discarded()) << reflected.out;
+    const Json& written = effect["techniques"][0]["passes"][0]["renderState"];
+    const Json& reflectedStates = reflection["techniques"][0]["passes"][0]["renderState"];
+    EXPECT_EQ(reflectedStates, written);
+    EXPECT_EQ(reflectedStates.dump(), R"({"colorWriteMask":7,"cullMode":"None","depthBias":0.1,"slopeScaleDepthBias":2})");
+}
+
 TEST_F(Cli, ReflectJsonDescribesTheWholeEffect) {
     ProcessResult r = runFxrt({"reflect", "--json", write("good.fx", kGoodEffect)});
     ASSERT_EQ(r.exitCode, 0) << describe(r);
