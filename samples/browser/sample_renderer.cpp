@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "fxrt/gl/pipeline_state.h"
 #include "fxrt/scene/primitives.h"
 #include "fxrt/scene/transforms.h"
 

@@ -11,7 +11,7 @@ fxrt_add_test(fxrt_gl_tests
   EXCLUDE GlContext.WindowPresentFlipsOnce)
 # The state tables are pure functions of the gl module: no context, label unit.
 fxrt_add_test(fxrt_gl_unit_tests
-  SOURCES state_mapping_unit_test.cpp
+  SOURCES state_mapping_unit_test.cpp public_headers_test.cpp
   DEPS fxrt::gl
   LABELS unit)
 # The window test needs an X server: CTest gives it its own Xvfb, as the browser tests get,

@@ -14,6 +14,7 @@
 #include "fxrt/gl/effect_impl.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
+#include "fxrt/gl/pipeline_state.h"
 #include "fxrt/gl/texture_loader.h"
 
 namespace fxrt::gl {
@@ -378,8 +379,8 @@ private:
         pass.m_desc = &pd;
         pass.m_compiled = &cp;
         pass.m_techniqueName = tech.m_desc->name;
-        pass.m_pipeline = resolvePipelineState(pd.renderState);
-        pass.m_pipeline.clipDistances = clipDistancesOf(m_ce, cp);
+        *pass.m_pipeline = resolvePipelineState(pd.renderState);
+        pass.m_pipeline->clipDistances = clipDistancesOf(m_ce, cp);
         if (pd.targets && (!pd.targets->colorTargets.empty() || pd.targets->depthTarget)) {
             bool valid = true;
             for (const auto& b : pd.targets->colorTargets)

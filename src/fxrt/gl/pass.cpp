@@ -7,8 +7,14 @@
 #include "fxrt/gl/effect_impl.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
+#include "fxrt/gl/pipeline_state.h"
 
 namespace fxrt::gl {
+
+Pass::Pass() : m_pipeline(std::make_unique<PipelineState>()) {}
+Pass::Pass(Pass&&) noexcept = default;
+Pass& Pass::operator=(Pass&&) noexcept = default;
+Pass::~Pass() = default;
 
 std::string Pass::where() const {
     return fmt::format("technique '{}' pass '{}'", m_techniqueName, m_desc ? m_desc->name : std::string("?"));
@@ -52,7 +58,7 @@ bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
         impl.clear(device, fbo, drawInto ? drawInto->colorTargets.size() : 0, clears->clearColor, clears->clearDepth,
                    clears->clearStencil);
 
-    state.setPipeline(m_pipeline);
+    state.setPipeline(*m_pipeline);
     state.useProgram(program());
     for (const SamplerUnit& su : m_samplerUnits) {
         if (su.unit >= StateCache::kTextureUnits) continue;

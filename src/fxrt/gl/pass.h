@@ -18,12 +18,14 @@
 #include "fxrt/compile/compiled_effect.h"
 #include "fxrt/gl/frame_context.h"
 #include "fxrt/gl/gl_object.h"
-#include "fxrt/gl/pipeline_state.h"
 
 namespace fxrt::gl {
 
 class Effect;
 class Mesh;
+// gl/pipeline_state.h: the resolved GL state, kept out of this header so that the effect
+// API (gl/effect.h) does not bring the GL headers to every host.
+struct PipelineState;
 
 class Pass {
 public:
@@ -34,7 +36,7 @@ public:
     // The GL program (0 when the pass did not link); shared with other effects' passes that
     // link the same shaders with the same bindings (Device::sharedProgram).
     uint32_t program() const { return m_program ? m_program->name() : 0; }
-    const PipelineState& pipelineState() const { return m_pipeline; }
+    const PipelineState& pipelineState() const { return *m_pipeline; }
     // What Device::sharedProgram knows its program by ("" when the pass has no shaders).
     const std::string& programKey() const { return m_programKey; }
 
@@ -53,13 +55,14 @@ public:
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
     bool drawVertices(uint32_t vertexCount);
 
-    Pass(Pass&&) noexcept = default;
-    Pass& operator=(Pass&&) noexcept = default;
+    Pass(Pass&&) noexcept;
+    Pass& operator=(Pass&&) noexcept;
+    ~Pass();
 
 private:
     friend class Effect;
     friend class Technique;
-    Pass() = default;
+    Pass();
     bool bindVertexArray(const Mesh& mesh);
     bool afterDraw(const char* what);
     std::string where() const;
@@ -72,7 +75,7 @@ private:
     std::string m_programKey;     // Device::sharedProgram key ("" when the pass has no shaders)
     bool m_linkedHere = false;    // m_program was linked by this effect's create()
     Object m_emptyVao;
-    PipelineState m_pipeline;
+    std::unique_ptr<PipelineState> m_pipeline;  // never null
     uint32_t m_layoutId = 0;
     struct Input { uint32_t location; std::string semantic; };
     std::vector<Input> m_inputs;
