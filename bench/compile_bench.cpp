@@ -68,9 +68,11 @@ EffectDesc builtInSample() {
     vs.stage = ShaderStage::Vertex;
     vs.entryPoint = "VS";
     vs.profile = "vs_3_0";
+    vs.resolvedProfile = parseShaderProfile(vs.profile);
     ps.stage = ShaderStage::Pixel;
     ps.entryPoint = "PS";
     ps.profile = "ps_3_0";
+    ps.resolvedProfile = parseShaderProfile(ps.profile);
     p.shaders = {vs, ps};
     t.passes.push_back(p);
     e.techniques.push_back(t);

@@ -66,8 +66,8 @@ EffectDesc benchEffect() {
     t.name = "Lit";
     PassDesc p;
     p.name = "P";
-    p.shaders.push_back({ShaderStage::Vertex, ShaderSourceKind::Hlsl, "VS", "vs_3_0", {}, {}});
-    p.shaders.push_back({ShaderStage::Pixel, ShaderSourceKind::Hlsl, "PS", "ps_3_0", {}, {}});
+    p.shaders.push_back({ShaderStage::Vertex, ShaderSourceKind::Hlsl, "VS", "vs_3_0", parseShaderProfile("vs_3_0"), {}, {}});
+    p.shaders.push_back({ShaderStage::Pixel, ShaderSourceKind::Hlsl, "PS", "ps_3_0", parseShaderProfile("ps_3_0"), {}, {}});
     p.renderState.cullMode = CullMode::CCW;  // D3D's default: fxrt's meshes are wound as D3D content
     t.passes.push_back(p);
     d.techniques.push_back(t);

@@ -21,6 +21,7 @@ ShaderDesc shader(ShaderStage stage, std::string entry, std::string profile, uin
     s.stage = stage;
     s.entryPoint = std::move(entry);
     s.profile = std::move(profile);
+    s.resolvedProfile = parseShaderProfile(s.profile);  // as a front end does
     s.location = {file, line, 9};
     return s;
 }

@@ -100,8 +100,10 @@ public:
         PassDesc p;
         p.name = std::move(name);
         p.location = {m_desc.path, 400 + uint32_t(m_desc.techniques[t].passes.size()), 1};
-        p.shaders.push_back({ShaderStage::Vertex, ShaderSourceKind::Hlsl, std::move(vs), "vs_3_0", {}, p.location});
-        p.shaders.push_back({ShaderStage::Pixel, ShaderSourceKind::Hlsl, std::move(ps), "ps_3_0", {}, p.location});
+        p.shaders.push_back({ShaderStage::Vertex, ShaderSourceKind::Hlsl, std::move(vs), "vs_3_0",
+                             parseShaderProfile("vs_3_0"), {}, p.location});
+        p.shaders.push_back({ShaderStage::Pixel, ShaderSourceKind::Hlsl, std::move(ps), "ps_3_0",
+                             parseShaderProfile("ps_3_0"), {}, p.location});
         m_desc.techniques[t].passes.push_back(std::move(p));
         return m_desc.techniques[t].passes.back();
     }

@@ -123,8 +123,8 @@ TEST(JsonSchema, WhatTheWriterEmitsValidates) {
     tech.syntax = TechniqueSyntax::D3D10;
     PassDesc pass;
     pass.name = "P";
-    pass.shaders.push_back({ShaderStage::Vertex, ShaderSourceKind::Hlsl, "VS", "vs_4_0", {"1"}, {}});
-    pass.shaders.push_back({ShaderStage::Pixel, ShaderSourceKind::Null, "", "", {}, {}});
+    pass.shaders.push_back({ShaderStage::Vertex, ShaderSourceKind::Hlsl, "VS", "vs_4_0", parseShaderProfile("vs_4_0"), {"1"}, {}});
+    pass.shaders.push_back({ShaderStage::Pixel, ShaderSourceKind::Null, "", "", std::nullopt, {}, {}});
     pass.renderState.cullMode = CullMode::None;
     pass.renderState.stencilBack.func = CompareFunc::Always;
     pass.renderState.colorWriteMask = 15;

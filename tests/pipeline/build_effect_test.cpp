@@ -35,6 +35,17 @@ TEST(BuildEffect, WithoutADeviceItEndsWithTheCompiledEffect) {
     EXPECT_TRUE(r.compiled()->techniques[0].runnable);
 }
 
+// The front ends read the profile once; the compiler takes the typed value.
+TEST(BuildEffect, TheFrontEndResolvesEachShadersProfile) {
+    MemoryFileSystem files;
+    files.set("fx/red.fx", test::kRedEffect);
+    const BuildResult r = buildEffect("fx/red.fx", inMemory(files));
+    ASSERT_NE(r.model(), nullptr) << formatGcc(r.diagnostics);
+    const PassDesc& pass = r.model()->techniques.at(0).passes.at(0);
+    EXPECT_EQ(pass.shader(ShaderStage::Vertex)->resolvedProfile, (ShaderProfile{ShaderStage::Vertex, 3, true}));
+    EXPECT_EQ(pass.shader(ShaderStage::Pixel)->resolvedProfile, (ShaderProfile{ShaderStage::Pixel, 3, true}));
+}
+
 TEST(BuildEffect, ALoadErrorStopsAtLoadAtItsLine) {
     MemoryFileSystem files;
     files.set("fx/bad.fx", "float4 Color = {1, 0, 0, 1};\nfloat4 Broken = ;\n");

@@ -11,6 +11,7 @@
 
 #include "fxrt/compile/hlsl_frontend.h"
 #include "fxrt/model/host_semantics.h"
+#include "fxrt/model/shader_profile.h"
 #include "fxrt/compile/hlsl_scan.h"
 #include "fxrt/compile/shader_cache.h"
 #include "fxrt/compile/source_lines.h"
@@ -25,39 +26,6 @@ namespace {
 
 using detail::InterfaceVariable;
 using detail::ShaderArtifact;
-
-struct Profile {
-    ShaderStage stage = ShaderStage::Vertex;
-    int major = 0;
-    bool dx9 = false;
-};
-
-const std::vector<std::string_view>& knownProfiles() {
-    static const std::vector<std::string_view> names = {
-        "vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0", "vs_4_0", "vs_4_1", "vs_5_0",
-        "ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0",
-        "ps_4_0", "ps_4_1", "ps_5_0", "gs_4_0", "gs_4_1", "gs_5_0", "hs_5_0", "ds_5_0",
-        "cs_4_0", "cs_4_1", "cs_5_0", "vs_4_0_level_9_1", "vs_4_0_level_9_3", "ps_4_0_level_9_1",
-        "ps_4_0_level_9_3"};
-    return names;
-}
-
-std::optional<Profile> parseProfile(std::string_view name) {
-    std::string lower(name);
-    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (std::find(knownProfiles().begin(), knownProfiles().end(), lower) == knownProfiles().end()) return std::nullopt;
-    Profile p;
-    std::string_view prefix = std::string_view(lower).substr(0, 2);
-    if (prefix == "vs") p.stage = ShaderStage::Vertex;
-    else if (prefix == "ps") p.stage = ShaderStage::Pixel;
-    else if (prefix == "gs") p.stage = ShaderStage::Geometry;
-    else if (prefix == "hs") p.stage = ShaderStage::Hull;
-    else if (prefix == "ds") p.stage = ShaderStage::Domain;
-    else p.stage = ShaderStage::Compute;
-    p.major = lower[3] - '0';
-    p.dx9 = p.major <= 3;
-    return p;
-}
 
 std::string_view stageNoun(ShaderStage s) {
     switch (s) {
@@ -89,7 +57,7 @@ std::string joined(const std::vector<std::string>& v) {
 // A shader of a pass after validation: what glslang compiles.
 struct StageJob {
     const ShaderDesc* desc = nullptr;
-    Profile profile;
+    ShaderProfile profile;
     std::string glslangEntry;  // the function itself or its generated wrapper
 };
 
@@ -240,9 +208,9 @@ void EffectCompiler::planPasses() {
                                                           std::string(stageNoun(stage)) + " shader");
                     continue;
                 }
-                std::optional<Profile> profile = parseProfile(s->profile);
+                const std::optional<ShaderProfile>& profile = s->resolvedProfile;  // read by the front end
                 if (!profile) {
-                    std::string hint = closestMatch(s->profile, knownProfiles());
+                    std::string hint = closestMatch(s->profile, knownShaderProfiles());
                     diags().error(s->location, "unknown shader profile '" + s->profile + "'" +
                                                    (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
                     shaderError = true;

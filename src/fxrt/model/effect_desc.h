@@ -20,6 +20,7 @@
 
 #include "fxrt/core/diagnostic.h"
 #include "fxrt/model/enums.h"
+#include "fxrt/model/shader_profile.h"
 
 namespace fxrt {
 
@@ -152,7 +153,10 @@ struct ShaderDesc {
     ShaderStage stage = ShaderStage::Vertex;
     ShaderSourceKind kind = ShaderSourceKind::Hlsl;  // Hlsl, Asm, Null
     std::string entryPoint;
-    std::string profile;  // "vs_2_0", "ps_4_0", ...
+    std::string profile;  // "vs_2_0", "ps_4_0", ... as written
+    // The front end's reading of `profile`; nullopt when fxc knows no such profile (the
+    // compiler reports that, with the nearest name).
+    std::optional<ShaderProfile> resolvedProfile;
     // Uniform arguments of the entry point as HLSL expressions ("1", "true", "NumLights").
     std::vector<std::string> uniformArguments;
     SourceLocation location;

@@ -1884,6 +1884,7 @@ private:
         if (first.kind == TokenKind::Identifier && first.text == "compile") {
             if (at(b + 1).kind != TokenKind::Identifier) fail(at(b + 1), "expected a shader profile after 'compile'");
             v.desc.profile = at(b + 1).text;
+            v.desc.resolvedProfile = parseShaderProfile(v.desc.profile);
             size_t after = parseCall(b + 2, e, "'compile'");
             if (after != e) fail(at(after), fmt::format("unexpected {} after the compile expression", describe(at(after))));
             return v;
@@ -1893,6 +1894,7 @@ private:
             size_t close = skipBalanced(b + 1) - 1;
             if (at(b + 2).kind != TokenKind::Identifier) fail(at(b + 2), "expected a shader profile in CompileShader");
             v.desc.profile = at(b + 2).text;
+            v.desc.resolvedProfile = parseShaderProfile(v.desc.profile);
             if (at(b + 3).text != ",") fail(at(b + 3), "expected ',' after the profile in CompileShader");
             size_t after = parseCall(b + 4, close, "CompileShader");
             if (after != close) fail(at(after), fmt::format("unexpected {} in CompileShader", describe(at(after))));

@@ -725,7 +725,10 @@ private:
             if (const auto* e = m.value.find("entry"))
                 if (auto v = readString(e->value, "\"entry\"")) s.entryPoint = *v;
             if (const auto* e = m.value.find("profile"))
-                if (auto v = readString(e->value, "\"profile\"")) s.profile = *v;
+                if (auto v = readString(e->value, "\"profile\"")) {
+                    s.profile = *v;
+                    s.resolvedProfile = parseShaderProfile(s.profile);
+                }
             if (const Node* args = arrayField(m.value, "args", 256, "entry point arguments"))
                 for (const auto& a : args->items)
                     if (auto v = readString(a, "an entry point argument (an HLSL expression)"))
