@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "fxrt/core/path_sandbox.h"
+#include "fxrt/gl/pipeline_state.h"
 #include "fxrt/image/test_card.h"
 #include "fxrt/model/host_semantics.h"
 #include "fxrt/scene/mesh_file.h"
