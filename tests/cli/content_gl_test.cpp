@@ -8,6 +8,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -409,6 +410,27 @@ TEST_F(Content, ArrayVaryingsLinkElementByElement) {
     EXPECT_NEAR(centre[0], 0.1f, 0.01f) << r.err;
     EXPECT_NEAR(centre[1], 0.5f, 0.01f);
     EXPECT_NEAR(centre[2], 0.9f, 0.01f);
+}
+
+// A tessellated pass draws the mesh's triangles as 3-point patches (golden
+// `tessellated-pass-on-the-sphere`); a hull shader that takes other patches says so.
+TEST_F(Content, AHullShaderTakingQuadPatchesIsAnErrorOnATriangleMesh) {
+    std::string text;
+    {
+        std::ifstream in(fs::path(FXRT_SOURCE_DIR) / "tests/fixtures/content/tessellated.fx");
+        text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    for (const char* from : {"InputPatch<ControlPoint, 3> patch)", "InputPatch<ControlPoint, 3> patch, uint"}) {
+        const size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(text.find("3>", at), 2, "4>");
+    }
+    const std::string effect = (m_dir / "quad_patches.fx").string();
+    std::ofstream(effect) << text;
+    ProcessResult r = runFxrt({"render", effect, "--size", "8x8", "-o", (m_dir / "quad.png").string()});
+    EXPECT_EQ(r.exitCode, 1) << describe(r);
+    EXPECT_NE(r.err.find("its hull shader takes 4-point patches; the mesh has triangles (3-point patches)"), std::string::npos)
+        << r.err;
 }
 
 // DDS as real effects name them: a BC1 2D texture uploaded compressed, an RGBA8 cube map

@@ -97,6 +97,10 @@ struct CompiledPass {
     // oversized-triangle trick's ids 0-2 (the fourth triangle falls outside the screen).
     enum class ScreenSpace : uint8_t { No, ClipSpace, Pixels, FromVertexId };
     ScreenSpace screenSpace = ScreenSpace::No;
+    // A pass with a hull shader draws patches of this many control points (its
+    // `InputPatch<T, N>`); 0 without tessellation. A host draws a triangle mesh as 3-point
+    // patches, as a D3D11 application sets a 3-control-point patch list for the same buffers.
+    uint32_t patchControlPoints = 0;
     bool runnable = true;
     std::vector<Unsupported> notRunnable;  // why not, when !runnable
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <deque>
 #include <map>
 #include <memory>
@@ -89,6 +90,7 @@ private:
                                          std::string& identity, const ShaderArtifact*& artifact);
     void assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& artifacts);
     CompiledPass::ScreenSpace screenSpaceOf(const CompiledPass& pass) const;
+    uint32_t inputPatchSize(const std::string& hullEntry) const;
     std::vector<bool> wantedTechniques();  // per technique: compile it (CompileOptions::techniques)
     const detail::FrontendResult& frontend(const StageJob& job);
 
@@ -569,6 +571,25 @@ void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std
     }
     std::sort(out.samplers.begin(), out.samplers.end(), [](const auto& a, const auto& b) { return a.textureUnit < b.textureUnit; });
     out.screenSpace = screenSpaceOf(out);
+    for (uint32_t index : shaders)
+        if (m_artifacts[index].shader.stage == ShaderStage::Hull)
+            out.patchControlPoints = inputPatchSize(m_artifacts[index].shader.entryPoint);
+}
+
+// N of the `InputPatch<T, N>` parameter of hull shader `entry` (3 when none is written).
+uint32_t EffectCompiler::inputPatchSize(const std::string& entry) const {
+    for (const auto& fn : m_scan.functions) {
+        if (fn.name != entry) continue;
+        for (const auto& param : fn.parameters) {
+            const size_t at = param.text.find("InputPatch");
+            if (at == std::string::npos) continue;
+            const size_t comma = param.text.find(',', at), close = param.text.find('>', at);
+            if (comma == std::string::npos || close == std::string::npos || close < comma) continue;
+            const unsigned long n = std::strtoul(param.text.c_str() + comma + 1, nullptr, 0);
+            if (n >= 1 && n <= 32) return uint32_t(n);
+        }
+    }
+    return 3;
 }
 
 CompiledPass::ScreenSpace EffectCompiler::screenSpaceOf(const CompiledPass& pass) const {

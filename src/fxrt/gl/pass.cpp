@@ -244,16 +244,30 @@ static GLenum glTopology(PrimitiveTopology t) {
 
 bool Pass::draw(const Mesh& mesh) {
     if (!runnable()) return false;
-    if (mesh.topology() == PrimitiveTopology::Patches3) {
+    const uint32_t controlPoints = m_compiled ? m_compiled->patchControlPoints : 0;
+    GLenum mode = glTopology(mesh.topology());
+    if (controlPoints > 0) {
+        // A tessellated pass draws the mesh's triangles as 3-point patches, the same buffers a
+        // D3D11 application draws with a 3-control-point patch list.
+        const bool triangles = mesh.topology() == PrimitiveTopology::Triangles || mesh.topology() == PrimitiveTopology::Patches3;
+        if (!triangles || controlPoints != 3) {
+            reportOnce(m_effect->m_diagnostics, Severity::Error, m_desc->location,
+                       fmt::format("{}: its hull shader takes {}-point patches; the mesh has {}", where(), controlPoints,
+                                   triangles ? "triangles (3-point patches)" : "no triangles"));
+            return false;
+        }
+        mode = GL_PATCHES;
+    } else if (mesh.topology() == PrimitiveTopology::Patches3) {
         reportOnce(m_effect->m_diagnostics, Severity::Error, m_desc->location,
-                   fmt::format("{}: patch meshes (tessellation) are not supported by the GL runtime yet", where()));
+                   fmt::format("{}: the mesh is a patch list and the pass has no hull and domain shader", where()));
         return false;
     }
     commit();
     if (!bindVertexArray(mesh)) return false;
     const Functions& gl = m_effect->m_device->functions();
-    if (mesh.indexCount()) gl.DrawElements(glTopology(mesh.topology()), GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
-    else gl.DrawArrays(glTopology(mesh.topology()), 0, GLsizei(mesh.vertexCount()));
+    if (mode == GL_PATCHES) gl.PatchParameteri(GL_PATCH_VERTICES, 3);
+    if (mesh.indexCount()) gl.DrawElements(mode, GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
+    else gl.DrawArrays(mode, 0, GLsizei(mesh.vertexCount()));
     return afterDraw("draw");
 }
 
