@@ -184,6 +184,14 @@ TEST_F(GlTest, IdenticalPassesShareOneLinkedProgramAcrossEffects) {
     EXPECT_EQ(b.programsReused, passes);
     EXPECT_EQ(b.effect->technique(0).pass(0).program(), a.effect->technique(0).pass(0).program());
     EXPECT_EQ(device().liveObjects(gl::ObjectKind::Program), before + 1);
+    // Keyed by the compiler's hashes of the stages' GLSL, not by the texts.
+    ASSERT_EQ(b.effect->programKeys().size(), 1u);
+    const std::string key = b.effect->programKeys()[0];
+    for (const auto& shader : compiled.effect->shaders) {
+        ASSERT_EQ(shader.glslHash.size(), 32u);
+        EXPECT_NE(key.find(shader.glslHash), std::string::npos) << key;
+        EXPECT_EQ(key.find(shader.glsl), std::string::npos) << "the GLSL text is not in the key";
+    }
 
     EffectDesc changed = colorEffect();
     changed.hlsl.text.replace(changed.hlsl.text.find("return color;"), 13, "return color * 0.5;");

@@ -72,6 +72,9 @@ struct CompiledShader {
     std::string profile;
     std::vector<uint32_t> spirv;
     std::string glsl;  // GLSL 4.50 core, ready for glShaderSource
+    // 128-bit content hash of `glsl` (32 hex digits): what the GL runtime keys a shared
+    // linked program on, instead of the whole texts.
+    std::string glslHash;
     // The function glslang compiled: entryPoint itself, or the generated wrapper that passes a
     // pass's uniform arguments (`compile vs_2_0 VS(1, true)`). For `fxrt compile` dumps/tools.
     std::string glslangEntryPoint;

@@ -709,6 +709,7 @@ void EffectCompiler::run() {
     // Effect-wide blocks: every stage declares the same layout; keep the first of each name.
     for (const auto& a : m_artifacts) {
         CompiledShader& shader = effect.shaders.emplace_back(a.shader);
+        shader.glslHash = detail::ContentHash().add(shader.glsl).hex();
         shader.inputs = a.inputs;
         shader.outputs = a.outputs;
         for (const auto& b : a.blocks) {

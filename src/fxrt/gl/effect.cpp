@@ -408,12 +408,16 @@ private:
     }
 
     // What the linked program is made of: another effect's program with this key is reused.
+    // Each stage by the compiler's hash of its GLSL (CompiledShader::glslHash; the text itself
+    // for a hand-made CompiledEffect that has none).
     std::string programKey(const CompiledPass& cp) const {
         std::string key;
-        for (uint32_t si : cp.shaders)
-            if (si < m_ce.shaders.size())
-                key += fmt::format("{}:{}\n{}\n", toString(m_ce.shaders[si].stage), m_ce.shaders[si].glsl.size(),
-                                   m_ce.shaders[si].glsl);
+        for (uint32_t si : cp.shaders) {
+            if (si >= m_ce.shaders.size()) continue;
+            const CompiledShader& shader = m_ce.shaders[si];
+            if (!shader.glslHash.empty()) key += fmt::format("{}:{}\n", toString(shader.stage), shader.glslHash);
+            else key += fmt::format("{}:{}\n{}\n", toString(shader.stage), shader.glsl.size(), shader.glsl);
+        }
         for (const auto& block : m_ce.blocks) key += fmt::format("block {}={}\n", block.glslName, block.binding);
         for (const auto& sb : cp.samplers) key += fmt::format("sampler {}={}\n", sb.glslName, sb.textureUnit);
         return key;
