@@ -61,6 +61,33 @@ TEST_F(GlTest, FileTextureAndBorderColor) {
                                                               << " should be the border colour, got " << str(pixel(img, kSize, x, y));
 }
 
+// Texture slots resolve once to handles (by the texture's name or its sampler's); a host
+// rebinding every frame sets through the handle. Unknown names give an invalid handle.
+TEST_F(GlTest, TextureHandlesResolveByTextureOrSamplerName) {
+    EffectBuilder b(kHlsl, FXRT_BINARY_DIR "/tests/gl/assets/handles.fx");
+    b.parameter("UvScale", floatType(1, 4), "", {1, 1, 0, 0});
+    const uint32_t tex = b.texture("Tex", TextureKind::Texture2D);
+    b.sampler("Samp", tex);
+    b.pass("T", "P");
+    auto effect = build(b.desc());
+    ASSERT_TRUE(effect);
+    const gl::TextureHandle byTexture = effect->texture("Tex"), bySampler = effect->texture("Samp");
+    ASSERT_TRUE(byTexture);
+    EXPECT_EQ(byTexture.index, tex);
+    EXPECT_EQ(bySampler.index, tex) << "a sampler's name means its texture";
+    EXPECT_EQ(effect->texture(uint32_t(tex)).index, tex);
+    EXPECT_FALSE(effect->texture("NoSuchTexture"));
+    EXPECT_FALSE(effect->texture(uint32_t(99)));
+    EXPECT_FALSE(effect->setTexture(gl::TextureHandle{}, 0u));
+
+    gl::Object mine = device().createTexture(GL_TEXTURE_2D);
+    ASSERT_TRUE(effect->setTexture(bySampler, mine.name()));
+    EXPECT_EQ(effect->textureObject("Tex"), mine.name());
+    EXPECT_FALSE(effect->usesErrorTexture("Tex"));
+    ASSERT_TRUE(effect->setTexture(byTexture, 0u));
+    EXPECT_TRUE(effect->usesErrorTexture("Tex")) << "0 restores the effect's own (none: the error texture)";
+}
+
 TEST_F(GlTest, MissingTextureIsADiagnosticAndTheErrorTexture) {
     EffectBuilder b(kHlsl, FXRT_BINARY_DIR "/tests/gl/assets/missing.fx");
     b.parameter("UvScale", floatType(1, 4), "", {1, 1, 0, 0});

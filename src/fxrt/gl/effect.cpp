@@ -689,12 +689,28 @@ std::vector<uint32_t> Effect::texturesMissingTheirFile() const {
     return missing;
 }
 
-bool Effect::setTexture(std::string_view name, const std::string& path) {
-    const uint32_t t = textureIndexFor(desc(), name);
-    if (t == kNoIndex) {
+TextureHandle Effect::texture(std::string_view name) const { return TextureHandle{textureIndexFor(desc(), name)}; }
+
+TextureHandle Effect::texture(uint32_t index) const {
+    return TextureHandle{index < m_impl->textures.size() ? index : kNoIndex};
+}
+
+// The handle for a name-based call; a missing name is an error the host sees once.
+TextureHandle Effect::textureOrReport(std::string_view name) {
+    const TextureHandle h = texture(name);
+    if (!h)
         reportOnce(m_diagnostics, Severity::Error, {}, fmt::format("setTexture: the effect has no texture or sampler '{}'", name));
-        return false;
-    }
+    return h;
+}
+
+bool Effect::setTexture(std::string_view name, const std::string& path) {
+    const TextureHandle h = textureOrReport(name);
+    return h && setTexture(h, path);
+}
+
+bool Effect::setTexture(TextureHandle handle, const std::string& path) {
+    if (!handle || handle.index >= m_impl->textures.size()) return false;
+    const uint32_t t = handle.index;
     TextureSlot& slot = m_impl->textures[t];
     fs::path p(path);
     if (p.is_relative() && !desc().path.empty()) p = fs::absolute(fs::path(desc().path)).parent_path() / p;
@@ -716,12 +732,13 @@ bool Effect::setTexture(std::string_view name, const std::string& path) {
 }
 
 bool Effect::setTexture(std::string_view name, uint32_t glTexture) {
-    const uint32_t t = textureIndexFor(desc(), name);
-    if (t == kNoIndex) {
-        reportOnce(m_diagnostics, Severity::Error, {}, fmt::format("setTexture: the effect has no texture or sampler '{}'", name));
-        return false;
-    }
-    TextureSlot& slot = m_impl->textures[t];
+    const TextureHandle h = textureOrReport(name);
+    return h && setTexture(h, glTexture);
+}
+
+bool Effect::setTexture(TextureHandle handle, uint32_t glTexture) {
+    if (!handle || handle.index >= m_impl->textures.size()) return false;
+    TextureSlot& slot = m_impl->textures[handle.index];
     slot.host = glTexture;
     slot.hostPath.clear();
     slot.hostFile.reset();

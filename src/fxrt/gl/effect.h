@@ -114,14 +114,19 @@ public:
     uint32_t copyParameterValuesFrom(const Effect& previous);
 
     // --- textures ---------------------------------------------------------------
-    // `name` is a texture (or a sampler, meaning its texture). From a file (absolute, or
-    // relative to the effect file; the host is trusted, no sandbox):
+    // `name` is a texture (or a sampler, meaning its texture); an invalid handle when there
+    // is none. `index` is an index into desc().textures.
+    TextureHandle texture(std::string_view name) const;
+    TextureHandle texture(uint32_t index) const;
+    // From a file (absolute, or relative to the effect file; the host is trusted, no sandbox):
+    bool setTexture(TextureHandle texture, const std::string& path);
     bool setTexture(std::string_view name, const std::string& path);
     // Textures whose file (as the effect names it) could not be used and draw with the error
     // texture: missing, unreadable, refused by the sandbox or the size limits. Hosts that
     // must not pass such a frame off as correct (fxrt render, fxrt test) check it.
     std::vector<uint32_t> texturesMissingTheirFile() const;  // indices into desc().textures
     // A host-owned GL texture (not deleted by the effect); 0 restores the effect's own.
+    bool setTexture(TextureHandle texture, uint32_t glTexture);
     bool setTexture(std::string_view name, uint32_t glTexture);
     // The GL texture a texture slot currently samples (file, render target, host, error).
     uint32_t textureObject(std::string_view name) const;
@@ -151,6 +156,7 @@ private:
     Effect(Device& device, CompiledEffect compiled);
     struct Impl;
     class Loader;  // create()'s stages (effect.cpp)
+    TextureHandle textureOrReport(std::string_view name);
 
     Device* m_device;
     CompiledEffect m_compiled;
