@@ -149,17 +149,13 @@ void SampleRenderer::drawMesh(gl::Effect& effect, const std::string& technique, 
 
 const gl::LoadedTexture* SampleRenderer::sceneInput(gl::Effect& effect, const gl::Technique& technique,
                                                     const gl::FrameContext& frame) {
-    const bool scriptReadsScene = std::any_of(technique.desc().script.begin(), technique.desc().script.end(),
-                                              [](const ScriptStep& s) { return s.op == ScriptStep::Op::DrawScene; });
-    std::vector<gl::TextureHandle> sceneTextures;
-    for (uint32_t i = 0; i < effect.desc().textures.size(); ++i)
-        if (isSceneInputTexture(effect.desc().textures[i])) sceneTextures.push_back(effect.texture(i));
-    if (!scriptReadsScene && sceneTextures.empty()) return nullptr;
+    const SceneInputs inputs = sceneInputsOf(effect.desc(), technique.desc());
+    if (!inputs.any()) return nullptr;
     const uint32_t width = frame.target ? frame.target->width() : 1, height = frame.target ? frame.target->height() : 1;
     if (!m_sceneCard.texture || m_sceneCard.width != width || m_sceneCard.height != height)
         m_sceneCard = gl::uploadImage(m_device, makeTestCard(width, height));
     // Every frame: a reload swaps in a new effect whose textures start unbound.
-    for (const gl::TextureHandle texture : sceneTextures) effect.setTexture(texture, m_sceneCard.texture.name());
+    for (uint32_t i : inputs.textures) effect.setTexture(effect.texture(i), m_sceneCard.texture.name());
     return &m_sceneCard;
 }
 

@@ -199,5 +199,28 @@ TEST(HostSemantics, PreviewValuesFillWhatTheApplicationWouldHaveSet) {
     EXPECT_FALSE(previewValue(param("World", "")));
 }
 
+TEST(HostSemantics, SceneInputsOfAPostProcessTechnique) {
+    EffectDesc effect;
+    TextureDesc scene;
+    scene.name = "SceneTexture";
+    TextureDesc diffuse;
+    diffuse.name = "DiffuseTexture";
+    effect.textures = {diffuse, scene};
+    TechniqueDesc plain;
+    SceneInputs in = sceneInputsOf(effect, plain);
+    EXPECT_FALSE(in.scriptDrawsScene);
+    EXPECT_EQ(in.textures, std::vector<uint32_t>{1});
+    EXPECT_TRUE(in.any());
+    TechniqueDesc scripted;
+    ScriptStep external;
+    external.op = ScriptStep::Op::DrawScene;
+    scripted.script.push_back(external);
+    effect.textures = {diffuse};
+    in = sceneInputsOf(effect, scripted);
+    EXPECT_TRUE(in.scriptDrawsScene);
+    EXPECT_TRUE(in.textures.empty());
+    EXPECT_FALSE(sceneInputsOf(effect, plain).any());
+}
+
 }  // namespace
 }  // namespace fxrt

@@ -342,14 +342,15 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
 
     // The scene a post-process effect reads (ScriptExternal=color, or a texture the host fills
     // with the frame before: isSceneInputTexture): --input, else the test card.
-    const bool scriptReadsScene = std::any_of(technique->desc().script.begin(), technique->desc().script.end(),
-                                              [](const ScriptStep& s) { return s.op == ScriptStep::Op::DrawScene; });
+    // A --texture the user gives for one of them wins.
+    const SceneInputs sceneInputs = sceneInputsOf(effect.desc(), technique->desc());
     std::vector<std::string> sceneTextures;
-    for (const TextureDesc& t : effect.desc().textures)
-        if (isSceneInputTexture(t) &&
-            std::none_of(request.textures.begin(), request.textures.end(), [&](const TextureSetting& s) { return s.name == t.name; }))
-            sceneTextures.push_back(t.name);
-    const bool readsScene = scriptReadsScene || !sceneTextures.empty();
+    for (uint32_t i : sceneInputs.textures) {
+        const std::string& name = effect.desc().textures[i].name;
+        if (std::none_of(request.textures.begin(), request.textures.end(), [&](const TextureSetting& s) { return s.name == name; }))
+            sceneTextures.push_back(name);
+    }
+    const bool readsScene = sceneInputs.scriptDrawsScene || !sceneTextures.empty();
     gl::LoadedTexture sceneImage;
     if (!request.inputImage.empty()) {
         sceneImage = gl::loadTextureFile(device, request.inputImage, TextureKind::Texture2D);

@@ -291,6 +291,14 @@ std::string likelyMisspeltHostSemantic(std::string_view semantic) {
     return best;
 }
 
+SceneInputs sceneInputsOf(const EffectDesc& effect, const TechniqueDesc& technique) {
+    SceneInputs in;
+    for (const ScriptStep& step : technique.script) in.scriptDrawsScene = in.scriptDrawsScene || step.op == ScriptStep::Op::DrawScene;
+    for (uint32_t i = 0; i < effect.textures.size(); ++i)
+        if (isSceneInputTexture(effect.textures[i])) in.textures.push_back(i);
+    return in;
+}
+
 std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
     const ValueType& t = p.type;
     if (p.defaultValue || hostBindingFor(p) || !t.isNumeric()) return std::nullopt;

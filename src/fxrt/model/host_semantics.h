@@ -47,9 +47,18 @@ std::optional<HostBinding> parseHostSemantic(std::string_view semantic);
 std::optional<HostBinding> hostBindingFor(const ParameterDesc& parameter);
 // A texture the host fills with the frame drawn before the effect (the scene a
 // post-processing effect reads), by semantic (SOURCETEXTURE, SCENETEXTURE, SCREENTEXTURE,
-// SCENECOLOR) or by the name such hosts set (SourceTexture, SceneTexture, g_txSceneColor,
+// SCENECOLOR, CURRENTSCENECOLOR) or by the name such hosts set (SourceTexture, SceneTexture, g_txSceneColor,
 // g_txSrcColor, ScreenTexture, InputTexture, BackBuffer): no file, not a render target.
 bool isSceneInputTexture(const TextureDesc& texture);
+// What `technique` of a post-process effect reads of the scene drawn before it: a Script
+// step ScriptExternal=color, and the effect's scene input textures (indices into
+// effect.textures). The hosts that draw it (fxrt render, the browser) feed both the same image.
+struct SceneInputs {
+    bool scriptDrawsScene = false;
+    std::vector<uint32_t> textures;
+    bool any() const { return scriptDrawsScene || !textures.empty(); }
+};
+SceneInputs sceneInputsOf(const EffectDesc& effect, const TechniqueDesc& technique);
 // Canonical spelling of a binding ("WORLDVIEWPROJECTIONINVERSE"), for tools and messages.
 std::string hostSemanticName(const HostBinding& binding);
 
