@@ -93,6 +93,7 @@ ShowcaseRenderer::~ShowcaseRenderer() {
     // GL objects must die before the device and the context.
     m_effects.clear();
     m_meshes.clear();
+    m_chunkMeshes.clear();
     m_fullscreen.reset();
     m_frame.reset();
     m_device.reset();
