@@ -9,15 +9,17 @@
 #                          a first picture should not wait for clang, Xvfb and the test tools)
 set -euo pipefail
 
+# glslang-tools belongs here: glslang-dev's CMake package names /usr/bin/glslangValidator, so
+# find_package(glslang) fails without it (seen configuring in a fresh debootstrap of bookworm).
 build_packages=(
   build-essential cmake ninja-build pkg-config
-  glslang-dev spirv-tools spirv-cross libspirv-cross-c-shared-dev
+  glslang-dev glslang-tools spirv-tools spirv-cross libspirv-cross-c-shared-dev
   libosmesa6-dev libegl-dev libegl1-mesa-dev libgl-dev libgles-dev
   libglfw3-dev libglm-dev nlohmann-json3-dev libstb-dev libimgui-dev libfmt-dev
   libboost-wave-dev libgoogle-perftools-dev libtinyobjloader-dev libtinygltf-dev
 )
 test_packages=(
-  git glslang-tools mesa-utils
+  git mesa-utils
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-jsonschema python3-junitparser python3-yaml libxml2-utils python3-glad
   xvfb xauth
