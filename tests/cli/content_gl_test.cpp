@@ -390,6 +390,58 @@ TEST_F(Content, MatrixSwizzlesReadTheElementsTheyName) {
     EXPECT_NEAR(centre[2], 0.75f, 0.01f);
 }
 
+// Struct parameters, HLSL-packed (a float3 right after a float, a struct after a float2):
+// the effect compiles (GLSL has no such packing; SPIRV-Cross refused the block) and each
+// member is a parameter named the D3DX way, set with --set and read where it was written.
+TEST_F(Content, StructParameterMembersAreSetByTheirD3DNames) {
+    const std::string effect = (m_dir / "struct_parameters.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "struct Inner { float2 k; float s; };\n"
+                             "struct Light { float range; float3 color; Inner inner[2]; float4x4 m; bool on; };\n"
+                             "Light lights[2];\n"
+                             "float after;\n"
+                             "float4 VS(float4 p : POSITION) : POSITION { return mul(p, WVP); }\n"
+                             "float4 PS() : COLOR { Light l = lights[1];\n"
+                             "  return float4(l.color.r * l.range, l.inner[1].k.y + l.m[3].y, l.on ? after : 0, 1); }\n"
+                             "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n";
+    ProcessResult r;
+    const fxrt::Image out =
+        render({effect, "--size", "8x8", "--set", "lights[1].color=0.5,0,0", "--set", "lights[1].range=0.5", "--set",
+                "lights[1].inner[1].k=0,0.25", "--set", "lights[1].m=1,0,0,0,0,1,0,0,0,0,1,0,0,0.25,0,1", "--set",
+                "lights[1].on=1", "--set", "after=0.75", "--set", "lights[0].color=1,1,1"},
+               "struct_parameters.png", &r);
+    const auto centre = out.pixel(4, 4);
+    EXPECT_NEAR(centre[0], 0.25f, 0.01f) << r.err;
+    EXPECT_NEAR(centre[1], 0.5f, 0.01f);
+    EXPECT_NEAR(centre[2], 0.75f, 0.01f);
+    // reflect lists the members with the struct.
+    const ProcessResult reflected = runFxrt({"reflect", effect});
+    EXPECT_NE(reflected.out.find("float2 lights[1].inner[1].k"), std::string::npos) << reflected.out;
+    EXPECT_NE(reflected.out.find(" lights[0].on"), std::string::npos) << reflected.out;
+}
+
+// The DXSDK PostProcess convention: a kernel in pixels (`PixelKernel`) reaches the shader as
+// texels through `TexelKernel < string ConvertPixelsToTexels = "PixelKernel"; >`, divided by
+// the target's size every frame; a name that is not a parameter is a warning.
+TEST_F(Content, ConvertPixelsToTexelsDividesTheKernelByTheTargetSize) {
+    const std::string effect = (m_dir / "pixels_to_texels.fx").string();
+    std::ofstream(effect) << "float2 PixelKernel[2] = { {2, 4}, {-8, 1} };\n"
+                             "float2 TexelKernel[2] < string ConvertPixelsToTexels = \"PixelKernel\"; >;\n"
+                             "float4 Stray < string ConvertPixelsToTexels = \"NoSuchKernel\"; >;\n"
+                             "float4 PS(float2 uv : TEXCOORD0) : COLOR0 {\n"
+                             "  return float4(TexelKernel[0] * 4, -TexelKernel[1].x * 2, TexelKernel[1].y * 8 + Stray.x); }\n"
+                             "technique PostProcess { pass P0 { PixelShader = compile ps_2_0 PS(); ZEnable = false; } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "16x32"}, "pixels_to_texels.png", &r);
+    const auto centre = out.pixel(8, 16);
+    EXPECT_NEAR(centre[0], 0.5f, 0.01f) << r.err;   // 2 / 16 * 4
+    EXPECT_NEAR(centre[1], 0.5f, 0.01f);            // 4 / 32 * 4
+    EXPECT_NEAR(centre[2], 1.0f, 0.01f);            // 8 / 16 * 2
+    EXPECT_NEAR(centre[3], 0.25f, 0.01f);            // 1 / 32 * 8; Stray stays 0
+    EXPECT_NE(r.err.find("ConvertPixelsToTexels = \"NoSuchKernel\" on 'Stray' names no parameter"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("TexelKernel = 1"), std::string::npos) << "host-set, not a preview value:\n" << r.err;
+}
+
 // An array member of a varying struct (`float4 Offset[3] : TEXCOORD1`, as SMAA passes its
 // offsets): element i is TEXCOORD(1 + i) on both sides, so the program links and each element
 // arrives where it was written.

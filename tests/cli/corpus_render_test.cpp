@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured 78.2% (68 of 87 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
-constexpr double kMinimumShare = 77.0;
+// Measured 80.5% (70 of 87 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
+constexpr double kMinimumShare = 80.0;
 
 bool uniform(const fxrt::Image& image) { return fxrt::test::isUniform(image); }
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <unordered_map>
 
 #include "fxrt/compile/hlsl_frontend.h"
 #include "fxrt/model/host_semantics.h"
@@ -622,6 +623,43 @@ CompiledPass::ScreenSpace EffectCompiler::screenSpaceOf(const CompiledPass& pass
     return readsViewportSize ? CompiledPass::ScreenSpace::Pixels : CompiledPass::ScreenSpace::ClipSpace;
 }
 
+// Members of struct parameters (the backend reflects them as "lights[1].Color") become
+// parameters of the compiled effect's model, after the loader's own, so a host sets,
+// previews and reloads them by name like any other parameter, as D3DX and FX11 let it;
+// a pass uses a member when it uses the struct. Maps every block member to its parameter.
+void addStructMemberParameters(CompiledEffect& effect) {
+    auto& params = effect.desc.parameters;
+    const uint32_t loaded = static_cast<uint32_t>(params.size());
+    std::unordered_map<std::string, uint32_t> index;
+    for (uint32_t i = 0; i < loaded; ++i) index.emplace(params[i].name, i);
+    std::vector<uint32_t> structOf;  // per added member: its struct parameter
+    for (auto& b : effect.blocks)
+        for (auto& m : b.members) {
+            auto it = index.find(m.name);
+            const size_t cut = m.name.find_first_of(".[");
+            if (it == index.end() && cut != std::string::npos) {
+                const auto parent = index.find(m.name.substr(0, cut));
+                if (parent != index.end() && parent->second < loaded && params[parent->second].type.base == BaseType::Struct) {
+                    ParameterDesc member;
+                    member.name = m.name;
+                    member.type = m.type;
+                    member.location = params[parent->second].location;
+                    member.constantBuffer = params[parent->second].constantBuffer;
+                    member.shared = params[parent->second].shared;
+                    structOf.push_back(parent->second);
+                    it = index.emplace(m.name, static_cast<uint32_t>(params.size())).first;
+                    params.push_back(std::move(member));
+                }
+            }
+            m.parameter = it == index.end() ? kNoIndex : it->second;
+        }
+    for (auto& technique : effect.techniques)
+        for (auto& pass : technique.passes) {
+            pass.parameterUsed.resize(params.size(), false);
+            for (uint32_t k = loaded; k < params.size(); ++k) pass.parameterUsed[k] = pass.parameterUsed[structOf[k - loaded]];
+        }
+}
+
 void EffectCompiler::run() {
     m_mainFile = !m_desc.hlsl.files.empty() ? m_desc.hlsl.files.front() : (!m_desc.path.empty() ? m_desc.path : "<effect>");
     m_scan = detail::scanHlsl(m_desc.hlsl.text);
@@ -642,7 +680,7 @@ void EffectCompiler::run() {
         detail::ContentHash key;
         // Bump kOutputRevision when fxrt writes different GLSL/SPIR-V for the same input (a
         // rewrite or a fix-up): artifacts cached by an earlier build are then misses.
-        constexpr const char* kOutputRevision = "output-2: Mesa GLSL fix-ups (any/all of bool, duplicate spv helpers)";
+        constexpr const char* kOutputRevision = "output-3: std140 struct members, struct member reflection";
         key.add(compilerVersionString()).add(kOutputRevision).add(m_options.strict ? "strict" : "lenient");
         for (const auto& d : m_desc.defines) key.add(d);
         for (const auto& [name, binding] : m_plan.blockBindings) key.add("block").add(name).add(std::to_string(binding));
@@ -717,8 +755,7 @@ void EffectCompiler::run() {
             if (std::none_of(effect.blocks.begin(), effect.blocks.end(), same)) effect.blocks.push_back(b);
         }
     }
-    for (auto& b : effect.blocks)
-        for (auto& m : b.members) m.parameter = m_desc.findParameter(m.name);
+    addStructMemberParameters(effect);
     std::sort(effect.blocks.begin(), effect.blocks.end(), [](const auto& a, const auto& b) { return a.binding < b.binding; });
     effect.glslangSource = m_unit;
     m_result.effect = std::move(effect);

@@ -23,7 +23,7 @@ using spirv_cross::CompilerGLSL;
 using spirv_cross::SPIRType;
 
 struct DecorationEdit {
-    std::optional<uint32_t> location, binding, builtIn;
+    std::optional<uint32_t> location, binding, builtIn, arrayStride;
 };
 
 // Writes the location/binding/builtin changes made through SPIRV-Cross into the binary, so the
@@ -47,6 +47,8 @@ void patchSpirv(std::vector<uint32_t>& words, const std::unordered_map<uint32_t,
                     else if (it->second.location) words[i + 3] = *it->second.location;
                 } else if (decoration == spv::DecorationBinding && it->second.binding) {
                     words[i + 3] = *it->second.binding;
+                } else if (decoration == spv::DecorationArrayStride && it->second.arrayStride) {
+                    words[i + 3] = *it->second.arrayStride;
                 }
             }
         }
@@ -229,13 +231,129 @@ void fixGlslForMesa(std::string& glsl) {
     glsl = std::move(out);
 }
 
+namespace {
+
+using MemberOffsets = std::map<std::pair<uint32_t, uint32_t>, uint32_t>;  // (struct type, member) -> offset
+
+uint32_t roundUp(uint32_t value, uint32_t multiple) { return (value + multiple - 1) / multiple * multiple; }
+
+// glslang packs cbuffers the HLSL way (a float3 right after a float, at offset 4; a struct's
+// members likewise), which GLSL cannot express; lays `structType` out as std140 (vectors at
+// their size, arrays, matrices and structs at 16, a 16-byte multiple after a struct),
+// nested structs and their array strides first. The host uploads by the reflected offsets,
+// so nothing else changes. Returns the struct's size.
+uint32_t layOutStd140(CompilerGLSL& compiler, uint32_t structTypeId, MemberOffsets& offsets,
+                      std::unordered_map<uint32_t, DecorationEdit>& edits) {
+    const SPIRType& type = compiler.get_type(structTypeId);
+    uint32_t offset = 0;
+    for (uint32_t i = 0; i < type.member_types.size(); ++i) {
+        const SPIRType& mt = compiler.get_type(type.member_types[i]);
+        uint32_t align = 16;
+        if (mt.basetype == SPIRType::Struct) {
+            // GL matches a block across stages by its members' type names, and SPIRV-Cross
+            // renames a block's struct ("Light_1") where the stage also has a local one of the
+            // same HLSL name (glslang gives the block's copy uint for bool): one name everywhere.
+            const std::string name = compiler.get_name(mt.self);
+            constexpr std::string_view prefix = "fxrt_ub_";
+            if (name.compare(0, prefix.size(), prefix) != 0) compiler.set_name(mt.self, std::string(prefix) + name);
+            const uint32_t size = roundUp(layOutStd140(compiler, mt.self, offsets, edits), 16);
+            if (mt.array.size() == 1 && compiler.type_struct_member_array_stride(type, i) != size) {
+                compiler.set_decoration(type.member_types[i], spv::DecorationArrayStride, size);
+                edits[type.member_types[i]].arrayStride = size;
+            }
+        } else if (mt.array.empty() && mt.columns == 1) {
+            const uint32_t component = mt.width == 64 ? 8 : 4;
+            align = mt.vecsize == 1 ? component : mt.vecsize == 2 ? 2 * component : 4 * component;
+        }
+        offset = roundUp(offset, align);
+        if (compiler.type_struct_member_offset(type, i) != offset) {
+            compiler.set_member_decoration(structTypeId, i, spv::DecorationOffset, offset);
+            offsets[{structTypeId, i}] = offset;
+        }
+        offset += static_cast<uint32_t>(compiler.get_declared_struct_member_size(type, i));
+        if (mt.basetype == SPIRType::Struct) offset = roundUp(offset, 16);
+    }
+    return offset;
+}
+
+BlockMember reflectMember(const CompilerGLSL& compiler, const SPIRType& type, uint32_t i, std::string name, uint32_t base) {
+    const SPIRType& mt = compiler.get_type(type.member_types[i]);
+    BlockMember m;
+    m.name = std::move(name);
+    m.type = toValueType(mt);
+    m.offset = base + compiler.type_struct_member_offset(type, i);
+    m.size = static_cast<uint32_t>(compiler.get_declared_struct_member_size(type, i));
+    if (!mt.array.empty()) m.arrayStride = compiler.type_struct_member_array_stride(type, i);
+    if (mt.columns > 1) m.matrixStride = compiler.type_struct_member_matrix_stride(type, i);
+    m.rowMajor = compiler.has_member_decoration(type.self, i, spv::DecorationRowMajor);
+    return m;
+}
+
+// The numeric members of a struct-typed block member, each its own BlockMember named the
+// way D3DX and FX11 name them ("lights[1].Color", "material.layers[0].scale"), at its
+// offset in the block: the host sets them one by one like any parameter. Members of a
+// multi-dimensional array of structs are left out.
+void appendStructLeaves(const CompilerGLSL& compiler, const SPIRType& structType, const std::string& path, uint32_t base,
+                        std::vector<BlockMember>& out) {
+    for (uint32_t i = 0; i < structType.member_types.size(); ++i) {
+        const SPIRType& mt = compiler.get_type(structType.member_types[i]);
+        const std::string name = path + "." + compiler.get_member_name(structType.self, i);
+        const uint32_t offset = base + compiler.type_struct_member_offset(structType, i);
+        if (mt.basetype != SPIRType::Struct) {
+            out.push_back(reflectMember(compiler, structType, i, name, base));
+        } else if (mt.array.empty()) {
+            appendStructLeaves(compiler, compiler.get_type(mt.self), name, offset, out);
+        } else if (mt.array.size() == 1) {
+            const uint32_t stride = compiler.type_struct_member_array_stride(structType, i);
+            for (uint32_t e = 0; e < mt.array[0]; ++e)
+                appendStructLeaves(compiler, compiler.get_type(mt.self), name + "[" + std::to_string(e) + "]", offset + e * stride, out);
+        }
+    }
+}
+
+// A uniform block's layout as the host sees it: every member by its HLSL name, then the
+// members of struct-typed parameters (appendStructLeaves).
+ParameterBlockLayout reflectBlock(const CompilerGLSL& compiler, uint32_t blockTypeId, std::string hlslName, uint32_t binding) {
+    const SPIRType& type = compiler.get_type(blockTypeId);
+    ParameterBlockLayout block;
+    block.glslName = hlslName == "$Global" ? "_Global" : hlslName;
+    block.name = std::move(hlslName);
+    block.binding = binding;
+    block.size = static_cast<uint32_t>(compiler.get_declared_struct_size(type));
+    std::vector<BlockMember> leaves;
+    for (uint32_t i = 0; i < type.member_types.size(); ++i) {
+        std::string name = compiler.get_member_name(blockTypeId, i);
+        // A global the code assigns was renamed by the front end (parse/hlsl_compat.h):
+        // the host knows it by the user's name.
+        constexpr std::string_view suffix = HlslSource::kUniformCopySuffix;
+        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+            name.resize(name.size() - suffix.size());
+        block.members.push_back(reflectMember(compiler, type, i, name, 0));
+        const SPIRType& mt = compiler.get_type(type.member_types[i]);
+        if (mt.basetype != SPIRType::Struct) continue;
+        const SPIRType& element = compiler.get_type(mt.self);
+        const uint32_t offset = block.members.back().offset;
+        if (mt.array.empty()) {
+            appendStructLeaves(compiler, element, name, offset, leaves);
+        } else if (mt.array.size() == 1) {
+            for (uint32_t e = 0; e < mt.array[0]; ++e)
+                appendStructLeaves(compiler, element, name + "[" + std::to_string(e) + "]", offset + e * block.members.back().arrayStride,
+                                   leaves);
+        }
+    }
+    block.members.insert(block.members.end(), leaves.begin(), leaves.end());
+    return block;
+}
+
+}  // namespace
+
 std::string spirvCrossVersionString() { return std::string("SPIRV-Cross ") + FXRT_SPIRV_CROSS_VERSION; }
 
 bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnostics& diagnostics,
                      const SourceLocation& where) {
     std::vector<uint32_t> spirv = *request.spirv;
     std::unordered_map<uint32_t, DecorationEdit> edits;
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> memberOffsets;  // (struct type, member) -> offset
+    MemberOffsets memberOffsets;
     const ShaderStage stage = request.stage;
     try {
         CompilerGLSL compiler(spirv);
@@ -428,49 +546,8 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             uint32_t binding = it != request.plan->blockBindings.end() ? it->second : request.plan->nextFreeBinding;
             compiler.set_decoration(r.id, spv::DecorationBinding, binding);
             edits[r.id].binding = binding;
-            const SPIRType& type = compiler.get_type(r.base_type_id);
-            // glslang packs cbuffers the HLSL way (a float3 right after a float, at offset 4),
-            // which GLSL cannot express; re-lay every block out as std140, the same in every
-            // stage. The host uploads by these reflected offsets, so nothing else changes.
-            {
-                uint32_t offset = 0;
-                for (uint32_t i = 0; i < type.member_types.size(); ++i) {
-                    const SPIRType& mt = compiler.get_type(type.member_types[i]);
-                    uint32_t align = 16;
-                    if (mt.array.empty() && mt.columns == 1 && mt.basetype != SPIRType::Struct) {
-                        uint32_t component = mt.width == 64 ? 8 : 4;
-                        align = mt.vecsize == 1 ? component : mt.vecsize == 2 ? 2 * component : 4 * component;
-                    }
-                    offset = (offset + align - 1) / align * align;
-                    if (compiler.type_struct_member_offset(type, i) != offset) {
-                        compiler.set_member_decoration(r.base_type_id, i, spv::DecorationOffset, offset);
-                        memberOffsets[{r.base_type_id, i}] = offset;
-                    }
-                    offset += static_cast<uint32_t>(compiler.get_declared_struct_member_size(type, i));
-                }
-            }
-            ParameterBlockLayout block;
-            block.name = hlslName;
-            block.glslName = hlslName == "$Global" ? "_Global" : hlslName;
-            block.binding = binding;
-            block.size = static_cast<uint32_t>(compiler.get_declared_struct_size(type));
-            for (uint32_t i = 0; i < type.member_types.size(); ++i) {
-                const SPIRType& mt = compiler.get_type(type.member_types[i]);
-                BlockMember m;
-                m.name = compiler.get_member_name(r.base_type_id, i);
-                // A global the code assigns was renamed by the front end (parse/hlsl_compat.h):
-                // the host knows it by the user's name.
-                constexpr std::string_view suffix = HlslSource::kUniformCopySuffix;
-                if (m.name.size() > suffix.size() && m.name.compare(m.name.size() - suffix.size(), suffix.size(), suffix) == 0)
-                    m.name.resize(m.name.size() - suffix.size());
-                m.type = toValueType(mt);
-                m.offset = compiler.type_struct_member_offset(type, i);
-                m.size = static_cast<uint32_t>(compiler.get_declared_struct_member_size(type, i));
-                if (!mt.array.empty()) m.arrayStride = compiler.type_struct_member_array_stride(type, i);
-                if (mt.columns > 1) m.matrixStride = compiler.type_struct_member_matrix_stride(type, i);
-                m.rowMajor = compiler.has_member_decoration(r.base_type_id, i, spv::DecorationRowMajor);
-                block.members.push_back(std::move(m));
-            }
+            layOutStd140(compiler, r.base_type_id, memberOffsets, edits);
+            ParameterBlockLayout block = reflectBlock(compiler, r.base_type_id, hlslName, binding);
             if (active.count(r.id)) {
                 for (const auto& range : compiler.get_active_buffer_ranges(r.id))
                     out.usedMembers.push_back(block.members[range.index].name);

@@ -236,6 +236,9 @@ public:
         m_impl.store.init(m_device, m_ce);
         for (uint32_t i = 0; i < m_desc.parameters.size(); ++i)
             if (auto b = hostBindingFor(m_desc.parameters[i])) m_impl.semantics.emplace_back(i, *b);
+        PixelToTexelConversions texels = pixelToTexelConversions(m_desc);
+        m_impl.pixelToTexel = std::move(texels.conversions);
+        for (const auto& [where, what] : texels.problems) m_diags.warning(where, what);
     }
 
     // Sampler objects: every sampler state, resolved to its D3D default when unset.
@@ -629,6 +632,16 @@ void Effect::bindSemantics(const FrameContext& frame) {
         const std::vector<float> v = semanticValue(binding, desc().parameters[index].type, frame, viewport);
         const std::string error = m_impl->store.set(index, ParameterStore::Source::Float, asWords(v.data(), v.size()));
         if (!error.empty()) reportOnce(m_diagnostics, Severity::Error, desc().parameters[index].location, "semantic binding: " + error);
+    }
+    for (const PixelToTexelConversion& c : m_impl->pixelToTexel) {
+        const std::span<const uint32_t> pixels = m_impl->store.words(c.source);
+        const uint32_t columns = desc().parameters[c.target].type.columns;
+        std::vector<float> texels(pixels.size());
+        for (size_t k = 0; k < pixels.size(); ++k) {
+            std::memcpy(&texels[k], &pixels[k], 4);
+            if (k % columns < 2) texels[k] /= float(std::max(1u, k % columns == 0 ? viewport.x : viewport.y));
+        }
+        m_impl->store.set(c.target, ParameterStore::Source::Float, asWords(texels.data(), texels.size()));
     }
 }
 

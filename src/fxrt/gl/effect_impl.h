@@ -50,6 +50,7 @@ struct Effect::Impl {
     std::vector<Object> samplers;      // per EffectDesc::samplers
     std::vector<TextureSlot> textures;  // per EffectDesc::textures
     std::vector<std::pair<uint32_t, HostBinding>> semantics;
+    std::vector<PixelToTexelConversion> pixelToTexel;  // set with the semantics, every frame
     // FBOs by their attachments (colour textures and layers, then depth), for passes and Script steps.
     std::vector<std::pair<std::vector<int64_t>, Object>> framebuffers;
     glm::uvec2 renderTargetViewport{0, 0};

@@ -299,9 +299,35 @@ SceneInputs sceneInputsOf(const EffectDesc& effect, const TechniqueDesc& techniq
     return in;
 }
 
+PixelToTexelConversions pixelToTexelConversions(const EffectDesc& effect) {
+    PixelToTexelConversions out;
+    for (uint32_t i = 0; i < effect.parameters.size(); ++i) {
+        const ParameterDesc& target = effect.parameters[i];
+        const Annotation* a = findAnnotation(target.annotations, kConvertPixelsToTexels);
+        if (!a) continue;
+        const uint32_t source = effect.findParameter(a->value.text);
+        const auto isFloatVector = [](const ValueType& t) {
+            return (t.base == BaseType::Float || t.base == BaseType::Half) && !t.isMatrix() && t.columns >= 2;
+        };
+        std::string problem;
+        if (source == kNoIndex)
+            problem = "names no parameter of the effect";
+        else if (!isFloatVector(target.type) || !(effect.parameters[source].type == target.type))
+            problem = "needs both parameters to be float2/float4 (or arrays of them) of one type";
+        if (!problem.empty()) {
+            out.problems.emplace_back(a->location, std::string("annotation ConvertPixelsToTexels = \"") + a->value.text + "\" on '" +
+                                                       target.name + "' " + problem + "; the host leaves '" + target.name + "' as it is");
+            continue;
+        }
+        out.conversions.push_back({i, source});
+    }
+    return out;
+}
+
 std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
     const ValueType& t = p.type;
-    if (p.defaultValue || hostBindingFor(p) || !t.isNumeric()) return std::nullopt;
+    if (p.defaultValue || hostBindingFor(p) || !t.isNumeric() || findAnnotation(p.annotations, kConvertPixelsToTexels))
+        return std::nullopt;
     const uint32_t count = t.componentCount();
     if (t.isMatrix()) {
         if (t.base != BaseType::Float && t.base != BaseType::Half) return std::nullopt;

@@ -59,6 +59,22 @@ struct SceneInputs {
     bool any() const { return scriptDrawsScene || !textures.empty(); }
 };
 SceneInputs sceneInputsOf(const EffectDesc& effect, const TechniqueDesc& technique);
+// The DXSDK PostProcess sample's convention: `float2 TexelKernel[13] < string
+// ConvertPixelsToTexels = "PixelKernel"; >` is set by the host, every frame, to the named
+// parameter's offsets in pixels divided by the render target's size (x by its width, y by its
+// height), so a kernel written in pixels samples neighbouring texels. Conversions whose two
+// parameters are not float vectors (or arrays of them) of the same type are left out, with why.
+struct PixelToTexelConversion {
+    uint32_t target = kNoIndex;  // the annotated parameter
+    uint32_t source = kNoIndex;  // the one its annotation names
+};
+struct PixelToTexelConversions {
+    std::vector<PixelToTexelConversion> conversions;
+    std::vector<std::pair<SourceLocation, std::string>> problems;  // warnings: where, what
+};
+PixelToTexelConversions pixelToTexelConversions(const EffectDesc& effect);
+inline constexpr std::string_view kConvertPixelsToTexels = "ConvertPixelsToTexels";
+
 // Canonical spelling of a binding ("WORLDVIEWPROJECTIONINVERSE"), for tools and messages.
 std::string hostSemanticName(const HostBinding& binding);
 
