@@ -47,9 +47,6 @@ inline std::filesystem::path corpusDir() {
 // CliCorpus.CheckPassesMostRealEffectsAndExplainsTheRest.
 inline const std::map<std::string, std::string>& corpusNoRunnableTechniques() {
     static const std::map<std::string, std::string> files = {
-        // D3D9 fixed-function texture stages instead of a pixel shader.
-        {"studio-nine__Engine-Nine/Source/Nine.Graphics/Shaders/ThickLine.fx",
-         "its one pass has no pixel shader (fixed-function texture stages)"},
         // Shader assembly: fxrt compiles HLSL through glslang, which has no D3D asm front end.
         {"studio-nine__Engine-Nine/Samples/Content/Shaders/Cellophane.fx", "its pixel shader is asm { ... }"},
         // D3D10 stream output (ConstructGSWithSO) in every technique: fxrt maps no

@@ -442,6 +442,30 @@ TEST_F(Content, ConvertPixelsToTexelsDividesTheKernelByTheTargetSize) {
     EXPECT_EQ(r.err.find("TexelKernel = 1"), std::string::npos) << "host-set, not a preview value:\n" << r.err;
 }
 
+// A D3D9 pass with a vertex shader alone (`PixelShader = NULL;`, or none written) is drawn with
+// default texture stages: the vertex shader's COLOR0, white where it writes none. A pass that
+// sets a texture-stage state stays not runnable, with the state named.
+TEST_F(Content, AVertexShaderOnlyPassDrawsItsDiffuseColour) {
+    const std::string effect = (m_dir / "vertex_only.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "void VS(float4 p : POSITION, out float4 o : POSITION, out float4 c : COLOR0) {\n"
+                             "  o = mul(p, WVP); c = float4(0.25, 0.5, 0.75, 1); }\n"
+                             "float4 VSPlain(float4 p : POSITION) : POSITION { return mul(p, WVP); }\n"
+                             "technique Coloured { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = NULL; } }\n"
+                             "technique White { pass P { VertexShader = compile vs_1_1 VSPlain(); } }\n"
+                             "technique Staged { pass P { VertexShader = compile vs_2_0 VS(); ColorOp[0] = SelectArg1; } }\n";
+    ProcessResult r;
+    const fxrt::Image coloured = render({effect, "--size", "8x8"}, "coloured.png", &r);
+    const auto c = coloured.pixel(4, 4);
+    EXPECT_NEAR(c[0], 0.25f, 0.01f) << r.err;
+    EXPECT_NEAR(c[1], 0.5f, 0.01f);
+    EXPECT_NEAR(c[2], 0.75f, 0.01f);
+    EXPECT_NE(r.err.find("'Staged' cannot run on OpenGL: fixed-function state 'ColorOp[0]'"), std::string::npos) << r.err;
+    const fxrt::Image white = render({effect, "--size", "8x8", "-t", "White"}, "white.png", &r);
+    EXPECT_NEAR(white.pixel(4, 4)[0], 1.0f, 0.01f) << r.err;
+    EXPECT_NEAR(white.pixel(0, 0)[0], 0.0f, 0.01f) << "the sphere, not a full-screen quad";
+}
+
 // An array member of a varying struct (`float4 Offset[3] : TEXCOORD1`, as SMAA passes its
 // offsets): element i is TEXCOORD(1 + i) on both sides, so the program links and each element
 // arrives where it was written.

@@ -484,6 +484,7 @@ EffectDesc twoTechniques() {
     e.techniques.push_back(fixed);
     TechniqueDesc noPs;
     noPs.name = "NoPixelShader";
+    noPs.syntax = TechniqueSyntax::D3D10;  // a D3D9 pass gets default texture stages instead
     PassDesc q;
     q.name = "Q";
     q.location = {"fx.fx", 50, 5};

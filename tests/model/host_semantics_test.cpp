@@ -179,8 +179,15 @@ TEST(HostSemantics, PreviewValuesFillWhatTheApplicationWouldHaveSet) {
     // A size, time span or scale nobody set: 1, not a zero that divides or collapses.
     ParameterDesc size = param("HeightMapSize", "", 1, 1);
     EXPECT_EQ(previewValue(size), std::vector<double>{1.0});
-    ParameterDesc offset = param("Offset", "", 1, 3);
-    EXPECT_EQ(previewValue(offset), (std::vector<double>{1.0, 1.0, 1.0}));
+    ParameterDesc tint = param("Tint", "", 1, 3);
+    EXPECT_EQ(previewValue(tint), (std::vector<double>{1.0, 1.0, 1.0}));
+    // An offset, bias, angle or single coordinate is added to something: 0 is its neutral value
+    // (a shaft moved to z + 1 sat on the far plane and divided by zero there).
+    for (const char* additive : {"Offset", "layer1Offset", "g_fDepthBias", "SCREEN_SHIFT", "LightShaftZ", "lights[0].Angle",
+                                 "TexelOffsets", "WaveDisplacement2"})
+        EXPECT_EQ(previewValue(param(additive, "", 1, 1)), std::vector<double>{0.0}) << additive;
+    for (const char* factor : {"Zoom", "BiasScale", "OffsetScale", "Size", "XScale", "DEPTHBIAS"})
+        EXPECT_EQ(previewValue(param(factor, "", 1, 1)), std::vector<double>{1.0}) << factor;
     // The author's slider range moves it.
     ParameterDesc exponent = param("Exponent", "", 1, 1);
     exponent.annotations.push_back(Annotation{"UIMin", Value{exponent.type, {8.0}, ""}, {}});

@@ -190,7 +190,7 @@ TEST(Shaders, CompileNullAsmAndShaderArrays) {
     EXPECT_EQ(vs->uniformArguments, (std::vector<std::string>{"3", "CurNum > 2"}));
     ASSERT_TRUE(t[0].passes[0].shader(ShaderStage::Pixel));
     EXPECT_EQ(t[0].passes[0].shader(ShaderStage::Pixel)->kind, ShaderSourceKind::Null);
-    EXPECT_EQ(t[0].passes[0].unsupported.size(), 1u);  // no pixel shader on D3D9 = fixed function
+    EXPECT_TRUE(t[0].passes[0].unsupported.empty());  // no pixel shader on D3D9: the compiler's default texture stages
 
     const ShaderDesc* chosen = t[1].passes[0].shader(ShaderStage::Vertex);
     ASSERT_TRUE(chosen);

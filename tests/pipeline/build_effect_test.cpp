@@ -107,11 +107,11 @@ TEST(BuildEffect, TheGlStageGetsTheLoadersSandboxAndBudget) {
 }
 
 TEST(BuildEffect, StrictTurnsTheCompilersWarningsIntoErrors) {
-    // A pass without a pixel shader (fixed-function texture stages) cannot run on GL: a
-    // warning (the technique is marked not runnable), an error when strict.
+    // A pass setting fixed-function texture stages cannot run on GL: a warning (the technique
+    // is marked not runnable), an error when strict.
     MemoryFileSystem files;
     files.set("fx/old.fx", "float4 VS(float3 p : POSITION) : POSITION { return float4(p, 1); }\n"
-                           "technique Old { pass P { VertexShader = compile vs_3_0 VS(); } }\n");
+                           "technique Old { pass P { VertexShader = compile vs_3_0 VS(); ColorOp[0] = SelectArg1; } }\n");
     BuildOptions options = inMemory(files);
     const BuildResult lenient = buildEffect("fx/old.fx", options);
     options.strict = true;

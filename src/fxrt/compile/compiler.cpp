@@ -124,8 +124,9 @@ private:
     // Vertex shaders fxrt writes for D3D9 passes that have only a pixel shader; deque: plans
     // point into it.
     std::deque<ShaderDesc> m_standInShaders;
-    bool m_standInWritten = false;
+    bool m_standInWritten = false, m_standInPixelWritten = false;
     const ShaderDesc* standInVertexShader(const PassDesc& pass, const ShaderDesc& pixel);
+    const ShaderDesc* standInPixelShader(const PassDesc& pass, const ShaderDesc& vertex);
 };
 
 // D3D9 draws a pass without a vertex shader with fixed-function vertex processing: SpriteBatch
@@ -153,6 +154,28 @@ const ShaderDesc* EffectCompiler::standInVertexShader(const PassDesc& pass, cons
     vs.resolvedProfile = parseShaderProfile(vs.profile);
     vs.location = pass.location;
     return &vs;
+}
+
+// D3D9 draws a pass without a pixel shader with its fixed-function texture stages. With the
+// stages at their defaults (the parser leaves a pass that sets any of them not runnable) and no
+// texture set on them, stage 0 passes the interpolated diffuse colour through: this stand-in
+// returns the vertex shader's COLOR0, white where it writes none (D3D9's default diffuse).
+constexpr const char* kStandInPixelEntry = "fxrtFixedFunctionPS";
+
+const ShaderDesc* EffectCompiler::standInPixelShader(const PassDesc& pass, const ShaderDesc& vertex) {
+    if (!m_standInPixelWritten) {
+        m_wrappers += "float4 fxrtFixedFunctionPS(float4 diffuse : COLOR0) : COLOR0 { return diffuse; }\n";
+        m_standInPixelWritten = true;
+    }
+    ShaderDesc& ps = m_standInShaders.emplace_back();
+    ps.stage = ShaderStage::Pixel;
+    ps.entryPoint = kStandInPixelEntry;
+    // The vertex shader's model, at least 2_0 (vs_1_1 has no pixel counterpart glslang takes).
+    const std::optional<ShaderProfile> model = vertex.resolvedProfile;
+    ps.profile = model && model->major >= 2 ? "ps" + vertex.profile.substr(std::min<size_t>(2, vertex.profile.size())) : "ps_2_0";
+    ps.resolvedProfile = parseShaderProfile(ps.profile);
+    ps.location = pass.location;
+    return &ps;
 }
 
 void EffectCompiler::planBindings() {
@@ -354,6 +377,20 @@ void EffectCompiler::planPasses() {
                     plan.stages.insert(plan.stages.begin(), job);
                 }
             }
+            const bool fixedFunctionPixels = t.syntax == TechniqueSyntax::D3D9 && vertex &&
+                                             vertex->kind == ShaderSourceKind::Hlsl && !plan.stages.empty() &&
+                                             (!pixel || pixel->kind == ShaderSourceKind::Null) &&
+                                             !pass.shader(ShaderStage::Geometry) && !pass.shader(ShaderStage::Hull);
+            if (fixedFunctionPixels) {
+                StageJob job;
+                job.desc = standInPixelShader(pass, *vertex);
+                if (const std::optional<ShaderProfile>& profile = job.desc->resolvedProfile) {
+                    job.profile = *profile;
+                    job.profile.dx9 = plan.stages.back().profile.dx9;
+                    job.glslangEntry = kStandInPixelEntry;
+                    plan.stages.push_back(job);
+                }
+            }
             if (const ShaderDesc* cs = pass.shader(ShaderStage::Compute); cs && cs->kind != ShaderSourceKind::Null)
                 notRunnable(plan, t, cs->location, "pass '" + pass.name + "' sets a compute shader");
             auto has = [&](ShaderStage st) {
@@ -365,8 +402,10 @@ void EffectCompiler::planPasses() {
                 notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex or pixel shader (fixed-function pipeline)");
             else if (missing(ShaderStage::Vertex) && (plan.stages.empty() || plan.stages.front().desc->stage != ShaderStage::Vertex))
                 notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex shader (fixed-function vertex processing)");
-            else if (missing(ShaderStage::Pixel))
-                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no pixel shader (fixed-function texture stages)");
+            else if (missing(ShaderStage::Pixel) && (plan.stages.empty() || plan.stages.back().desc->stage != ShaderStage::Pixel))
+                notRunnable(plan, t, pass.location,
+                            "pass '" + pass.name + "' has no pixel shader (" +
+                                (t.syntax == TechniqueSyntax::D3D9 ? "fixed-function texture stages" : "a depth-only pass") + ")");
             if (has(ShaderStage::Hull) != has(ShaderStage::Domain))
                 notRunnable(plan, t, pass.location, "pass '" + pass.name + "' needs both a hull and a domain shader");
         }
@@ -495,6 +534,7 @@ std::optional<uint32_t> EffectCompiler::compileStage(const PassDesc& pass, const
         request.producerOutputs = producer ? &producer->outputs : nullptr;
         request.plan = &m_plan;
         request.alphaTest = alpha;
+        request.defaultUnwrittenInputs = s.entryPoint == kStandInPixelEntry;
         Diagnostics backendDiags;
         bool ok = detail::runSpirvBackend(request, a, backendDiags, s.location);
         for (const auto& d : backendDiags.items()) a.diagnostics.push_back(d);

@@ -533,7 +533,8 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
         if (!unwritten.empty()) {
             std::vector<std::string> read = readInputSemantics(spirv);
             for (const auto& u : unwritten)
-                if (std::find(read.begin(), read.end(), u.semantic) != read.end()) out.missingInputs.push_back(u.semantic);
+                if (!request.defaultUnwrittenInputs && std::find(read.begin(), read.end(), u.semantic) != read.end())
+                    out.missingInputs.push_back(u.semantic);
             if (!out.missingInputs.empty()) return true;  // the caller reports them at the pass
         }
 
@@ -631,9 +632,10 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             if (in.type.arraySize != 0 || in.type.isMatrix()) continue;
             std::string decl = "layout(location = " + std::to_string(u.location) + ") in " + glslType(in.type) + " " + in.name + ";";
             size_t at = glsl.find(decl);
+            const bool white = request.defaultUnwrittenInputs && in.semantic.compare(0, 5, "COLOR") == 0;
             if (at != std::string::npos)
-                glsl.replace(at, decl.size(), glslType(in.type) + " " + in.name + " = " + glslType(in.type) + "(0);  // " +
-                                                  in.semantic + ": declared, never read, not written by the previous stage");
+                glsl.replace(at, decl.size(), glslType(in.type) + " " + in.name + " = " + glslType(in.type) + (white ? "(1)" : "(0)") +
+                                                  ";  // " + in.semantic + ": not written by the previous stage");
         }
 
         if (request.alphaTest && stage == ShaderStage::Pixel) {

@@ -40,6 +40,9 @@ struct BackendRequest {
     const std::vector<InterfaceVariable>* producerOutputs = nullptr;  // nullptr for the VS
     const BindingPlan* plan = nullptr;
     std::optional<AlphaTest> alphaTest;
+    // A stand-in for fixed-function texture stages: inputs the previous stage does not write
+    // read D3D9's defaults (COLOR white, anything else 0) instead of being an error.
+    bool defaultUnwrittenInputs = false;
 };
 
 // Fills everything but shader.entryPoint/profile. Errors go to `diagnostics` at `where`.

@@ -324,6 +324,32 @@ PixelToTexelConversions pixelToTexelConversions(const EffectDesc& effect) {
     return out;
 }
 
+namespace {
+// The last word of a name ("layer1Offset", "g_fDepthBias", "LightShaftZ", "lights[0].Angle"):
+// an offset, bias, shift, angle, phase or single coordinate is added to something, so its
+// neutral value is 0, not the 1 that a factor needs (a shaft at z + 1 sits on the far plane
+// and divides by zero; a texture offset of 1 clamps every sample to the edge).
+bool namesAnAdditiveQuantity(std::string_view name) {
+    if (const size_t cut = name.find_last_of(".]"); cut != std::string_view::npos) name = name.substr(cut + 1);
+    const auto isUpper = [&](size_t i) { return std::isupper(static_cast<unsigned char>(name[i])) != 0; };
+    size_t end = name.size();
+    while (end > 0 && std::isdigit(static_cast<unsigned char>(name[end - 1]))) --end;
+    if (end == 0) return false;
+    size_t start = end - 1;
+    if (isUpper(start)) {
+        while (start > 0 && isUpper(start - 1)) --start;  // "SCREEN_OFFSET", "LightShaftZ"
+    } else {
+        while (start > 0 && std::islower(static_cast<unsigned char>(name[start - 1]))) --start;
+        if (start > 0 && isUpper(start - 1)) --start;  // "layer1Offset", "g_fDepthBias"
+    }
+    const std::string word = upper(name.substr(start, end - start));
+    for (std::string_view additive : {"OFFSET", "OFFSETS", "BIAS", "SHIFT", "ANGLE", "ROTATION", "PHASE", "DELTA",
+                                      "DISPLACEMENT", "X", "Y", "Z"})
+        if (word == additive) return true;
+    return false;
+}
+}  // namespace
+
 std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
     const ValueType& t = p.type;
     if (p.defaultValue || hostBindingFor(p) || !t.isNumeric() || findAnnotation(p.annotations, kConvertPixelsToTexels))
@@ -338,7 +364,7 @@ std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
         return v;
     }
     if (t.base != BaseType::Float && t.base != BaseType::Half) return std::nullopt;
-    double value = 1.0;
+    double value = namesAnAdditiveQuantity(p.name) ? 0.0 : 1.0;
     const auto bound = [&](std::string_view name) -> std::optional<double> {
         const Annotation* a = findAnnotation(p.annotations, name);
         if (!a || a->value.numbers.empty()) return std::nullopt;

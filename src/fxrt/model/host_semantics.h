@@ -89,7 +89,9 @@ std::string likelyMisspeltHostSemantic(std::string_view semantic);
 // a global zero, which turns most materials black and every matrix into a point; the
 // application that owned the effect would have set it. Float matrices get the identity;
 // other float values get 1 in every component (the neutral factor: a zero size, time span
-// or scale divides by zero or collapses the geometry; a zero colour draws black), moved
+// or scale divides by zero or collapses the geometry; a zero colour draws black), except
+// those whose name ends in an additive word (Offset, Bias, Shift, Angle, Rotation, Phase,
+// Delta, Displacement, a single X/Y/Z), which get the neutral 0; moved
 // into the author's UIMin..UIMax range where the annotations give one; integers and bools
 // stay zero (nullopt: an index or count of 1 can step outside an array). Hosts report every
 // value they fill in.

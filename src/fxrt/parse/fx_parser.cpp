@@ -2092,9 +2092,9 @@ private:
             if (!usable(ShaderStage::Vertex) && !usable(ShaderStage::Pixel))
                 pass.unsupported.push_back({pass.location, "pass has no shaders (fixed-function pipeline)"});
             // A pixel shader alone is drawn with the compiler's stand-in for fixed-function
-            // vertex processing (a pretransformed quad: SpriteBatch effects, post-processing).
-            else if (!usable(ShaderStage::Pixel))
-                pass.unsupported.push_back({pass.location, "pass has no pixel shader (fixed-function texture stages)"});
+            // vertex processing (a pretransformed quad: SpriteBatch effects, post-processing),
+            // a vertex shader alone with its stand-in for default texture stages (diffuse
+            // passed through); a pass that sets texture-stage states is unsupported above.
         } else if (!usable(ShaderStage::Vertex)) {
             pass.unsupported.push_back({pass.location, "pass has no vertex shader"});
         }
