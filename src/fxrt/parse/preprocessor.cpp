@@ -545,187 +545,274 @@ uint32_t directiveColumn(const SourceLocation& where, const WaveState& state, st
 
 namespace {
 
+// One preprocessing of an effect through Wave: the state the hooks share, the token loop and
+// the diagnostics it reports. The hooks and `state` point into it, so it is never copied.
+class WaveRun {
+public:
+    WaveRun(std::string_view text, const std::string& path, const LoadOptions& options, Diagnostics& diagnostics,
+            PreprocessMemo::Entry* record)
+        : m_text(text), m_path(path), m_options(options), m_diagnostics(diagnostics), m_record(record),
+          m_sandbox(path, options.root, options.includeDirs, options.allowPathsOutside) {
+        m_source.files.push_back(path);
+        m_state.options = &options;
+        m_state.fileSystem = options.fileSystem ? options.fileSystem : &m_disk;
+        m_state.sandbox = &m_sandbox;
+        m_state.source = &m_source;
+        m_state.stack.push_back({0, {}});
+        m_state.waveNames[path] = 0;
+        m_state.record = record;
+        m_hooks.state = &m_state;
+    }
+    WaveRun(const WaveRun&) = delete;
+    WaveRun& operator=(const WaveRun&) = delete;
+
+    PreprocessedSource run();
+
+private:
+    using Iterator = Context::iterator_type;
+
+    void configure(Context& ctx) const;
+    void readTokens(Context& ctx);
+    bool readToken(Iterator& it, const Iterator& end, bool& consumed);
+    Token tokenAt(const WaveToken& t, wave::token_id id);
+    uint32_t fileIndexOfWaveName(std::string_view waveFile);
+    void place(Token& token, const Position& p, uint32_t fileIndex);
+    bool mergeHalfSuffix(const Token& token);
+    bool reportWaveError(wave::preprocess_exception const& e);
+    void reportExpansionLimit();
+    void warnCaseMismatches(std::string_view input);
+    void recordMacroNames(Context& ctx);
+    SourceLocation locationOf(const std::string& waveFile, size_t line, size_t column) const;
+
+    std::string_view m_text;
+    const std::string& m_path;
+    const LoadOptions& m_options;
+    Diagnostics& m_diagnostics;
+    PreprocessMemo::Entry* m_record;
+    PreprocessedSource m_source;
+    DiskFileSystem m_disk;
+    PathSandbox m_sandbox;
+    WaveState m_state;
+    Hooks m_hooks;
+    uint64_t m_tokenCount = 0;
+    // Most tokens name the same file as the one before: the last lookup is kept to skip the
+    // map (and the std::string a lookup would build) then.
+    std::string m_lastWaveFile;
+    uint32_t m_lastFileIndex = UINT32_MAX;
+};
+
+PreprocessedSource WaveRun::run() {
+    if (m_text.size() > m_options.limits.maxFileBytes) {
+        m_diagnostics.error({m_path, 0, 0}, fmt::format("file is {} bytes, more than the limit of {}", m_text.size(),
+                                                        m_options.limits.maxFileBytes));
+        return std::move(m_source);
+    }
+    std::string input = prepareSourceText(std::string(m_text));
+    if (input.empty()) input += '\n';
+    try {
+        Context ctx(input.begin(), input.end(), m_path.c_str(), m_hooks);
+        configure(ctx);
+        readTokens(ctx);
+        warnCaseMismatches(input);
+        recordMacroNames(ctx);
+    } catch (wave::cpp_exception const& e) {
+        m_diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
+    } catch (std::exception const& e) {
+        m_diagnostics.error({m_path, 0, 0}, fmt::format("preprocessor failed: {}", e.what()));
+    }
+    return std::move(m_source);
+}
+
+void WaveRun::configure(Context& ctx) const {
+    ctx.set_language(kLanguage);
+    ctx.set_max_include_nesting_depth(m_options.limits.maxIncludeDepth + 4);
+    for (const auto& define : m_options.defines) ctx.add_macro_definition(define);
+}
+
+// Every token until the end, a limit, or an error Wave cannot go on after.
+void WaveRun::readTokens(Context& ctx) {
+    auto it = ctx.begin();
+    auto end = ctx.end();
+    // After a recoverable error thrown by ++it, *it is still the token already taken:
+    // advance again rather than taking it twice.
+    bool consumed = false;
+    m_source.tokens.reserve(m_text.size() / 5);
+    for (;;) {
+        try {
+            if (!readToken(it, end, consumed)) break;
+        } catch (wave::preprocess_exception const& e) {
+            if (!reportWaveError(e)) break;
+        } catch (ExpansionLimitExceeded const&) {
+            reportExpansionLimit();
+            break;
+        } catch (wave::cpplexer::lexing_exception const& e) {
+            m_diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
+            break;
+        }
+    }
+}
+
+// Takes the next token Wave gives into the source; false once there is none to take.
+bool WaveRun::readToken(Iterator& it, const Iterator& end, bool& consumed) {
+    m_state.expansionDepth = 0;  // a token comes out only once every expansion is done
+    if (consumed) {
+        ++it;
+        consumed = false;
+    }
+    if (it == end) return false;
+    const WaveToken& t = *it;
+    wave::token_id id = wave::token_id(t);
+    consumed = true;
+    if (isSpace(id)) return true;
+    Token token = tokenAt(t, id);
+    if (++m_tokenCount > m_options.limits.maxMacroExpansionTokens) {
+        m_diagnostics.error(m_source.location(token), fmt::format("preprocessed effect has more than {} tokens (limit)",
+                                                                  m_options.limits.maxMacroExpansionTokens));
+        return false;
+    }
+    if (BASE_TOKEN(id) == wave::T_PP_PRAGMA) {
+        // Keep the pragma line as one token; the HLSL writer gives it its own line.
+        token.kind = TokenKind::Pragma;
+        std::string line = "#pragma";
+        for (++it; it != end; ++it) {
+            wave::token_id inner = wave::token_id(*it);
+            if (IS_CATEGORY(inner, wave::EOLTokenType) || IS_CATEGORY(inner, wave::EOFTokenType)) break;
+            line += it->get_value().c_str();
+        }
+        token.text = line;
+        m_source.tokens.push_back(std::move(token));
+        return it != end;
+    }
+    if (mergeHalfSuffix(token)) return true;
+    m_source.tokens.push_back(std::move(token));
+    return true;
+}
+
+Token WaveRun::tokenAt(const WaveToken& t, wave::token_id id) {
+    const auto& pos = t.get_position();
+    Token token;
+    token.kind = kindOf(id);
+    token.text = t.get_value().c_str();
+    std::string_view waveFile(pos.get_file().c_str(), pos.get_file().size());
+    place(token, Position{uint32_t(pos.get_line()), uint32_t(pos.get_column())}, fileIndexOfWaveName(waveFile));
+    return token;
+}
+
+// The files index of the file Wave names `waveFile`; UINT32_MAX when it is none of them.
+uint32_t WaveRun::fileIndexOfWaveName(std::string_view waveFile) {
+    if (waveFile != m_lastWaveFile) {
+        auto named = m_state.waveNames.find(std::string(waveFile));
+        if (named == m_state.waveNames.end() && m_state.stack.size() == 1) {
+            // Wave names the effect by its absolute path.
+            named = m_state.waveNames.emplace(std::string(waveFile), 0).first;
+        }
+        m_lastWaveFile = waveFile;
+        m_lastFileIndex = named == m_state.waveNames.end() ? UINT32_MAX : named->second;
+    }
+    return m_lastFileIndex;
+}
+
+// A token read straight from the open file is where Wave says; any other came out of a macro
+// and is placed at the call that expanded it (else where the file was read up to).
+void WaveRun::place(Token& token, const Position& p, uint32_t fileIndex) {
+    auto& open = m_state.stack.back();
+    if (fileIndex == open.file && open.cursor <= p) {
+        token.file = open.file;
+        token.line = p.line;
+        token.column = p.column;
+        open.cursor = p;
+        return;
+    }
+    token.generated = true;
+    if (m_state.haveCallSite) {
+        token.file = m_state.callSite.file;
+        token.line = m_state.callSite.line;
+        token.column = m_state.callSite.column;
+    } else {
+        token.file = open.file;
+        token.line = open.cursor.line;
+        token.column = open.cursor.column;
+    }
+}
+
+// Wave's C lexer splits HLSL's half literal `1.5h` into `1.5` and `h`: true when `token` was
+// that `h` and is now part of the number before it.
+bool WaveRun::mergeHalfSuffix(const Token& token) {
+    if (token.kind != TokenKind::Identifier || (token.text != "h" && token.text != "H") || m_source.tokens.empty())
+        return false;
+    Token& prev = m_source.tokens.back();
+    if (prev.kind == TokenKind::Number && !prev.generated && !token.generated && prev.file == token.file &&
+        prev.line == token.line && prev.column + prev.text.size() == token.column &&
+        prev.text.find_first_of("xX") == std::string::npos) {
+        prev.text += token.text;
+        return true;
+    }
+    return false;
+}
+
+// Reports an error or warning Wave threw; true when preprocessing goes on after it.
+bool WaveRun::reportWaveError(wave::preprocess_exception const& e) {
+    SourceLocation where = locationOf(e.file_name(), e.line_no(), e.column_no());
+    const bool badInclude = e.get_errorcode() == wave::preprocess_exception::bad_include_file;
+    std::string message;
+    if (badInclude && !m_state.includeFailure.empty()) {
+        message = m_state.includeFailure;
+        m_state.includeFailure.clear();
+    } else {
+        message = waveMessage(e.description(), e.get_errorcode());
+    }
+    if (badInclude) where.column = directiveColumn(where, m_state, m_text);
+    if (where.column == 0 && where.line != 0) where.column = 1;
+    auto severity = e.get_severity();
+    if (severity == wave::util::severity_remark || severity == wave::util::severity_warning) {
+        m_diagnostics.warning(where, message);
+    } else {
+        m_diagnostics.error(where, message);
+    }
+    return e.is_recoverable() && !badInclude;
+}
+
+void WaveRun::reportExpansionLimit() {
+    m_diagnostics.error(m_source.location(m_state.outermostCall),
+                        fmt::format("expanding macro '{}' copies more than {} tokens, counted at every "
+                                    "nesting level (limit maxMacroExpansionWork)",
+                                    m_state.outermostName, m_options.limits.maxMacroExpansionWork));
+}
+
+void WaveRun::warnCaseMismatches(std::string_view input) {
+    for (const auto& mismatch : m_state.caseWarnings) {
+        const std::string& including = m_source.files[mismatch.includingFile];
+        std::string_view within = input;
+        if (mismatch.includingFile != 0) {
+            auto it = m_state.contents.find(including);
+            within = it == m_state.contents.end() ? std::string_view() : std::string_view(it->second);
+        }
+        m_diagnostics.warning(includeLineOf(within, including, mismatch.fromLine, mismatch.written),
+                              fmt::format("include \"{}\" found as \"{}\" only by ignoring letter case (the file "
+                                          "system here tells case apart; rename the file or fix the #include)",
+                                          mismatch.written, mismatch.real));
+    }
+}
+
+// The macros defined at the end, for a PreprocessMemo to tell which edits can touch an expansion.
+void WaveRun::recordMacroNames(Context& ctx) {
+    if (!m_record) return;
+    for (auto name = ctx.macro_names_begin(); name != ctx.macro_names_end(); ++name)
+        m_record->macroNames.insert((*name).c_str());
+    // An option's macro the effect #undefs is in neither list: name it from the option.
+    for (const auto& define : m_options.defines) m_record->macroNames.insert(define.substr(0, define.find_first_of("=(")));
+}
+
+SourceLocation WaveRun::locationOf(const std::string& waveFile, size_t line, size_t column) const {
+    auto named = m_state.waveNames.find(waveFile);
+    std::string file = named != m_state.waveNames.end() ? m_source.files[named->second] : waveFile;
+    if (named == m_state.waveNames.end() && m_state.stack.size() == 1) file = m_path;
+    return {file, uint32_t(line), uint32_t(column)};
+}
+
 PreprocessedSource preprocessWithWave(std::string_view text, const std::string& path, const LoadOptions& options,
                                       Diagnostics& diagnostics, PreprocessMemo::Entry* record) {
-    PreprocessedSource source;
-    source.files.push_back(path);
-    DiskFileSystem disk;
-    std::vector<std::string> folders = options.includeDirs;
-    PathSandbox sandbox(path, options.root, folders, options.allowPathsOutside);
-
-    WaveState state;
-    state.options = &options;
-    state.fileSystem = options.fileSystem ? options.fileSystem : &disk;
-    state.sandbox = &sandbox;
-    state.source = &source;
-    state.stack.push_back({0, {}});
-    state.waveNames[path] = 0;
-    state.record = record;
-
-    if (text.size() > options.limits.maxFileBytes) {
-        diagnostics.error({path, 0, 0}, fmt::format("file is {} bytes, more than the limit of {}", text.size(),
-                                                    options.limits.maxFileBytes));
-        return source;
-    }
-    std::string input = prepareSourceText(std::string(text));
-    if (input.empty()) input += '\n';
-
-    auto locationOf = [&](const std::string& waveFile, size_t line, size_t column) -> SourceLocation {
-        auto named = state.waveNames.find(waveFile);
-        std::string file = named != state.waveNames.end() ? source.files[named->second] : waveFile;
-        if (named == state.waveNames.end() && state.stack.size() == 1) file = path;
-        return {file, uint32_t(line), uint32_t(column)};
-    };
-
-    Hooks hooks;
-    hooks.state = &state;
-    uint64_t tokenCount = 0;
-    try {
-        Context ctx(input.begin(), input.end(), path.c_str(), hooks);
-        ctx.set_language(kLanguage);
-        ctx.set_max_include_nesting_depth(options.limits.maxIncludeDepth + 4);
-        for (const auto& define : options.defines) ctx.add_macro_definition(define);
-
-        auto it = ctx.begin();
-        auto end = ctx.end();
-        // After a recoverable error thrown by ++it, *it is still the token already taken:
-        // advance again rather than taking it twice.
-        bool consumed = false;
-        std::string lastWaveFile;
-        uint32_t lastFileIndex = UINT32_MAX;
-        source.tokens.reserve(text.size() / 5);
-        for (;;) {
-            try {
-                state.expansionDepth = 0;  // a token comes out only once every expansion is done
-                if (consumed) {
-                    ++it;
-                    consumed = false;
-                }
-                if (it == end) break;
-                const WaveToken& t = *it;
-                wave::token_id id = wave::token_id(t);
-                consumed = true;
-                if (isSpace(id)) continue;
-                const auto& pos = t.get_position();
-                Token token;
-                token.kind = kindOf(id);
-                token.text = t.get_value().c_str();
-                auto& open = state.stack.back();
-                // Most tokens name the same file as the one before: skip the map (and the
-                // std::string a lookup would build) then.
-                std::string_view waveFile(pos.get_file().c_str(), pos.get_file().size());
-                if (waveFile != lastWaveFile) {
-                    auto named = state.waveNames.find(std::string(waveFile));
-                    if (named == state.waveNames.end() && state.stack.size() == 1) {
-                        // Wave names the effect by its absolute path.
-                        named = state.waveNames.emplace(std::string(waveFile), 0).first;
-                    }
-                    lastWaveFile = waveFile;
-                    lastFileIndex = named == state.waveNames.end() ? UINT32_MAX : named->second;
-                }
-                Position p{uint32_t(pos.get_line()), uint32_t(pos.get_column())};
-                if (lastFileIndex == open.file && open.cursor <= p) {
-                    token.file = open.file;
-                    token.line = p.line;
-                    token.column = p.column;
-                    open.cursor = p;
-                } else {
-                    token.generated = true;
-                    if (state.haveCallSite) {
-                        token.file = state.callSite.file;
-                        token.line = state.callSite.line;
-                        token.column = state.callSite.column;
-                    } else {
-                        token.file = open.file;
-                        token.line = open.cursor.line;
-                        token.column = open.cursor.column;
-                    }
-                }
-                if (++tokenCount > options.limits.maxMacroExpansionTokens) {
-                    diagnostics.error(source.location(token), fmt::format("preprocessed effect has more than {} tokens (limit)",
-                                                                          options.limits.maxMacroExpansionTokens));
-                    break;
-                }
-                if (BASE_TOKEN(id) == wave::T_PP_PRAGMA) {
-                    // Keep the pragma line as one token; the HLSL writer gives it its own line.
-                    token.kind = TokenKind::Pragma;
-                    std::string line = "#pragma";
-                    for (++it; it != end; ++it) {
-                        wave::token_id inner = wave::token_id(*it);
-                        if (IS_CATEGORY(inner, wave::EOLTokenType) || IS_CATEGORY(inner, wave::EOFTokenType)) break;
-                        line += it->get_value().c_str();
-                    }
-                    token.text = line;
-                    source.tokens.push_back(std::move(token));
-                    if (it == end) break;
-                    continue;
-                }
-                // Wave's C lexer splits HLSL's half literal `1.5h` into `1.5` and `h`.
-                if (token.kind == TokenKind::Identifier && (token.text == "h" || token.text == "H") &&
-                    !source.tokens.empty()) {
-                    Token& prev = source.tokens.back();
-                    if (prev.kind == TokenKind::Number && !prev.generated && !token.generated && prev.file == token.file &&
-                        prev.line == token.line && prev.column + prev.text.size() == token.column &&
-                        prev.text.find_first_of("xX") == std::string::npos) {
-                        prev.text += token.text;
-                        continue;
-                    }
-                }
-                source.tokens.push_back(std::move(token));
-            } catch (wave::preprocess_exception const& e) {
-                SourceLocation where = locationOf(e.file_name(), e.line_no(), e.column_no());
-                std::string message;
-                if (e.get_errorcode() == wave::preprocess_exception::bad_include_file && !state.includeFailure.empty()) {
-                    message = state.includeFailure;
-                    state.includeFailure.clear();
-                } else {
-                    message = waveMessage(e.description(), e.get_errorcode());
-                }
-                if (e.get_errorcode() == wave::preprocess_exception::bad_include_file)
-                    where.column = directiveColumn(where, state, text);
-                if (where.column == 0 && where.line != 0) where.column = 1;
-                auto severity = e.get_severity();
-                if (severity == wave::util::severity_remark || severity == wave::util::severity_warning) {
-                    diagnostics.warning(where, message);
-                } else {
-                    diagnostics.error(where, message);
-                }
-                if (!e.is_recoverable() || e.get_errorcode() == wave::preprocess_exception::bad_include_file) break;
-            } catch (ExpansionLimitExceeded const&) {
-                diagnostics.error(source.location(state.outermostCall),
-                                  fmt::format("expanding macro '{}' copies more than {} tokens, counted at every "
-                                              "nesting level (limit maxMacroExpansionWork)",
-                                              state.outermostName, options.limits.maxMacroExpansionWork));
-                break;
-            } catch (wave::cpplexer::lexing_exception const& e) {
-                diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
-                break;
-            }
-        }
-        for (const auto& mismatch : state.caseWarnings) {
-            const std::string& including = source.files[mismatch.includingFile];
-            std::string_view within = input;
-            if (mismatch.includingFile != 0) {
-                auto it = state.contents.find(including);
-                within = it == state.contents.end() ? std::string_view() : std::string_view(it->second);
-            }
-            diagnostics.warning(includeLineOf(within, including, mismatch.fromLine, mismatch.written),
-                                fmt::format("include \"{}\" found as \"{}\" only by ignoring letter case (the file "
-                                            "system here tells case apart; rename the file or fix the #include)",
-                                            mismatch.written, mismatch.real));
-        }
-        if (record) {
-            for (auto name = ctx.macro_names_begin(); name != ctx.macro_names_end(); ++name)
-                record->macroNames.insert((*name).c_str());
-            // An option's macro the effect #undefs is in neither list: name it from the option.
-            for (const auto& define : options.defines) record->macroNames.insert(define.substr(0, define.find_first_of("=(")));
-        }
-    } catch (wave::cpp_exception const& e) {
-        diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
-    } catch (std::exception const& e) {
-        diagnostics.error({path, 0, 0}, fmt::format("preprocessor failed: {}", e.what()));
-    }
-    return source;
+    return WaveRun(text, path, options, diagnostics, record).run();
 }
 
 // ---- incremental preprocessing (parse/preprocess_memo.h) ----
