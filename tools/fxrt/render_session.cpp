@@ -190,41 +190,281 @@ private:
     uint32_t m_meshDraws = 0;
 };
 
+namespace {
+
+// " did you mean" for a name the effect does not have: "" when nothing is close.
+std::string didYouMean(std::string_view word, const std::vector<std::string_view>& names) {
+    const std::string best = closestMatch(word, names);
+    return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
+}
+
+bool imageSizeInRange(const RenderRequest& request, Diagnostics& d) {
+    if (request.width == 0 || request.height == 0 || request.width > kMaxRenderSide || request.height > kMaxRenderSide) {
+        d.error(request.origin, fmt::format("image size {}x{} is out of range (1..{} a side)", request.width,
+                                            request.height, kMaxRenderSide));
+        return false;
+    }
+    return true;
+}
+
+struct SceneMesh {
+    MeshData data;
+    glm::mat4 framing{1.0f};  // the world matrix it is drawn with
+};
+
+// A mesh file is framed like the built-in sphere: its bounding sphere at the origin, radius 1.
+std::optional<SceneMesh> loadMeshFileScene(const RenderRequest& request, RenderOutput& out) {
+    Diagnostics& d = out.diagnostics;
+    // The mesh is the user's; the files a glTF names are the file's and stay in its sandbox.
+    const PathSandbox sandbox(request.meshPath, request.loadOptions.root, {}, request.loadOptions.allowPathsOutside);
+    MeshFileResult file = loadMeshFile(request.meshPath, &sandbox);
+    d.append(file.diagnostics);
+    if (!file.mesh) {
+        if (!file.diagnostics.hasErrors()) d.error(request.origin, fmt::format("cannot load mesh '{}'", request.meshPath));
+        return std::nullopt;
+    }
+    const glm::mat4 framing = glm::scale(glm::mat4(1.0f), glm::vec3(file.radius > 0.0f ? 1.0f / file.radius : 1.0f)) *
+                              glm::translate(glm::mat4(1.0f), -file.center);
+    out.inputs.push_back(request.meshPath);
+    return SceneMesh{std::move(*file.mesh), framing};
+}
+
+// The request's mesh file, else its built-in scene; nullopt after an error.
+std::optional<SceneMesh> loadSceneMesh(const RenderRequest& request, RenderOutput& out) {
+    if (!request.meshPath.empty()) return loadMeshFileScene(request, out);
+    std::optional<MeshData> builtIn = sceneMesh(request.scene);
+    if (!builtIn) {
+        std::vector<std::string_view> names(sceneNames().begin(), sceneNames().end());
+        out.diagnostics.error(request.origin, fmt::format("unknown scene '{}'{} (scenes: sphere, cube, plane, fullscreen)",
+                                                          request.scene, didYouMean(request.scene, names)));
+        return std::nullopt;
+    }
+    return SceneMesh{std::move(*builtIn), glm::mat4(1.0f)};
+}
+
+// The files the effect's model names: its includes and its textures' resource files.
+void addModelInputs(const RenderRequest& request, const EffectDesc& model, std::vector<std::string>& inputs) {
+    inputs.insert(inputs.end(), model.hlsl.files.begin(), model.hlsl.files.end());
+    const std::filesystem::path dir = std::filesystem::path(request.effectPath).parent_path();
+    for (const auto& t : model.textures)
+        if (!t.resourceFile.empty()) inputs.push_back((dir / t.resourceFile).string());
+}
+
+// The technique named, else the one a SAS effect names, else the first runnable one; null
+// after an error.
+gl::Technique* chooseTechnique(gl::Effect& effect, const RenderRequest& request, Diagnostics& d) {
+    if (!request.technique.empty()) {
+        gl::Technique* named = effect.findTechnique(request.technique);
+        if (!named) {
+            std::vector<std::string_view> names;
+            for (const auto& t : effect.desc().techniques) names.push_back(t.name);
+            d.error(request.origin, fmt::format("effect has no technique '{}'{}", request.technique,
+                                                didYouMean(request.technique, names)));
+        }
+        return named;
+    }
+    gl::Technique* technique = nullptr;
+    // A SAS effect names the technique its host runs (STANDARDSGLOBAL's Technique=).
+    if (const auto& sas = effect.desc().sas;
+        sas && sas->technique < effect.techniqueCount() && effect.technique(sas->technique).runnable())
+        technique = &effect.technique(sas->technique);
+    for (uint32_t i = 0; i < effect.techniqueCount() && !technique; ++i)
+        if (effect.technique(i).runnable()) technique = &effect.technique(i);
+    if (!technique) d.error(request.origin, "effect has no runnable technique");
+    return technique;
+}
+
+// One --set: the value, or an error saying why it cannot be set.
+void applyParameterSetting(gl::Effect& effect, const ParameterSetting& p, Diagnostics& d) {
+    gl::ParameterHandle h = effect.parameter(p.name);
+    if (!h) {
+        std::vector<std::string_view> names;
+        for (const auto& desc : effect.desc().parameters) names.push_back(desc.name);
+        d.error(p.location, fmt::format("effect has no parameter '{}'{}", p.name, didYouMean(p.name, names)));
+        return;
+    }
+    // Semantic parameters are rebound from the frame by every Pass::apply: a value set
+    // here would be silently replaced, so say so instead. A binding made only by the
+    // parameter's name gives way to the value the user sets.
+    if (const auto binding = effect.hostBinding(h)) {
+        if (binding->source == HostBindingSource::Semantic) {
+            d.error(p.location, fmt::format("parameter '{}' is bound from the camera/scene by its semantic '{}' on every "
+                                            "draw; it cannot be set by hand",
+                                            p.name, effect.parameterDesc(h).semantic));
+            return;
+        }
+        effect.releaseHostBinding(h);
+    }
+    const ValueType& type = effect.parameterDesc(h).type;
+    if (!type.isNumeric()) {
+        d.error(p.location, fmt::format("parameter '{}' is not numeric; use --texture for textures", p.name));
+        return;
+    }
+    if (p.values.size() != type.componentCount()) {
+        d.error(p.location, fmt::format("parameter '{}' takes {} value(s), got {}", p.name, type.componentCount(),
+                                        p.values.size()));
+        return;
+    }
+    bool ok = false;
+    if (type.base == BaseType::Int || type.base == BaseType::UInt || type.base == BaseType::Bool) {
+        std::vector<int32_t> v;
+        for (double x : p.values) v.push_back(int32_t(std::llround(x)));
+        ok = effect.set(h, std::span<const int32_t>(v));
+    } else {
+        std::vector<float> v(p.values.begin(), p.values.end());
+        ok = effect.set(h, std::span<const float>(v));
+    }
+    if (!ok) d.error(p.location, fmt::format("could not set parameter '{}'", p.name));
+}
+
+void applyTextureSettings(gl::Effect& effect, const RenderRequest& request, Diagnostics& d) {
+    for (const TextureSetting& t : request.textures)
+        // Relative to where the user is (the command line, the manifest resolves its own), not to the effect.
+        if (!effect.setTexture(t.name, std::filesystem::absolute(t.path).string()))
+            d.error(t.location, fmt::format("could not set texture '{}' from '{}'", t.name, t.path));
+}
+
+gl::FrameContext frameFor(const RenderRequest& request, const gl::HostTarget& target, const glm::mat4& world) {
+    gl::FrameContext frame;
+    const CameraSpec& camera = request.camera;
+    const glm::vec3 eye = camera.eye ? glm::vec3((*camera.eye)[0], (*camera.eye)[1], (*camera.eye)[2])
+                                     : defaultEye(request.scene);
+    frame.view = lookAt(eye, glm::vec3(camera.target[0], camera.target[1], camera.target[2]),
+                        glm::vec3(camera.up[0], camera.up[1], camera.up[2]));
+    frame.projection = perspectiveD3D(glm::radians(camera.fovYDegrees), float(request.width) / float(request.height),
+                                      frame.nearPlane, frame.farPlane);
+    frame.target = &target;
+    frame.time = request.time;
+    frame.world = world;
+    frame.nearPlane = 0.1f;
+    frame.farPlane = 100.0f;
+    return frame;
+}
+
+// The textures the host fills with the scene image, less those a --texture sets.
+std::vector<std::string> sceneTexturesToFill(const gl::Effect& effect, const SceneInputs& sceneInputs,
+                                             const RenderRequest& request) {
+    std::vector<std::string> sceneTextures;
+    for (uint32_t i : sceneInputs.textures) {
+        const std::string& name = effect.desc().textures[i].name;
+        if (std::none_of(request.textures.begin(), request.textures.end(), [&](const TextureSetting& s) { return s.name == name; }))
+            sceneTextures.push_back(name);
+    }
+    return sceneTextures;
+}
+
+// The scene a post-process effect reads (ScriptExternal=color, or a texture the host fills
+// with the frame before: isSceneInputTexture): --input, else the test card. A --texture the
+// user gives for one of them wins. False after an error that stops the render.
+bool bindSceneImage(gl::Device& device, gl::Effect& effect, const gl::Technique& technique,
+                    const RenderRequest& request, gl::LoadedTexture& sceneImage, Diagnostics& d) {
+    const SourceLocation& origin = request.origin;
+    const SceneInputs sceneInputs = sceneInputsOf(effect.desc(), technique.desc());
+    const std::vector<std::string> sceneTextures = sceneTexturesToFill(effect, sceneInputs, request);
+    const bool readsScene = sceneInputs.scriptDrawsScene || !sceneTextures.empty();
+    if (!request.inputImage.empty()) {
+        sceneImage = gl::loadTextureFile(device, request.inputImage, TextureKind::Texture2D);
+        if (!sceneImage.texture) {
+            d.error(origin, fmt::format("--input: {}", sceneImage.error));
+            return false;
+        }
+        if (!readsScene)
+            d.warning(origin, fmt::format("--input '{}' is not used: technique '{}' has no ScriptExternal=color step and the "
+                                          "effect no scene texture (bind the image to one of its textures with --texture "
+                                          "NAME=PATH)",
+                                          request.inputImage, technique.name()));
+    } else if (readsScene) {
+        sceneImage = gl::uploadImage(device, makeTestCard(request.width, request.height));
+    }
+    for (const std::string& name : sceneTextures)
+        if (!effect.setTexture(name, sceneImage.texture.name()))
+            d.error(origin, fmt::format("could not bind the scene image to texture '{}'", name));
+    return true;
+}
+
+// Draws the technique into the host target, frame after frame, and reads it back.
+class FrameDrawer {
+public:
+    FrameDrawer(GraphicsContext& context, gl::Technique& technique, gl::HostTarget& target, gl::FrameContext& frame,
+                FrameHost& host)
+        : m_context(context), m_technique(technique), m_target(target), m_frame(frame), m_host(host) {}
+
+    bool draw() {
+        m_target.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f, 0);  // opaque black, far depth
+        const bool ok = m_technique.run(m_frame, m_host);
+        m_context.swapBuffers();  // headless: glFinish, so the time covers the GPU work
+        return ok;
+    }
+
+    // The first frame, then request.timedFrames more for the median frame time; whether the first drew.
+    bool drawTimed(const RenderRequest& request, RenderOutput& out) {
+        auto start = std::chrono::steady_clock::now();
+        const bool drawn = draw();
+        out.firstFrameMs = msSince(start);
+        out.drewMesh = m_host.meshDraws() > 0;
+        std::vector<double> times;
+        for (uint32_t i = 0; drawn && i < request.timedFrames; ++i) {
+            start = std::chrono::steady_clock::now();
+            draw();
+            times.push_back(msSince(start));
+        }
+        if (!times.empty()) {
+            std::sort(times.begin(), times.end());
+            out.medianFrameMs = times[times.size() / 2];
+        }
+        return drawn;
+    }
+
+    // An image sequence: TIME advances by 1/fps a frame, ELAPSEDTIME is 1/fps.
+    void drawSequence(const RenderRequest& request, RenderOutput& out) {
+        for (uint32_t i = 1; i < request.frameCount; ++i) {
+            m_frame.time = request.time + float(i) / request.fps;
+            m_frame.elapsedTime = 1.0f / request.fps;
+            if (!draw()) break;
+            auto image = readBack(request, out.diagnostics);
+            if (!image) break;
+            out.sequence.push_back(std::move(*image));
+        }
+    }
+
+    std::optional<Image> readBack(const RenderRequest& request, Diagnostics& d) const {
+        std::vector<uint8_t> pixels = m_target.readRgba8();
+        Image image(request.width, request.height, ImageFormat::RGBA8);
+        if (pixels.size() != image.bytes().size()) {
+            d.error(request.origin, "reading the rendered image back failed");
+            return std::nullopt;
+        }
+        std::memcpy(image.bytes().data(), pixels.data(), pixels.size());
+        return image;
+    }
+
+private:
+    GraphicsContext& m_context;
+    gl::Technique& m_technique;
+    gl::HostTarget& m_target;
+    gl::FrameContext& m_frame;
+    FrameHost& m_host;
+};
+
+void reportMissingTextures(const gl::Effect& effect, const RenderRequest& request, RenderOutput& out) {
+    for (uint32_t t : effect.texturesMissingTheirFile()) {
+        const TextureDesc& td = effect.desc().textures[t];
+        out.missingTextures.push_back(td.name);
+        if (!request.allowMissingTextures)
+            out.diagnostics.error(td.location, fmt::format("texture '{}' was drawn with the error texture (its file could "
+                                                           "not be used, see above); --allow-missing-textures accepts that",
+                                                           td.name));
+    }
+}
+
+}  // namespace
+
 RenderOutput RenderSession::render(const RenderRequest& request) {
     RenderOutput out;
     Diagnostics& d = out.diagnostics;
-    const SourceLocation& origin = request.origin;
-
-    if (request.width == 0 || request.height == 0 || request.width > kMaxRenderSide || request.height > kMaxRenderSide) {
-        d.error(origin, fmt::format("image size {}x{} is out of range (1..{} a side)", request.width, request.height,
-                                    kMaxRenderSide));
-        return out;
-    }
-    std::optional<MeshData> meshData = sceneMesh(request.scene);
-    // A mesh file is framed like the built-in sphere: its bounding sphere at the origin, radius 1.
-    glm::mat4 meshFraming(1.0f);
-    if (!request.meshPath.empty()) {
-        // The mesh is the user's; the files a glTF names are the file's and stay in its sandbox.
-        const PathSandbox sandbox(request.meshPath, request.loadOptions.root, {}, request.loadOptions.allowPathsOutside);
-        MeshFileResult file = loadMeshFile(request.meshPath, &sandbox);
-        if (!file.mesh) {
-            d.append(file.diagnostics);
-            if (!file.diagnostics.hasErrors()) d.error(origin, fmt::format("cannot load mesh '{}'", request.meshPath));
-            return out;
-        }
-        d.append(file.diagnostics);
-        meshData = std::move(file.mesh);
-        meshFraming = glm::scale(glm::mat4(1.0f), glm::vec3(file.radius > 0.0f ? 1.0f / file.radius : 1.0f)) *
-                      glm::translate(glm::mat4(1.0f), -file.center);
-        out.inputs.push_back(request.meshPath);
-    }
-    if (!meshData) {
-        std::vector<std::string_view> names(sceneNames().begin(), sceneNames().end());
-        const std::string best = closestMatch(request.scene, names);
-        d.error(origin, fmt::format("unknown scene '{}'{} (scenes: sphere, cube, plane, fullscreen)", request.scene,
-                                    best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
-        return out;
-    }
+    if (!imageSizeInRange(request, d)) return out;
+    std::optional<SceneMesh> scene = loadSceneMesh(request, out);
+    if (!scene) return out;
 
     out.inputs.push_back(request.effectPath);
     if (!request.inputImage.empty()) out.inputs.push_back(request.inputImage);
@@ -235,197 +475,43 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     buildOptions.load = request.loadOptions;  // the sandbox holds for the includes and the textures alike
     BuildResult built = buildEffect(request.effectPath, buildOptions, &device);
     d.append(built.diagnostics);
-    if (const EffectDesc* model = built.model()) {
-        out.inputs.insert(out.inputs.end(), model->hlsl.files.begin(), model->hlsl.files.end());
-        const std::filesystem::path dir = std::filesystem::path(request.effectPath).parent_path();
-        for (const auto& t : model->textures)
-            if (!t.resourceFile.empty()) out.inputs.push_back((dir / t.resourceFile).string());
-    }
+    if (const EffectDesc* model = built.model()) addModelInputs(request, *model, out.inputs);
     if (!built.succeeded()) return out;
     gl::Effect& effect = *built.effect;
 
-    gl::Technique* technique = nullptr;
-    if (!request.technique.empty()) {
-        technique = effect.findTechnique(request.technique);
-        if (!technique) {
-            std::vector<std::string_view> names;
-            for (const auto& t : effect.desc().techniques) names.push_back(t.name);
-            const std::string best = closestMatch(request.technique, names);
-            d.error(origin, fmt::format("effect has no technique '{}'{}", request.technique,
-                                        best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
-            return out;
-        }
-    } else {
-        // A SAS effect names the technique its host runs (STANDARDSGLOBAL's Technique=).
-        if (const auto& sas = effect.desc().sas; sas && sas->technique < effect.techniqueCount() &&
-                                                 effect.technique(sas->technique).runnable())
-            technique = &effect.technique(sas->technique);
-        for (uint32_t i = 0; i < effect.techniqueCount() && !technique; ++i)
-            if (effect.technique(i).runnable()) technique = &effect.technique(i);
-        if (!technique) {
-            d.error(origin, "effect has no runnable technique");
-            return out;
-        }
-    }
+    gl::Technique* technique = chooseTechnique(effect, request, d);
+    if (!technique) return out;
     out.technique = technique->name();
     if (!technique->runnable()) {
-        d.error(origin, fmt::format("technique '{}' cannot run on OpenGL (see `fxrt reflect` for why)", technique->name()));
+        d.error(request.origin,
+                fmt::format("technique '{}' cannot run on OpenGL (see `fxrt reflect` for why)", technique->name()));
         return out;
     }
-
-    for (const ParameterSetting& p : request.parameters) {
-        gl::ParameterHandle h = effect.parameter(p.name);
-        if (!h) {
-            std::vector<std::string_view> names;
-            for (const auto& desc : effect.desc().parameters) names.push_back(desc.name);
-            const std::string best = closestMatch(p.name, names);
-            d.error(p.location, fmt::format("effect has no parameter '{}'{}", p.name,
-                                            best.empty() ? "" : fmt::format("; did you mean '{}'?", best)));
-            continue;
-        }
-        // Semantic parameters are rebound from the frame by every Pass::apply: a value set
-        // here would be silently replaced, so say so instead. A binding made only by the
-        // parameter's name gives way to the value the user sets.
-        if (const auto binding = effect.hostBinding(h)) {
-            if (binding->source == HostBindingSource::Semantic) {
-                d.error(p.location, fmt::format("parameter '{}' is bound from the camera/scene by its semantic '{}' on every "
-                                                "draw; it cannot be set by hand",
-                                                p.name, effect.parameterDesc(h).semantic));
-                continue;
-            }
-            effect.releaseHostBinding(h);
-        }
-        const ValueType& type = effect.parameterDesc(h).type;
-        if (!type.isNumeric()) {
-            d.error(p.location, fmt::format("parameter '{}' is not numeric; use --texture for textures", p.name));
-            continue;
-        }
-        if (p.values.size() != type.componentCount()) {
-            d.error(p.location, fmt::format("parameter '{}' takes {} value(s), got {}", p.name, type.componentCount(),
-                                            p.values.size()));
-            continue;
-        }
-        bool ok = false;
-        if (type.base == BaseType::Int || type.base == BaseType::UInt || type.base == BaseType::Bool) {
-            std::vector<int32_t> v;
-            for (double x : p.values) v.push_back(int32_t(std::llround(x)));
-            ok = effect.set(h, std::span<const int32_t>(v));
-        } else {
-            std::vector<float> v(p.values.begin(), p.values.end());
-            ok = effect.set(h, std::span<const float>(v));
-        }
-        if (!ok) d.error(p.location, fmt::format("could not set parameter '{}'", p.name));
-    }
+    for (const ParameterSetting& p : request.parameters) applyParameterSetting(effect, p, d);
     fillUnsetParameters(effect, *technique, request, out);
-    for (const TextureSetting& t : request.textures)
-        // Relative to where the user is (the command line, the manifest resolves its own), not to the effect.
-        if (!effect.setTexture(t.name, std::filesystem::absolute(t.path).string()))
-            d.error(t.location, fmt::format("could not set texture '{}' from '{}'", t.name, t.path));
+    applyTextureSettings(effect, request, d);
     d.append(effect.takeDiagnostics());
     if (d.hasErrors()) return out;
 
-    gl::Mesh mesh = gl::Mesh::create(device, *meshData);
+    gl::Mesh mesh = gl::Mesh::create(device, scene->data);
     gl::HostTarget target = gl::HostTarget::create(device, request.width, request.height);
-
-    gl::FrameContext frame;
-    const glm::vec3 eye = request.camera.eye ? glm::vec3((*request.camera.eye)[0], (*request.camera.eye)[1], (*request.camera.eye)[2])
-                                             : defaultEye(request.scene);
-    frame.view = lookAt(eye, glm::vec3(request.camera.target[0], request.camera.target[1], request.camera.target[2]),
-                        glm::vec3(request.camera.up[0], request.camera.up[1], request.camera.up[2]));
-    frame.projection = perspectiveD3D(glm::radians(request.camera.fovYDegrees),
-                                      float(request.width) / float(request.height), frame.nearPlane, frame.farPlane);
-    frame.target = &target;
-    frame.time = request.time;
-    frame.world = meshFraming;
-    frame.nearPlane = 0.1f;
-    frame.farPlane = 100.0f;
-
-    // The scene a post-process effect reads (ScriptExternal=color, or a texture the host fills
-    // with the frame before: isSceneInputTexture): --input, else the test card.
-    // A --texture the user gives for one of them wins.
-    const SceneInputs sceneInputs = sceneInputsOf(effect.desc(), technique->desc());
-    std::vector<std::string> sceneTextures;
-    for (uint32_t i : sceneInputs.textures) {
-        const std::string& name = effect.desc().textures[i].name;
-        if (std::none_of(request.textures.begin(), request.textures.end(), [&](const TextureSetting& s) { return s.name == name; }))
-            sceneTextures.push_back(name);
-    }
-    const bool readsScene = sceneInputs.scriptDrawsScene || !sceneTextures.empty();
+    gl::FrameContext frame = frameFor(request, target, scene->framing);
     gl::LoadedTexture sceneImage;
-    if (!request.inputImage.empty()) {
-        sceneImage = gl::loadTextureFile(device, request.inputImage, TextureKind::Texture2D);
-        if (!sceneImage.texture) {
-            d.error(origin, fmt::format("--input: {}", sceneImage.error));
-            return out;
-        }
-        if (!readsScene)
-            d.warning(origin, fmt::format("--input '{}' is not used: technique '{}' has no ScriptExternal=color step and the "
-                                          "effect no scene texture (bind the image to one of its textures with --texture "
-                                          "NAME=PATH)",
-                                          request.inputImage, technique->name()));
-    } else if (readsScene) {
-        sceneImage = gl::uploadImage(device, makeTestCard(request.width, request.height));
-    }
-    for (const std::string& name : sceneTextures)
-        if (!effect.setTexture(name, sceneImage.texture.name()))
-            d.error(origin, fmt::format("could not bind the scene image to texture '{}'", name));
+    if (!bindSceneImage(device, effect, *technique, request, sceneImage, d)) return out;
     FrameHost host(mesh, device, sceneImage);
+    FrameDrawer drawer(*m_impl->context, *technique, target, frame, host);
 
-    auto drawFrame = [&]() -> bool {
-        target.clear({0.0f, 0.0f, 0.0f, 1.0f}, 1.0f, 0);  // opaque black, far depth
-        const bool ok = technique->run(frame, host);
-        m_impl->context->swapBuffers();  // headless: glFinish, so the time covers the GPU work
-        return ok;
-    };
-    auto start = std::chrono::steady_clock::now();
-    const bool drawn = drawFrame();
-    out.firstFrameMs = msSince(start);
-    out.drewMesh = host.meshDraws() > 0;
-    std::vector<double> times;
-    for (uint32_t i = 0; drawn && i < request.timedFrames; ++i) {
-        start = std::chrono::steady_clock::now();
-        drawFrame();
-        times.push_back(msSince(start));
-    }
-    if (!times.empty()) {
-        std::sort(times.begin(), times.end());
-        out.medianFrameMs = times[times.size() / 2];
-    }
+    const bool drawn = drawer.drawTimed(request, out);
     d.append(effect.takeDiagnostics());
     if (!drawn || d.hasErrors()) {
-        if (!d.hasErrors()) d.error(origin, fmt::format("drawing technique '{}' failed", technique->name()));
+        if (!d.hasErrors()) d.error(request.origin, fmt::format("drawing technique '{}' failed", technique->name()));
         return out;
     }
-    auto readBack = [&]() -> std::optional<Image> {
-        std::vector<uint8_t> pixels = target.readRgba8();
-        Image image(request.width, request.height, ImageFormat::RGBA8);
-        if (pixels.size() != image.bytes().size()) {
-            d.error(origin, "reading the rendered image back failed");
-            return std::nullopt;
-        }
-        std::memcpy(image.bytes().data(), pixels.data(), pixels.size());
-        return image;
-    };
-    out.image = readBack();
+    out.image = drawer.readBack(request, d);
     if (!out.image) return out;
-    // An image sequence: TIME advances by 1/fps a frame, ELAPSEDTIME is 1/fps.
-    for (uint32_t i = 1; i < request.frameCount; ++i) {
-        frame.time = request.time + float(i) / request.fps;
-        frame.elapsedTime = 1.0f / request.fps;
-        if (!drawFrame()) break;
-        auto image = readBack();
-        if (!image) break;
-        out.sequence.push_back(std::move(*image));
-    }
+    drawer.drawSequence(request, out);
     d.append(effect.takeDiagnostics());
-    for (uint32_t t : effect.texturesMissingTheirFile()) {
-        const TextureDesc& td = effect.desc().textures[t];
-        out.missingTextures.push_back(td.name);
-        if (!request.allowMissingTextures)
-            d.error(td.location, fmt::format("texture '{}' was drawn with the error texture (its file could not be used, "
-                                             "see above); --allow-missing-textures accepts that",
-                                             td.name));
-    }
+    reportMissingTextures(effect, request, out);
     return out;
 }
 
