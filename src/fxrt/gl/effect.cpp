@@ -518,8 +518,12 @@ private:
 };
 
 EffectResult Effect::create(Device& device, const CompiledEffect& compiled, const EffectOptions& options) {
+    return create(device, CompiledEffect(compiled), options);
+}
+
+EffectResult Effect::create(Device& device, CompiledEffect&& compiled, const EffectOptions& options) {
     EffectResult result;
-    std::unique_ptr<Effect> effect(new Effect(device, compiled));
+    std::unique_ptr<Effect> effect(new Effect(device, std::move(compiled)));
     effect->m_impl = std::make_unique<Impl>();
     effect->m_impl->renderTargetBudget = options.maxRenderTargetBytes;
     {

@@ -64,7 +64,9 @@ struct EffectResult {
 
 class Effect {
 public:
+    // The effect keeps its own CompiledEffect: an rvalue is moved in, an lvalue copied.
     static EffectResult create(Device& device, const CompiledEffect& compiled, const EffectOptions& options = {});
+    static EffectResult create(Device& device, CompiledEffect&& compiled, const EffectOptions& options = {});
     ~Effect();
     Effect(const Effect&) = delete;
     Effect& operator=(const Effect&) = delete;

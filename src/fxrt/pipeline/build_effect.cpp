@@ -48,7 +48,11 @@ gl::EffectOptions effectOptionsFor(const BuildOptions& options) {
 }
 
 gl::EffectResult createStage(gl::Device& device, const CompiledEffect& compiled, const BuildOptions& options) {
-    gl::EffectResult created = gl::Effect::create(device, compiled, effectOptionsFor(options));
+    return createStage(device, CompiledEffect(compiled), options);
+}
+
+gl::EffectResult createStage(gl::Device& device, CompiledEffect&& compiled, const BuildOptions& options) {
+    gl::EffectResult created = gl::Effect::create(device, std::move(compiled), effectOptionsFor(options));
     if (options.strict) created.diagnostics.promoteWarningsToErrors();
     return created;
 }
@@ -76,16 +80,19 @@ BuildResult buildEffect(const std::string& effectPath, const BuildOptions& optio
     result.desc.reset();  // the compiled effect carries the same model
     if (!device) return result;
 
-    gl::EffectResult created = createStage(*device, *result.compiledEffect, options);
+    // The GL effect takes the compiled effect over rather than copying it.
+    gl::EffectResult created = createStage(*device, std::move(*result.compiledEffect), options);
+    result.compiledEffect.reset();
     result.diagnostics.append(created.diagnostics);
     result.programsLinked = created.programsLinked;
     result.programsReused = created.programsReused;
     if (!created.effect || created.diagnostics.hasErrors()) {
+        // compiled() and model() still show what failed: a copy, on this error path only.
+        if (created.effect) result.compiledEffect = created.effect->compiled();
         result.failedAt = BuildStage::Create;
         return result;
     }
     result.effect = std::move(created.effect);
-    result.compiledEffect.reset();  // the GL effect carries the same compiled effect
     return result;
 }
 

@@ -46,8 +46,9 @@ const char* buildStageName(BuildStage stage);  // "load", "compile", "create"
 struct BuildResult {
     // The stage whose errors stopped the build; nullopt when every stage that ran succeeded.
     std::optional<BuildStage> failedAt;
-    // Each stage's product, kept until the next stage holds its own copy: model() and
-    // compiled() reach them whichever stage the build ended at.
+    // Each stage's product, kept until the next stage's product carries it (compileEffect
+    // copies the model into the compiled effect; the GL effect takes the compiled effect
+    // over): model() and compiled() reach them whichever stage the build ended at.
     std::optional<EffectDesc> desc;          // loaded (with or without errors) and not yet compiled
     std::optional<CompiledEffect> compiledEffect;  // compiled and not yet created
     std::unique_ptr<gl::Effect> effect;       // created (buildEffect with a device)
@@ -63,7 +64,9 @@ struct BuildResult {
 // The stages, each with the options every host shares.
 LoadResult loadStage(const std::string& effectPath, const BuildOptions& options);
 CompileResult compileStage(const EffectDesc& effect, const BuildOptions& options);
+// The GL effect keeps its own CompiledEffect: an rvalue is moved in, an lvalue copied.
 gl::EffectResult createStage(gl::Device& device, const CompiledEffect& compiled, const BuildOptions& options);
+gl::EffectResult createStage(gl::Device& device, CompiledEffect&& compiled, const BuildOptions& options);
 
 // The options createStage hands gl::Effect::create: `gpu` with the sandbox and the
 // render-target budget of `load` (the one place they are carried from the loader to GL).
