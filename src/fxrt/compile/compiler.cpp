@@ -76,6 +76,11 @@ class EffectCompiler {
 public:
     EffectCompiler(const EffectDesc& desc, const CompileOptions& options, CompileResult& result)
         : m_desc(desc), m_options(options), m_result(result), m_cache(options.cacheDir) {}
+    // The model is moved into the compiled effect at the end instead of copied.
+    EffectCompiler(EffectDesc&& desc, const CompileOptions& options, CompileResult& result)
+        : EffectCompiler(static_cast<const EffectDesc&>(desc), options, result) {
+        m_movableDesc = &desc;
+    }
 
     void run();
 
@@ -96,6 +101,7 @@ private:
     const detail::FrontendResult& frontend(const StageJob& job);
 
     const EffectDesc& m_desc;
+    EffectDesc* m_movableDesc = nullptr;  // m_desc, when the caller gave it up
     const CompileOptions& m_options;
     CompileResult& m_result;
     detail::ShaderCache m_cache;
@@ -733,7 +739,6 @@ void EffectCompiler::run() {
 
     const std::vector<bool> wanted = wantedTechniques();
     CompiledEffect effect;
-    effect.desc = m_desc;
     for (size_t t = 0; t < m_desc.techniques.size(); ++t) {
         const TechniqueDesc& technique = m_desc.techniques[t];
         CompiledTechnique& ct = effect.techniques.emplace_back();
@@ -785,16 +790,20 @@ void EffectCompiler::run() {
     }
 
     // Effect-wide blocks: every stage declares the same layout; keep the first of each name.
-    for (const auto& a : m_artifacts) {
-        CompiledShader& shader = effect.shaders.emplace_back(a.shader);
+    // The artifacts' last use: their shaders and layouts move into the effect.
+    for (auto& a : m_artifacts) {
+        CompiledShader& shader = effect.shaders.emplace_back(std::move(a.shader));
         shader.glslHash = detail::ContentHash().add(shader.glsl).hex();
-        shader.inputs = a.inputs;
-        shader.outputs = a.outputs;
-        for (const auto& b : a.blocks) {
+        shader.inputs = std::move(a.inputs);
+        shader.outputs = std::move(a.outputs);
+        for (auto& b : a.blocks) {
             auto same = [&](const ParameterBlockLayout& x) { return x.name == b.name; };
-            if (std::none_of(effect.blocks.begin(), effect.blocks.end(), same)) effect.blocks.push_back(b);
+            if (std::none_of(effect.blocks.begin(), effect.blocks.end(), same)) effect.blocks.push_back(std::move(b));
         }
     }
+    m_artifacts.clear();
+    // Last: nothing below reads m_desc, which the move may have emptied.
+    effect.desc = m_movableDesc ? std::move(*m_movableDesc) : m_desc;
     addStructMemberParameters(effect);
     std::sort(effect.blocks.begin(), effect.blocks.end(), [](const auto& a, const auto& b) { return a.binding < b.binding; });
     effect.glslangSource = m_unit;
@@ -807,6 +816,14 @@ CompileResult compileEffect(const EffectDesc& effect, const CompileOptions& opti
     auto start = std::chrono::steady_clock::now();
     CompileResult result;
     EffectCompiler(effect, options, result).run();
+    result.stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+CompileResult compileEffect(EffectDesc&& effect, const CompileOptions& options) {
+    auto start = std::chrono::steady_clock::now();
+    CompileResult result;
+    EffectCompiler(std::move(effect), options, result).run();
     result.stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;
 }

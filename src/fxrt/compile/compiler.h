@@ -84,6 +84,9 @@ struct CompileResult {
 };
 
 CompileResult compileEffect(const EffectDesc& effect, const CompileOptions& options = {});
+// The same, moving the model into the result's effect instead of copying it (`effect` is
+// left empty when an effect comes back, untouched otherwise).
+CompileResult compileEffect(EffectDesc&& effect, const CompileOptions& options = {});
 
 // Versions that go into the cache key and `fxrt --version`.
 std::string compilerVersionString();

@@ -30,10 +30,21 @@ LoadResult loadStage(const std::string& effectPath, const BuildOptions& options)
     return loaded;
 }
 
-CompileResult compileStage(const EffectDesc& effect, const BuildOptions& options) {
+namespace {
+CompileOptions compileOptionsFor(const BuildOptions& options) {
     CompileOptions compile = options.compile;
     compile.strict = compile.strict || options.strict;
-    CompileResult compiled = compileEffect(effect, compile);
+    return compile;
+}
+}  // namespace
+
+CompileResult compileStage(const EffectDesc& effect, const BuildOptions& options) {
+    return compileStage(EffectDesc(effect), options);
+}
+
+CompileResult compileStage(EffectDesc&& effect, const BuildOptions& options) {
+    const CompileOptions compile = compileOptionsFor(options);
+    CompileResult compiled = compileEffect(std::move(effect), compile);
     if (compile.strict) compiled.diagnostics.promoteWarningsToErrors();
     return compiled;
 }
@@ -67,7 +78,8 @@ BuildResult buildEffect(const std::string& effectPath, const BuildOptions& optio
         return result;
     }
 
-    CompileResult compiled = compileStage(*result.desc, options);
+    // The model moves into the compiled effect (result.desc stays when none comes back).
+    CompileResult compiled = compileStage(std::move(*result.desc), options);
     result.diagnostics.append(compiled.diagnostics);
     result.compileStats = compiled.stats;
     if (!compiled.effect || compiled.diagnostics.hasErrors()) {

@@ -46,9 +46,9 @@ const char* buildStageName(BuildStage stage);  // "load", "compile", "create"
 struct BuildResult {
     // The stage whose errors stopped the build; nullopt when every stage that ran succeeded.
     std::optional<BuildStage> failedAt;
-    // Each stage's product, kept until the next stage's product carries it (compileEffect
-    // copies the model into the compiled effect; the GL effect takes the compiled effect
-    // over): model() and compiled() reach them whichever stage the build ended at.
+    // Each stage's product, kept until the next stage's product carries it (the model moves
+    // into the compiled effect, the compiled effect into the GL effect): model() and
+    // compiled() reach them whichever stage the build ended at.
     std::optional<EffectDesc> desc;          // loaded (with or without errors) and not yet compiled
     std::optional<CompiledEffect> compiledEffect;  // compiled and not yet created
     std::unique_ptr<gl::Effect> effect;       // created (buildEffect with a device)
@@ -64,6 +64,7 @@ struct BuildResult {
 // The stages, each with the options every host shares.
 LoadResult loadStage(const std::string& effectPath, const BuildOptions& options);
 CompileResult compileStage(const EffectDesc& effect, const BuildOptions& options);
+CompileResult compileStage(EffectDesc&& effect, const BuildOptions& options);  // moves the model in
 // The GL effect keeps its own CompiledEffect: an rvalue is moved in, an lvalue copied.
 gl::EffectResult createStage(gl::Device& device, const CompiledEffect& compiled, const BuildOptions& options);
 gl::EffectResult createStage(gl::Device& device, CompiledEffect&& compiled, const BuildOptions& options);
