@@ -21,6 +21,7 @@ esac
 demo_started=$SECONDS
 # Only the build's packages: clang, Xvfb and the test tools are tools/test.sh's.
 "$root/tools/deps.sh" --build
+packages_s=$((SECONDS - demo_started))
 
 build_dir="$root/build"
 configure=()
@@ -32,19 +33,15 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
 fi
 jobs="$(nproc 2>/dev/null || echo 2)"
 echo "== configure ($build_dir)"
+build_started=$SECONDS
 cmake -S "$root" -B "$build_dir" "${configure[@]}" >/dev/null
-# Only what this script runs (the CLI, the showcase, the browser for --browser): the tests and
-# benchmarks are tools/test.sh's, and a first picture should not wait for them.
-targets=(fxrt_cli fxrt-showcase)
-[ "$mode" = browser ] && targets+=(fxrt_browser)
+# Only what this script runs: the showcase (headless) or the browser. The CLI, the tests and
+# the benchmarks are tools/test.sh's, and a first picture should not wait for them.
+targets=(fxrt-showcase)
+[ "$mode" = browser ] && targets=(fxrt_browser)
 echo "== build ${targets[*]} (-j$jobs)"
 cmake --build "$build_dir" -j"$jobs" --target "${targets[@]}"
-
-fxrt="$build_dir/bin/fxrt"
-if [ ! -x "$fxrt" ]; then
-  echo "tools/demo.sh: the fxrt CLI was not built (this checkout lacks the parse/compile modules)" >&2
-  exit 1
-fi
+build_s=$((SECONDS - build_started))
 
 if [ "$mode" = browser ]; then
   browser=""
@@ -62,36 +59,16 @@ fi
 out="$root/out/demo"
 mkdir -p "$out"
 
-showcase="$build_dir/bin/fxrt-showcase"
-if [ -x "$showcase" ]; then
-  # The main job: the dual paraboloid sample rendered headless (OSMesa, llvmpipe). The
-  # showcase prints what it measured; the PNGs are listed after it.
-  echo "== dual paraboloid showcase (headless)"
-  # Pinned malloc thresholds (256 MiB / 512 MiB, as bench/ uses) and llvmpipe thread count keep
-  # frame times stable: glibc's defaults make llvmpipe page-fault heavily.
-  export MALLOC_MMAP_THRESHOLD_="${MALLOC_MMAP_THRESHOLD_:-268435456}" MALLOC_TRIM_THRESHOLD_="${MALLOC_TRIM_THRESHOLD_:-536870912}"
-  export LP_NUM_THREADS="${LP_NUM_THREADS:-$jobs}"
-  "$showcase" --out "$out"
-  echo "== images"
-  for png in "$out"/*.png; do [ -e "$png" ] && echo "  $png"; done
-  echo "== tools/demo.sh took $((SECONDS - demo_started)) s (packages, build and rendering)"
-  exit 0
-fi
-echo "tools/demo.sh: fxrt-showcase is not part of this build; compiling the shipped effects instead" >&2
-
-# Compile and reflect every shipped effect: proves the front end and the cross-compiler
-# on the showcase's own files, and leaves the generated GLSL to look at.
-echo "== compile shipped effects"
-status=0
-for fx in "$root"/effects/*.fx "$root"/effects/*.json; do
-  [ -e "$fx" ] || continue
-  name="$(basename "$fx")"; name="${name%.*}"
-  start=$(date +%s%N)
-  if "$fxrt" compile "$fx" --out "$out/$name" >/dev/null && "$fxrt" reflect --json "$fx" >"$out/$name/reflection.json"; then
-    ms=$(( ($(date +%s%N) - start) / 1000000 ))
-    echo "  $fx -> $out/$name/ (check+compile+reflect: ${ms} ms wall, CLI process included)"
-  else
-    echo "  $fx: FAILED (diagnostics above)"; status=1
-  fi
-done
-exit "$status"
+# The main job: the dual paraboloid sample rendered headless (OSMesa, llvmpipe). The
+# showcase prints what it measured; the PNGs are listed after it.
+echo "== dual paraboloid showcase (headless)"
+# Pinned malloc thresholds (256 MiB / 512 MiB, as bench/ uses) and llvmpipe thread count keep
+# frame times stable: glibc's defaults make llvmpipe page-fault heavily.
+export MALLOC_MMAP_THRESHOLD_="${MALLOC_MMAP_THRESHOLD_:-268435456}" MALLOC_TRIM_THRESHOLD_="${MALLOC_TRIM_THRESHOLD_:-536870912}"
+export LP_NUM_THREADS="${LP_NUM_THREADS:-$jobs}"
+render_started=$SECONDS
+"$build_dir/bin/fxrt-showcase" --out "$out"
+render_s=$((SECONDS - render_started))
+echo "== images"
+for png in "$out"/*.png; do [ -e "$png" ] && echo "  $png"; done
+echo "== tools/demo.sh took $((SECONDS - demo_started)) s (packages ${packages_s} s, configure and build ${build_s} s, rendering ${render_s} s)"

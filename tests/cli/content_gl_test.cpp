@@ -418,6 +418,17 @@ TEST_F(Content, StructParameterMembersAreSetByTheirD3DNames) {
     const ProcessResult reflected = runFxrt({"reflect", effect});
     EXPECT_NE(reflected.out.find("float2 lights[1].inner[1].k"), std::string::npos) << reflected.out;
     EXPECT_NE(reflected.out.find(" lights[0].on"), std::string::npos) << reflected.out;
+
+    // A struct array too large to list member by member (hostile, or a huge table) is a warning.
+    const std::string huge = (m_dir / "huge_struct.fx").string();
+    std::ofstream(huge) << "struct S { float a; float b; };\n"
+                           "S table[3000];\n"
+                           "float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return table[int(uv.x * 2999)].a; }\n"
+                           "technique T { pass P { PixelShader = compile ps_3_0 PS(); } }\n";
+    const ProcessResult big = runFxrt({"reflect", huge});
+    EXPECT_EQ(big.exitCode, 0) << big.err;
+    EXPECT_NE(big.err.find("struct parameter 'table' has more than 4096 members"), std::string::npos) << big.err;
+    EXPECT_EQ(big.out.find("table[0].a"), std::string::npos);
 }
 
 // The DXSDK PostProcess convention: a kernel in pixels (`PixelKernel`) reaches the shader as
@@ -464,6 +475,22 @@ TEST_F(Content, AVertexShaderOnlyPassDrawsItsDiffuseColour) {
     const fxrt::Image white = render({effect, "--size", "8x8", "-t", "White"}, "white.png", &r);
     EXPECT_NEAR(white.pixel(4, 4)[0], 1.0f, 0.01f) << r.err;
     EXPECT_NEAR(white.pixel(0, 0)[0], 0.0f, 0.01f) << "the sphere, not a full-screen quad";
+}
+
+// With no --technique, a depth-only technique first in the file (a shadow pass writing no
+// colour) is passed over for the first one that draws something to look at.
+TEST_F(Content, TheDefaultTechniqueIsTheFirstThatWritesColour) {
+    const std::string effect = (m_dir / "shadow_first.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "float4 VS(float4 p : POSITION) : POSITION { return mul(p, WVP); }\n"
+                             "float4 PS() : COLOR { return float4(0, 1, 0, 1); }\n"
+                             "technique Shadow { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = NULL;\n"
+                             "  ColorWriteEnable = 0; } }\n"
+                             "technique Scene { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "8x8"}, "shadow_first.png", &r);
+    EXPECT_NE(r.out.find("technique: Scene"), std::string::npos) << r.out << r.err;
+    EXPECT_NEAR(out.pixel(4, 4)[1], 1.0f, 0.01f);
 }
 
 // An array member of a varying struct (`float4 Offset[3] : TEXCOORD1`, as SMAA passes its

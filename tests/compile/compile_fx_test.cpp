@@ -201,10 +201,11 @@ TEST(CompileCorpus, NeverCrashesAndPositionsEveryMessage) {
     }
     EXPECT_GT(files, 0);
     // Most corpus techniques must run; the rest are D3D9-only constructs reported as such
-    // (fixed-function passes, asm, stream output). Measured 150 of 174 (86.2%, no host
-    // defines); the threshold is that minus a small margin (3 techniques), so losing a few
-    // runnable techniques fails here instead of going unnoticed.
-    EXPECT_GE(runnable * 100, techniques * 87) << runnable << " of " << techniques << " techniques runnable (want >= 87%)";
+    // (fixed-function texture stages, asm, stream output). Measured 157 of 174 (90.2%, with
+    // vertex-shader-only D3D9 passes and per-target blend states); the threshold is that
+    // minus a small margin (1 technique), so losing runnable techniques fails here instead of
+    // going unnoticed.
+    EXPECT_GE(runnable * 100, techniques * 89) << runnable << " of " << techniques << " techniques runnable (want >= 89%)";
     std::printf("corpus: %d files, %d of %d techniques runnable (%.1f%%)\n", files, runnable, techniques,
                 techniques ? 100.0 * runnable / techniques : 0.0);
 }

@@ -70,10 +70,10 @@ TEST(GlStateMapping, UnsetRenderStatesAreD3D9Defaults) {
     EXPECT_TRUE(p.depthTest);
     EXPECT_TRUE(p.depthWrite);
     EXPECT_EQ(p.depthFunc, GLenum(GL_LEQUAL));
-    EXPECT_FALSE(p.blend);
+    EXPECT_FALSE(p.anyBlend());
     EXPECT_EQ(p.srcRgb, GLenum(GL_ONE));
     EXPECT_EQ(p.dstRgb, GLenum(GL_ZERO));
-    EXPECT_EQ(p.colorMask, 0xF);
+    for (uint8_t mask : p.colorMask) EXPECT_EQ(mask, 0xF);
     EXPECT_FALSE(p.stencilTest);
     EXPECT_EQ(p.stencilFront.func, GLenum(GL_ALWAYS));
     EXPECT_EQ(p.stencilFront.mask, 0xFFFFFFFFu);
@@ -136,5 +136,29 @@ TEST(GlStateMapping, SamplerDefaultsD3D9AndD3D10) {
     EXPECT_EQ(s.borderColor, (std::array<float, 4>{0.25f, 0.5f, 0.75f, 1.0f})) << "BorderColor is kept as RGBA";
     EXPECT_EQ(s.magFilter, GLenum(GL_LINEAR));
 }
+// D3D9 blends and masks every render target as target 0; a D3D10 blend state (BlendEnable[i],
+// RenderTargetWriteMask[i]) and D3D9 ColorWriteEnable1..3 set targets 1..7 on their own.
+TEST(GlStateMapping, RenderTargetsOneToSevenFollowTargetZeroUnlessSet) {
+    RenderState d3d9;
+    d3d9.alphaBlendEnable = true;
+    d3d9.colorWriteMask = 0x7;
+    d3d9.targetColorWriteMask[1] = 0x1;  // ColorWriteEnable2
+    const PipelineState p = resolvePipelineState(d3d9);
+    for (size_t i = 0; i < 8; ++i) EXPECT_TRUE(p.blend[i]) << i;
+    EXPECT_EQ(p.colorMask[1], 0x7);
+    EXPECT_EQ(p.colorMask[2], 0x1);
+    EXPECT_EQ(p.colorMask[7], 0x7);
+
+    RenderState d3d10;
+    d3d10.alphaBlendEnable = true;
+    d3d10.targetBlendEnable.fill(false);
+    d3d10.targetBlendEnable[0] = true;  // BlendEnable[1]
+    const PipelineState q = resolvePipelineState(d3d10);
+    EXPECT_TRUE(q.blend[0]);
+    EXPECT_TRUE(q.blend[1]);
+    EXPECT_FALSE(q.blend[2]);
+    EXPECT_TRUE(q.anyBlend());
+}
+
 }  // namespace
 }  // namespace fxrt::test

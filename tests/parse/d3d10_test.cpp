@@ -160,11 +160,26 @@ TEST(D3D10, StateBlockErrors) {
                                     "technique10 T { pass P { SetBlendState(NoBlnd, float4(0,0,0,0), 0xFFFFFFFF); } }\n");
     EXPECT_NE(test::firstError(call).find("unknown BlendState 'NoBlnd'; did you mean 'NoBlend'?"), std::string::npos)
         << test::firstError(call);
-    LoadResult perTarget = test::parseFx(std::string(kCode) + "BlendState B2 { BlendEnable[1] = TRUE; };\n"
+    // Targets 1..7 have their own enable and write mask; a D3D10 block sets all of them.
+    LoadResult perTarget = test::parseFx(std::string(kCode) +
+                                         "BlendState B2 { BlendEnable[1] = TRUE; RenderTargetWriteMask[2] = 0x3; };\n"
                                          "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetBlendState(B2, float4(0,0,0,0), 0xFFFFFFFF); } }\n");
     ASSERT_TRUE(perTarget.effect) << formatGcc(perTarget.diagnostics);
-    ASSERT_EQ(perTarget.effect->techniques[0].passes[0].unsupported.size(), 1u);
-    EXPECT_NE(perTarget.effect->techniques[0].passes[0].unsupported[0].reason.find("BlendEnable[1]"), std::string::npos);
+    const PassDesc& pass = perTarget.effect->techniques[0].passes[0];
+    EXPECT_TRUE(pass.unsupported.empty());
+    EXPECT_EQ(pass.renderState.alphaBlendEnable, false);
+    EXPECT_EQ(pass.renderState.targetBlendEnable[0], true);
+    EXPECT_EQ(pass.renderState.targetBlendEnable[1], false);
+    EXPECT_EQ(pass.renderState.targetColorWriteMask[1], 0x3);
+    EXPECT_EQ(pass.renderState.targetColorWriteMask[0], 0xF);
+    // Per-target factors (D3D11 independent blending) are not mapped; a target past 7 is an error.
+    LoadResult factors = test::parseFx(std::string(kCode) + "BlendState B3 { SrcBlend[1] = SRC_ALPHA; };\n"
+                                       "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetBlendState(B3, float4(0,0,0,0), 0xFFFFFFFF); } }\n");
+    ASSERT_TRUE(factors.effect) << formatGcc(factors.diagnostics);
+    ASSERT_EQ(factors.effect->techniques[0].passes[0].unsupported.size(), 1u);
+    EXPECT_NE(factors.effect->techniques[0].passes[0].unsupported[0].reason.find("SrcBlend[1]"), std::string::npos);
+    LoadResult eighth = test::parseFx(std::string(kCode) + "BlendState B4 { BlendEnable[8] = TRUE; };\n");
+    EXPECT_NE(test::firstError(eighth).find("expected a render target index 0..7"), std::string::npos) << test::firstError(eighth);
 }
 
 }  // namespace

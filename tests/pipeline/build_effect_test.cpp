@@ -97,7 +97,7 @@ TEST(BuildEffect, TheGlStageGetsTheLoadersSandboxAndBudget) {
     options.load.allowPathsOutside = true;
     options.load.limits.maxRenderTargetBytes = 4096;
     options.gpu.shareLinkedPrograms = false;
-    options.gpu.root = "ignored";  // the loader's sandbox is the one that holds
+    // BuildOptions::gpu has no sandbox of its own (gl::EffectCreation): the loader's holds.
     const gl::EffectOptions effect = effectOptionsFor(options);
     EXPECT_EQ(effect.root, "/projects/shaders");
     EXPECT_EQ(effect.assetDirs, options.load.assetDirs);

@@ -250,8 +250,15 @@ void addModelInputs(const RenderRequest& request, const EffectDesc& model, std::
         if (!t.resourceFile.empty()) inputs.push_back((dir / t.resourceFile).string());
 }
 
-// The technique named, else the one a SAS effect names, else the first runnable one; null
-// after an error.
+// Whether some pass of `technique` writes a colour channel (D3D9 ColorWriteEnable, D3D10
+// RenderTargetWriteMask[0]).
+bool writesColour(const TechniqueDesc& technique) {
+    return std::any_of(technique.passes.begin(), technique.passes.end(),
+                       [](const PassDesc& p) { return p.renderState.colorWriteMask.value_or(0xF) != 0; });
+}
+
+// The technique named, else the one a SAS effect names, else the first runnable one that
+// writes colour, else the first runnable one; null after an error.
 gl::Technique* chooseTechnique(gl::Effect& effect, const RenderRequest& request, Diagnostics& d) {
     if (!request.technique.empty()) {
         gl::Technique* named = effect.findTechnique(request.technique);
@@ -268,8 +275,12 @@ gl::Technique* chooseTechnique(gl::Effect& effect, const RenderRequest& request,
     if (const auto& sas = effect.desc().sas;
         sas && sas->technique < effect.techniqueCount() && effect.technique(sas->technique).runnable())
         technique = &effect.technique(sas->technique);
-    for (uint32_t i = 0; i < effect.techniqueCount() && !technique; ++i)
-        if (effect.technique(i).runnable()) technique = &effect.technique(i);
+    // The first runnable technique that writes colour: a depth-only technique first in the file
+    // (a shadow-map pass, `ColorWriteEnable = 0`) would draw nothing to look at.
+    for (int pass = 0; pass < 2 && !technique; ++pass)
+        for (uint32_t i = 0; i < effect.techniqueCount() && !technique; ++i)
+            if (effect.technique(i).runnable() && (pass == 1 || writesColour(effect.technique(i).desc())))
+                technique = &effect.technique(i);
     if (!technique) d.error(request.origin, "effect has no runnable technique");
     return technique;
 }

@@ -289,13 +289,17 @@ BlockMember reflectMember(const CompilerGLSL& compiler, const SPIRType& type, ui
     return m;
 }
 
+// More members than this in one struct parameter (a hostile `S s[100000]`) are not made
+// parameters: the struct stays settable as a whole by nothing, with a warning.
+constexpr size_t kMaxStructMembers = 4096;
+
 // The numeric members of a struct-typed block member, each its own BlockMember named the
 // way D3DX and FX11 name them ("lights[1].Color", "material.layers[0].scale"), at its
 // offset in the block: the host sets them one by one like any parameter. Members of a
 // multi-dimensional array of structs are left out.
 void appendStructLeaves(const CompilerGLSL& compiler, const SPIRType& structType, const std::string& path, uint32_t base,
                         std::vector<BlockMember>& out) {
-    for (uint32_t i = 0; i < structType.member_types.size(); ++i) {
+    for (uint32_t i = 0; i < structType.member_types.size() && out.size() <= kMaxStructMembers; ++i) {
         const SPIRType& mt = compiler.get_type(structType.member_types[i]);
         const std::string name = path + "." + compiler.get_member_name(structType.self, i);
         const uint32_t offset = base + compiler.type_struct_member_offset(structType, i);
@@ -313,7 +317,8 @@ void appendStructLeaves(const CompilerGLSL& compiler, const SPIRType& structType
 
 // A uniform block's layout as the host sees it: every member by its HLSL name, then the
 // members of struct-typed parameters (appendStructLeaves).
-ParameterBlockLayout reflectBlock(const CompilerGLSL& compiler, uint32_t blockTypeId, std::string hlslName, uint32_t binding) {
+ParameterBlockLayout reflectBlock(const CompilerGLSL& compiler, uint32_t blockTypeId, std::string hlslName, uint32_t binding,
+                                  Diagnostics& diagnostics, const SourceLocation& where) {
     const SPIRType& type = compiler.get_type(blockTypeId);
     ParameterBlockLayout block;
     block.glslName = hlslName == "$Global" ? "_Global" : hlslName;
@@ -333,13 +338,19 @@ ParameterBlockLayout reflectBlock(const CompilerGLSL& compiler, uint32_t blockTy
         if (mt.basetype != SPIRType::Struct) continue;
         const SPIRType& element = compiler.get_type(mt.self);
         const uint32_t offset = block.members.back().offset;
+        std::vector<BlockMember> members;
         if (mt.array.empty()) {
-            appendStructLeaves(compiler, element, name, offset, leaves);
+            appendStructLeaves(compiler, element, name, offset, members);
         } else if (mt.array.size() == 1) {
-            for (uint32_t e = 0; e < mt.array[0]; ++e)
+            for (uint32_t e = 0; e < mt.array[0] && members.size() <= kMaxStructMembers; ++e)
                 appendStructLeaves(compiler, element, name + "[" + std::to_string(e) + "]", offset + e * block.members.back().arrayStride,
-                                   leaves);
+                                   members);
         }
+        if (members.size() > kMaxStructMembers)
+            diagnostics.warning(where, "struct parameter '" + name + "' has more than " + std::to_string(kMaxStructMembers) +
+                                           " members; they are not parameters the host can set one by one");
+        else
+            leaves.insert(leaves.end(), members.begin(), members.end());
     }
     block.members.insert(block.members.end(), leaves.begin(), leaves.end());
     return block;
@@ -548,7 +559,7 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
             compiler.set_decoration(r.id, spv::DecorationBinding, binding);
             edits[r.id].binding = binding;
             layOutStd140(compiler, r.base_type_id, memberOffsets, edits);
-            ParameterBlockLayout block = reflectBlock(compiler, r.base_type_id, hlslName, binding);
+            ParameterBlockLayout block = reflectBlock(compiler, r.base_type_id, hlslName, binding, diagnostics, where);
             if (active.count(r.id)) {
                 for (const auto& range : compiler.get_active_buffer_ranges(r.id))
                     out.usedMembers.push_back(block.members[range.index].name);

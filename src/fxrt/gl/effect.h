@@ -39,13 +39,19 @@ namespace fxrt::gl {
 
 class Device;
 
-struct EffectOptions {
+// What creating the effect may read and cost: texture files inside the sandbox, the
+// render-target budget. The pipeline (pipeline/build_effect.h) fills it from the loader's.
+struct EffectSandbox {
     // Folders besides the effect file's own where texture files may live.
     std::vector<std::string> assetDirs;
     std::string root;                // the sandbox root ("": as LoadOptions::root, core/path_sandbox.h)
     bool allowPathsOutside = false;  // permit absolute paths and escapes from the root
     // All render targets together, viewport-sized ones at the viewport they are drawn at.
     uint64_t maxRenderTargetBytes = 1ull << 30;
+};
+
+// How the GL effect is made, beside its sandbox.
+struct EffectCreation {
     bool loadTextures = true;        // false: every file texture is the error texture
     // Reuse a live effect's identical linked program (Device::sharedProgram); false links
     // every pass anew (what a reload cost before sharing; benchmarks compare the two).
@@ -54,6 +60,8 @@ struct EffectOptions {
     // left unlinked (not runnable) because the render context already has that program.
     std::function<bool(const std::string& programKey)> skipProgram;
 };
+
+struct EffectOptions : EffectSandbox, EffectCreation {};
 
 struct EffectResult {
     std::unique_ptr<class Effect> effect;  // nullptr only when nothing could be built

@@ -1,5 +1,7 @@
 #include "fxrt/gl/pipeline_state.h"
 
+#include <algorithm>
+
 namespace fxrt::gl {
 
 GLenum d3dFrontFaceWinding() {
@@ -118,6 +120,10 @@ StencilFaceState resolveFace(const StencilFace& face, const RenderState& s) {
 
 }  // namespace
 
+bool PipelineState::anyBlend() const {
+    return std::any_of(blend.begin(), blend.end(), [](bool b) { return b; });
+}
+
 PipelineState resolvePipelineState(const RenderState& s) {
     PipelineState p;
     const CullMode cull = s.cullMode.value_or(CullMode::CCW);
@@ -133,7 +139,12 @@ PipelineState resolvePipelineState(const RenderState& s) {
     p.polygonOffsetUnits = s.depthBias.value_or(0.0f) * 16777215.0f;
     p.polygonOffsetFactor = s.slopeScaleDepthBias.value_or(0.0f);
     p.scissorTest = s.scissorTestEnable.value_or(false);
-    p.blend = s.alphaBlendEnable.value_or(false);
+    p.blend[0] = s.alphaBlendEnable.value_or(false);
+    p.colorMask[0] = s.colorWriteMask.value_or(0xF) & 0xF;
+    for (size_t i = 1; i < p.blend.size(); ++i) {
+        p.blend[i] = s.targetBlendEnable[i - 1].value_or(p.blend[0]);
+        p.colorMask[i] = s.targetColorWriteMask[i - 1].value_or(p.colorMask[0]) & 0xF;
+    }
     p.srcRgb = glBlendFactor(s.srcBlend.value_or(Blend::One));
     p.dstRgb = glBlendFactor(s.destBlend.value_or(Blend::Zero));
     p.equationRgb = glBlendEquation(s.blendOp.value_or(BlendOp::Add));
@@ -147,7 +158,6 @@ PipelineState resolvePipelineState(const RenderState& s) {
         p.equationAlpha = p.equationRgb;
     }
     p.blendColor = s.blendFactor.value_or(std::array<float, 4>{1, 1, 1, 1});
-    p.colorMask = s.colorWriteMask.value_or(0xF) & 0xF;
     p.alphaToCoverage = s.alphaToCoverageEnable.value_or(false);
     p.stencilTest = s.stencilEnable.value_or(false);
     p.stencilFront = resolveFace(s.stencilFront, s);

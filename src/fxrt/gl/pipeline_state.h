@@ -39,11 +39,14 @@ struct PipelineState {
     bool depthClamp = false;   // D3D10 DepthClipEnable = false
     float polygonOffsetFactor = 0.0f, polygonOffsetUnits = 0.0f;  // enabled when either != 0
     bool scissorTest = false;
-    bool blend = false;
+    // Draw buffers 0..7: blending on and the channels written (bit 0 red .. bit 3 alpha).
+    // D3D9 gives every target target 0's; D3D10 blend states each their own.
+    std::array<bool, 8> blend{};
     GLenum srcRgb = GL_ONE, dstRgb = GL_ZERO, srcAlpha = GL_ONE, dstAlpha = GL_ZERO;
     GLenum equationRgb = GL_FUNC_ADD, equationAlpha = GL_FUNC_ADD;
     std::array<float, 4> blendColor = {1, 1, 1, 1};
-    uint8_t colorMask = 0xF;  // bit 0 red .. bit 3 alpha
+    std::array<uint8_t, 8> colorMask{0xF, 0xF, 0xF, 0xF, 0xF, 0xF, 0xF, 0xF};
+    bool anyBlend() const;
     bool alphaToCoverage = false;
     bool stencilTest = false;
     StencilFaceState stencilFront, stencilBack;

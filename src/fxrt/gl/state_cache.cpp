@@ -1,5 +1,7 @@
 #include "fxrt/gl/state_cache.h"
 
+#include <algorithm>
+
 namespace fxrt::gl {
 
 void StateCache::setCap(std::optional<bool>& cached, GLenum cap, bool on) {
@@ -32,8 +34,15 @@ void StateCache::setPipeline(const PipelineState& p) {
 
     setCap(m_e.m_scissorTest, GL_SCISSOR_TEST, p.scissorTest);
 
-    setCap(m_e.m_blend, GL_BLEND, p.blend);
-    if (p.blend) {
+    // Every draw buffer alike with the unindexed calls; the indexed ones where targets differ.
+    set(m_e.m_blend, p.blend, [&] {
+        if (std::all_of(p.blend.begin(), p.blend.end(), [&](bool b) { return b == p.blend[0]; })) {
+            p.blend[0] ? m_gl.Enable(GL_BLEND) : m_gl.Disable(GL_BLEND);
+        } else {
+            for (GLuint i = 0; i < p.blend.size(); ++i) p.blend[i] ? m_gl.Enablei(GL_BLEND, i) : m_gl.Disablei(GL_BLEND, i);
+        }
+    });
+    if (p.anyBlend()) {
         set(m_e.m_blendFunc, std::array<GLenum, 4>{p.srcRgb, p.dstRgb, p.srcAlpha, p.dstAlpha},
             [&] { m_gl.BlendFuncSeparate(p.srcRgb, p.dstRgb, p.srcAlpha, p.dstAlpha); });
         set(m_e.m_blendEquation, std::array<GLenum, 2>{p.equationRgb, p.equationAlpha},
@@ -42,7 +51,13 @@ void StateCache::setPipeline(const PipelineState& p) {
             [&] { m_gl.BlendColor(p.blendColor[0], p.blendColor[1], p.blendColor[2], p.blendColor[3]); });
     }
     set(m_e.m_colorMask, p.colorMask, [&] {
-        m_gl.ColorMask((p.colorMask & 1) != 0, (p.colorMask & 2) != 0, (p.colorMask & 4) != 0, (p.colorMask & 8) != 0);
+        auto bit = [](uint8_t mask, int b) -> GLboolean { return (mask & (1 << b)) != 0; };
+        if (std::all_of(p.colorMask.begin(), p.colorMask.end(), [&](uint8_t m) { return m == p.colorMask[0]; })) {
+            m_gl.ColorMask(bit(p.colorMask[0], 0), bit(p.colorMask[0], 1), bit(p.colorMask[0], 2), bit(p.colorMask[0], 3));
+        } else {
+            for (GLuint i = 0; i < p.colorMask.size(); ++i)
+                m_gl.ColorMaski(i, bit(p.colorMask[i], 0), bit(p.colorMask[i], 1), bit(p.colorMask[i], 2), bit(p.colorMask[i], 3));
+        }
     });
     setCap(m_e.m_alphaToCoverage, GL_SAMPLE_ALPHA_TO_COVERAGE, p.alphaToCoverage);
 
@@ -62,7 +77,7 @@ void StateCache::setPipeline(const PipelineState& p) {
 }
 
 void StateCache::prepareForClear() {
-    set(m_e.m_colorMask, uint8_t(0xF), [&] { m_gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE); });
+    set(m_e.m_colorMask, PipelineState{}.colorMask, [&] { m_gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE); });
     set(m_e.m_depthWrite, true, [&] { m_gl.DepthMask(GL_TRUE); });
     set(m_e.m_stencilWriteFront, 0xFFFFFFFFu, [&] { m_gl.StencilMaskSeparate(GL_FRONT, 0xFFFFFFFFu); });
     set(m_e.m_stencilWriteBack, 0xFFFFFFFFu, [&] { m_gl.StencilMaskSeparate(GL_BACK, 0xFFFFFFFFu); });

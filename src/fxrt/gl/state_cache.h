@@ -75,7 +75,7 @@ private:
         std::array<std::optional<BufferRange>, kUniformBufferBindings> m_uniformBuffers{};
 
         std::optional<bool> m_cullEnable, m_depthTest, m_depthClamp, m_polygonOffsetFill, m_polygonOffsetLine,
-            m_polygonOffsetPoint, m_scissorTest, m_blend, m_alphaToCoverage, m_stencilTest, m_framebufferSrgb;
+            m_polygonOffsetPoint, m_scissorTest, m_alphaToCoverage, m_stencilTest, m_framebufferSrgb;
         std::optional<GLenum> m_cullFace, m_frontFace, m_polygonMode, m_depthFunc;
         std::optional<bool> m_depthWrite;
         std::optional<uint8_t> m_clipDistances;
@@ -83,7 +83,8 @@ private:
         std::optional<std::array<GLenum, 4>> m_blendFunc;
         std::optional<std::array<GLenum, 2>> m_blendEquation;
         std::optional<std::array<float, 4>> m_blendColor;
-        std::optional<uint8_t> m_colorMask;
+        std::optional<std::array<bool, 8>> m_blend;
+        std::optional<std::array<uint8_t, 8>> m_colorMask;
         std::optional<StencilFunc> m_stencilFuncFront, m_stencilFuncBack;
         std::optional<StencilOps> m_stencilOpFront, m_stencilOpBack;
         std::optional<GLuint> m_stencilWriteFront, m_stencilWriteBack;

@@ -131,6 +131,11 @@ struct RenderState {
     std::optional<BlendOp> blendOp, blendOpAlpha;
     std::optional<std::array<float, 4>> blendFactor;
     std::optional<uint8_t> colorWriteMask;  // bit 0 red, 1 green, 2 blue, 3 alpha
+    // Render targets 1..7 (index 0 is target 1): D3D10/11 BlendEnable[i] and
+    // RenderTargetWriteMask[i], D3D9 ColorWriteEnable1..3. Unset: what target 0 has (D3D9
+    // blends every target alike; a D3D10 blend state block sets all of them).
+    std::array<std::optional<bool>, 7> targetBlendEnable{};
+    std::array<std::optional<uint8_t>, 7> targetColorWriteMask{};
     std::optional<bool> alphaToCoverageEnable;
 
     std::optional<bool> alphaTestEnable;

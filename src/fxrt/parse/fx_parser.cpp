@@ -1836,13 +1836,21 @@ private:
             }
             if (result != Decode::Ok) continue;
             if (index > 0) {
-                // Only render target 0 has GL state in the model; other targets must keep defaults.
-                bool isDefault = (spec->kind == StateValueKind::Bool && !v.b) ||
-                                 (spec->kind == StateValueKind::ColorMask && v.u == 15);
-                if (!isDefault)
+                // Targets 1..7 have their own enable and write mask (glEnablei, glColorMaski);
+                // their blend factors and operations are target 0's (D3D10; D3D11's independent
+                // factors are not mapped).
+                const bool enable = equalsIgnoreCase(stateToken.text, "BlendEnable");
+                const bool mask = equalsIgnoreCase(stateToken.text, "RenderTargetWriteMask");
+                if (enable) {
+                    block.state.targetBlendEnable[size_t(index - 1)] = v.b;
+                } else if (mask) {
+                    block.state.targetColorWriteMask[size_t(index - 1)] = uint8_t(v.u);
+                } else {
                     block.unsupported.push_back(
-                        {loc(stateToken), fmt::format("{}[{}]: per-render-target blend state is not supported",
+                        {loc(stateToken), fmt::format("{}[{}]: blend factors and operations per render target "
+                                                      "(D3D11 independent blending) are not supported",
                                                       stateToken.text, index)});
+                }
                 continue;
             }
             spec->apply(block, v);

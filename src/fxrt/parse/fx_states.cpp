@@ -29,6 +29,9 @@ const RenderStateSpec kRenderStates[] = {
     RS("BlendOpAlpha", BlendOp, s.blendOpAlpha = BlendOp(v.e)),
     RS("BlendFactor", Color, s.blendFactor = v.color),
     RS("ColorWriteEnable", ColorMask, s.colorWriteMask = uint8_t(v.u)),
+    RS("ColorWriteEnable1", ColorMask, s.targetColorWriteMask[0] = uint8_t(v.u)),
+    RS("ColorWriteEnable2", ColorMask, s.targetColorWriteMask[1] = uint8_t(v.u)),
+    RS("ColorWriteEnable3", ColorMask, s.targetColorWriteMask[2] = uint8_t(v.u)),
     RS("AlphaTestEnable", Bool, s.alphaTestEnable = v.b),
     RS("AlphaFunc", Compare, s.alphaFunc = CompareFunc(v.e)),
     RS("AlphaRef", AlphaRef, s.alphaRef = float(v.number)),
@@ -409,6 +412,11 @@ void finishStateBlock(StateBlock& block) {
             if (!s.destBlendAlpha) s.destBlendAlpha = Blend::Zero;
             if (!s.blendOpAlpha) s.blendOpAlpha = BlendOp::Add;
             if (!s.colorWriteMask) s.colorWriteMask = 0x0F;
+            // D3D10: every target has its own enable and mask, off and all channels by default.
+            for (auto& enable : s.targetBlendEnable)
+                if (!enable) enable = false;
+            for (auto& mask : s.targetColorWriteMask)
+                if (!mask) mask = 0x0F;
             break;
         case StateBlock::DepthStencil:
             if (!s.zEnable) s.zEnable = true;
@@ -466,6 +474,10 @@ void foldStateBlock(const StateBlock& block, RenderState& into) {
     take(into.blendOpAlpha, s.blendOpAlpha);
     take(into.blendFactor, s.blendFactor);
     take(into.colorWriteMask, s.colorWriteMask);
+    for (size_t i = 0; i < s.targetBlendEnable.size(); ++i) {
+        take(into.targetBlendEnable[i], s.targetBlendEnable[i]);
+        take(into.targetColorWriteMask[i], s.targetColorWriteMask[i]);
+    }
     take(into.alphaToCoverageEnable, s.alphaToCoverageEnable);
     take(into.stencilEnable, s.stencilEnable);
     take(into.twoSidedStencilMode, s.twoSidedStencilMode);

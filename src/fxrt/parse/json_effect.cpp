@@ -757,7 +757,7 @@ private:
                    "destBlend", "srcBlendAlpha", "destBlendAlpha", "blendOp", "blendOpAlpha", "blendFactor",
                    "colorWriteMask", "alphaToCoverageEnable", "alphaTestEnable", "alphaFunc", "alphaRef",
                    "stencilEnable", "twoSidedStencilMode", "stencilRef", "stencilMask", "stencilWriteMask",
-                   "stencilFront", "stencilBack", "srgbWriteEnable", "multisampleEnable", "antialiasedLineEnable"},
+                   "stencilFront", "stencilBack", "srgbWriteEnable", "multisampleEnable", "antialiasedLineEnable", "targets"},
                   "a render state");
         enumField(node, "cullMode", rs.cullMode);
         enumField(node, "fillMode", rs.fillMode);
@@ -792,6 +792,25 @@ private:
         boolField(node, "srgbWriteEnable", rs.srgbWriteEnable);
         boolField(node, "multisampleEnable", rs.multisampleEnable);
         boolField(node, "antialiasedLineEnable", rs.antialiasedLineEnable);
+        readTargetStates(node, rs);
+    }
+
+    // "targets": {"1": {"blendEnable": false, "colorWriteMask": 15}, ...}: render targets 1..7.
+    void readTargetStates(const Node& node, RenderState& rs) {
+        const auto* m = node.find("targets");
+        if (!m || !expectKind(m->value, Kind::Object, "\"targets\"")) return;
+        for (const auto& target : m->value.members) {
+            const bool valid = target.key.size() == 1 && target.key[0] >= '1' && target.key[0] <= '7';
+            if (!valid) {
+                error(target.keyPosition, fmt::format("render target \"{}\" in \"targets\" is not 1..7", target.key));
+                continue;
+            }
+            if (!expectKind(target.value, Kind::Object, "a render target's states")) continue;
+            checkKeys(target.value, {"blendEnable", "colorWriteMask"}, "a render target's states");
+            const size_t i = size_t(target.key[0] - '1');
+            boolField(target.value, "blendEnable", rs.targetBlendEnable[i]);
+            uintField(target.value, "colorWriteMask", rs.targetColorWriteMask[i], 15);
+        }
     }
 
     std::optional<TargetBinding> readTargetBinding(const Node& node, const EffectDesc& effect, bool depth) {
@@ -1315,6 +1334,14 @@ Out writeRenderState(const RenderState& rs) {
     putBool(o, "srgbWriteEnable", rs.srgbWriteEnable);
     putBool(o, "multisampleEnable", rs.multisampleEnable);
     putBool(o, "antialiasedLineEnable", rs.antialiasedLineEnable);
+    Out targets = Out::object();
+    for (size_t i = 0; i < rs.targetBlendEnable.size(); ++i) {
+        Out target = Out::object();
+        putBool(target, "blendEnable", rs.targetBlendEnable[i]);
+        putUInt(target, "colorWriteMask", rs.targetColorWriteMask[i]);
+        if (!target.members.empty()) targets.add(std::to_string(i + 1), std::move(target));
+    }
+    if (!targets.members.empty()) o.add("targets", std::move(targets));
     return o;
 }
 

@@ -50,7 +50,8 @@ CompileResult compileStage(EffectDesc&& effect, const BuildOptions& options) {
 }
 
 gl::EffectOptions effectOptionsFor(const BuildOptions& options) {
-    gl::EffectOptions effect = options.gpu;
+    gl::EffectOptions effect;
+    static_cast<gl::EffectCreation&>(effect) = options.gpu;
     effect.root = options.load.root;
     effect.assetDirs = options.load.assetDirs;
     effect.allowPathsOutside = options.load.allowPathsOutside;

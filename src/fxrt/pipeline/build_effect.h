@@ -34,9 +34,9 @@ struct BuildOptions {
     // files and the same render-target budget (effectOptionsFor).
     LoadOptions load;
     CompileOptions compile;
-    // How the GL effect is made (texture loading, program sharing, warm-up skips). Its
-    // sandbox and budget fields are not read: effectOptionsFor takes them from `load`.
-    gl::EffectOptions gpu;
+    // How the GL effect is made (texture loading, program sharing, warm-up skips); its
+    // sandbox and budget are `load`'s (effectOptionsFor).
+    gl::EffectCreation gpu;
     bool strict = false;  // warnings of every stage count as errors (`fxrt check --strict`)
 };
 
