@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fxrt/compile/compiler.h"
+#include "fxrt/model/host_semantics.h"
 #include "fxrt/context/graphics_context.h"
 #include "fxrt/gl/device.h"
 #include "fxrt/gl/effect.h"
@@ -156,10 +157,13 @@ protected:
     // Compiles and creates; fails the test (with every diagnostic) on errors.
     std::unique_ptr<gl::Effect> build(const EffectDesc& desc, const gl::EffectOptions& options = {},
                                       Diagnostics* effectDiagnostics = nullptr) {
-        CompileResult compiled = compileEffect(desc);
+        // A model written by hand gets the host bindings a loader would have resolved.
+        EffectDesc resolved = desc;
+        resolveHostBindings(resolved);
+        CompileResult compiled = compileEffect(std::move(resolved));
         EXPECT_FALSE(compiled.diagnostics.hasErrors()) << formatGcc(compiled.diagnostics);
         if (!compiled.effect || compiled.diagnostics.hasErrors()) return nullptr;
-        gl::EffectResult r = gl::Effect::create(device(), *compiled.effect, options);
+        gl::EffectResult r = gl::Effect::create(device(), std::move(*compiled.effect), options);
         if (effectDiagnostics) *effectDiagnostics = r.diagnostics;
         else EXPECT_TRUE(r.diagnostics.empty()) << formatGcc(r.diagnostics);
         return std::move(r.effect);

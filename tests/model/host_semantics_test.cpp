@@ -13,6 +13,7 @@ ParameterDesc param(std::string name, std::string semantic, uint8_t rows = 4, ui
     p.semantic = std::move(semantic);
     p.type.rows = rows;
     p.type.columns = columns;
+    p.hostBinding = hostBindingFor(p);  // as the loader resolves it
     return p;
 }
 

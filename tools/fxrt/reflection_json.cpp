@@ -125,7 +125,7 @@ Json parameterToJson(const ParameterDesc& p, const std::vector<std::string>& use
     j["type"] = typeName(p.type);
     j["semantic"] = p.semantic;
     // What the host binds it to (by semantic, or by the name D3D hosts set it by).
-    if (const auto b = hostBindingFor(p))
+    if (const auto& b = p.hostBinding)
         j["hostBinding"] = Json{{"value", hostSemanticName(*b)},
                                 {"by", b->source == HostBindingSource::Semantic ? "semantic" : "name"}};
     else

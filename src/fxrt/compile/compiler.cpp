@@ -662,7 +662,7 @@ CompiledPass::ScreenSpace EffectCompiler::screenSpaceOf(const CompiledPass& pass
             const ParameterDesc& parameter = m_desc.parameters[p];
             if (parameter.type.isMatrix()) return CompiledPass::ScreenSpace::No;
             if (a.shader.stage != ShaderStage::Vertex) continue;
-            const auto binding = hostBindingFor(parameter);
+            const auto& binding = parameter.hostBinding;
             if (binding && binding->value == HostValue::ViewportSize) readsViewportSize = true;
         }
     }

@@ -235,7 +235,7 @@ public:
     void createParameters() {
         m_impl.store.init(m_device, m_ce);
         for (uint32_t i = 0; i < m_desc.parameters.size(); ++i)
-            if (auto b = hostBindingFor(m_desc.parameters[i])) m_impl.semantics.emplace_back(i, *b);
+            if (const auto& b = m_desc.parameters[i].hostBinding) m_impl.semantics.emplace_back(i, *b);
         PixelToTexelConversions texels = pixelToTexelConversions(m_desc);
         m_impl.pixelToTexel = std::move(texels.conversions);
         for (const auto& [where, what] : texels.problems) m_diags.warning(where, what);

@@ -20,6 +20,7 @@
 
 #include "fxrt/core/diagnostic.h"
 #include "fxrt/model/enums.h"
+#include "fxrt/model/host_binding.h"
 #include "fxrt/model/shader_profile.h"
 
 namespace fxrt {
@@ -65,6 +66,9 @@ struct ParameterDesc {
     std::optional<Value> defaultValue;
     bool shared = false;  // D3D `shared` keyword (effect pools)
     std::string constantBuffer;  // D3D10 `cbuffer` it was declared in ("" = the global block)
+    // What the host sets it to, read from the semantic or the name once by the loader
+    // (resolveHostBindings, model/host_semantics.h); nullopt: the host leaves it alone.
+    std::optional<HostBinding> hostBinding;
     SourceLocation location;
 };
 

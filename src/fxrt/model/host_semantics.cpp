@@ -244,6 +244,10 @@ std::optional<HostBinding> hostBindingFor(const ParameterDesc& p) {
     return b;
 }
 
+void resolveHostBindings(EffectDesc& effect) {
+    for (ParameterDesc& p : effect.parameters) p.hostBinding = hostBindingFor(p);
+}
+
 std::string hostSemanticName(const HostBinding& b) {
     std::string name;
     for (const auto& sp : kMatrixSpellings)
@@ -352,7 +356,7 @@ bool namesAnAdditiveQuantity(std::string_view name) {
 
 std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
     const ValueType& t = p.type;
-    if (p.defaultValue || hostBindingFor(p) || !t.isNumeric() || findAnnotation(p.annotations, kConvertPixelsToTexels))
+    if (p.defaultValue || p.hostBinding || !t.isNumeric() || findAnnotation(p.annotations, kConvertPixelsToTexels))
         return std::nullopt;
     const uint32_t count = t.componentCount();
     if (t.isMatrix()) {

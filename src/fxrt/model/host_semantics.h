@@ -18,25 +18,9 @@
 #include <vector>
 
 #include "fxrt/model/effect_desc.h"
+#include "fxrt/model/host_binding.h"
 
 namespace fxrt {
-
-enum class HostValue : uint8_t {
-    World, View, Projection, WorldView, ViewProjection, WorldViewProjection,
-    ParaboloidBasis,
-    CameraPosition, CameraDirection, CameraNear, CameraFar,
-    Time, ElapsedTime, ViewportSize,
-    LightDirection, LightPosition, LightColor,
-};
-enum class MatrixVariant : uint8_t { Plain, Inverse, Transpose, InverseTranspose };
-enum class HostBindingSource : uint8_t { Semantic, Name };
-
-struct HostBinding {
-    HostValue value = HostValue::World;
-    MatrixVariant variant = MatrixVariant::Plain;
-    HostBindingSource source = HostBindingSource::Semantic;
-    friend bool operator==(const HostBinding&, const HostBinding&) = default;
-};
 
 bool isMatrixValue(HostValue value);
 
@@ -45,6 +29,9 @@ std::optional<HostBinding> parseHostSemantic(std::string_view semantic);
 // The semantic first, else the parameter name; nullopt when neither names a host value or
 // the type cannot hold it (see the header comment).
 std::optional<HostBinding> hostBindingFor(const ParameterDesc& parameter);
+// Stores hostBindingFor(p) in every parameter's hostBinding: what the loaders do once
+// (parse/finish_effect), so later stages read the typed binding instead of strings.
+void resolveHostBindings(EffectDesc& effect);
 // A texture the host fills with the frame drawn before the effect (the scene a
 // post-processing effect reads), by semantic (SOURCETEXTURE, SCENETEXTURE, SCREENTEXTURE,
 // SCENECOLOR, CURRENTSCENECOLOR) or by the name such hosts set (SourceTexture, SceneTexture, g_txSceneColor,

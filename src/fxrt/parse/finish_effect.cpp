@@ -25,6 +25,7 @@ void reportMisspeltSemantics(const EffectDesc& effect, Diagnostics& diagnostics)
 }  // namespace
 
 void finishEffect(EffectDesc& effect, const LoadOptions& options, Diagnostics& diagnostics) {
+    resolveHostBindings(effect);
     reportMisspeltSemantics(effect, diagnostics);
     uint64_t total = 0;
     for (const auto& t : effect.textures) {
