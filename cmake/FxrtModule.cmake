@@ -25,6 +25,13 @@ function(fxrt_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS;EXCLUDE" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  # The test code itself at -O1 without debug info: half the compile time of -O2 -g (measured
+  # 14.1 s -> 6.5 s for tests/compile/compile_test.cpp), and the suite is half the build. The
+  # libraries under test keep the build type's flags; the sanitizer build keeps its own
+  # (line tables for its reports).
+  if(NOT FXRT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${name} PRIVATE -O1 -g0)
+  endif()
   target_compile_definitions(${name} PRIVATE
     FXRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FXRT_BINARY_DIR="${PROJECT_BINARY_DIR}")

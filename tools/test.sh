@@ -58,6 +58,13 @@ run_pass() {
   echo "== [$name] test (built in $((SECONDS - started)) s)"
   local status=0 junit="$build_dir/Testing/ctest-junit.xml"
   rm -f "$junit"
+  # A clean clone has no timings for ctest to start the longest tests first with, and a long
+  # test started last leaves one core idle; tests/ctest_costs/ holds measured ones (>= 1 s).
+  local costs="$build_dir/Testing/Temporary/CTestCostData.txt"
+  if [ ! -f "$costs" ] && [ -f "$root/tests/ctest_costs/$name.txt" ]; then
+    mkdir -p "$(dirname "$costs")"
+    cp "$root/tests/ctest_costs/$name.txt" "$costs"
+  fi
   ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --output-junit "$junit" \
         "${ctest_args[@]}" || status=$?
   if [ "$status" -ne 0 ]; then
