@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "fxrt/model/semantics.h"
 
@@ -147,12 +148,22 @@ std::string glslType(const ValueType& t) {
     return std::string(prefix) + std::to_string(t.columns);
 }
 
+// An input variable as SPIRV-Cross declares it, the text the GLSL edits look for.
+std::string inputDeclaration(uint32_t location, const std::string& type, const std::string& name) {
+    return "layout(location = " + std::to_string(location) + ") in " + type + " " + name + ";";
+}
+
+// Replaces the first `decl` in the GLSL, if it has one, with `replacement`.
+void replaceDeclaration(std::string& glsl, const std::string& decl, const std::string& replacement) {
+    if (size_t at = glsl.find(decl); at != std::string::npos) glsl.replace(at, decl.size(), replacement);
+}
+
 // GL links varyings only when both sides have the same type; D3D lets a stage read a prefix of
 // what the previous one wrote (float4 written, float2 read) or more (missing = 0, 0, 0, 1).
 // The input is redeclared with the producer's type and the old name becomes an expression.
 void fixInputWidth(std::string& glsl, const std::string& name, uint32_t location, const ValueType& mine,
                    const ValueType& producer) {
-    std::string decl = "layout(location = " + std::to_string(location) + ") in " + glslType(mine) + " " + name + ";";
+    std::string decl = inputDeclaration(location, glslType(mine), name);
     size_t at = glsl.find(decl);
     if (at == std::string::npos) return;
     std::string wide = name + "_fxrtIn";
@@ -165,8 +176,7 @@ void fixInputWidth(std::string& glsl, const std::string& name, uint32_t location
         for (uint32_t c = producer.columns; c < mine.columns; ++c) expr += std::string(", ") + defaults[c];
         expr += ")";
     }
-    std::string replacement = "layout(location = " + std::to_string(location) + ") in " + glslType(producer) + " " + wide +
-                              ";\n#define " + name + " (" + expr + ")";
+    std::string replacement = inputDeclaration(location, glslType(producer), wide) + "\n#define " + name + " (" + expr + ")";
     glsl.replace(at, decl.size(), replacement);
 }
 
@@ -356,6 +366,421 @@ ParameterBlockLayout reflectBlock(const CompilerGLSL& compiler, uint32_t blockTy
     return block;
 }
 
+// What the interface steps leave for the GLSL edits after compile().
+struct WidthFix { uint32_t input; uint32_t location; ValueType mine, producer; };
+struct Unwritten { uint32_t input; uint32_t location; std::string semantic; };
+struct SystemValue { uint32_t id; uint32_t location; ValueType type; std::string expr; };
+// An array input read element by element from separate producer outputs (UINT32_MAX: unwritten).
+struct SplitArray { uint32_t id; std::vector<uint32_t> locations; ValueType type; uint32_t count; };
+
+// One stage input as the input steps see it.
+struct StageInput {
+    uint32_t id;
+    const SPIRType& type;
+    std::string semantic;
+    bool patch, arrayed;  // arrayed: one element per control point (arrayedInputs)
+};
+
+CompilerGLSL::Options glsl450Options() {
+    CompilerGLSL::Options options;
+    options.version = 450;
+    options.es = false;
+    options.vulkan_semantics = false;
+    return options;
+}
+
+// One runSpirvBackend call: SPIRV-Cross's compiler over the stage's SPIR-V, the decoration
+// edits to write back into that SPIR-V, and what the GLSL needs fixed after compile().
+// Every step may throw SPIRV-Cross's exceptions; runSpirvBackend reports them.
+class StageTranslation {
+public:
+    StageTranslation(const BackendRequest& request, const std::vector<uint32_t>& spirv, ShaderArtifact& out,
+                     Diagnostics& diagnostics, const SourceLocation& where,
+                     std::unordered_map<uint32_t, DecorationEdit>& edits, MemberOffsets& memberOffsets)
+        : m_request(request), m_stage(request.stage), m_spirv(spirv), m_out(out), m_diagnostics(diagnostics),
+          m_where(where), m_edits(edits), m_memberOffsets(memberOffsets), m_compiler(spirv) {
+        m_compiler.set_common_options(glsl450Options());
+        m_res = m_compiler.get_shader_resources();
+        m_active = m_compiler.get_active_interface_variables();
+    }
+
+    bool assignOutputs();
+    void assignInputs();
+    bool findMissingInputs();
+    void bindUniformBlocks();
+    void bindD3D9Samplers();
+    void bindTextureSamplerPairs();
+    std::string emitGlsl();
+
+private:
+    std::string semanticOf(uint32_t id) const {
+        return normalizeSemantic(m_compiler.get_decoration_string(id, spv::DecorationHlslSemanticGOOGLE));
+    }
+    std::vector<spirv_cross::Resource> byLocation(const spirv_cross::SmallVector<spirv_cross::Resource>& list) const;
+    void setLocation(uint32_t id, uint32_t location) {
+        m_compiler.set_decoration(id, spv::DecorationLocation, location);
+        m_edits[id].location = location;
+    }
+    void makeBuiltIn(uint32_t id, spv::BuiltIn builtIn) {
+        m_compiler.unset_decoration(id, spv::DecorationLocation);
+        m_compiler.set_decoration(id, spv::DecorationBuiltIn, builtIn);
+        m_edits[id].builtIn = builtIn;
+    }
+    void setBinding(uint32_t id, uint32_t binding) {
+        m_compiler.set_decoration(id, spv::DecorationBinding, binding);
+        m_edits[id].binding = binding;
+    }
+
+    bool assignPixelOutput(uint32_t id, const SPIRType& type, const std::string& sem, const std::string& stem, uint32_t index);
+    bool assignVaryingOutput(uint32_t id, const SPIRType& type, const std::string& sem, uint32_t& nextLocation);
+
+    void recordInput(const StageInput& in, uint32_t location);
+    bool asFragCoord(const StageInput& in);
+    bool asSystemValue(const StageInput& in, uint32_t& unusedLocation);
+    const InterfaceVariable* producerOutput(const std::string& semantic) const;
+    bool asSplitArray(const StageInput& in, const InterfaceVariable* source);
+    void assignInput(const StageInput& in, const InterfaceVariable* source, uint32_t& unusedLocation);
+
+    void gatherSplitArray(std::string& glsl, const SplitArray& a) const;
+    void defineSystemValue(std::string& glsl, const SystemValue& v) const;
+    void declareUnwrittenInput(std::string& glsl, const Unwritten& u) const;
+    void appendAlphaTest(std::string& glsl) const;
+
+    const BackendRequest& m_request;
+    const ShaderStage m_stage;
+    const std::vector<uint32_t>& m_spirv;
+    ShaderArtifact& m_out;
+    Diagnostics& m_diagnostics;
+    const SourceLocation& m_where;
+    std::unordered_map<uint32_t, DecorationEdit>& m_edits;
+    MemberOffsets& m_memberOffsets;
+    CompilerGLSL m_compiler;
+    spirv_cross::ShaderResources m_res;
+    std::unordered_set<spirv_cross::VariableID> m_active;
+
+    std::vector<uint32_t> m_outputIds, m_inputIds;  // parallel to out.outputs / out.inputs
+    std::vector<Unwritten> m_unwritten;
+    std::vector<WidthFix> m_widths;  // D3D lets a stage read fewer/more components than written
+    std::vector<SplitArray> m_splitArrays;
+    std::vector<SystemValue> m_systemValues;  // inputs GL has as built-ins of another shape
+};
+
+std::vector<spirv_cross::Resource> StageTranslation::byLocation(
+    const spirv_cross::SmallVector<spirv_cross::Resource>& list) const {
+    std::vector<spirv_cross::Resource> v(list.begin(), list.end());
+    std::stable_sort(v.begin(), v.end(), [&](const auto& a, const auto& b) {
+        return m_compiler.get_decoration(a.id, spv::DecorationLocation) < m_compiler.get_decoration(b.id, spv::DecorationLocation);
+    });
+    return v;
+}
+
+// Outputs: fragment targets by index, POSITION -> gl_Position, other varyings packed in
+// declaration order (the consumer takes its locations from this list).
+bool StageTranslation::assignOutputs() {
+    uint32_t nextLocation = 0;
+    std::map<std::string, uint32_t> semanticUses;
+    for (const auto& r : byLocation(m_res.stage_outputs)) {
+        std::string sem = semanticOf(r.id);
+        const SPIRType& type = m_compiler.get_type(r.type_id);
+        std::string stem;
+        uint32_t index = semanticIndex(sem, stem);
+        // glslang splits an array member (`float2 T[4] : TEXCOORD1`) into one output per
+        // element, all with the array's semantic; D3D gives element i TEXCOORD(1 + i).
+        if (uint32_t seen = semanticUses[sem]++; seen > 0 && m_stage != ShaderStage::Pixel) {
+            index += seen;
+            sem = stem + std::to_string(index);
+        }
+        const bool ok = m_stage == ShaderStage::Pixel ? assignPixelOutput(r.id, type, sem, stem, index)
+                                                      : assignVaryingOutput(r.id, type, sem, nextLocation);
+        if (!ok) return false;
+    }
+    return true;
+}
+
+bool StageTranslation::assignPixelOutput(uint32_t id, const SPIRType& type, const std::string& sem, const std::string& stem,
+                                         uint32_t index) {
+    if (stem == "COLOR" || stem == "SV_TARGET") {
+        setLocation(id, index);
+        m_compiler.set_name(id, "fxrt_Target" + std::to_string(index));
+    } else if (stem == "DEPTH") {
+        makeBuiltIn(id, spv::BuiltInFragDepth);
+        return true;
+    } else {
+        m_diagnostics.error(m_where, "pixel shader output semantic '" + sem + "' is not a colour or depth output");
+        return false;
+    }
+    m_out.outputs.push_back({sem, m_compiler.get_name(id), toValueType(type), index, 1, false});
+    m_outputIds.push_back(id);
+    return true;
+}
+
+bool StageTranslation::assignVaryingOutput(uint32_t id, const SPIRType& type, const std::string& sem, uint32_t& nextLocation) {
+    const bool patch = m_compiler.has_decoration(id, spv::DecorationPatch);
+    const bool arrayed = m_stage == ShaderStage::Hull && !patch;
+    if (m_request.feedsRasterizer && (sem == "POSITION0" || sem == "SV_POSITION0")) {
+        if (type.vecsize != 4 || type.columns != 1 || !type.array.empty()) {
+            m_diagnostics.error(m_where, "output '" + sem + "' must be a float4 to become the clip-space position");
+            return false;
+        }
+        makeBuiltIn(id, spv::BuiltInPosition);
+        return true;
+    }
+    uint32_t count = locationCount(type, arrayed);
+    setLocation(id, nextLocation);
+    m_out.outputs.push_back({sem, m_compiler.get_name(id), toValueType(type, arrayed), nextLocation, count, patch});
+    m_outputIds.push_back(id);
+    nextLocation += count;
+    return true;
+}
+
+// Inputs: vertex attributes keep glslang's locations; later stages take the producer's.
+void StageTranslation::assignInputs() {
+    uint32_t unusedLocation = 0;  // past everything the producer writes
+    if (m_request.producerOutputs)
+        for (const auto& o : *m_request.producerOutputs) unusedLocation = std::max(unusedLocation, o.location + o.locationCount);
+    std::map<std::string, uint32_t> semanticUses;
+    for (const auto& r : byLocation(m_res.stage_inputs)) {
+        const SPIRType& type = m_compiler.get_type(r.type_id);
+        if (m_stage == ShaderStage::Vertex) {
+            recordInput({r.id, type, semanticOf(r.id), false, false}, m_compiler.get_decoration(r.id, spv::DecorationLocation));
+            continue;
+        }
+        const bool patch = m_compiler.has_decoration(r.id, spv::DecorationPatch);
+        StageInput in{r.id, type, semanticOf(r.id), patch, arrayedInputs(m_stage) && !patch};
+        // As for outputs: an array member of an input struct (`float4 Offset[3] : TEXCOORD1`,
+        // SMAA's) reaches here split into one input per element, all with the array's
+        // semantic; element i is TEXCOORD(1 + i), where its producer wrote it.
+        if (uint32_t seen = semanticUses[in.semantic]++; seen > 0) {
+            std::string stem;
+            const uint32_t index = semanticIndex(in.semantic, stem) + seen;
+            in.semantic = stem + std::to_string(index);
+        }
+        if (asFragCoord(in) || asSystemValue(in, unusedLocation)) continue;
+        const InterfaceVariable* source = producerOutput(in.semantic);
+        if (!asSplitArray(in, source)) assignInput(in, source, unusedLocation);
+    }
+}
+
+void StageTranslation::recordInput(const StageInput& in, uint32_t location) {
+    m_out.inputs.push_back({in.semantic, m_compiler.get_name(in.id), toValueType(in.type, in.arrayed), location,
+                            locationCount(in.type, in.arrayed), in.patch});
+    m_inputIds.push_back(in.id);
+}
+
+bool StageTranslation::asFragCoord(const StageInput& in) {
+    const std::string& sem = in.semantic;
+    if (m_stage != ShaderStage::Pixel || !(sem == "POSITION0" || sem == "VPOS0" || sem == "SV_POSITION0") ||
+        in.type.vecsize != 4 || !in.type.array.empty())
+        return false;
+    makeBuiltIn(in.id, spv::BuiltInFragCoord);
+    return true;
+}
+
+// D3D9's pixel-shader system values of any width: VPOS (the pixel position; the float4 form
+// is FragCoord, asFragCoord) and VFACE (> 0 on front faces, < 0 on back faces).
+bool StageTranslation::asSystemValue(const StageInput& in, uint32_t& unusedLocation) {
+    const std::string& sem = in.semantic;
+    const SPIRType& type = in.type;
+    if (m_stage != ShaderStage::Pixel || !(sem == "VPOS0" || sem == "VFACE0") || !type.array.empty() || type.columns != 1 ||
+        type.basetype != SPIRType::Float)
+        return false;
+    static const char* swizzles[] = {"", ".x", ".xy", ".xyz", ""};
+    std::string expr = sem == "VFACE0" ? "(gl_FrontFacing ? 1.0 : -1.0)"
+                                       : std::string("(gl_FragCoord") + swizzles[std::min(type.vecsize, 4u)] + ")";
+    if (sem == "VFACE0" && type.vecsize > 1) expr = "vec" + std::to_string(type.vecsize) + expr;
+    setLocation(in.id, unusedLocation);
+    m_systemValues.push_back({in.id, unusedLocation, toValueType(type), expr});
+    unusedLocation += 1;
+    return true;
+}
+
+// The producer's output of that semantic (the last, should there be two); nullptr for none.
+const InterfaceVariable* StageTranslation::producerOutput(const std::string& semantic) const {
+    const InterfaceVariable* source = nullptr;
+    if (m_request.producerOutputs)
+        for (const auto& o : *m_request.producerOutputs)
+            if (o.semantic == semantic) source = &o;
+    return source;
+}
+
+// An array input whose elements the producer wrote one by one (TEXCOORD1..N).
+bool StageTranslation::asSplitArray(const StageInput& in, const InterfaceVariable* source) {
+    const SPIRType& type = in.type;
+    if (!source || in.arrayed || type.array.size() != 1 || source->type.arraySize != 0 || in.patch || type.columns != 1 ||
+        !m_request.producerOutputs)
+        return false;
+    std::string stem;
+    const uint32_t first = semanticIndex(in.semantic, stem);
+    SplitArray split{in.id, {}, toValueType(type), uint32_t(type.array[0])};
+    split.type.arraySize = 0;
+    for (uint32_t i = 0; i < split.count; ++i) {
+        const InterfaceVariable* o = producerOutput(stem + std::to_string(first + i));
+        split.locations.push_back(o ? o->location : UINT32_MAX);
+    }
+    setLocation(in.id, source->location);
+    m_splitArrays.push_back(std::move(split));
+    recordInput(in, source->location);
+    return true;
+}
+
+// An input at its producer's location, or past the producer's outputs when it writes none
+// (findMissingInputs decides what that means); a width D3D allows but GL does not link is
+// fixed in the GLSL.
+void StageTranslation::assignInput(const StageInput& in, const InterfaceVariable* source, uint32_t& unusedLocation) {
+    uint32_t loc = 0;
+    if (source) loc = source->location;
+    else {
+        m_unwritten.push_back({static_cast<uint32_t>(m_inputIds.size()), unusedLocation, in.semantic});
+        loc = unusedLocation;
+        unusedLocation += locationCount(in.type, in.arrayed);
+    }
+    ValueType mine = toValueType(in.type, in.arrayed);
+    if (source && !in.arrayed && mine.arraySize == 0 && source->type.arraySize == 0 && !mine.isMatrix() &&
+        !source->type.isMatrix() && mine.base == source->type.base && mine.columns != source->type.columns)
+        m_widths.push_back({static_cast<uint32_t>(m_inputIds.size()), loc, mine, source->type});
+    setLocation(in.id, loc);
+    recordInput(in, loc);
+}
+
+// An input nothing writes: an error if the code reads it; if it is only declared (D3D
+// accepts that) it becomes a zero-valued global (declareUnwrittenInput), so GL has nothing to
+// link. True when the code reads one: out.missingInputs names them.
+bool StageTranslation::findMissingInputs() {
+    if (m_unwritten.empty()) return false;
+    std::vector<std::string> read = readInputSemantics(m_spirv);
+    for (const auto& u : m_unwritten)
+        if (!m_request.defaultUnwrittenInputs && std::find(read.begin(), read.end(), u.semantic) != read.end())
+            m_out.missingInputs.push_back(u.semantic);
+    return !m_out.missingInputs.empty();
+}
+
+// Uniform blocks: one fixed binding per block name, the layout reflected member by member.
+void StageTranslation::bindUniformBlocks() {
+    for (const auto& r : m_res.uniform_buffers) {
+        std::string name = m_compiler.get_name(r.id);
+        const std::string& blockName = m_compiler.get_name(r.base_type_id);
+        std::string hlslName = blockName.empty() ? name : blockName;
+        auto it = m_request.plan->blockBindings.find(hlslName);
+        uint32_t binding = it != m_request.plan->blockBindings.end() ? it->second : m_request.plan->nextFreeBinding;
+        setBinding(r.id, binding);
+        layOutStd140(m_compiler, r.base_type_id, m_memberOffsets, m_edits);
+        ParameterBlockLayout block = reflectBlock(m_compiler, r.base_type_id, hlslName, binding, m_diagnostics, m_where);
+        if (m_active.count(r.id)) {
+            for (const auto& range : m_compiler.get_active_buffer_ranges(r.id))
+                m_out.usedMembers.push_back(block.members[range.index].name);
+        }
+        m_out.blocks.push_back(std::move(block));
+    }
+}
+
+// D3D9 samplers: one unit per effect sampler.
+void StageTranslation::bindD3D9Samplers() {
+    for (const auto& r : m_res.sampled_images) {
+        std::string name = m_compiler.get_name(r.id);
+        auto it = m_request.plan->samplerUnits.find(name);
+        uint32_t unit = it != m_request.plan->samplerUnits.end() ? it->second : m_request.plan->nextFreeUnit;
+        setBinding(r.id, unit);
+        if (!m_active.count(r.id)) continue;
+        SamplerBinding b;
+        b.textureUnit = unit;
+        b.kind = toKind(m_compiler.get_type(r.type_id));
+        b.glslName = name;
+        m_out.samplers.push_back(b);
+        m_out.samplerNames.push_back(name);
+        m_out.textureNames.push_back("");
+    }
+}
+
+// D3D10 Texture + SamplerState: GL has only combined samplers; one unit per used pair.
+void StageTranslation::bindTextureSamplerPairs() {
+    if (m_res.separate_images.empty()) return;
+    // Texture.Load() (texelFetch) uses an image with no sampler; GL still needs a combined
+    // sampler for it, whose filtering texelFetch ignores.
+    if (uint32_t dummy = m_compiler.build_dummy_sampler_for_combined_images()) m_compiler.set_name(dummy, "fxrtTexelFetch");
+    m_compiler.build_combined_image_samplers();
+    uint32_t extra = m_request.plan->nextFreeUnit;
+    for (const auto& c : m_compiler.get_combined_image_samplers()) {
+        std::string tex = m_compiler.get_name(c.image_id), smp = m_compiler.get_name(c.sampler_id);
+        auto it = m_request.plan->pairUnits.find({tex, smp});
+        uint32_t unit = it != m_request.plan->pairUnits.end() ? it->second : extra++;
+        std::string glslName = "fxrt_" + tex + "_" + smp;
+        m_compiler.set_name(c.combined_id, glslName);
+        m_compiler.set_decoration(c.combined_id, spv::DecorationBinding, unit);  // a new variable: no edit to the SPIR-V
+        SamplerBinding b;
+        b.textureUnit = unit;
+        b.kind = toKind(m_compiler.get_type(m_compiler.get_type_from_variable(c.image_id).self));
+        b.glslName = glslName;
+        m_out.samplers.push_back(b);
+        m_out.samplerNames.push_back(smp);
+        m_out.textureNames.push_back(tex);
+    }
+}
+
+// The GLSL, with what SPIRV-Cross cannot express edited into its text.
+std::string StageTranslation::emitGlsl() {
+    std::string glsl = m_compiler.compile();
+    // Report the names the GLSL really uses (SPIRV-Cross renames "@entryPointOutput.uv").
+    for (size_t i = 0; i < m_outputIds.size(); ++i) m_out.outputs[i].name = m_compiler.get_name(m_outputIds[i]);
+    for (size_t i = 0; i < m_inputIds.size(); ++i) m_out.inputs[i].name = m_compiler.get_name(m_inputIds[i]);
+    for (const auto& w : m_widths) fixInputWidth(glsl, m_out.inputs[w.input].name, w.location, w.mine, w.producer);
+    for (const auto& a : m_splitArrays) gatherSplitArray(glsl, a);
+    for (const auto& v : m_systemValues) defineSystemValue(glsl, v);
+    for (const auto& u : m_unwritten) declareUnwrittenInput(glsl, u);
+    if (m_request.alphaTest && m_stage == ShaderStage::Pixel) appendAlphaTest(glsl);
+    fixGlslForMesa(glsl);
+    return glsl;
+}
+
+// The array becomes a plain global, filled at the top of main() from one input per element.
+void StageTranslation::gatherSplitArray(std::string& glsl, const SplitArray& a) const {
+    const std::string name = m_compiler.get_name(a.id), type = glslType(a.type);
+    const std::string decl = inputDeclaration(a.locations.front(), type, name + "[" + std::to_string(a.count) + "]");
+    size_t at = glsl.find(decl);
+    const size_t body = glsl.find("void main()\n{\n");
+    if (at == std::string::npos || body == std::string::npos || body < at) return;
+    std::string elements, gather = "    " + name + " = " + type + "[" + std::to_string(a.count) + "](";
+    for (uint32_t i = 0; i < a.count; ++i) {
+        const std::string element = name + "_fxrtElement" + std::to_string(i);
+        if (a.locations[i] == UINT32_MAX) {
+            gather += std::string(i ? ", " : "") + type + "(0)";  // not written by the previous stage
+            continue;
+        }
+        elements += inputDeclaration(a.locations[i], type, element) + "\n";
+        gather += (i ? ", " : "") + element;
+    }
+    glsl.insert(body + std::string("void main()\n{\n").size(), gather + ");\n");
+    glsl.replace(at, decl.size(), elements + type + " " + name + "[" + std::to_string(a.count) + "];");
+}
+
+void StageTranslation::defineSystemValue(std::string& glsl, const SystemValue& v) const {
+    const std::string name = m_compiler.get_name(v.id);
+    replaceDeclaration(glsl, inputDeclaration(v.location, glslType(v.type), name), "#define " + name + " " + v.expr);
+}
+
+// Declared but never written: a global with D3D9's default (COLOR white with
+// defaultUnwrittenInputs, else 0).
+void StageTranslation::declareUnwrittenInput(std::string& glsl, const Unwritten& u) const {
+    const InterfaceVariable& in = m_out.inputs[u.input];
+    if (in.type.arraySize != 0 || in.type.isMatrix()) return;
+    const std::string type = glslType(in.type);
+    const bool white = m_request.defaultUnwrittenInputs && in.semantic.compare(0, 5, "COLOR") == 0;
+    replaceDeclaration(glsl, inputDeclaration(u.location, type, in.name),
+                       type + " " + in.name + " = " + type + (white ? "(1)" : "(0)") + ";  // " + in.semantic +
+                           ": not written by the previous stage");
+}
+
+void StageTranslation::appendAlphaTest(std::string& glsl) const {
+    const char* op = compareOperator(m_request.alphaTest->func);
+    bool hasTarget0 = std::any_of(m_out.outputs.begin(), m_out.outputs.end(), [](const auto& o) { return o.location == 0; });
+    size_t close = glsl.rfind('}');  // SPIRV-Cross emits main() last
+    if (!hasTarget0 || close == std::string::npos || m_request.alphaTest->func == CompareFunc::Always) return;
+    char ref[64];
+    std::snprintf(ref, sizeof ref, "%.9g", static_cast<double>(m_request.alphaTest->ref));
+    std::string test = op ? std::string("    if (!(fxrt_Target0.a ") + op + " " + ref + ")) discard;\n"
+                          : std::string("    discard;\n");  // AlphaFunc = Never
+    glsl.insert(close, "    // D3D9 alpha test (GL core has none)\n" + test);
+}
+
 }  // namespace
 
 std::string spirvCrossVersionString() { return std::string("SPIRV-Cross ") + FXRT_SPIRV_CROSS_VERSION; }
@@ -365,310 +790,21 @@ bool runSpirvBackend(const BackendRequest& request, ShaderArtifact& out, Diagnos
     std::vector<uint32_t> spirv = *request.spirv;
     std::unordered_map<uint32_t, DecorationEdit> edits;
     MemberOffsets memberOffsets;
-    const ShaderStage stage = request.stage;
     try {
-        CompilerGLSL compiler(spirv);
-        CompilerGLSL::Options options;
-        options.version = 450;
-        options.es = false;
-        options.vulkan_semantics = false;
-        compiler.set_common_options(options);
-
-        spirv_cross::ShaderResources res = compiler.get_shader_resources();
-        std::vector<uint32_t> outputIds, inputIds;  // parallel to out.outputs / out.inputs
-        struct WidthFix { uint32_t input; uint32_t location; ValueType mine, producer; };
-        struct Unwritten { uint32_t input; uint32_t location; std::string semantic; };
-        std::vector<Unwritten> unwritten;
-        std::vector<WidthFix> widths;  // D3D lets a stage read fewer/more components than written
-        struct SystemValue { uint32_t id; uint32_t location; ValueType type; std::string expr; };
-        // Array inputs read element by element from separate producer outputs (UINT32_MAX: unwritten).
-        struct SplitArray { uint32_t id; std::vector<uint32_t> locations; ValueType type; uint32_t count; };
-        std::vector<SplitArray> splitArrays;
-        std::vector<SystemValue> systemValues;  // inputs GL has as built-ins of another shape
-        auto active = compiler.get_active_interface_variables();
-
-        auto semanticOf = [&](uint32_t id) {
-            return normalizeSemantic(compiler.get_decoration_string(id, spv::DecorationHlslSemanticGOOGLE));
-        };
-        auto byLocation = [&](spirv_cross::SmallVector<spirv_cross::Resource> list) {
-            std::vector<spirv_cross::Resource> v(list.begin(), list.end());
-            std::stable_sort(v.begin(), v.end(), [&](const auto& a, const auto& b) {
-                return compiler.get_decoration(a.id, spv::DecorationLocation) <
-                       compiler.get_decoration(b.id, spv::DecorationLocation);
-            });
-            return v;
-        };
-
-        // Outputs: fragment targets by index, POSITION -> gl_Position, other varyings packed in
-        // declaration order (the consumer takes its locations from this list).
-        uint32_t nextLocation = 0;
-        std::map<std::string, uint32_t> outputSemanticUses;
-        for (const auto& r : byLocation(res.stage_outputs)) {
-            std::string sem = semanticOf(r.id);
-            const SPIRType& type = compiler.get_type(r.type_id);
-            std::string stem;
-            uint32_t index = semanticIndex(sem, stem);
-            // glslang splits an array member (`float2 T[4] : TEXCOORD1`) into one output per
-            // element, all with the array's semantic; D3D gives element i TEXCOORD(1 + i).
-            if (uint32_t seen = outputSemanticUses[sem]++; seen > 0 && stage != ShaderStage::Pixel) {
-                index += seen;
-                sem = stem + std::to_string(index);
-            }
-            bool patch = compiler.has_decoration(r.id, spv::DecorationPatch);
-            bool arrayed = stage == ShaderStage::Hull && !patch;
-            if (stage == ShaderStage::Pixel) {
-                if (stem == "COLOR" || stem == "SV_TARGET") {
-                    compiler.set_decoration(r.id, spv::DecorationLocation, index);
-                    edits[r.id].location = index;
-                    compiler.set_name(r.id, "fxrt_Target" + std::to_string(index));
-                } else if (stem == "DEPTH") {
-                    compiler.unset_decoration(r.id, spv::DecorationLocation);
-                    compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInFragDepth);
-                    edits[r.id].builtIn = spv::BuiltInFragDepth;
-                    continue;
-                } else {
-                    diagnostics.error(where, "pixel shader output semantic '" + sem + "' is not a colour or depth output");
-                    return false;
-                }
-                out.outputs.push_back({sem, compiler.get_name(r.id), toValueType(type), index, 1, false});
-                outputIds.push_back(r.id);
-                continue;
-            }
-            if (request.feedsRasterizer && (sem == "POSITION0" || sem == "SV_POSITION0")) {
-                if (type.vecsize != 4 || type.columns != 1 || !type.array.empty()) {
-                    diagnostics.error(where, "output '" + sem + "' must be a float4 to become the clip-space position");
-                    return false;
-                }
-                compiler.unset_decoration(r.id, spv::DecorationLocation);
-                compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInPosition);
-                edits[r.id].builtIn = spv::BuiltInPosition;
-                continue;
-            }
-            uint32_t count = locationCount(type, arrayed);
-            compiler.set_decoration(r.id, spv::DecorationLocation, nextLocation);
-            edits[r.id].location = nextLocation;
-            out.outputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), nextLocation, count, patch});
-            outputIds.push_back(r.id);
-            nextLocation += count;
-        }
-
-        // Inputs: vertex attributes keep glslang's locations; later stages take the producer's.
-        uint32_t unusedLocation = 0;
-        if (request.producerOutputs)
-            for (const auto& o : *request.producerOutputs) unusedLocation = std::max(unusedLocation, o.location + o.locationCount);
-        std::map<std::string, uint32_t> inputSemanticUses;
-        for (const auto& r : byLocation(res.stage_inputs)) {
-            std::string sem = semanticOf(r.id);
-            const SPIRType& type = compiler.get_type(r.type_id);
-            bool patch = compiler.has_decoration(r.id, spv::DecorationPatch);
-            bool arrayed = arrayedInputs(stage) && !patch;
-            if (stage == ShaderStage::Vertex) {
-                uint32_t loc = compiler.get_decoration(r.id, spv::DecorationLocation);
-                out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type), loc, locationCount(type, false), false});
-                inputIds.push_back(r.id);
-                continue;
-            }
-            // As for outputs: an array member of an input struct (`float4 Offset[3] : TEXCOORD1`,
-            // SMAA's) reaches here split into one input per element, all with the array's
-            // semantic; element i is TEXCOORD(1 + i), where its producer wrote it.
-            if (uint32_t seen = inputSemanticUses[sem]++; seen > 0) {
-                std::string stem;
-                const uint32_t index = semanticIndex(sem, stem) + seen;
-                sem = stem + std::to_string(index);
-            }
-            if (stage == ShaderStage::Pixel && (sem == "POSITION0" || sem == "VPOS0" || sem == "SV_POSITION0") &&
-                type.vecsize == 4 && type.array.empty()) {
-                compiler.unset_decoration(r.id, spv::DecorationLocation);
-                compiler.set_decoration(r.id, spv::DecorationBuiltIn, spv::BuiltInFragCoord);
-                edits[r.id].builtIn = spv::BuiltInFragCoord;
-                continue;
-            }
-            // D3D9's pixel-shader system values of any width: VPOS (the pixel position; the
-            // float4 form is FragCoord above) and VFACE (> 0 on front faces, < 0 on back faces).
-            if (stage == ShaderStage::Pixel && (sem == "VPOS0" || sem == "VFACE0") && type.array.empty() &&
-                type.columns == 1 && type.basetype == SPIRType::Float) {
-                static const char* swizzles[] = {"", ".x", ".xy", ".xyz", ""};
-                std::string expr = sem == "VFACE0" ? "(gl_FrontFacing ? 1.0 : -1.0)"
-                                                   : std::string("(gl_FragCoord") + swizzles[std::min(type.vecsize, 4u)] + ")";
-                if (sem == "VFACE0" && type.vecsize > 1) expr = "vec" + std::to_string(type.vecsize) + expr;
-                compiler.set_decoration(r.id, spv::DecorationLocation, unusedLocation);
-                edits[r.id].location = unusedLocation;
-                systemValues.push_back({r.id, unusedLocation, toValueType(type), expr});
-                unusedLocation += 1;
-                continue;
-            }
-            const InterfaceVariable* source = nullptr;
-            if (request.producerOutputs)
-                for (const auto& o : *request.producerOutputs)
-                    if (o.semantic == sem) source = &o;
-            // An array input whose elements the producer wrote one by one (TEXCOORD1..N).
-            if (source && !arrayed && type.array.size() == 1 && source->type.arraySize == 0 && !patch &&
-                type.columns == 1 && request.producerOutputs) {
-                std::string stem;
-                const uint32_t first = semanticIndex(sem, stem);
-                SplitArray split{r.id, {}, toValueType(type), uint32_t(type.array[0])};
-                split.type.arraySize = 0;
-                for (uint32_t i = 0; i < split.count; ++i) {
-                    const std::string element = stem + std::to_string(first + i);
-                    const InterfaceVariable* o = nullptr;
-                    for (const auto& candidate : *request.producerOutputs)
-                        if (candidate.semantic == element) o = &candidate;
-                    split.locations.push_back(o ? o->location : UINT32_MAX);
-                }
-                compiler.set_decoration(r.id, spv::DecorationLocation, source->location);
-                edits[r.id].location = source->location;
-                splitArrays.push_back(std::move(split));
-                out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), source->location,
-                                      locationCount(type, arrayed), patch});
-                inputIds.push_back(r.id);
-                continue;
-            }
-            uint32_t loc = 0;
-            if (source) loc = source->location;
-            else {
-                unwritten.push_back({static_cast<uint32_t>(inputIds.size()), unusedLocation, sem});
-                loc = unusedLocation;
-                unusedLocation += locationCount(type, arrayed);
-            }
-            ValueType mine = toValueType(type, arrayed);
-            if (source && !arrayed && mine.arraySize == 0 && source->type.arraySize == 0 && !mine.isMatrix() &&
-                !source->type.isMatrix() && mine.base == source->type.base && mine.columns != source->type.columns)
-                widths.push_back({static_cast<uint32_t>(inputIds.size()), loc, mine, source->type});
-            compiler.set_decoration(r.id, spv::DecorationLocation, loc);
-            edits[r.id].location = loc;
-            out.inputs.push_back({sem, compiler.get_name(r.id), toValueType(type, arrayed), loc, locationCount(type, arrayed), patch});
-            inputIds.push_back(r.id);
-        }
-        // An input nothing writes: an error if the code reads it; if it is only declared (D3D
-        // accepts that) it becomes a zero-valued global below, so GL has nothing to link.
-        if (!unwritten.empty()) {
-            std::vector<std::string> read = readInputSemantics(spirv);
-            for (const auto& u : unwritten)
-                if (!request.defaultUnwrittenInputs && std::find(read.begin(), read.end(), u.semantic) != read.end())
-                    out.missingInputs.push_back(u.semantic);
-            if (!out.missingInputs.empty()) return true;  // the caller reports them at the pass
-        }
-
-        // Uniform blocks: one fixed binding per block name, the layout reflected member by member.
-        for (const auto& r : res.uniform_buffers) {
-            std::string name = compiler.get_name(r.id);
-            const std::string& blockName = compiler.get_name(r.base_type_id);
-            std::string hlslName = blockName.empty() ? name : blockName;
-            auto it = request.plan->blockBindings.find(hlslName);
-            uint32_t binding = it != request.plan->blockBindings.end() ? it->second : request.plan->nextFreeBinding;
-            compiler.set_decoration(r.id, spv::DecorationBinding, binding);
-            edits[r.id].binding = binding;
-            layOutStd140(compiler, r.base_type_id, memberOffsets, edits);
-            ParameterBlockLayout block = reflectBlock(compiler, r.base_type_id, hlslName, binding, diagnostics, where);
-            if (active.count(r.id)) {
-                for (const auto& range : compiler.get_active_buffer_ranges(r.id))
-                    out.usedMembers.push_back(block.members[range.index].name);
-            }
-            out.blocks.push_back(std::move(block));
-        }
-
-        // D3D9 samplers: one unit per effect sampler.
-        for (const auto& r : res.sampled_images) {
-            std::string name = compiler.get_name(r.id);
-            auto it = request.plan->samplerUnits.find(name);
-            uint32_t unit = it != request.plan->samplerUnits.end() ? it->second : request.plan->nextFreeUnit;
-            compiler.set_decoration(r.id, spv::DecorationBinding, unit);
-            edits[r.id].binding = unit;
-            if (!active.count(r.id)) continue;
-            SamplerBinding b;
-            b.textureUnit = unit;
-            b.kind = toKind(compiler.get_type(r.type_id));
-            b.glslName = name;
-            out.samplers.push_back(b);
-            out.samplerNames.push_back(name);
-            out.textureNames.push_back("");
-        }
-        // D3D10 Texture + SamplerState: GL has only combined samplers; one unit per used pair.
-        if (!res.separate_images.empty()) {
-            // Texture.Load() (texelFetch) uses an image with no sampler; GL still needs a
-            // combined sampler for it, whose filtering texelFetch ignores.
-            if (uint32_t dummy = compiler.build_dummy_sampler_for_combined_images()) compiler.set_name(dummy, "fxrtTexelFetch");
-            compiler.build_combined_image_samplers();
-            uint32_t extra = request.plan->nextFreeUnit;
-            for (const auto& c : compiler.get_combined_image_samplers()) {
-                std::string tex = compiler.get_name(c.image_id), smp = compiler.get_name(c.sampler_id);
-                auto it = request.plan->pairUnits.find({tex, smp});
-                uint32_t unit = it != request.plan->pairUnits.end() ? it->second : extra++;
-                std::string glslName = "fxrt_" + tex + "_" + smp;
-                compiler.set_name(c.combined_id, glslName);
-                compiler.set_decoration(c.combined_id, spv::DecorationBinding, unit);
-                SamplerBinding b;
-                b.textureUnit = unit;
-                b.kind = toKind(compiler.get_type(compiler.get_type_from_variable(c.image_id).self));
-                b.glslName = glslName;
-                out.samplers.push_back(b);
-                out.samplerNames.push_back(smp);
-                out.textureNames.push_back(tex);
-            }
-        }
-
-        std::string glsl = compiler.compile();
-        // Report the names the GLSL really uses (SPIRV-Cross renames "@entryPointOutput.uv").
-        for (size_t i = 0; i < outputIds.size(); ++i) out.outputs[i].name = compiler.get_name(outputIds[i]);
-        for (size_t i = 0; i < inputIds.size(); ++i) out.inputs[i].name = compiler.get_name(inputIds[i]);
-        for (const auto& w : widths) fixInputWidth(glsl, out.inputs[w.input].name, w.location, w.mine, w.producer);
-        for (const auto& a : splitArrays) {
-            const std::string name = compiler.get_name(a.id), type = glslType(a.type);
-            const std::string decl = "layout(location = " + std::to_string(a.locations.front()) + ") in " + type + " " +
-                                     name + "[" + std::to_string(a.count) + "];";
-            size_t at = glsl.find(decl);
-            const size_t body = glsl.find("void main()\n{\n");
-            if (at == std::string::npos || body == std::string::npos || body < at) continue;
-            std::string elements, gather = "    " + name + " = " + type + "[" + std::to_string(a.count) + "](";
-            for (uint32_t i = 0; i < a.count; ++i) {
-                const std::string element = name + "_fxrtElement" + std::to_string(i);
-                if (a.locations[i] == UINT32_MAX) {
-                    gather += std::string(i ? ", " : "") + type + "(0)";  // not written by the previous stage
-                    continue;
-                }
-                elements += "layout(location = " + std::to_string(a.locations[i]) + ") in " + type + " " + element + ";\n";
-                gather += (i ? ", " : "") + element;
-            }
-            glsl.insert(body + std::string("void main()\n{\n").size(), gather + ");\n");
-            glsl.replace(at, decl.size(), elements + type + " " + name + "[" + std::to_string(a.count) + "];");
-        }
-        for (const auto& v : systemValues) {
-            const std::string name = compiler.get_name(v.id);
-            std::string decl = "layout(location = " + std::to_string(v.location) + ") in " + glslType(v.type) + " " + name + ";";
-            size_t at = glsl.find(decl);
-            if (at != std::string::npos) glsl.replace(at, decl.size(), "#define " + name + " " + v.expr);
-        }
-        for (const auto& u : unwritten) {
-            const InterfaceVariable& in = out.inputs[u.input];
-            if (in.type.arraySize != 0 || in.type.isMatrix()) continue;
-            std::string decl = "layout(location = " + std::to_string(u.location) + ") in " + glslType(in.type) + " " + in.name + ";";
-            size_t at = glsl.find(decl);
-            const bool white = request.defaultUnwrittenInputs && in.semantic.compare(0, 5, "COLOR") == 0;
-            if (at != std::string::npos)
-                glsl.replace(at, decl.size(), glslType(in.type) + " " + in.name + " = " + glslType(in.type) + (white ? "(1)" : "(0)") +
-                                                  ";  // " + in.semantic + ": not written by the previous stage");
-        }
-
-        if (request.alphaTest && stage == ShaderStage::Pixel) {
-            const char* op = compareOperator(request.alphaTest->func);
-            bool hasTarget0 = std::any_of(out.outputs.begin(), out.outputs.end(), [](const auto& o) { return o.location == 0; });
-            size_t close = glsl.rfind('}');  // SPIRV-Cross emits main() last
-            if (hasTarget0 && close != std::string::npos && request.alphaTest->func != CompareFunc::Always) {
-                char ref[64];
-                std::snprintf(ref, sizeof ref, "%.9g", static_cast<double>(request.alphaTest->ref));
-                std::string test = op ? std::string("    if (!(fxrt_Target0.a ") + op + " " + ref + ")) discard;\n"
-                                      : std::string("    discard;\n");  // AlphaFunc = Never
-                glsl.insert(close, "    // D3D9 alpha test (GL core has none)\n" + test);
-            }
-        }
-        fixGlslForMesa(glsl);
-        out.shader.glsl = std::move(glsl);
+        StageTranslation stage(request, spirv, out, diagnostics, where, edits, memberOffsets);
+        if (!stage.assignOutputs()) return false;
+        stage.assignInputs();
+        if (stage.findMissingInputs()) return true;  // the caller reports them at the pass
+        stage.bindUniformBlocks();
+        stage.bindD3D9Samplers();
+        stage.bindTextureSamplerPairs();
+        out.shader.glsl = stage.emitGlsl();
     } catch (const std::exception& e) {
         diagnostics.error(where, std::string("SPIRV-Cross: ") + e.what());
         return false;
     }
     patchSpirv(spirv, edits, memberOffsets);
-    out.shader.stage = stage;
+    out.shader.stage = request.stage;
     out.shader.spirv = std::move(spirv);
     return true;
 }
