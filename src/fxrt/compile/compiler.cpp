@@ -87,6 +87,15 @@ public:
 private:
     void planBindings();
     void planPasses();
+    void planPass(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass);
+    std::optional<StageJob> planStage(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass, ShaderStage stage,
+                                      const ShaderDesc& s, bool& shaderError);
+    bool checkProfile(const ShaderDesc& s, ShaderStage stage);
+    const detail::HlslFunction* entryFunction(const ShaderDesc& s, size_t& overloads);
+    bool checkUniformArguments(const ShaderDesc& s, const detail::HlslFunction& fn);
+    std::string geometryShaderProblem(const ShaderDesc& s, const detail::HlslFunction& fn) const;
+    void addFixedFunctionStandIns(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass);
+    void checkPipelineShape(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass);
     std::string buildUnit();
     // The unit glslang compiles for one entry point: functions it cannot reach blanked out.
     const std::string& unitFor(const std::string& entryPoint);
@@ -251,171 +260,203 @@ void EffectCompiler::notRunnable(PassPlan& plan, const TechniqueDesc& t, SourceL
 }
 
 void EffectCompiler::planPasses() {
-    std::vector<std::string> functionNames;
-    for (const auto& f : m_scan.functions) functionNames.push_back(f.name);
-    std::vector<std::string_view> functionViews(functionNames.begin(), functionNames.end());
-
     for (const auto& t : m_desc.techniques) {
         auto& plans = m_passPlans.emplace_back();
-        for (const auto& pass : t.passes) {
-            PassPlan& plan = plans.emplace_back();
-            for (const auto& u : pass.unsupported) notRunnable(plan, t, u.location, u.reason);
-            // The parser already knows this pass cannot run (its shaders may be incomplete,
-            // e.g. chosen from a shader array at run time): nothing more to check or compile.
-            if (!pass.unsupported.empty()) continue;
-            bool shaderError = false;
-            for (ShaderStage stage : kPipelineOrder) {
-                const ShaderDesc* s = pass.shader(stage);
-                if (!s || s->kind == ShaderSourceKind::Null) continue;
-                if (s->kind == ShaderSourceKind::Asm) {
-                    notRunnable(plan, t, s->location, std::string("pass '") + pass.name + "' uses an assembly " +
-                                                          std::string(stageNoun(stage)) + " shader");
-                    continue;
-                }
-                const std::optional<ShaderProfile>& profile = s->resolvedProfile;  // read by the front end
-                if (!profile) {
-                    std::string hint = closestMatch(s->profile, knownShaderProfiles());
-                    diags().error(s->location, "unknown shader profile '" + s->profile + "'" +
-                                                   (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
-                    shaderError = true;
-                    continue;
-                }
-                if (profile->stage != stage) {
-                    diags().error(s->location, "profile '" + s->profile + "' is not a " + std::string(stageNoun(stage)) +
-                                                   " shader profile");
-                    shaderError = true;
-                    continue;
-                }
-                // HLSL overloads entry points: take the overload whose uniform parameters fit
-                // the arguments the pass gives (fxc does the same).
-                const detail::HlslFunction* fn = nullptr;
-                size_t overloads = 0;
-                for (const auto& candidate : m_scan.functions) {
-                    if (candidate.name != s->entryPoint) continue;
-                    ++overloads;
-                    auto fits = [&](const detail::HlslFunction& f) {
-                        size_t all = 0, required = 0;
-                        for (const auto& p : f.parameters)
-                            if (p.isUniform) ++all, required += p.defaultValue.empty() ? 1 : 0;
-                        return s->uniformArguments.size() <= all && s->uniformArguments.size() >= required;
-                    };
-                    if (!fn || (!fits(*fn) && fits(candidate))) fn = &candidate;
-                }
-                if (!fn) {
-                    std::string hint = closestMatch(s->entryPoint, functionViews);
-                    diags().error(s->location, "entry point '" + s->entryPoint + "' is not a function of the effect" +
-                                                   (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
-                    shaderError = true;
-                    continue;
-                }
-                size_t uniforms = std::count_if(fn->parameters.begin(), fn->parameters.end(), [](const auto& p) { return p.isUniform; });
-                size_t withoutDefault = std::count_if(fn->parameters.begin(), fn->parameters.end(),
-                                                      [](const auto& p) { return p.isUniform && p.defaultValue.empty(); });
-                if (s->uniformArguments.size() > uniforms || s->uniformArguments.size() < withoutDefault) {
-                    diags().error(s->location, "'" + s->entryPoint + "' has " + std::to_string(uniforms) +
-                                                   " uniform parameter(s) but the pass passes " +
-                                                   std::to_string(s->uniformArguments.size()));
-                    shaderError = true;
-                    continue;
-                }
-                if (stage == ShaderStage::Geometry) {
-                    std::string bad;
-                    for (const auto& param : fn->parameters) {
-                        std::string compact;
-                        for (char c : param.text)
-                            if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
-                        for (const auto& st : m_scan.structsWithArrays)
-                            if (compact.find("Stream<" + st + ">") != std::string::npos) bad = st;
-                    }
-                    if (!bad.empty()) {
-                        notRunnable(plan, t, s->location, "geometry shader '" + s->entryPoint + "' streams struct '" + bad +
-                                                              "', which has an array member (glslang cannot compile that)");
-                        continue;
-                    }
-                    // An input primitive of a struct with clip distances: glslang crashes.
-                    for (const auto& param : fn->parameters) {
-                        if (param.text.find("Stream") != std::string::npos) continue;
-                        for (const auto& st : m_scan.structsWithClipDistances) {
-                            const size_t at = param.text.find(st);
-                            const bool word = at != std::string::npos &&
-                                              (at == 0 || !std::isalnum(static_cast<unsigned char>(param.text[at - 1]))) &&
-                                              (at + st.size() == param.text.size() ||
-                                               !std::isalnum(static_cast<unsigned char>(param.text[at + st.size()])));
-                            if (word) bad = st;
-                        }
-                    }
-                    if (!bad.empty()) {
-                        notRunnable(plan, t, s->location, "geometry shader '" + s->entryPoint + "' reads struct '" + bad +
-                                                              "' with SV_ClipDistance/SV_CullDistance as its input "
-                                                              "(glslang 12 crashes compiling that)");
-                        continue;
-                    }
-                }
-                StageJob job;
-                job.desc = s;
-                job.profile = *profile;
-                // An SM4+ pass of an effect written with D3D9 samplers (tex2D on sampler_state
-                // samplers, no D3D10 texture objects: FX Composer's technique10s) needs glslang's
-                // D3D9 sampler semantics too.
-                if (!job.profile.dx9 && !m_scan.samplerUses.empty() && m_scan.samplePairs.empty()) job.profile.dx9 = true;
-                // An overloaded entry point is called from a wrapper: glslang picks an entry
-                // point by name alone, a call by its argument types.
-                job.glslangEntry = uniforms > 0 || overloads > 1 || !m_deferred.empty() ? wrapperFor(*s, *fn) : fn->name;
-                plan.stages.push_back(job);
-            }
-            if (shaderError) {
-                plan.runnable = false;
-                plan.notRunnable.push_back({pass.location, "a shader of pass '" + pass.name + "' is invalid"});
-                continue;
-            }
-            const ShaderDesc* pixel = pass.shader(ShaderStage::Pixel);
-            const ShaderDesc* vertex = pass.shader(ShaderStage::Vertex);
-            const bool fixedFunctionVertices = t.syntax == TechniqueSyntax::D3D9 && pixel &&
-                                               pixel->kind == ShaderSourceKind::Hlsl && !plan.stages.empty() &&
-                                               (!vertex || vertex->kind == ShaderSourceKind::Null);
-            if (fixedFunctionVertices) {
-                StageJob job;
-                job.desc = standInVertexShader(pass, *pixel);
-                if (const std::optional<ShaderProfile>& profile = job.desc->resolvedProfile) {
-                    job.profile = *profile;
-                    job.profile.dx9 = plan.stages.front().profile.dx9;
-                    job.glslangEntry = kStandInVertexEntry;
-                    plan.stages.insert(plan.stages.begin(), job);
-                }
-            }
-            const bool fixedFunctionPixels = t.syntax == TechniqueSyntax::D3D9 && vertex &&
-                                             vertex->kind == ShaderSourceKind::Hlsl && !plan.stages.empty() &&
-                                             (!pixel || pixel->kind == ShaderSourceKind::Null) &&
-                                             !pass.shader(ShaderStage::Geometry) && !pass.shader(ShaderStage::Hull);
-            if (fixedFunctionPixels) {
-                StageJob job;
-                job.desc = standInPixelShader(pass, *vertex);
-                if (const std::optional<ShaderProfile>& profile = job.desc->resolvedProfile) {
-                    job.profile = *profile;
-                    job.profile.dx9 = plan.stages.back().profile.dx9;
-                    job.glslangEntry = kStandInPixelEntry;
-                    plan.stages.push_back(job);
-                }
-            }
-            if (const ShaderDesc* cs = pass.shader(ShaderStage::Compute); cs && cs->kind != ShaderSourceKind::Null)
-                notRunnable(plan, t, cs->location, "pass '" + pass.name + "' sets a compute shader");
-            auto has = [&](ShaderStage st) {
-                const ShaderDesc* s = pass.shader(st);
-                return s && s->kind == ShaderSourceKind::Hlsl;
-            };
-            auto missing = [&](ShaderStage st) { return !pass.shader(st) || pass.shader(st)->kind == ShaderSourceKind::Null; };
-            if (missing(ShaderStage::Vertex) && missing(ShaderStage::Pixel))
-                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex or pixel shader (fixed-function pipeline)");
-            else if (missing(ShaderStage::Vertex) && (plan.stages.empty() || plan.stages.front().desc->stage != ShaderStage::Vertex))
-                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex shader (fixed-function vertex processing)");
-            else if (missing(ShaderStage::Pixel) && (plan.stages.empty() || plan.stages.back().desc->stage != ShaderStage::Pixel))
-                notRunnable(plan, t, pass.location,
-                            "pass '" + pass.name + "' has no pixel shader (" +
-                                (t.syntax == TechniqueSyntax::D3D9 ? "fixed-function texture stages" : "a depth-only pass") + ")");
-            if (has(ShaderStage::Hull) != has(ShaderStage::Domain))
-                notRunnable(plan, t, pass.location, "pass '" + pass.name + "' needs both a hull and a domain shader");
+        for (const auto& pass : t.passes) planPass(plans.emplace_back(), t, pass);
+    }
+}
+
+void EffectCompiler::planPass(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass) {
+    for (const auto& u : pass.unsupported) notRunnable(plan, t, u.location, u.reason);
+    // The parser already knows this pass cannot run (its shaders may be incomplete, e.g.
+    // chosen from a shader array at run time): nothing more to check or compile.
+    if (!pass.unsupported.empty()) return;
+    bool shaderError = false;
+    for (ShaderStage stage : kPipelineOrder) {
+        const ShaderDesc* s = pass.shader(stage);
+        if (!s || s->kind == ShaderSourceKind::Null) continue;
+        if (std::optional<StageJob> job = planStage(plan, t, pass, stage, *s, shaderError)) plan.stages.push_back(*job);
+    }
+    if (shaderError) {
+        plan.runnable = false;
+        plan.notRunnable.push_back({pass.location, "a shader of pass '" + pass.name + "' is invalid"});
+        return;
+    }
+    addFixedFunctionStandIns(plan, t, pass);
+    checkPipelineShape(plan, t, pass);
+}
+
+// What glslang compiles for one shader of a pass; nullopt when the shader is invalid (an
+// error, and `shaderError` set) or the pass cannot run with it (notRunnable).
+std::optional<StageJob> EffectCompiler::planStage(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass,
+                                                  ShaderStage stage, const ShaderDesc& s, bool& shaderError) {
+    if (s.kind == ShaderSourceKind::Asm) {
+        notRunnable(plan, t, s.location,
+                    std::string("pass '") + pass.name + "' uses an assembly " + std::string(stageNoun(stage)) + " shader");
+        return std::nullopt;
+    }
+    size_t overloads = 0;
+    const detail::HlslFunction* fn = checkProfile(s, stage) ? entryFunction(s, overloads) : nullptr;
+    if (!fn || !checkUniformArguments(s, *fn)) {
+        shaderError = true;
+        return std::nullopt;
+    }
+    if (stage == ShaderStage::Geometry) {
+        if (std::string reason = geometryShaderProblem(s, *fn); !reason.empty()) {
+            notRunnable(plan, t, s.location, std::move(reason));
+            return std::nullopt;
         }
     }
+    StageJob job;
+    job.desc = &s;
+    job.profile = *s.resolvedProfile;
+    // An SM4+ pass of an effect written with D3D9 samplers (tex2D on sampler_state samplers,
+    // no D3D10 texture objects: FX Composer's technique10s) needs glslang's D3D9 sampler
+    // semantics too.
+    if (!job.profile.dx9 && !m_scan.samplerUses.empty() && m_scan.samplePairs.empty()) job.profile.dx9 = true;
+    // An overloaded entry point is called from a wrapper: glslang picks an entry point by name
+    // alone, a call by its argument types.
+    const bool hasUniforms = std::any_of(fn->parameters.begin(), fn->parameters.end(), [](const auto& p) { return p.isUniform; });
+    job.glslangEntry = hasUniforms || overloads > 1 || !m_deferred.empty() ? wrapperFor(s, *fn) : fn->name;
+    return job;
+}
+
+// The profile is known (read by the front end) and of the stage it is compiled for.
+bool EffectCompiler::checkProfile(const ShaderDesc& s, ShaderStage stage) {
+    const std::optional<ShaderProfile>& profile = s.resolvedProfile;
+    if (!profile) {
+        std::string hint = closestMatch(s.profile, knownShaderProfiles());
+        diags().error(s.location,
+                      "unknown shader profile '" + s.profile + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+        return false;
+    }
+    if (profile->stage != stage) {
+        diags().error(s.location, "profile '" + s.profile + "' is not a " + std::string(stageNoun(stage)) + " shader profile");
+        return false;
+    }
+    return true;
+}
+
+// HLSL overloads entry points: the overload whose uniform parameters fit the arguments the
+// pass gives (fxc does the same). `overloads` counts the functions of that name.
+const detail::HlslFunction* EffectCompiler::entryFunction(const ShaderDesc& s, size_t& overloads) {
+    auto fits = [&](const detail::HlslFunction& f) {
+        size_t all = 0, required = 0;
+        for (const auto& p : f.parameters)
+            if (p.isUniform) ++all, required += p.defaultValue.empty() ? 1 : 0;
+        return s.uniformArguments.size() <= all && s.uniformArguments.size() >= required;
+    };
+    const detail::HlslFunction* fn = nullptr;
+    for (const auto& candidate : m_scan.functions) {
+        if (candidate.name != s.entryPoint) continue;
+        ++overloads;
+        if (!fn || (!fits(*fn) && fits(candidate))) fn = &candidate;
+    }
+    if (!fn) {
+        std::vector<std::string_view> functionNames;
+        for (const auto& f : m_scan.functions) functionNames.push_back(f.name);
+        std::string hint = closestMatch(s.entryPoint, functionNames);
+        diags().error(s.location, "entry point '" + s.entryPoint + "' is not a function of the effect" +
+                                      (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
+    return fn;
+}
+
+bool EffectCompiler::checkUniformArguments(const ShaderDesc& s, const detail::HlslFunction& fn) {
+    size_t uniforms = std::count_if(fn.parameters.begin(), fn.parameters.end(), [](const auto& p) { return p.isUniform; });
+    size_t withoutDefault = std::count_if(fn.parameters.begin(), fn.parameters.end(),
+                                          [](const auto& p) { return p.isUniform && p.defaultValue.empty(); });
+    if (s.uniformArguments.size() <= uniforms && s.uniformArguments.size() >= withoutDefault) return true;
+    diags().error(s.location, "'" + s.entryPoint + "' has " + std::to_string(uniforms) +
+                                  " uniform parameter(s) but the pass passes " + std::to_string(s.uniformArguments.size()));
+    return false;
+}
+
+// Why glslang cannot compile this geometry shader ("" when it can).
+std::string EffectCompiler::geometryShaderProblem(const ShaderDesc& s, const detail::HlslFunction& fn) const {
+    std::string bad;
+    for (const auto& param : fn.parameters) {
+        std::string compact;
+        for (char c : param.text)
+            if (!std::isspace(static_cast<unsigned char>(c))) compact += c;
+        for (const auto& st : m_scan.structsWithArrays)
+            if (compact.find("Stream<" + st + ">") != std::string::npos) bad = st;
+    }
+    if (!bad.empty())
+        return "geometry shader '" + s.entryPoint + "' streams struct '" + bad +
+               "', which has an array member (glslang cannot compile that)";
+    // An input primitive of a struct with clip distances: glslang crashes.
+    for (const auto& param : fn.parameters) {
+        if (param.text.find("Stream") != std::string::npos) continue;
+        for (const auto& st : m_scan.structsWithClipDistances) {
+            const size_t at = param.text.find(st);
+            const bool word = at != std::string::npos &&
+                              (at == 0 || !std::isalnum(static_cast<unsigned char>(param.text[at - 1]))) &&
+                              (at + st.size() == param.text.size() ||
+                               !std::isalnum(static_cast<unsigned char>(param.text[at + st.size()])));
+            if (word) bad = st;
+        }
+    }
+    if (!bad.empty())
+        return "geometry shader '" + s.entryPoint + "' reads struct '" + bad +
+               "' with SV_ClipDistance/SV_CullDistance as its input (glslang 12 crashes compiling that)";
+    return {};
+}
+
+// A stand-in's job, with the D3D9 sampler semantics of the pass's own shader beside it;
+// nullopt when its profile did not resolve.
+std::optional<StageJob> standInJob(const ShaderDesc* desc, const char* entry, bool dx9) {
+    const std::optional<ShaderProfile>& profile = desc->resolvedProfile;
+    if (!profile) return std::nullopt;
+    StageJob job;
+    job.desc = desc;
+    job.profile = *profile;
+    job.profile.dx9 = dx9;
+    job.glslangEntry = entry;
+    return job;
+}
+
+// A D3D9 pass with only a pixel shader gets the fixed-function vertex stand-in before it, one
+// with only a vertex shader the texture-stage stand-in after it.
+void EffectCompiler::addFixedFunctionStandIns(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass) {
+    const ShaderDesc* pixel = pass.shader(ShaderStage::Pixel);
+    const ShaderDesc* vertex = pass.shader(ShaderStage::Vertex);
+    const bool fixedFunctionVertices = t.syntax == TechniqueSyntax::D3D9 && pixel && pixel->kind == ShaderSourceKind::Hlsl &&
+                                       !plan.stages.empty() && (!vertex || vertex->kind == ShaderSourceKind::Null);
+    if (fixedFunctionVertices) {
+        const ShaderDesc* desc = standInVertexShader(pass, *pixel);
+        if (auto job = standInJob(desc, kStandInVertexEntry, plan.stages.front().profile.dx9))
+            plan.stages.insert(plan.stages.begin(), *job);
+    }
+    const bool fixedFunctionPixels = t.syntax == TechniqueSyntax::D3D9 && vertex && vertex->kind == ShaderSourceKind::Hlsl &&
+                                     !plan.stages.empty() && (!pixel || pixel->kind == ShaderSourceKind::Null) &&
+                                     !pass.shader(ShaderStage::Geometry) && !pass.shader(ShaderStage::Hull);
+    if (fixedFunctionPixels) {
+        const ShaderDesc* desc = standInPixelShader(pass, *vertex);
+        if (auto job = standInJob(desc, kStandInPixelEntry, plan.stages.back().profile.dx9)) plan.stages.push_back(*job);
+    }
+}
+
+// Stages GL cannot draw without: a compute shader in a pass, a missing vertex or pixel shader
+// (with no stand-in for it), half of a tessellation pair.
+void EffectCompiler::checkPipelineShape(PassPlan& plan, const TechniqueDesc& t, const PassDesc& pass) {
+    if (const ShaderDesc* cs = pass.shader(ShaderStage::Compute); cs && cs->kind != ShaderSourceKind::Null)
+        notRunnable(plan, t, cs->location, "pass '" + pass.name + "' sets a compute shader");
+    auto has = [&](ShaderStage st) {
+        const ShaderDesc* s = pass.shader(st);
+        return s && s->kind == ShaderSourceKind::Hlsl;
+    };
+    auto missing = [&](ShaderStage st) { return !pass.shader(st) || pass.shader(st)->kind == ShaderSourceKind::Null; };
+    if (missing(ShaderStage::Vertex) && missing(ShaderStage::Pixel))
+        notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex or pixel shader (fixed-function pipeline)");
+    else if (missing(ShaderStage::Vertex) && (plan.stages.empty() || plan.stages.front().desc->stage != ShaderStage::Vertex))
+        notRunnable(plan, t, pass.location, "pass '" + pass.name + "' has no vertex shader (fixed-function vertex processing)");
+    else if (missing(ShaderStage::Pixel) && (plan.stages.empty() || plan.stages.back().desc->stage != ShaderStage::Pixel))
+        notRunnable(plan, t, pass.location,
+                    "pass '" + pass.name + "' has no pixel shader (" +
+                        (t.syntax == TechniqueSyntax::D3D9 ? "fixed-function texture stages" : "a depth-only pass") + ")");
+    if (has(ShaderStage::Hull) != has(ShaderStage::Domain))
+        notRunnable(plan, t, pass.location, "pass '" + pass.name + "' needs both a hull and a domain shader");
 }
 
 std::string EffectCompiler::buildUnit() {
