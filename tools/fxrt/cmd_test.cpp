@@ -117,278 +117,387 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-}  // namespace
-
-int runTest(const ParsedArgs& args) {
-    const auto started = std::chrono::steady_clock::now();
-    if (args.positionals.size() != 1) return usageError("test", "give exactly one manifest");
-    const std::string manifestPath = args.positionals[0];
+// The command line of `fxrt test`.
+struct TestOptions {
+    std::string manifestPath;
     ContextKind kind = ContextKind::OSMesa;
+    DiagnosticsFormat format = DiagnosticsFormat::Gcc;
+    std::optional<std::pair<uint32_t, uint32_t>> shard;
+    std::optional<std::string> junitPath, jsonPath;
+    bool update = false;
+    std::string filter;
+    std::vector<std::string> wanted;  // --case
+    fs::path outDir;
+};
+
+// Returns the usage error, "" when the command line is good.
+std::string parseTestOptions(const ParsedArgs& args, TestOptions& o) {
+    if (args.positionals.size() != 1) return "give exactly one manifest";
+    o.manifestPath = args.positionals[0];
     if (auto c = args.value("context")) {
         auto parsed = parseContextKind(*c);
-        if (!parsed) return usageError("test", fmt::format("--context must be osmesa or egl, not '{}'", *c));
-        kind = *parsed;
+        if (!parsed) return fmt::format("--context must be osmesa or egl, not '{}'", *c);
+        o.kind = *parsed;
     }
-    DiagnosticsFormat format = DiagnosticsFormat::Gcc;
     if (auto f = args.value("diagnostics-format")) {
         auto parsed = parseDiagnosticsFormat(*f);
-        if (!parsed) return usageError("test", fmt::format("--diagnostics-format must be gcc, json or github, not '{}'", *f));
-        format = *parsed;
+        if (!parsed) return fmt::format("--diagnostics-format must be gcc, json or github, not '{}'", *f);
+        o.format = *parsed;
     }
-    TestRun run;
-    run.manifest = manifestPath;
-    run.timestamp = isoTimestampUtc();
     if (auto s = args.value("shard")) {
-        run.shard = parseShard(*s);
-        if (!run.shard) return usageError("test", fmt::format("--shard must be K/N with 1 <= K <= N, not '{}'", *s));
+        o.shard = parseShard(*s);
+        if (!o.shard) return fmt::format("--shard must be K/N with 1 <= K <= N, not '{}'", *s);
     }
-    const std::optional<std::string> junitPath = args.value("junit");
-    const std::optional<std::string> jsonPath = args.value("json");
-    if ((junitPath && junitPath->empty()) || (jsonPath && jsonPath->empty()))
-        return usageError("test", "--junit and --json need a file name");
-    run.updateGoldens = args.has("update-goldens");
-    const bool update = run.updateGoldens;
-    const std::string filter = args.value("filter").value_or("");
-    OutputFolder folder(fs::path(args.value("out").value_or("fxrt-test-output")));
-    const OutputFolder& out = folder;
-    run.outDir = out.dir().string();
+    o.junitPath = args.value("junit");
+    o.jsonPath = args.value("json");
+    if ((o.junitPath && o.junitPath->empty()) || (o.jsonPath && o.jsonPath->empty())) return "--junit and --json need a file name";
+    o.update = args.has("update-goldens");
+    o.filter = args.value("filter").value_or("");
+    o.wanted = args.all("case");
+    o.outDir = fs::path(args.value("out").value_or("fxrt-test-output"));
+    return {};
+}
 
-    DiagnosticReporter reporter(format);
-    const LoadOptions loadOptions = loadOptionsFrom(args);
-    std::vector<std::string> inputs = {manifestPath};
+void fail(CaseOutcome& o, std::string kind, std::string why) {
+    o.status = CaseStatus::Failed;
+    o.failureKind = std::move(kind);
+    o.message = std::move(why);
+}
 
-    // Every way out writes the reports asked for, so a CI system never reads a stale file or
-    // none: a manifest with errors is a suite error in JUnit, not an empty pass.
-    auto finish = [&](int code) {
-        run.seconds = secondsSince(started);
-        Diagnostics io;
-        if (junitPath) writeReportFile(*junitPath, junitXml(run), inputs, io);
-        if (jsonPath)
-            writeReportFile(*jsonPath,
-                            testRunJson(run).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n",
-                            inputs, io);
-        reporter.report(io);
-        reporter.finish();
-        return io.hasErrors() && code == kExitOk ? kExitError : code;
-    };
-    auto runError = [&](const Diagnostics& d) {
-        run.diagnostics.append(d);
-        reporter.report(d);
-    };
+std::string firstError(const Diagnostics& diagnostics) {
+    for (const auto& d : diagnostics.items())
+        if (d.severity == Severity::Error) return d.message;
+    return {};
+}
 
-    TestManifest manifest = loadTestManifest(manifestPath, {loadOptions.root, loadOptions.allowPathsOutside});
+// The case's line; its diagnostics go under it.
+void printCaseLine(const CaseOutcome& o) {
+    switch (o.status) {
+    case CaseStatus::Passed: std::printf("PASS %s (%s)\n", o.name.c_str(), o.message.c_str()); break;
+    case CaseStatus::Updated: std::printf("UPDATED %s -> %s\n", o.name.c_str(), o.goldenPath.c_str()); break;
+    case CaseStatus::Failed:
+        std::printf("FAIL %s: %s%s\n", o.name.c_str(), o.message.c_str(),
+                    o.diffPath.empty() ? "" : fmt::format(" (diff: {})", o.diffPath).c_str());
+        break;
+    }
+    std::fflush(stdout);
+}
+
+ReportCase reportCase(const CaseOutcome& o) {
+    ReportCase rc;
+    rc.name = o.name;
+    rc.passed = o.status != CaseStatus::Failed;
+    rc.updated = o.status == CaseStatus::Updated;
+    rc.message = o.message;
+    rc.goldenPath = o.goldenCopy;
+    rc.actualPath = o.actualPath;
+    rc.diffPath = o.diffPath;
+    return rc;
+}
+
+// One run of `fxrt test` after its command line was checked.
+class TestCommand {
+public:
+    TestCommand(TestOptions options, LoadOptions loadOptions, std::chrono::steady_clock::time_point started)
+        : m_options(std::move(options)), m_load(std::move(loadOptions)), m_started(started), m_folder(m_options.outDir),
+          m_reporter(m_options.format), m_inputs{m_options.manifestPath} {
+        m_run.manifest = m_options.manifestPath;
+        m_run.timestamp = isoTimestampUtc();
+        m_run.shard = m_options.shard;
+        m_run.updateGoldens = m_options.update;
+        m_run.outDir = m_folder.dir().string();
+    }
+
+    int run();
+
+private:
+    int finish(int code);
+    void runError(const Diagnostics& d) {
+        m_run.diagnostics.append(d);
+        m_reporter.report(d);
+    }
+    std::string unknownCase(const TestManifest& manifest) const;
+    std::vector<const TestCase*> selectCases(const TestManifest& manifest, size_t& matching) const;
+    bool prepareOutputFolder(const TestManifest& manifest);
+    CaseOutcome runCase(const TestCase& tc, RenderSession& session);
+    std::string uniqueBaseName(const std::string& caseName);
+    RenderRequest caseRequest(const TestCase& tc) const;
+    void judge(CaseOutcome& o, const TestCase& tc, const RenderOutput& r, const std::string& base,
+               const std::vector<std::string>& caseInputs);
+    void writeGolden(CaseOutcome& o, const TestCase& tc, const Image& image);
+    void compareWithGolden(CaseOutcome& o, const TestCase& tc, const Image& image, const std::string& base);
+    void copyGolden(CaseOutcome& o, const TestCase& tc, const std::string& base, std::vector<std::string> inputs);
+    int summarize(const std::vector<ReportCase>& report);
+
+    const TestOptions m_options;
+    const LoadOptions m_load;
+    const std::chrono::steady_clock::time_point m_started;
+    TestRun m_run;
+    OutputFolder m_folder;
+    DiagnosticReporter m_reporter;
+    std::vector<std::string> m_inputs;  // every file the run read: no report may replace one
+    std::set<std::string> m_bases;      // the cases' file names so far
+};
+
+int TestCommand::run() {
+    TestManifest manifest = loadTestManifest(m_options.manifestPath, {m_load.root, m_load.allowPathsOutside});
     runError(manifest.diagnostics);
     if (manifest.diagnostics.hasErrors()) return finish(kExitError);
+    if (std::string error = unknownCase(manifest); !error.empty()) return usageError("test", error);
+    size_t matching = 0;
+    const std::vector<const TestCase*> selected = selectCases(manifest, matching);
+    if (matching == 0) {
+        Diagnostics none;
+        none.error({m_options.manifestPath, 0, 0}, m_options.filter.empty() && m_options.wanted.empty()
+                                                       ? "the manifest has no cases"
+                                                       : "no case matches --filter/--case");
+        runError(none);
+        return finish(kExitError);
+    }
+    if (selected.empty()) {
+        // More shards than cases: this shard has nothing to run, which is not a failure.
+        std::printf("shard %u/%u: no case (of %zu selected)\n0 passed, 0 failed\n", m_run.shard->first, m_run.shard->second,
+                    matching);
+        return finish(kExitOk);
+    }
 
-    const std::vector<std::string> wanted = args.all("case");
-    for (const std::string& name : wanted) {
+    Diagnostics setup;
+    std::unique_ptr<RenderSession> session = RenderSession::create(m_options.kind, setup);
+    runError(setup);
+    if (!session || !prepareOutputFolder(manifest)) return finish(kExitError);
+    m_run.renderer = session->renderer();
+    std::printf("renderer: %s\n", m_run.renderer.c_str());
+    if (m_run.shard)
+        std::printf("shard %u/%u: %zu of %zu cases\n", m_run.shard->first, m_run.shard->second, selected.size(), matching);
+
+    std::vector<ReportCase> report;
+    for (const TestCase* tc : selected) {
+        CaseOutcome o = runCase(*tc, *session);
+        printCaseLine(o);
+        m_reporter.report(o.diagnostics);
+        report.push_back(reportCase(o));
+        m_run.cases.push_back(std::move(o));
+    }
+    return summarize(report);
+}
+
+// Every way out writes the reports asked for, so a CI system never reads a stale file or
+// none: a manifest with errors is a suite error in JUnit, not an empty pass.
+int TestCommand::finish(int code) {
+    m_run.seconds = secondsSince(m_started);
+    Diagnostics io;
+    if (m_options.junitPath) writeReportFile(*m_options.junitPath, junitXml(m_run), m_inputs, io);
+    if (m_options.jsonPath)
+        writeReportFile(*m_options.jsonPath,
+                        testRunJson(m_run).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n",
+                        m_inputs, io);
+    m_reporter.report(io);
+    m_reporter.finish();
+    return io.hasErrors() && code == kExitOk ? kExitError : code;
+}
+
+// The usage error for a --case the manifest does not have ("" when it has them all).
+std::string TestCommand::unknownCase(const TestManifest& manifest) const {
+    for (const std::string& name : m_options.wanted) {
         bool found = false;
         std::vector<std::string_view> names;
         for (const auto& c : manifest.cases) {
             found = found || c.name == name;
             names.push_back(c.name);
         }
-        if (!found) {
-            const std::string best = closestMatch(name, names);
-            return usageError("test", fmt::format("--case '{}': {} has no such case{}", name, manifestPath,
-                                                  best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best)));
-        }
+        if (found) continue;
+        const std::string best = closestMatch(name, names);
+        return fmt::format("--case '{}': {} has no such case{}", name, m_options.manifestPath,
+                           best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best));
     }
+    return {};
+}
+
+// The cases this shard runs; `matching` counts those --filter and --case select in all shards.
+std::vector<const TestCase*> TestCommand::selectCases(const TestManifest& manifest, size_t& matching) const {
+    const std::vector<std::string>& wanted = m_options.wanted;
     std::vector<const TestCase*> selected;
-    size_t matching = 0;
     for (size_t i = 0; i < manifest.cases.size(); ++i) {
         const TestCase& c = manifest.cases[i];
-        if (!filter.empty() && !matchesFilter(c.name, filter)) continue;
+        if (!m_options.filter.empty() && !matchesFilter(c.name, m_options.filter)) continue;
         if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), c.name) == wanted.end()) continue;
         ++matching;
         // Shards split by the case's index in the manifest: stable whatever is filtered.
-        if (run.shard && i % run.shard->second != run.shard->first - 1) continue;
+        if (m_run.shard && i % m_run.shard->second != m_run.shard->first - 1) continue;
         selected.push_back(&c);
     }
-    if (matching == 0) {
-        Diagnostics none;
-        none.error({manifestPath, 0, 0}, filter.empty() && wanted.empty() ? "the manifest has no cases"
-                                                                          : "no case matches --filter/--case");
-        runError(none);
-        return finish(kExitError);
-    }
-    if (selected.empty()) {
-        // More shards than cases: this shard has nothing to run, which is not a failure.
-        std::printf("shard %u/%u: no case (of %zu selected)\n0 passed, 0 failed\n", run.shard->first, run.shard->second,
-                    matching);
-        return finish(kExitOk);
-    }
+    return selected;
+}
 
-    Diagnostics setup;
-    std::unique_ptr<RenderSession> session = RenderSession::create(kind, setup);
-    runError(setup);
-    if (!session) return finish(kExitError);
+// Creates the folder and removes the previous run's files from it, never a golden, an effect
+// or a texture of this manifest.
+bool TestCommand::prepareOutputFolder(const TestManifest& manifest) {
     std::error_code ec;
-    fs::create_directories(out.dir(), ec);
+    fs::create_directories(m_folder.dir(), ec);
     if (ec) {
         Diagnostics mkdir;
-        mkdir.error({out.dir().string(), 0, 0}, "cannot create folder: " + ec.message());
+        mkdir.error({m_folder.dir().string(), 0, 0}, "cannot create folder: " + ec.message());
         runError(mkdir);
-        return finish(kExitError);
+        return false;
     }
-    std::vector<std::string> keep = {manifestPath};
+    std::vector<std::string> keep = {m_options.manifestPath};
     for (const auto& c : manifest.cases) {
         keep.push_back(c.goldenPath);
         keep.push_back(c.request.effectPath);
         for (const auto& t : c.request.textures) keep.push_back(t.path);
     }
-    folder.clearPrevious(keep);
-    run.renderer = session->renderer();
-    std::printf("renderer: %s\n", run.renderer.c_str());
-    if (run.shard)
-        std::printf("shard %u/%u: %zu of %zu cases\n", run.shard->first, run.shard->second, selected.size(), matching);
+    m_folder.clearPrevious(keep);
+    return true;
+}
 
-    std::set<std::string> bases;
-    std::vector<ReportCase> report;
-    for (const TestCase* tc : selected) {
-        const auto caseStarted = std::chrono::steady_clock::now();
-        CaseOutcome o;
-        o.name = tc->name;
-        o.location = tc->location;
-        o.tolerance = tc->tolerance;
-        o.goldenPath = tc->goldenPath;
-        Diagnostics& io = o.diagnostics;
-        std::string base = safeFileName(tc->name);
-        for (int n = 2; !bases.insert(base).second; ++n) base = safeFileName(tc->name) + "-" + std::to_string(n);
-        auto failWith = [&](std::string kind, std::string why) {
-            o.status = CaseStatus::Failed;
-            o.failureKind = std::move(kind);
-            o.message = std::move(why);
-        };
+CaseOutcome TestCommand::runCase(const TestCase& tc, RenderSession& session) {
+    const auto caseStarted = std::chrono::steady_clock::now();
+    CaseOutcome o;
+    o.name = tc.name;
+    o.location = tc.location;
+    o.tolerance = tc.tolerance;
+    o.goldenPath = tc.goldenPath;
+    const std::string base = uniqueBaseName(tc.name);
+    RenderOutput r = session.render(caseRequest(tc));
+    o.diagnostics.append(r.diagnostics);
+    o.technique = r.technique;
+    o.missingTextures = r.missingTextures;
+    m_inputs.insert(m_inputs.end(), r.inputs.begin(), r.inputs.end());
+    std::vector<std::string> caseInputs = r.inputs;
+    caseInputs.push_back(m_options.manifestPath);
+    judge(o, tc, r, base, caseInputs);
+    if (o.status != CaseStatus::Failed && o.diagnostics.hasErrors()) fail(o, "output", "writing its output failed");
+    copyGolden(o, tc, base, caseInputs);
+    o.seconds = secondsSince(caseStarted);
+    return o;
+}
 
-        RenderRequest request = tc->request;
-        // The manifest's -I/-D first, the command line's after them (a -D wins over a define
-        // of the same name in the manifest).
-        for (const auto& dir : loadOptions.includeDirs) request.loadOptions.includeDirs.push_back(dir);
-        for (const auto& define : loadOptions.defines) mergeDefine(request.loadOptions.defines, define);
-        request.loadOptions.allowPathsOutside = loadOptions.allowPathsOutside;
-        request.loadOptions.root = loadOptions.root.empty() ? PathSandbox::defaultRoot(manifestPath) : loadOptions.root;
-        RenderOutput r = session->render(request);
-        io.append(r.diagnostics);
-        o.technique = r.technique;
-        o.missingTextures = r.missingTextures;
-        inputs.insert(inputs.end(), r.inputs.begin(), r.inputs.end());
-        std::vector<std::string> caseInputs = r.inputs;
-        caseInputs.push_back(manifestPath);
-        const std::string actualPath = (out.dir() / (base + ".actual.png")).string();
-        const std::string goldenCopy = (out.dir() / "golden" / (base + ".png")).string();
-        auto copyGolden = [&] {
-            std::vector<std::string> copyInputs = caseInputs;
-            copyInputs.push_back(tc->goldenPath);
-            if (outputRefusal(goldenCopy, copyInputs)) return;  // never onto an input or the golden itself
-            DiskFileSystem disk;
-            auto bytes = disk.readFile(tc->goldenPath);
-            if (!bytes) return;
-            fs::create_directories(fs::path(goldenCopy).parent_path(), ec);
-            Diagnostics ignored;  // the report then shows "no golden"; the case's result stands
-            if (writeFileAtomically(goldenCopy, *bytes, ignored)) {
-                folder.record(goldenCopy);
-                o.goldenCopy = goldenCopy;
-            }
-        };
-        auto firstError = [&]() -> std::string {
-            for (const auto& d : r.diagnostics.items())
-                if (d.severity == Severity::Error) return d.message;
-            return {};
-        };
+// The case's name as a file name, numbered where two cases come out the same.
+std::string TestCommand::uniqueBaseName(const std::string& caseName) {
+    std::string base = safeFileName(caseName);
+    for (int n = 2; !m_bases.insert(base).second; ++n) base = safeFileName(caseName) + "-" + std::to_string(n);
+    return base;
+}
 
-        if (!r.image) {
-            failWith("no-render", "could not render: " + firstError());
-        } else if (auto refusal = outputRefusal(update ? tc->goldenPath : actualPath, caseInputs)) {
-            failWith("output", *refusal + "; nothing written");
-        } else if (PathSandbox::resolved(actualPath) == PathSandbox::resolved(tc->goldenPath)) {
-            failWith("output", fmt::format("golden {} is where the actual image goes; name another golden or --out",
-                                           tc->goldenPath));
-        } else {
-            if (writePngFile(*r.image, actualPath, io)) {
-                folder.record(actualPath);
-                o.actualPath = actualPath;
-            }
-            if (r.diagnostics.hasErrors()) {
-                // Drawn, but wrong (an error texture, a GL error, ...): never a pass, never a golden.
-                failWith("render-error", fmt::format("the render had {}: {}{}", plural(r.diagnostics.errorCount(), "error"),
-                                                     firstError(), update ? "; no golden written" : ""));
-            } else if (update) {
-                fs::create_directories(fs::path(tc->goldenPath).parent_path(), ec);
-                if (writePngFile(*r.image, tc->goldenPath, io)) {
-                    o.status = CaseStatus::Updated;
-                    o.message = "golden updated: " + tc->goldenPath;
-                } else {
-                    failWith("output", "could not write the golden " + tc->goldenPath);
-                }
-            } else if (ImageReadResult golden = readImageFile(tc->goldenPath); !golden.image) {
-                io.append(golden.diagnostics);
-                failWith("no-golden", fmt::format("golden {} unreadable or missing (create it with --update-goldens)",
-                                                  tc->goldenPath));
-            } else {
-                CompareResult cmp = compareImages(*golden.image, *r.image, tc->tolerance);
-                o.message = cmp.summary;
-                if (cmp.passed) {
-                    o.status = CaseStatus::Passed;
-                } else {
-                    failWith("mismatch", cmp.summary);
-                    if (!cmp.diff.empty()) {
-                        const std::string diffPath = (out.dir() / (base + ".diff.png")).string();
-                        if (writePngFile(cmp.diff, diffPath, io)) {
-                            folder.record(diffPath);
-                            o.diffPath = diffPath;
-                        }
-                    }
-                }
-                cmp.diff = Image();
-                o.comparison = std::move(cmp);
-            }
-        }
-        if (o.status != CaseStatus::Failed && io.hasErrors()) failWith("output", "writing its output failed");
-        copyGolden();
-        o.seconds = secondsSince(caseStarted);
+// The manifest's -I/-D first, the command line's after them (a -D wins over a define of the
+// same name in the manifest).
+RenderRequest TestCommand::caseRequest(const TestCase& tc) const {
+    RenderRequest request = tc.request;
+    for (const auto& dir : m_load.includeDirs) request.loadOptions.includeDirs.push_back(dir);
+    for (const auto& define : m_load.defines) mergeDefine(request.loadOptions.defines, define);
+    request.loadOptions.allowPathsOutside = m_load.allowPathsOutside;
+    request.loadOptions.root = m_load.root.empty() ? PathSandbox::defaultRoot(m_options.manifestPath) : m_load.root;
+    return request;
+}
 
-        // The case's line, then its diagnostics under it.
-        switch (o.status) {
-        case CaseStatus::Passed: std::printf("PASS %s (%s)\n", o.name.c_str(), o.message.c_str()); break;
-        case CaseStatus::Updated: std::printf("UPDATED %s -> %s\n", o.name.c_str(), o.goldenPath.c_str()); break;
-        case CaseStatus::Failed:
-            std::printf("FAIL %s: %s%s\n", o.name.c_str(), o.message.c_str(),
-                        o.diffPath.empty() ? "" : fmt::format(" (diff: {})", o.diffPath).c_str());
-            break;
-        }
-        std::fflush(stdout);
-        reporter.report(o.diagnostics);
-
-        ReportCase rc;
-        rc.name = o.name;
-        rc.passed = o.status != CaseStatus::Failed;
-        rc.updated = o.status == CaseStatus::Updated;
-        rc.message = o.message;
-        rc.goldenPath = o.goldenCopy;
-        rc.actualPath = o.actualPath;
-        rc.diffPath = o.diffPath;
-        report.push_back(std::move(rc));
-        run.cases.push_back(std::move(o));
+// Writes the actual image and decides the case: passed, updated or why it failed.
+void TestCommand::judge(CaseOutcome& o, const TestCase& tc, const RenderOutput& r, const std::string& base,
+                        const std::vector<std::string>& caseInputs) {
+    const bool update = m_options.update;
+    const std::string actualPath = (m_folder.dir() / (base + ".actual.png")).string();
+    if (!r.image) return fail(o, "no-render", "could not render: " + firstError(r.diagnostics));
+    if (auto refusal = outputRefusal(update ? tc.goldenPath : actualPath, caseInputs))
+        return fail(o, "output", *refusal + "; nothing written");
+    if (PathSandbox::resolved(actualPath) == PathSandbox::resolved(tc.goldenPath))
+        return fail(o, "output",
+                    fmt::format("golden {} is where the actual image goes; name another golden or --out", tc.goldenPath));
+    if (writePngFile(*r.image, actualPath, o.diagnostics)) {
+        m_folder.record(actualPath);
+        o.actualPath = actualPath;
     }
+    if (r.diagnostics.hasErrors()) {
+        // Drawn, but wrong (an error texture, a GL error, ...): never a pass, never a golden.
+        fail(o, "render-error", fmt::format("the render had {}: {}{}", plural(r.diagnostics.errorCount(), "error"),
+                                            firstError(r.diagnostics), update ? "; no golden written" : ""));
+    } else if (update) {
+        writeGolden(o, tc, *r.image);
+    } else {
+        compareWithGolden(o, tc, *r.image, base);
+    }
+}
 
+void TestCommand::writeGolden(CaseOutcome& o, const TestCase& tc, const Image& image) {
+    std::error_code ec;
+    fs::create_directories(fs::path(tc.goldenPath).parent_path(), ec);
+    if (writePngFile(image, tc.goldenPath, o.diagnostics)) {
+        o.status = CaseStatus::Updated;
+        o.message = "golden updated: " + tc.goldenPath;
+    } else {
+        fail(o, "output", "could not write the golden " + tc.goldenPath);
+    }
+}
+
+// Passed within the tolerance, or a mismatch with its diff image beside the actual one.
+void TestCommand::compareWithGolden(CaseOutcome& o, const TestCase& tc, const Image& image, const std::string& base) {
+    ImageReadResult golden = readImageFile(tc.goldenPath);
+    if (!golden.image) {
+        o.diagnostics.append(golden.diagnostics);
+        return fail(o, "no-golden",
+                    fmt::format("golden {} unreadable or missing (create it with --update-goldens)", tc.goldenPath));
+    }
+    CompareResult cmp = compareImages(*golden.image, image, tc.tolerance);
+    o.message = cmp.summary;
+    if (cmp.passed) {
+        o.status = CaseStatus::Passed;
+    } else {
+        fail(o, "mismatch", cmp.summary);
+        const std::string diffPath = (m_folder.dir() / (base + ".diff.png")).string();
+        if (!cmp.diff.empty() && writePngFile(cmp.diff, diffPath, o.diagnostics)) {
+            m_folder.record(diffPath);
+            o.diffPath = diffPath;
+        }
+    }
+    cmp.diff = Image();
+    o.comparison = std::move(cmp);
+}
+
+// The golden beside report.html, for the report to show; the case's result stands either way.
+void TestCommand::copyGolden(CaseOutcome& o, const TestCase& tc, const std::string& base, std::vector<std::string> inputs) {
+    const std::string goldenCopy = (m_folder.dir() / "golden" / (base + ".png")).string();
+    inputs.push_back(tc.goldenPath);
+    if (outputRefusal(goldenCopy, inputs)) return;  // never onto an input or the golden itself
+    DiskFileSystem disk;
+    auto bytes = disk.readFile(tc.goldenPath);
+    if (!bytes) return;
+    std::error_code ec;
+    fs::create_directories(fs::path(goldenCopy).parent_path(), ec);
+    Diagnostics ignored;  // the report then shows "no golden"
+    if (writeFileAtomically(goldenCopy, *bytes, ignored)) {
+        m_folder.record(goldenCopy);
+        o.goldenCopy = goldenCopy;
+    }
+}
+
+// The HTML report and the summary line.
+int TestCommand::summarize(const std::vector<ReportCase>& report) {
     size_t passed = 0, failed = 0, updated = 0;
-    for (const auto& c : run.cases) (c.status == CaseStatus::Passed ? passed : c.status == CaseStatus::Updated ? updated : failed) += 1;
-    const std::string reportPath = (out.dir() / "report.html").string();
+    for (const auto& c : m_run.cases)
+        (c.status == CaseStatus::Passed ? passed : c.status == CaseStatus::Updated ? updated : failed) += 1;
+    const std::string reportPath = (m_folder.dir() / "report.html").string();
     Diagnostics io;
-    std::string title = "fxrt test " + manifestPath;
-    if (run.shard) title += fmt::format(" (shard {}/{})", run.shard->first, run.shard->second);
+    std::string title = "fxrt test " + m_options.manifestPath;
+    if (m_run.shard) title += fmt::format(" (shard {}/{})", m_run.shard->first, m_run.shard->second);
     if (writeHtmlReport(reportPath, title, report, io)) {
-        folder.record(reportPath);
+        m_folder.record(reportPath);
         std::printf("report: %s\n", reportPath.c_str());
     }
     runError(io);
-    if (update)
+    if (m_options.update)
         std::printf("%zu updated, %zu failed\n", updated, failed);
     else
         std::printf("%zu passed, %zu failed\n", passed, failed);
     std::fflush(stdout);
     return finish(failed == 0 && !io.hasErrors() ? kExitOk : kExitError);
+}
+
+}  // namespace
+
+int runTest(const ParsedArgs& args) {
+    const auto started = std::chrono::steady_clock::now();
+    TestOptions options;
+    if (std::string error = parseTestOptions(args, options); !error.empty()) return usageError("test", error);
+    TestCommand command(std::move(options), loadOptionsFrom(args), started);
+    return command.run();
 }
 
 }  // namespace fxrt::cli
