@@ -105,12 +105,20 @@ std::string framePath(const std::string& pattern, size_t index) {
     return pattern.substr(0, p) + number + pattern.substr(d + 1);
 }
 
-int runRender(const ParsedArgs& args) {
-    if (args.positionals.size() != 1) return usageError("render", "give exactly one effect file");
-    const auto out = args.value("output");
-    if (!out || out->empty()) return usageError("render", "no output file given (-o out.png)");
+namespace {
 
-    RenderRequest request;
+// A whole number in [lo, hi], or nullopt.
+std::optional<uint32_t> parseCount(const std::string& text, long lo, long hi) {
+    char* end = nullptr;
+    const long n = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end || n < lo || n > hi) return std::nullopt;
+    return uint32_t(n);
+}
+
+// Each of these parses part of `fxrt render`'s command line into the request and returns the
+// usage error, "" when that part is good.
+
+std::string parseEffectAndTarget(const ParsedArgs& args, RenderRequest& request, ContextKind& kind) {
     request.effectPath = args.positionals[0];
     request.loadOptions = loadOptionsFrom(args);
     request.technique = args.value("technique").value_or("");
@@ -119,88 +127,153 @@ int runRender(const ParsedArgs& args) {
     request.previewValues = !args.has("no-preview-values");
     if (auto size = args.value("size")) {
         auto parsed = parseSize(*size);
-        if (!parsed) return usageError("render", fmt::format("--size must be WxH (1..16384 each), not '{}'", *size));
+        if (!parsed) return fmt::format("--size must be WxH (1..16384 each), not '{}'", *size);
         request.width = parsed->first;
         request.height = parsed->second;
     }
-    ContextKind kind = ContextKind::OSMesa;
     if (auto c = args.value("context")) {
         auto parsed = parseContextKind(*c);
-        if (!parsed) return usageError("render", fmt::format("--context must be osmesa or egl, not '{}'", *c));
+        if (!parsed) return fmt::format("--context must be osmesa or egl, not '{}'", *c);
         kind = *parsed;
     }
+    return {};
+}
+
+std::string parseTiming(const ParsedArgs& args, RenderRequest& request) {
     request.timedFrames = 10;
     if (auto f = args.value("timed-frames")) {
-        char* end = nullptr;
-        const long n = std::strtol(f->c_str(), &end, 10);
-        if (end == f->c_str() || *end || n < 0 || n > 10000)
-            return usageError("render", fmt::format("--timed-frames must be 0..10000, not '{}'", *f));
-        request.timedFrames = uint32_t(n);
+        const auto n = parseCount(*f, 0, 10000);
+        if (!n) return fmt::format("--timed-frames must be 0..10000, not '{}'", *f);
+        request.timedFrames = *n;
     }
     if (auto f = args.value("frames")) {
-        char* end = nullptr;
-        const long n = std::strtol(f->c_str(), &end, 10);
-        if (end == f->c_str() || *end || n < 1 || n > 10000)
-            return usageError("render", fmt::format("--frames must be 1..10000, not '{}'", *f));
-        request.frameCount = uint32_t(n);
+        const auto n = parseCount(*f, 1, 10000);
+        if (!n) return fmt::format("--frames must be 1..10000, not '{}'", *f);
+        request.frameCount = *n;
         request.timedFrames = 0;  // a sequence is for looking at, not for timing
     }
     if (auto f = args.value("fps")) {
         const auto v = parseValueList(*f);
         if (!v || v->size() != 1 || !((*v)[0] > 0 && (*v)[0] <= 1000))
-            return usageError("render", fmt::format("--fps must be a number in (0, 1000], not '{}'", *f));
+            return fmt::format("--fps must be a number in (0, 1000], not '{}'", *f);
         request.fps = float((*v)[0]);
     }
     if (auto t = args.value("time")) {
         const auto v = parseValueList(*t);
         if (!v || v->size() != 1 || !std::isfinite((*v)[0]) || std::abs((*v)[0]) > 1e7)
-            return usageError("render", fmt::format("--time must be a number of seconds, not '{}'", *t));
+            return fmt::format("--time must be a number of seconds, not '{}'", *t);
         request.time = float((*v)[0]);
     }
+    return {};
+}
+
+std::string parseScene(const ParsedArgs& args, RenderRequest& request) {
     for (const std::string& c : args.all("camera"))
-        if (std::string error = parseCameraArgument(c, request.camera); !error.empty()) return usageError("render", error);
+        if (std::string error = parseCameraArgument(c, request.camera); !error.empty()) return error;
     if (auto input = args.value("input")) {
-        if (input->empty()) return usageError("render", "--input needs an image file");
+        if (input->empty()) return "--input needs an image file";
         request.inputImage = *input;
     }
     if (auto mesh = args.value("mesh")) {
-        if (mesh->empty()) return usageError("render", "--mesh needs a .obj, .gltf or .glb file");
+        if (mesh->empty()) return "--mesh needs a .obj, .gltf or .glb file";
         request.meshPath = *mesh;
     }
+    return {};
+}
+
+// A sequence writes frame_0000.png ... into -o when it is a folder, else fills -o's %d;
+// `pattern` stays "" for a single frame.
+std::string parseFramePattern(const std::string& out, const RenderRequest& request, std::string& pattern) {
     // The frames are read back before any is written: bound what that holds.
     if (uint64_t(request.frameCount) * request.width * request.height * 4 > (1ull << 30))
-        return usageError("render", fmt::format("--frames {} at {}x{} would hold more than 1 GiB of images; render fewer "
-                                                "frames or smaller ones",
-                                                request.frameCount, request.width, request.height));
-    // A sequence writes frame_0000.png ... into -o when it is a folder, else fills -o's %d.
-    std::string pattern;
-    if (request.frameCount > 1) {
-        std::error_code ec;
-        const bool folder = out->back() == '/' || std::filesystem::is_directory(*out, ec);
-        if (folder) pattern = (std::filesystem::path(*out) / "frame_%04d.png").string();
-        else if (out->find('%') != std::string::npos) pattern = *out;
-        else
-            return usageError("render", fmt::format("with --frames {}, -o must be a folder or a pattern such as "
-                                                    "frame_%04d.png, not '{}'", request.frameCount, *out));
-        if (!validFramePattern(pattern))
-            return usageError("render", fmt::format("-o pattern '{}' must hold exactly one %d or %0Nd and no other %", pattern));
-    }
+        return fmt::format("--frames {} at {}x{} would hold more than 1 GiB of images; render fewer frames or smaller ones",
+                           request.frameCount, request.width, request.height);
+    if (request.frameCount <= 1) return {};
+    std::error_code ec;
+    const bool folder = out.back() == '/' || std::filesystem::is_directory(out, ec);
+    if (folder) pattern = (std::filesystem::path(out) / "frame_%04d.png").string();
+    else if (out.find('%') != std::string::npos) pattern = out;
+    else
+        return fmt::format("with --frames {}, -o must be a folder or a pattern such as frame_%04d.png, not '{}'",
+                           request.frameCount, out);
+    if (!validFramePattern(pattern))
+        return fmt::format("-o pattern '{}' must hold exactly one %d or %0Nd and no other %", pattern);
+    return {};
+}
+
+std::string parseOverrides(const ParsedArgs& args, RenderRequest& request) {
     const SourceLocation commandLine{"<command line>", 0, 0};
     for (const std::string& s : args.all("set")) {
         const auto eq = s.find('=');
-        if (eq == std::string::npos || eq == 0) return usageError("render", fmt::format("--set needs NAME=VALUE, not '{}'", s));
+        if (eq == std::string::npos || eq == 0) return fmt::format("--set needs NAME=VALUE, not '{}'", s);
         auto values = parseValueList(s.substr(eq + 1));
-        if (!values)
-            return usageError("render", fmt::format("--set {}: '{}' is not a list of numbers", s.substr(0, eq), s.substr(eq + 1)));
+        if (!values) return fmt::format("--set {}: '{}' is not a list of numbers", s.substr(0, eq), s.substr(eq + 1));
         request.parameters.push_back({s.substr(0, eq), *values, commandLine});
     }
     for (const std::string& t : args.all("texture")) {
         const auto eq = t.find('=');
         if (eq == std::string::npos || eq == 0 || eq + 1 == t.size())
-            return usageError("render", fmt::format("--texture needs NAME=PATH, not '{}'", t));
+            return fmt::format("--texture needs NAME=PATH, not '{}'", t);
         request.textures.push_back({t.substr(0, eq), t.substr(eq + 1), commandLine});
     }
+    return {};
+}
 
+// Where each rendered image goes: -o, or the pattern's frames 0, 1, ...
+std::vector<std::pair<std::string, const Image*>> imageOutputs(const std::string& out, const std::string& pattern,
+                                                               const RenderOutput& result) {
+    std::vector<std::pair<std::string, const Image*>> outputs;
+    if (pattern.empty()) {
+        outputs.emplace_back(out, &*result.image);
+        return outputs;
+    }
+    if (!std::filesystem::path(pattern).parent_path().empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(std::filesystem::path(pattern).parent_path(), ec);
+    }
+    outputs.emplace_back(framePath(pattern, 0), &*result.image);
+    for (size_t i = 0; i < result.sequence.size(); ++i) outputs.emplace_back(framePath(pattern, i + 1), &result.sequence[i]);
+    return outputs;
+}
+
+// Writes every image, stopping at the first that cannot be written (an input is never
+// replaced); the errors are in `written`.
+bool writeImages(const std::vector<std::pair<std::string, const Image*>>& outputs, const std::vector<std::string>& inputs,
+                 Diagnostics& written) {
+    for (const auto& [path, image] : outputs) {
+        if (auto refusal = outputRefusal(path, inputs)) {
+            written.error({path, 0, 0}, *refusal + "; nothing written");
+            return false;
+        }
+        if (!writePngFile(*image, path, written)) return false;
+    }
+    return true;
+}
+
+void printRenderSummary(const RenderRequest& request, const RenderOutput& result, const std::string& renderer,
+                        const std::string& out, const std::vector<std::pair<std::string, const Image*>>& outputs,
+                        bool sequence) {
+    std::printf("renderer: %s\n", renderer.c_str());
+    const std::string scene = !result.drewMesh           ? std::string("none (every pass draws a full-screen quad or nothing)")
+                              : request.meshPath.empty() ? request.scene
+                                                         : request.meshPath;
+    std::printf("technique: %s, scene: %s, %ux%u\n", result.technique.c_str(), scene.c_str(), request.width, request.height);
+    if (request.timedFrames > 0)
+        std::printf("frame time: %.2f ms median of %u frames (first frame %.2f ms, includes llvmpipe shader JIT)\n",
+                    result.medianFrameMs, request.timedFrames, result.firstFrameMs);
+    else
+        std::printf("frame time: first frame %.2f ms (includes llvmpipe shader JIT)\n", result.firstFrameMs);
+    if (!sequence)
+        std::printf("wrote %s\n", out.c_str());
+    else
+        std::printf("wrote %zu frames (%s .. %s) at %g fps from TIME %g s\n", outputs.size(), outputs.front().first.c_str(),
+                    outputs.back().first.c_str(), double(request.fps), double(request.time));
+}
+
+// Renders the checked request and writes its images; --json FILE gets the frame's facts on
+// every way out.
+int renderAndWrite(const ParsedArgs& args, const RenderRequest& request, ContextKind kind, const std::string& out,
+                   const std::string& pattern) {
     DiagnosticReporter reporter(DiagnosticsFormat::Gcc);
     Diagnostics setup;
     std::unique_ptr<RenderSession> session = RenderSession::create(kind, setup);
@@ -208,7 +281,6 @@ int runRender(const ParsedArgs& args) {
     RenderOutput result;
     Diagnostics written;
     std::string wrote;
-    // --json FILE: the frame's facts, written on every way out once the request is valid.
     auto finish = [&](int code) {
         const auto json = args.value("json");
         if (!json) return code;
@@ -227,48 +299,35 @@ int runRender(const ParsedArgs& args) {
     result = session->render(request);
     reporter.report(result.diagnostics);
     if (!result.image) return finish(kExitError);
-    std::vector<std::pair<std::string, const Image*>> outputs;
-    if (pattern.empty()) {
-        outputs.emplace_back(*out, &*result.image);
-    } else {
-        if (!std::filesystem::path(pattern).parent_path().empty()) {
-            std::error_code ec;
-            std::filesystem::create_directories(std::filesystem::path(pattern).parent_path(), ec);
-        }
-        outputs.emplace_back(framePath(pattern, 0), &*result.image);
-        for (size_t i = 0; i < result.sequence.size(); ++i) outputs.emplace_back(framePath(pattern, i + 1), &result.sequence[i]);
-    }
-    for (const auto& [path, image] : outputs) {
-        if (auto refusal = outputRefusal(path, result.inputs)) {
-            written.error({path, 0, 0}, *refusal + "; nothing written");
-            reporter.report(written);
-            return finish(kExitError);
-        }
-        if (!writePngFile(*image, path, written)) {
-            reporter.report(written);
-            return finish(kExitError);
-        }
+    const auto outputs = imageOutputs(out, pattern, result);
+    if (!writeImages(outputs, result.inputs, written)) {
+        reporter.report(written);
+        return finish(kExitError);
     }
     wrote = outputs.front().first;
-    std::printf("renderer: %s\n", session->renderer().c_str());
-    const std::string scene = !result.drewMesh           ? std::string("none (every pass draws a full-screen quad or nothing)")
-                              : request.meshPath.empty() ? request.scene
-                                                         : request.meshPath;
-    std::printf("technique: %s, scene: %s, %ux%u\n", result.technique.c_str(), scene.c_str(), request.width, request.height);
-    if (request.timedFrames > 0)
-        std::printf("frame time: %.2f ms median of %u frames (first frame %.2f ms, includes llvmpipe shader JIT)\n",
-                    result.medianFrameMs, request.timedFrames, result.firstFrameMs);
-    else
-        std::printf("frame time: first frame %.2f ms (includes llvmpipe shader JIT)\n", result.firstFrameMs);
-    if (pattern.empty())
-        std::printf("wrote %s\n", out->c_str());
-    else
-        std::printf("wrote %zu frames (%s .. %s) at %g fps from TIME %g s\n", outputs.size(), outputs.front().first.c_str(),
-                    outputs.back().first.c_str(), double(request.fps), double(request.time));
+    printRenderSummary(request, result, session->renderer(), out, outputs, !pattern.empty());
     // The image is written either way (it shows the error texture); errors such as a missing
     // texture still fail the command.
     if (result.diagnostics.hasErrors()) return finish(kExitError);
     return finish(kExitOk);
+}
+
+}  // namespace
+
+int runRender(const ParsedArgs& args) {
+    if (args.positionals.size() != 1) return usageError("render", "give exactly one effect file");
+    const auto out = args.value("output");
+    if (!out || out->empty()) return usageError("render", "no output file given (-o out.png)");
+    RenderRequest request;
+    ContextKind kind = ContextKind::OSMesa;
+    std::string pattern;
+    std::string error = parseEffectAndTarget(args, request, kind);
+    if (error.empty()) error = parseTiming(args, request);
+    if (error.empty()) error = parseScene(args, request);
+    if (error.empty()) error = parseFramePattern(*out, request, pattern);
+    if (error.empty()) error = parseOverrides(args, request);
+    if (!error.empty()) return usageError("render", error);
+    return renderAndWrite(args, request, kind, *out, pattern);
 }
 
 }  // namespace fxrt::cli
