@@ -2,6 +2,7 @@
 // frame draws, a technique asked for later is compiled on demand (reusing the shaders
 // already compiled), and asking for a technique the file lacks keeps the last good effect.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -41,7 +42,8 @@ protected:
         ASSERT_TRUE(dev.device) << formatGcc(dev.diagnostics);
         m_device = std::move(dev.device);
         m_dir = std::filesystem::temp_directory_path() /
-                ("fxrt_live_effect_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+                ("fxrt_live_effect_" + std::to_string(::getpid()) + "_" +
+                 std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         std::filesystem::remove_all(m_dir);
         std::filesystem::create_directories(m_dir);
         m_path = (m_dir / "two.fx").string();

@@ -4,6 +4,7 @@
 // a pass that does not link on the worker is a failed build (the last good effect keeps
 // drawing), and without a shared context reloads still work, saying why there is no warm-up.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -52,7 +53,8 @@ protected:
         std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
         for (char& c : name)
             if (c == '/') c = '_';
-        m_dir = std::filesystem::temp_directory_path() / ("fxrt_live_warmup_" + name);
+        // The pid: two checkouts running their suites at once must not share the folder.
+        m_dir = std::filesystem::temp_directory_path() / ("fxrt_live_warmup_" + std::to_string(::getpid()) + "_" + name);
         std::filesystem::remove_all(m_dir);
         std::filesystem::create_directories(m_dir);
         m_path = (m_dir / "warm.fx").string();

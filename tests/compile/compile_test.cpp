@@ -572,7 +572,7 @@ struct TempDir {
     std::filesystem::path path;
     TempDir() {
         path = std::filesystem::temp_directory_path() /
-               ("fxrt_compile_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+               ("fxrt_compile_test_" + std::to_string(::getpid()) + "_" +
                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::remove_all(path);
         std::filesystem::create_directories(path);
