@@ -27,9 +27,11 @@ function(fxrt_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   # The test code itself at -O1 without debug info: half the compile time of -O2 -g (measured
   # 14.1 s -> 6.5 s for tests/compile/compile_test.cpp), and the suite is half the build. The
-  # libraries under test keep the build type's flags; the sanitizer build keeps its own
-  # (line tables for its reports).
-  if(NOT FXRT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # libraries under test keep the build type's flags. The sanitizer build compiles test code
+  # at -O0 and keeps its line tables (for its reports): the checks are in the libraries.
+  if(FXRT_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${name} PRIVATE -O1 -g0)
   endif()
   target_compile_definitions(${name} PRIVATE
