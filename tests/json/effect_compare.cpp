@@ -73,6 +73,12 @@ public:
               b.colorWriteMask ? std::optional<int>(*b.colorWriteMask) : std::nullopt);
         stencil(w + ".stencilFront", a.stencilFront, b.stencilFront);
         stencil(w + ".stencilBack", a.stencilBack, b.stencilBack);
+        for (size_t i = 0; i < a.targetBlendEnable.size(); ++i) {
+            const std::string target = fmt::format("{}.targets[{}]", w, i + 1);
+            field(target + ".blendEnable", a.targetBlendEnable[i], b.targetBlendEnable[i]);
+            auto mask = [](const std::optional<uint8_t>& m) { return m ? std::optional<int>(*m) : std::nullopt; };
+            field(target + ".colorWriteMask", mask(a.targetColorWriteMask[i]), mask(b.targetColorWriteMask[i]));
+        }
     }
     void binding(const std::string& w, const TargetBinding& a, const TargetBinding& b) {
         field(w + ".texture", a.texture, b.texture);

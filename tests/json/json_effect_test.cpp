@@ -298,6 +298,25 @@ TEST(JsonEffectErrors, UnknownEnumValueListsTheValidOnes) {
                                  "Vertex, Pixel, Geometry, Hull, Domain, Compute");
 }
 
+// renderState.targets: render targets 1..7 by number, each {blendEnable, colorWriteMask}.
+TEST(JsonEffectErrors, RenderTargetStatesNameTargetsOneToSeven) {
+    auto ok = parseJsonEffect(R"({"techniques": [{"passes": [{"renderState": {"targets": {"2": {"blendEnable": true,
+        "colorWriteMask": 5}}}}]}]})", "t.json");
+    ASSERT_TRUE(ok.effect) << allDiagnostics(ok);
+    const RenderState& rs = ok.effect->techniques[0].passes[0].renderState;
+    EXPECT_EQ(rs.targetBlendEnable[1], true);
+    EXPECT_EQ(rs.targetColorWriteMask[1], 5);
+    EXPECT_FALSE(rs.targetBlendEnable[0]);
+    auto zero = parseJsonEffect(R"({"techniques": [{"passes": [{"renderState": {"targets": {"0": {}}}}]}]})", "t.json");
+    EXPECT_EQ(firstError(zero), "t.json:1:58: error: render target \"0\" in \"targets\" is not 1..7");
+    auto mask = parseJsonEffect(R"({"techniques": [{"passes": [{"renderState": {"targets": {"3": {"colorWriteMask": 16}}}}]}]})",
+                                "t.json");
+    EXPECT_NE(firstError(mask).find("colorWriteMask"), std::string::npos) << firstError(mask);
+    auto key = parseJsonEffect(R"({"techniques": [{"passes": [{"renderState": {"targets": {"1": {"blend": true}}}}]}]})",
+                               "t.json");
+    EXPECT_NE(firstError(key).find("blend"), std::string::npos) << firstError(key);
+}
+
 TEST(JsonEffectErrors, DanglingTextureNamesAreErrors) {
     auto r = parseJsonEffect(R"({"textures": [{"name": "FrontMap", "renderTarget": {"format": "RGBA8", "size": [4, 4]}}],
  "samplers": [{"name": "S", "texture": "FrontMpa"}],
@@ -534,6 +553,8 @@ EffectDesc everyField() {
     rs.srgbWriteEnable = true;
     rs.multisampleEnable = false;
     rs.antialiasedLineEnable = true;
+    rs.targetBlendEnable[0] = true;
+    rs.targetColorWriteMask[2] = 0x3;
     PassTargets targets;
     targets.colorTargets = {{1, 3}, {1, -1}};
     targets.depthTarget = TargetBinding{2, -1};
