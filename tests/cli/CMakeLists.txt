@@ -63,6 +63,16 @@ if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
   add_dependencies(fxrt_cli_content_tests fxrt_cli)
 endif()
 
+# What a previewing host picks where the application would have (technique, quad states, sizes).
+if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
+  fxrt_add_test(fxrt_cli_preview_tests
+    SOURCES preview_gl_test.cpp run_process.cpp
+    DEPS fxrt::image
+    LABELS gl)
+  target_compile_definitions(fxrt_cli_preview_tests PRIVATE FXRT_CLI_PATH="$<TARGET_FILE:fxrt_cli>")
+  add_dependencies(fxrt_cli_preview_tests fxrt_cli)
+endif()
+
 # `fxrt render` over the shared corpus: the share of runnable real effects that draw a picture.
 if(TARGET fxrt_gl AND TARGET fxrt_context AND TARGET fxrt_scene)
   fxrt_add_test(fxrt_cli_corpus_render_tests

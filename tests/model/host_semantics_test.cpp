@@ -2,6 +2,8 @@
 // the names D3D hosts set (XNA's "World", DXSDK's "g_mWorldViewProjection", "matViewProj").
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fxrt/model/host_semantics.h"
 
 namespace fxrt {
@@ -85,6 +87,13 @@ TEST(HostSemantics, NamesD3DHostsSetAreBoundWhenThereIsNoSemantic) {
     auto time = hostBindingFor(param("fTime", "", 1, 1));
     ASSERT_TRUE(time);
     EXPECT_EQ(time->value, HostValue::Time);
+    // One pixel in texture coordinates (SMAA's PixelSize, blur offsets): 1/width, 1/height.
+    for (const char* name : {"PixelSize", "g_PixelSize", "TexelSize", "InvViewportSize", "g_vInvScreenSize"}) {
+        auto texel = hostBindingFor(param(name, "", 1, 2));
+        ASSERT_TRUE(texel) << name;
+        EXPECT_EQ(texel->value, HostValue::TexelSize) << name;
+    }
+    EXPECT_FALSE(hostBindingFor(param("PixelSize", "", 1, 1))) << "a float cannot hold both sizes";
     // Not host names: other words, lower-case Hungarian letters glued to a word, wrong types.
     for (const char* name : {"Worldly", "mirror", "matrix", "myWorld", "LightViewProj2", "Bones"})
         EXPECT_FALSE(hostBindingFor(param(name, ""))) << name;
@@ -189,6 +198,14 @@ TEST(HostSemantics, PreviewValuesFillWhatTheApplicationWouldHaveSet) {
         EXPECT_EQ(previewValue(param(additive, "", 1, 1)), std::vector<double>{0.0}) << additive;
     for (const char* factor : {"Zoom", "BiasScale", "OffsetScale", "Size", "XScale", "DEPTHBIAS"})
         EXPECT_EQ(previewValue(param(factor, "", 1, 1)), std::vector<double>{1.0}) << factor;
+    // A direction is a unit vector, from where unset positions preview (1,1,1) to the origin
+    // (a spot cone test against (1,1,1) failed everywhere); a float4 one has w = 0.
+    const double unit = -1.0 / std::sqrt(3.0);
+    EXPECT_EQ(previewValue(param("SpotDirection", "", 1, 3)), (std::vector<double>{unit, unit, unit}));
+    EXPECT_EQ(previewValue(param("lights[0].Direction", "", 1, 4)), (std::vector<double>{unit, unit, unit, 0.0}));
+    EXPECT_EQ(previewValue(param("g_vSpotDir", "", 1, 3)), (std::vector<double>{unit, unit, unit}));
+    EXPECT_EQ(previewValue(param("Direction", "", 1, 1)), std::vector<double>{1.0}) << "a float is no direction";
+    EXPECT_EQ(previewValue(param("Directions", "", 1, 3)), (std::vector<double>{1.0, 1.0, 1.0}));
     // The author's slider range moves it.
     ParameterDesc exponent = param("Exponent", "", 1, 1);
     exponent.annotations.push_back(Annotation{"UIMin", Value{exponent.type, {8.0}, ""}, {}});

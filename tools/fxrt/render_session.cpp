@@ -1,6 +1,7 @@
 #include "render_session.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -250,16 +251,10 @@ void addModelInputs(const RenderRequest& request, const EffectDesc& model, std::
         if (!t.resourceFile.empty()) inputs.push_back((dir / t.resourceFile).string());
 }
 
-// Whether some pass of `technique` writes a colour channel (D3D9 ColorWriteEnable, D3D10
-// RenderTargetWriteMask[0]).
-bool writesColour(const TechniqueDesc& technique) {
-    return std::any_of(technique.passes.begin(), technique.passes.end(),
-                       [](const PassDesc& p) { return p.renderState.colorWriteMask.value_or(0xF) != 0; });
-}
-
-// The technique named, else the one a SAS effect names, else the first runnable one that
-// writes colour, else the first runnable one; null after an error.
-gl::Technique* chooseTechnique(gl::Effect& effect, const RenderRequest& request, Diagnostics& d) {
+// The technique named, else the one a SAS effect names, else the runnable one that previews
+// best on the mesh (gl::PreviewFit: writes colour, draws on screen, has the mesh's data), the
+// first in the file among equals; null after an error. A note says which were passed over.
+gl::Technique* chooseTechnique(gl::Effect& effect, const gl::Mesh& mesh, const RenderRequest& request, Diagnostics& d) {
     if (!request.technique.empty()) {
         gl::Technique* named = effect.findTechnique(request.technique);
         if (!named) {
@@ -270,19 +265,27 @@ gl::Technique* chooseTechnique(gl::Effect& effect, const RenderRequest& request,
         }
         return named;
     }
-    gl::Technique* technique = nullptr;
     // A SAS effect names the technique its host runs (STANDARDSGLOBAL's Technique=).
     if (const auto& sas = effect.desc().sas;
         sas && sas->technique < effect.techniqueCount() && effect.technique(sas->technique).runnable())
-        technique = &effect.technique(sas->technique);
-    // The first runnable technique that writes colour: a depth-only technique first in the file
-    // (a shadow-map pass, `ColorWriteEnable = 0`) would draw nothing to look at.
-    for (int pass = 0; pass < 2 && !technique; ++pass)
-        for (uint32_t i = 0; i < effect.techniqueCount() && !technique; ++i)
-            if (effect.technique(i).runnable() && (pass == 1 || writesColour(effect.technique(i).desc())))
-                technique = &effect.technique(i);
-    if (!technique) d.error(request.origin, "effect has no runnable technique");
-    return technique;
+        return &effect.technique(sas->technique);
+    std::vector<std::pair<gl::Technique*, gl::PreviewFit>> candidates;
+    for (uint32_t i = 0; i < effect.techniqueCount(); ++i)
+        if (gl::Technique& t = effect.technique(i); t.runnable()) candidates.emplace_back(&t, t.previewFit(mesh));
+    if (candidates.empty()) {
+        d.error(request.origin, "effect has no runnable technique");
+        return nullptr;
+    }
+    size_t best = 0;
+    for (size_t i = 1; i < candidates.size(); ++i)
+        if (candidates[i].second.score() > candidates[best].second.score()) best = i;
+    std::vector<std::string> passedOver;  // the runnable ones before it in the file
+    for (size_t i = 0; i < best; ++i)
+        passedOver.push_back(fmt::format("'{}' {}", candidates[i].first->name(), candidates[i].second.reasons()));
+    if (!passedOver.empty())
+        d.note(request.origin, fmt::format("drawing technique '{}' (-t NAME draws another): {}",
+                                           candidates[best].first->name(), fmt::join(passedOver, "; ")));
+    return candidates[best].first;
 }
 
 // One --set: the value, or an error saying why it cannot be set.
@@ -490,7 +493,8 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     if (!built.succeeded()) return out;
     gl::Effect& effect = *built.effect;
 
-    gl::Technique* technique = chooseTechnique(effect, request, d);
+    gl::Mesh mesh = gl::Mesh::create(device, scene->data);
+    gl::Technique* technique = chooseTechnique(effect, mesh, request, d);
     if (!technique) return out;
     out.technique = technique->name();
     if (!technique->runnable()) {
@@ -504,7 +508,6 @@ RenderOutput RenderSession::render(const RenderRequest& request) {
     d.append(effect.takeDiagnostics());
     if (d.hasErrors()) return out;
 
-    gl::Mesh mesh = gl::Mesh::create(device, scene->data);
     gl::HostTarget target = gl::HostTarget::create(device, request.width, request.height);
     gl::FrameContext frame = frameFor(request, target, scene->framing);
     gl::LoadedTexture sceneImage;

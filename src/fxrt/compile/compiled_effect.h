@@ -104,6 +104,10 @@ struct CompiledPass {
     // `InputPatch<T, N>`); 0 without tessellation. A host draws a triangle mesh as 3-point
     // patches, as a D3D11 application sets a 3-control-point patch list for the same buffers.
     uint32_t patchControlPoints = 0;
+    // A stage before the rasterizer picks the target layer or viewport (SV_RenderTargetArrayIndex,
+    // SV_ViewportArrayIndex): the pass renders into a cube map or texture array in one draw
+    // (the DXSDK's CubeMapGS), an off-screen capture, not a picture of its own.
+    bool layered = false;
     bool runnable = true;
     std::vector<Unsupported> notRunnable;  // why not, when !runnable
 };

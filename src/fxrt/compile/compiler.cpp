@@ -635,6 +635,23 @@ std::vector<bool> EffectCompiler::wantedTechniques() {
     return wanted;
 }
 
+constexpr uint32_t kBuiltInLayer = 9, kBuiltInViewportIndex = 10;  // SPIR-V BuiltIn values
+
+// Whether SPIR-V module `words` decorates a variable or a block member as built-in `builtIn`.
+bool declaresBuiltIn(const std::vector<uint32_t>& words, uint32_t builtIn) {
+    constexpr uint32_t kOpDecorate = 71, kOpMemberDecorate = 72, kDecorationBuiltIn = 11;
+    constexpr size_t kHeaderWords = 5;
+    for (size_t i = kHeaderWords; i < words.size();) {
+        const uint32_t count = words[i] >> 16, op = words[i] & 0xFFFF;
+        if (count == 0 || i + count > words.size()) break;
+        if (op == kOpDecorate && count >= 4 && words[i + 2] == kDecorationBuiltIn && words[i + 3] == builtIn) return true;
+        if (op == kOpMemberDecorate && count >= 5 && words[i + 3] == kDecorationBuiltIn && words[i + 4] == builtIn)
+            return true;
+        i += count;
+    }
+    return false;
+}
+
 void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& shaders) {
     out.shaders = shaders;
     out.parameterUsed.assign(m_desc.parameters.size(), false);
@@ -659,9 +676,13 @@ void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std
     }
     std::sort(out.samplers.begin(), out.samplers.end(), [](const auto& a, const auto& b) { return a.textureUnit < b.textureUnit; });
     out.screenSpace = screenSpaceOf(out);
-    for (uint32_t index : shaders)
-        if (m_artifacts[index].shader.stage == ShaderStage::Hull)
-            out.patchControlPoints = inputPatchSize(m_artifacts[index].shader.entryPoint);
+    for (uint32_t index : shaders) {
+        const CompiledShader& shader = m_artifacts[index].shader;
+        if (shader.stage == ShaderStage::Hull) out.patchControlPoints = inputPatchSize(shader.entryPoint);
+        if (shader.stage != ShaderStage::Pixel && shader.stage != ShaderStage::Compute &&
+            (declaresBuiltIn(shader.spirv, kBuiltInLayer) || declaresBuiltIn(shader.spirv, kBuiltInViewportIndex)))
+            out.layered = true;
+    }
 }
 
 // N of the `InputPatch<T, N>` parameter of hull shader `entry` (3 when none is written).

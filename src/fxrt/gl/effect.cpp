@@ -383,6 +383,8 @@ private:
         pass.m_compiled = &cp;
         pass.m_techniqueName = tech.m_desc->name;
         *pass.m_pipeline = resolvePipelineState(pd.renderState);
+        if (pd.draw == PassDraw::Buffer || cp.screenSpace != CompiledPass::ScreenSpace::No)
+            useHostQuadStates(*pass.m_pipeline, pd.renderState);
         pass.m_pipeline->clipDistances = clipDistancesOf(m_ce, cp);
         if (pd.targets && (!pd.targets->colorTargets.empty() || pd.targets->depthTarget)) {
             bool valid = true;

@@ -169,7 +169,26 @@ std::vector<Mesh::ConstantAttribute> constantsFor(const ValueType& type, const s
     return out;
 }
 
+// Whether the host's constant for an input the mesh lacks is data of its own (constantsFor):
+// the identity of a per-instance matrix, the rest pose, D3D's white, a point size of 1.
+bool constantHasMeaning(const ValueType& type, const std::string& semantic) {
+    const std::string base = splitSemantic(semantic).base;
+    return type.isMatrix() || base == "BLENDWEIGHT" || base == "BLENDINDICES" || base == "COLOR" || base == "PSIZE";
+}
+
 }  // namespace
+
+std::vector<std::string> Pass::inputsWithoutData(const Mesh& mesh) const {
+    std::vector<std::string> out;
+    for (const Input& in : m_inputs) {
+        if (constantHasMeaning(in.type, in.semantic)) continue;
+        if (!streamFor(mesh, in.semantic).empty() || !streamNamedBy(mesh, in.semantic, in.name).empty() ||
+            !firstSetFor(mesh, in.semantic).empty())
+            continue;
+        out.push_back(in.semantic);
+    }
+    return out;
+}
 
 bool Pass::bindVertexArray(const Mesh& mesh) {
     Device& device = *m_effect->m_device;

@@ -48,6 +48,11 @@ public:
     const PassTargets* ownTargets() const {
         return m_desc->targets && !m_desc->targets->keepCurrentTargets ? &*m_desc->targets : nullptr;
     }
+    // The vertex inputs (semantics) `mesh` has no data for and that a host can only feed
+    // D3D9's constant (0,0,0,1): not a matrix, skinning data, a colour or a point size, and
+    // no stream a previewing host substitutes (bindVertexArray). A technique whose geometry
+    // depends on them (a morph-target index, a sprite stream) draws nothing recognisable.
+    std::vector<std::string> inputsWithoutData(const Mesh& mesh) const;
     // Uploads changed parameters (draw() does this itself; call it after setting
     // parameters between apply() and foreign draws).
     void commit();

@@ -167,6 +167,12 @@ PipelineState resolvePipelineState(const RenderState& s) {
     return p;
 }
 
+void useHostQuadStates(PipelineState& p, const RenderState& s) {
+    if (!s.cullMode) p.cullEnable = false;
+    if (!s.zEnable) p.depthTest = false;
+    if (!s.zWriteEnable) p.depthWrite = false;
+}
+
 SamplerState resolveSamplerState(const SamplerDesc& d) {
     SamplerState s;
     // D3D9 sampler defaults: point filtering, no mips, wrap. D3D10 SamplerState defaults:

@@ -64,6 +64,13 @@ GLenum d3dFrontFaceWinding();
 
 PipelineState resolvePipelineState(const RenderState& state);
 
+// A full-screen quad the host draws (Draw=Buffer, a post-process pass's screen-space vertex
+// shader) is drawn as post-processing hosts draw theirs (XNA/MonoGame's DepthStencilState.None
+// and CullNone, DigitalRune's full-screen quads, FX Composer's Draw=Buffer): no culling and
+// no depth test or write, where the pass sets none of them itself. A quad that wrote depth
+// hid every far-plane sky pass after it; a vertex shader that flips y culled the quad.
+void useHostQuadStates(PipelineState& pipeline, const RenderState& state);
+
 struct SamplerState {
     GLenum minFilter = GL_NEAREST, magFilter = GL_NEAREST;
     GLenum wrapS = GL_REPEAT, wrapT = GL_REPEAT, wrapR = GL_REPEAT;

@@ -60,6 +60,10 @@ std::vector<float> semanticValue(HostBinding b, const ValueType& t, const FrameC
                 out[3] = viewport.y ? 1.0f / float(viewport.y) : 0.0f;
             }
             break;
+        case HostValue::TexelSize:
+            out[0] = viewport.x ? 1.0f / float(viewport.x) : 0.0f;
+            out[1] = viewport.y ? 1.0f / float(viewport.y) : 0.0f;
+            break;
         case HostValue::LightDirection: vector(glm::normalize(f.lightDirection), 0.0f); break;
         case HostValue::LightPosition: vector(f.lightPosition(), 1.0f); break;
         case HostValue::LightColor: vector(f.lightColor, 1.0f); break;

@@ -1,6 +1,7 @@
 #include "fxrt/gl/technique.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 
@@ -15,6 +16,32 @@ bool Technique::runnable() const {
     for (const auto& p : m_passes)
         if (!p.runnable()) return false;
     return true;
+}
+
+std::string PreviewFit::reasons() const {
+    std::vector<std::string> parts;
+    if (!writesColour) parts.push_back("writes no colour");
+    if (layered) parts.push_back("renders into the layers of a cube map or texture array");
+    if (!inputsWithoutData.empty())
+        parts.push_back(fmt::format("reads {}, which the mesh lacks", fmt::join(inputsWithoutData, ", ")));
+    return fmt::format("{}", fmt::join(parts, "; "));
+}
+
+PreviewFit Technique::previewFit(const Mesh& mesh) const {
+    PreviewFit fit;
+    fit.writesColour = std::any_of(m_passes.begin(), m_passes.end(), [](const Pass& p) {
+        return p.desc().renderState.colorWriteMask.value_or(0xF) != 0;
+    });
+    for (const Pass& pass : m_passes) {
+        fit.layered = fit.layered || pass.compiled().layered;
+        const bool drawsTheMesh =
+            pass.desc().draw == PassDraw::Geometry && pass.compiled().screenSpace == CompiledPass::ScreenSpace::No;
+        if (!drawsTheMesh) continue;
+        for (std::string& semantic : pass.inputsWithoutData(mesh))
+            if (std::find(fit.inputsWithoutData.begin(), fit.inputsWithoutData.end(), semantic) == fit.inputsWithoutData.end())
+                fit.inputsWithoutData.push_back(std::move(semantic));
+    }
+    return fit;
 }
 
 Pass* Technique::findPass(std::string_view name) {

@@ -37,6 +37,20 @@ public:
     }
 };
 
+// How well a technique draws a picture of its own on a host's mesh, for a host that must pick
+// one the effect does not name (fxrt render without -t). Each field is a reason a previewing
+// host would rather draw another technique.
+struct PreviewFit {
+    bool writesColour = true;  // false: every pass masks colour off (a shadow-map or depth pre-pass)
+    bool layered = false;      // a pass picks the target layer: a cube-map capture (CompiledPass::layered)
+    // Vertex inputs of the passes that draw the mesh that it has no data for (Pass::inputsWithoutData).
+    std::vector<std::string> inputsWithoutData;
+    // Higher is better: colour matters most, then drawing on screen, then the mesh's data.
+    int score() const { return (writesColour ? 4 : 0) + (layered ? 0 : 2) + (inputsWithoutData.empty() ? 1 : 0); }
+    // "renders into a cube map or array layers; reads REFERENCE0, which the mesh lacks" ("" when perfect).
+    std::string reasons() const;
+};
+
 class Technique {
 public:
     const std::string& name() const { return m_desc->name; }
@@ -51,6 +65,7 @@ public:
     const Pass& pass(uint32_t index) const { return m_passes[index]; }
     // nullptr when there is no pass of that name.
     Pass* findPass(std::string_view name);
+    PreviewFit previewFit(const Mesh& mesh) const;
     // Draws one frame of the technique (see the header comment). False when a pass could
     // not be applied or drawn; the reasons are in the Effect's diagnostics.
     bool run(const FrameContext& frame, ScriptHost& host);

@@ -11,6 +11,7 @@ enum class HostValue : uint8_t {
     ParaboloidBasis,
     CameraPosition, CameraDirection, CameraNear, CameraFar,
     Time, ElapsedTime, ViewportSize,
+    TexelSize,  // 1/width, 1/height of the target: one pixel in texture coordinates
     LightDirection, LightPosition, LightColor,
 };
 enum class MatrixVariant : uint8_t { Plain, Inverse, Transpose, InverseTranspose };

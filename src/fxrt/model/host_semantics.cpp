@@ -1,6 +1,7 @@
 #include "fxrt/model/host_semantics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 
 namespace fxrt {
@@ -64,6 +65,9 @@ constexpr Spelling kNameOnlySpellings[] = {
     {"CAMERAPOS", HostValue::CameraPosition}, {"CAMPOS", HostValue::CameraPosition},
     {"VIEWPOS", HostValue::CameraPosition},  {"LIGHTDIR", HostValue::LightDirection},
     {"LIGHTPOS", HostValue::LightPosition},  {"SCREENSIZE", HostValue::ViewportSize},
+    // One pixel in texture coordinates (SMAA's SMAA_PIXEL_SIZE, blur offsets): 1/width, 1/height.
+    {"PIXELSIZE", HostValue::TexelSize},     {"TEXELSIZE", HostValue::TexelSize},
+    {"INVVIEWPORTSIZE", HostValue::TexelSize}, {"INVSCREENSIZE", HostValue::TexelSize},
     {"TOTALTIME", HostValue::Time},
 };
 // Semantics with a meaning for SAS hosts that fxrt leaves to the effect's default or --set:
@@ -174,7 +178,8 @@ bool typeHolds(HostValue value, const ValueType& t) {
         case HostValue::LightDirection:
         case HostValue::LightPosition:
         case HostValue::LightColor: return t.columns >= 3;
-        case HostValue::ViewportSize: return t.columns >= 2;
+        case HostValue::ViewportSize:
+        case HostValue::TexelSize: return t.columns >= 2;
         case HostValue::CameraNear:
         case HostValue::CameraFar:
         case HostValue::Time:
@@ -329,16 +334,14 @@ PixelToTexelConversions pixelToTexelConversions(const EffectDesc& effect) {
 }
 
 namespace {
-// The last word of a name ("layer1Offset", "g_fDepthBias", "LightShaftZ", "lights[0].Angle"):
-// an offset, bias, shift, angle, phase or single coordinate is added to something, so its
-// neutral value is 0, not the 1 that a factor needs (a shaft at z + 1 sits on the far plane
-// and divides by zero; a texture offset of 1 clamps every sample to the edge).
-bool namesAnAdditiveQuantity(std::string_view name) {
+// The last word of a name, upper case: "layer1Offset" OFFSET, "g_fDepthBias" BIAS,
+// "LightShaftZ" Z, "lights[0].Direction" DIRECTION, "SCREEN_OFFSET" OFFSET.
+std::string lastWordOf(std::string_view name) {
     if (const size_t cut = name.find_last_of(".]"); cut != std::string_view::npos) name = name.substr(cut + 1);
     const auto isUpper = [&](size_t i) { return std::isupper(static_cast<unsigned char>(name[i])) != 0; };
     size_t end = name.size();
     while (end > 0 && std::isdigit(static_cast<unsigned char>(name[end - 1]))) --end;
-    if (end == 0) return false;
+    if (end == 0) return {};
     size_t start = end - 1;
     if (isUpper(start)) {
         while (start > 0 && isUpper(start - 1)) --start;  // "SCREEN_OFFSET", "LightShaftZ"
@@ -346,11 +349,26 @@ bool namesAnAdditiveQuantity(std::string_view name) {
         while (start > 0 && std::islower(static_cast<unsigned char>(name[start - 1]))) --start;
         if (start > 0 && isUpper(start - 1)) --start;  // "layer1Offset", "g_fDepthBias"
     }
-    const std::string word = upper(name.substr(start, end - start));
+    return upper(name.substr(start, end - start));
+}
+
+// An offset, bias, shift, angle, phase or single coordinate is added to something, so its
+// neutral value is 0, not the 1 that a factor needs (a shaft at z + 1 sits on the far plane
+// and divides by zero; a texture offset of 1 clamps every sample to the edge).
+bool namesAnAdditiveQuantity(std::string_view name) {
+    const std::string word = lastWordOf(name);
     for (std::string_view additive : {"OFFSET", "OFFSETS", "BIAS", "SHIFT", "ANGLE", "ROTATION", "PHASE", "DELTA",
                                       "DISPLACEMENT", "X", "Y", "Z"})
         if (word == additive) return true;
     return false;
+}
+
+// A direction is a unit vector: (1,1,1) is not one, and a spot light's cone test against it
+// fails everywhere. Unset positions preview at (1,1,1), so an unset direction previews as the
+// one from there to the origin, where the host's mesh is.
+bool namesADirection(std::string_view name) {
+    const std::string word = lastWordOf(name);
+    return word == "DIRECTION" || word == "DIR";
 }
 }  // namespace
 
@@ -368,6 +386,13 @@ std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
         return v;
     }
     if (t.base != BaseType::Float && t.base != BaseType::Half) return std::nullopt;
+    if (namesADirection(p.name) && (t.columns == 3 || t.columns == 4) && t.rows <= 1) {
+        const double towardsOrigin = -1.0 / std::sqrt(3.0);
+        std::vector<double> v(count, towardsOrigin);
+        if (t.columns == 4)  // w = 0: a direction, not a point
+            for (size_t w = 3; w < v.size(); w += 4) v[w] = 0.0;
+        return v;
+    }
     double value = namesAnAdditiveQuantity(p.name) ? 0.0 : 1.0;
     const auto bound = [&](std::string_view name) -> std::optional<double> {
         const Annotation* a = findAnnotation(p.annotations, name);

@@ -1,0 +1,152 @@
+// What a previewing host chooses where the application would have (label gl): `fxrt render`
+// with default settings on content written for an application that picks a technique,
+// draws its own full-screen quads and sets its own sizes and directions.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fxrt/image/image_io.h"
+#include "run_process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string describe(const ProcessResult& r) {
+    return "exit " + std::to_string(r.exitCode) + "\nstdout:\n" + r.out + "\nstderr:\n" + r.err;
+}
+
+class PreviewHost : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        m_dir = fs::path(FXRT_BINARY_DIR) / "test-output" / "preview-host" / info->name();
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+    }
+    // Writes `text` as effect `name` in the test's folder; returns its path.
+    std::string writeEffect(const std::string& name, const std::string& text) {
+        const fs::path path = m_dir / name;
+        std::ofstream(path) << text;
+        return path.string();
+    }
+    // `fxrt render EFFECT ARGS...` at 16x16; the image (a failure when there is none).
+    fxrt::Image render(const std::string& effect, std::vector<std::string> args, ProcessResult& r) {
+        const std::string out = (m_dir / (fs::path(effect).stem().string() + ".png")).string();
+        args.insert(args.begin(), {"render", effect, "--size", "16x16", "--timed-frames", "0", "-o", out});
+        r = runFxrt(args);
+        EXPECT_EQ(r.exitCode, 0) << describe(r);
+        fxrt::ImageReadResult image = fxrt::readImageFile(out);
+        if (!image.image) {
+            ADD_FAILURE() << "no image at " << out << "\n" << describe(r);
+            return fxrt::Image(1, 1);
+        }
+        return *image.image;
+    }
+    fs::path m_dir;
+};
+
+void expectColour(const fxrt::Image& image, uint32_t x, uint32_t y, std::array<float, 3> rgb, const std::string& what) {
+    const auto p = image.pixel(x, y);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], rgb[c], 0.02f) << what << " at (" << x << ", " << y << ") channel " << c;
+}
+
+// A full-screen pass the host draws a quad for is drawn as post-processing hosts draw theirs:
+// not culled (this vertex shader flips y, which turns the quad's winding round) and writing no
+// depth (the sky pass after it sits on the far plane, z = w, and drew nothing behind a quad that
+// had written depth 0).
+TEST_F(PreviewHost, HostQuadsAreNotCulledAndWriteNoDepth) {
+    const std::string effect = writeEffect("sky_after_quad.fx",
+        "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+        "float4 QuadVS(float4 p : POSITION) : POSITION { return float4(p.x, -p.y, 0, 1); }\n"
+        "float4 QuadPS() : COLOR { return float4(1, 0, 0, 1); }\n"
+        "float4 SkyVS(float4 p : POSITION) : POSITION { return mul(p, WVP).xyww; }\n"
+        "float4 SkyPS() : COLOR { return float4(0, 1, 0, 1); }\n"
+        "technique T {\n"
+        "  pass Quad { VertexShader = compile vs_2_0 QuadVS(); PixelShader = compile ps_2_0 QuadPS(); }\n"
+        "  pass Sky { VertexShader = compile vs_2_0 SkyVS(); PixelShader = compile ps_2_0 SkyPS(); }\n"
+        "}\n");
+    ProcessResult r;
+    const fxrt::Image out = render(effect, {}, r);
+    expectColour(out, 0, 0, {1, 0, 0}, "the flipped quad, not culled");
+    expectColour(out, 8, 8, {0, 1, 0}, "the far-plane sphere over the quad");
+
+    // A pass that asks for culling or depth keeps what it asks for.
+    const std::string culled = writeEffect("culled_quad.fx",
+        "float4 QuadVS(float4 p : POSITION) : POSITION { return float4(p.x, -p.y, 0, 1); }\n"
+        "float4 QuadPS() : COLOR { return float4(1, 0, 0, 1); }\n"
+        "technique T { pass Quad { CullMode = CCW; VertexShader = compile vs_2_0 QuadVS(); PixelShader = compile ps_2_0 QuadPS(); } }\n");
+    const fxrt::Image black = render(culled, {}, r);
+    expectColour(black, 8, 8, {0, 0, 0}, "CullMode = CCW culls the flipped quad");
+}
+
+// Without -t, a previewing host passes over the techniques that cannot make a picture of their
+// own on its mesh, for the first that can, and says so: one whose positions come from a vertex
+// input the mesh lacks (a morph target's index into a data texture: every vertex at one point),
+// one whose geometry shader picks cube-map layers (an off-screen capture).
+TEST_F(PreviewHost, TheDefaultTechniqueHasTheMeshDataAndDrawsOnScreen) {
+    const std::string effect = writeEffect("choose.fx",
+        "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+        "struct GsOut { float4 pos : SV_Position; uint layer : SV_RenderTargetArrayIndex; };\n"
+        "float4 RefVS(float4 p : POSITION, float4 reference : REFERENCE) : SV_Position { return mul(reference, WVP); }\n"
+        "float4 VS(float4 p : POSITION) : SV_Position { return mul(p, WVP); }\n"
+        "[maxvertexcount(3)] void CubeGS(triangle float4 p[3] : SV_Position, inout TriangleStream<GsOut> s) {\n"
+        "  for (int i = 0; i < 3; ++i) { GsOut o; o.pos = p[i]; o.layer = 2; s.Append(o); } }\n"
+        "float4 RedPS() : SV_Target { return float4(1, 0, 0, 1); }\n"
+        "float4 BluePS() : SV_Target { return float4(0, 0, 1, 1); }\n"
+        "float4 GreenPS() : SV_Target { return float4(0, 1, 0, 1); }\n"
+        "technique10 Referenced { pass P { SetVertexShader(CompileShader(vs_4_0, RefVS())); SetGeometryShader(NULL);\n"
+        "  SetPixelShader(CompileShader(ps_4_0, RedPS())); } }\n"
+        "technique10 CubeCapture { pass P { SetVertexShader(CompileShader(vs_4_0, VS()));\n"
+        "  SetGeometryShader(CompileShader(gs_4_0, CubeGS())); SetPixelShader(CompileShader(ps_4_0, BluePS())); } }\n"
+        "technique10 Scene { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(NULL);\n"
+        "  SetPixelShader(CompileShader(ps_4_0, GreenPS())); } }\n");
+    ProcessResult r;
+    const fxrt::Image out = render(effect, {}, r);
+    EXPECT_NE(r.out.find("technique: Scene"), std::string::npos) << describe(r);
+    expectColour(out, 8, 8, {0, 1, 0}, "technique Scene");
+    EXPECT_NE(r.err.find("drawing technique 'Scene' (-t NAME draws another): 'Referenced' reads REFERENCE0, which the mesh "
+                         "lacks; 'CubeCapture' renders into the layers of a cube map or texture array"),
+              std::string::npos)
+        << r.err;
+    // Named, each still draws.
+    const fxrt::Image cube = render(effect, {"-t", "CubeCapture"}, r);
+    expectColour(cube, 8, 8, {0, 0, 1}, "technique CubeCapture, asked for");
+}
+
+// A texel size nothing sets (SMAA's `float2 PixelSize`) is one pixel of the target in texture
+// coordinates, as the application sets it; its preview of 1 offset every tap by a whole texture.
+TEST_F(PreviewHost, PixelSizeIsOneOverTheTargetSize) {
+    const std::string effect = writeEffect("pixel_size.fx",
+        "float2 PixelSize;\n"
+        "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
+        "float4 PS() : COLOR { return float4(PixelSize.x * 8, PixelSize.y * 4, 0, 1); }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n");
+    ProcessResult r;
+    const fxrt::Image out = render(effect, {}, r);
+    expectColour(out, 3, 3, {0.5f, 0.25f, 0}, "PixelSize = (1/16, 1/16) times (8, 4)");
+}
+
+// A light direction nothing sets previews as the unit vector from (1,1,1), where unset positions
+// preview, to the origin: a spot light aimed at the mesh lights its front.
+TEST_F(PreviewHost, AnUnsetSpotDirectionAimsAtTheMesh) {
+    const std::string effect = writeEffect("spot.fx",
+        "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+        "float3 SpotPosition;\n"
+        "float3 SpotDirection;\n"
+        "struct V { float4 pos : POSITION; float3 world : TEXCOORD0; };\n"
+        "V VS(float4 p : POSITION) { V v; v.pos = mul(p, WVP); v.world = p.xyz; return v; }\n"
+        "float4 PS(float3 world : TEXCOORD0) : COLOR {\n"
+        "  float cosAngle = dot(normalize(world - SpotPosition), SpotDirection);\n"
+        "  return float4(saturate(cosAngle), 0, 0, 1); }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n");
+    ProcessResult r;
+    const fxrt::Image out = render(effect, {}, r);
+    EXPECT_GT(out.pixel(8, 8)[0], 0.5f) << "the sphere's front, inside the cone\n" << describe(r);
+}
+
+}  // namespace
