@@ -55,19 +55,21 @@ void expectColour(const fxrt::Image& image, uint32_t x, uint32_t y, std::array<f
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], rgb[c], 0.02f) << what << " at (" << x << ", " << y << ") channel " << c;
 }
 
-// A full-screen pass the host draws a quad for is drawn as post-processing hosts draw theirs:
-// not culled (this vertex shader flips y, which turns the quad's winding round) and writing no
-// depth (the sky pass after it sits on the far plane, z = w, and drew nothing behind a quad that
-// had written depth 0).
+// A full-screen quad the host draws is drawn as post-processing hosts draw theirs: not culled
+// (this Draw=Buffer pass's vertex shader flips y, which turns the quad's winding round) and
+// writing no depth (the sky pass after it sits on the far plane, z = w, and drew nothing behind
+// a quad that had written depth 0).
 TEST_F(PreviewHost, HostQuadsAreNotCulledAndWriteNoDepth) {
-    const std::string effect = writeEffect("sky_after_quad.fx",
+    const std::string passes =
         "float4x4 WVP : WORLDVIEWPROJECTION;\n"
         "float4 QuadVS(float4 p : POSITION) : POSITION { return float4(p.x, -p.y, 0, 1); }\n"
         "float4 QuadPS() : COLOR { return float4(1, 0, 0, 1); }\n"
         "float4 SkyVS(float4 p : POSITION) : POSITION { return mul(p, WVP).xyww; }\n"
-        "float4 SkyPS() : COLOR { return float4(0, 1, 0, 1); }\n"
+        "float4 SkyPS() : COLOR { return float4(0, 1, 0, 1); }\n";
+    const std::string effect = writeEffect("sky_after_quad.fx", passes +
         "technique T {\n"
-        "  pass Quad { VertexShader = compile vs_2_0 QuadVS(); PixelShader = compile ps_2_0 QuadPS(); }\n"
+        "  pass Quad < string Script = \"Draw=Buffer;\"; > { VertexShader = compile vs_2_0 QuadVS();\n"
+        "    PixelShader = compile ps_2_0 QuadPS(); }\n"
         "  pass Sky { VertexShader = compile vs_2_0 SkyVS(); PixelShader = compile ps_2_0 SkyPS(); }\n"
         "}\n");
     ProcessResult r;
@@ -76,12 +78,15 @@ TEST_F(PreviewHost, HostQuadsAreNotCulledAndWriteNoDepth) {
     expectColour(out, 8, 8, {0, 1, 0}, "the far-plane sphere over the quad");
 
     // A pass that asks for culling or depth keeps what it asks for.
-    const std::string culled = writeEffect("culled_quad.fx",
-        "float4 QuadVS(float4 p : POSITION) : POSITION { return float4(p.x, -p.y, 0, 1); }\n"
-        "float4 QuadPS() : COLOR { return float4(1, 0, 0, 1); }\n"
-        "technique T { pass Quad { CullMode = CCW; VertexShader = compile vs_2_0 QuadVS(); PixelShader = compile ps_2_0 QuadPS(); } }\n");
-    const fxrt::Image black = render(culled, {}, r);
-    expectColour(black, 8, 8, {0, 0, 0}, "CullMode = CCW culls the flipped quad");
+    const std::string asked = writeEffect("quad_with_states.fx", passes +
+        "technique T {\n"
+        "  pass Quad < string Script = \"Draw=Buffer;\"; > { CullMode = CCW; ZWriteEnable = true;\n"
+        "    VertexShader = compile vs_2_0 QuadVS(); PixelShader = compile ps_2_0 QuadPS(); }\n"
+        "  pass Sky { VertexShader = compile vs_2_0 SkyVS(); PixelShader = compile ps_2_0 SkyPS(); }\n"
+        "}\n");
+    const fxrt::Image culled = render(asked, {}, r);
+    expectColour(culled, 0, 0, {0, 0, 0}, "CullMode = CCW culls the flipped quad");
+    expectColour(culled, 8, 8, {0, 1, 0}, "nothing drawn there before the sky");
 }
 
 // Without -t, a previewing host passes over the techniques that cannot make a picture of their
@@ -147,6 +152,26 @@ TEST_F(PreviewHost, AnUnsetSpotDirectionAimsAtTheMesh) {
     ProcessResult r;
     const fxrt::Image out = render(effect, {}, r);
     EXPECT_GT(out.pixel(8, 8)[0], 0.5f) << "the sphere's front, inside the cone\n" << describe(r);
+}
+
+// A post-process vertex shader written for a fixed pixel space (XNA's SpaceWar draws its
+// backdrop quad at 0..1280 x 0..720, y up) gets the full-screen quad in that space: the host
+// measures the shader's map and draws the quad through its inverse, with a note.
+TEST_F(PreviewHost, AFixedPixelSpaceVertexShaderGetsItsQuadInThosePixels) {
+    const std::string effect = writeEffect("pixel_space.fx",
+        "struct V { float4 pos : POSITION; float2 tex : TEXCOORD0; };\n"
+        "V VS(float4 p : POSITION) { V v; v.tex = p.xy / float2(1280, 720);\n"
+        "  v.pos = float4((p.x - 640) / 640, (p.y - 360) / 360, 0, 1); return v; }\n"
+        "float4 PS(float2 tex : TEXCOORD0) : COLOR { return float4(tex, 0, 1); }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n");
+    ProcessResult r;
+    const fxrt::Image out = render(effect, {}, r);
+    // Pixel centres: x = (i + 0.5) / 16 of the width; y up from the bottom row.
+    expectColour(out, 0, 15, {0.5f / 16, 0.5f / 16, 0}, "bottom left, pixel (0, 0) of the shader's space");
+    expectColour(out, 15, 0, {15.5f / 16, 15.5f / 16, 0}, "top right, pixel (1280, 720)");
+    EXPECT_NE(r.err.find("its vertex shader takes positions in a space of its own (the screen is x 0..1280, y 0..720)"),
+              std::string::npos)
+        << r.err;
 }
 
 }  // namespace

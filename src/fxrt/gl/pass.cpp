@@ -4,11 +4,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+
+#include <glm/glm.hpp>
 
 #include "fxrt/gl/effect_impl.h"
 #include "fxrt/gl/host_target.h"
 #include "fxrt/gl/mesh.h"
 #include "fxrt/gl/pipeline_state.h"
+#include "fxrt/scene/primitives.h"
 
 namespace fxrt::gl {
 
@@ -288,6 +292,118 @@ bool Pass::draw(const Mesh& mesh) {
     if (mesh.indexCount()) gl.DrawElements(mode, GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
     else gl.DrawArrays(mode, 0, GLsizei(mesh.vertexCount()));
     return afterDraw("draw");
+}
+
+std::optional<std::array<float, 8>> Pass::probeScreenMapping() {
+    Device& device = *m_effect->m_device;
+    const Functions& gl = device.functions();
+    const CompiledEffect& compiled = m_effect->compiled();
+    const CompiledShader* vertex = nullptr;
+    for (uint32_t index : m_compiled->shaders) {
+        if (index >= compiled.shaders.size()) return std::nullopt;
+        const ShaderStage stage = compiled.shaders[index].stage;
+        if (stage == ShaderStage::Vertex) vertex = &compiled.shaders[index];
+        // Only the vertex shader's own map is measured; a later geometry stage could move it.
+        if (stage == ShaderStage::Geometry || stage == ShaderStage::Hull || stage == ShaderStage::Domain) return std::nullopt;
+    }
+    if (!vertex) return std::nullopt;
+
+    // The pass's vertex shader alone, its gl_Position captured; the pass's uniform blocks stay
+    // bound at the same binding points (layout qualifiers and the names, as createProgram binds).
+    Object shader(device, ObjectKind::Shader, gl.CreateShader(GL_VERTEX_SHADER));
+    const char* source = vertex->glsl.c_str();
+    gl.ShaderSource(shader.name(), 1, &source, nullptr);
+    gl.CompileShader(shader.name());
+    Object probe(device, ObjectKind::Program, gl.CreateProgram());
+    gl.AttachShader(probe.name(), shader.name());
+    const char* captured[] = {"gl_Position"};
+    gl.TransformFeedbackVaryings(probe.name(), 1, captured, GL_INTERLEAVED_ATTRIBS);
+    gl.LinkProgram(probe.name());
+    gl.DetachShader(probe.name(), shader.name());
+    GLint linked = 0;
+    gl.GetProgramiv(probe.name(), GL_LINK_STATUS, &linked);
+    if (!linked) return std::nullopt;
+    for (uint32_t b : m_blocks) {
+        const ParameterBlockLayout& block = compiled.blocks[b];
+        const GLuint index = gl.GetUniformBlockIndex(probe.name(), block.glslName.c_str());
+        if (index != GL_INVALID_INDEX) gl.UniformBlockBinding(probe.name(), index, block.binding);
+    }
+
+    MeshData points = makeFullscreenTriangle();  // the device quad's streams, at the probe positions
+    points.indices.clear();
+    points.topology = PrimitiveTopology::Points;
+    const float probes[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    for (auto& stream : points.streams) {
+        std::vector<float> data;
+        for (int v = 0; v < 4; ++v)
+            for (uint32_t c = 0; c < stream.components; ++c)
+                data.push_back(stream.semantic == "POSITION0" ? (c < 2 ? probes[v][c] : 0.0f)
+                                                               : stream.data[std::min<size_t>(c, stream.data.size() - 1)]);
+        stream.data = std::move(data);
+    }
+    const Mesh probeMesh = Mesh::create(device, points);
+    Object captureBuffer = device.createBuffer();
+    gl.NamedBufferData(captureBuffer.name(), GLsizeiptr(4 * 4 * sizeof(float)), nullptr, GL_STREAM_READ);
+
+    commit();
+    StateCache& state = device.state();
+    state.useProgram(probe.name());
+    if (!bindVertexArray(probeMesh)) return std::nullopt;
+    gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, captureBuffer.name());
+    gl.Enable(GL_RASTERIZER_DISCARD);
+    gl.BeginTransformFeedback(GL_POINTS);
+    gl.DrawArrays(GL_POINTS, 0, 4);
+    gl.EndTransformFeedback();
+    gl.Disable(GL_RASTERIZER_DISCARD);
+    gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    state.useProgram(program());
+    std::array<float, 16> clip{};
+    gl.GetNamedBufferSubData(captureBuffer.name(), 0, GLsizeiptr(sizeof(clip)), clip.data());
+
+    std::array<float, 8> ndc{};
+    for (int v = 0; v < 4; ++v) {
+        const float w = clip[v * 4 + 3];
+        if (!(w > 1e-6f) || !std::isfinite(clip[v * 4]) || !std::isfinite(clip[v * 4 + 1])) return std::nullopt;
+        ndc[v * 2] = clip[v * 4] / w;
+        ndc[v * 2 + 1] = clip[v * 4 + 1] / w;
+    }
+    return ndc;
+}
+
+const Mesh& Pass::screenQuad() {
+    Device& device = *m_effect->m_device;
+    if (m_screenQuadProbed) return m_screenQuad ? *m_screenQuad : device.bufferQuad();
+    m_screenQuadProbed = true;
+    const auto ndc = probeScreenMapping();
+    if (!ndc) return device.bufferQuad();
+    // ndc = origin + x * along + y * up, if the shader's map is affine (the fourth probe agrees).
+    // In double: a pixel space's steps are 1/640 of the screen.
+    const glm::dvec2 origin((*ndc)[0], (*ndc)[1]), along = glm::dvec2((*ndc)[2], (*ndc)[3]) - origin,
+                     up = glm::dvec2((*ndc)[4], (*ndc)[5]) - origin, corner((*ndc)[6], (*ndc)[7]);
+    const double det = along.x * up.y - along.y * up.x;
+    const double scale = std::max({glm::length(along), glm::length(up), 1.0});
+    const bool affine = glm::length(corner - (origin + along + up)) <= 1e-3 * scale;
+    const bool passesThrough = glm::length(origin) < 1e-4 && glm::length(along - glm::dvec2(1, 0)) < 1e-4 &&
+                               glm::length(up - glm::dvec2(0, 1)) < 1e-4;
+    if (!affine || std::abs(det) < 1e-12 || passesThrough) return device.bufferQuad();
+    // The device quad's corners (clip space) brought back through the inverse map.
+    const glm::dmat2 fromNdc = glm::inverse(glm::dmat2(along, up));
+    MeshData quad = makeFullscreenTriangle();
+    for (auto& stream : quad.streams) {
+        if (stream.semantic != "POSITION0") continue;
+        for (size_t v = 0; v + 1 < stream.data.size(); v += stream.components) {
+            const glm::dvec2 position = fromNdc * (glm::dvec2(stream.data[v], stream.data[v + 1]) - origin);
+            stream.data[v] = float(position.x);
+            stream.data[v + 1] = float(position.y);
+        }
+    }
+    m_screenQuad = std::make_unique<Mesh>(Mesh::create(device, quad));
+    const glm::dvec2 low = fromNdc * (glm::dvec2(-1, -1) - origin), high = fromNdc * (glm::dvec2(1, 1) - origin);
+    reportOnce(m_effect->m_diagnostics, Severity::Note, m_desc->location,
+               fmt::format("{}: its vertex shader takes positions in a space of its own (the screen is x {:.4g}..{:.4g}, "
+                           "y {:.4g}..{:.4g}); its full-screen quad is drawn there",
+                           where(), low.x, high.x, low.y, high.y));
+    return *m_screenQuad;
 }
 
 bool Pass::drawVertices(uint32_t vertexCount) { return drawAttributeless(GL_TRIANGLES, vertexCount, "drawVertices"); }

@@ -11,7 +11,9 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,12 @@ public:
     bool draw(const Mesh& mesh);
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
     bool drawVertices(uint32_t vertexCount);
+    // The full-screen quad of a pass whose vertex shader transforms nothing
+    // (CompiledPass::ScreenSpace::ClipSpace), in the space that vertex shader takes its
+    // positions in: measured once by transform feedback of three probe positions through it.
+    // A shader written for a fixed pixel space (`(Pos.x - 640) / 640`, XNA's SpaceWar) gets
+    // its quad in those pixels; one that passes positions through gets the device's quad.
+    const Mesh& screenQuad();
     // Four attribute-less vertices as a triangle strip: what a host draws for a vertex shader
     // that makes a full-screen quad from SV_VertexID (CompiledPass::ScreenSpace::FromVertexId).
     bool drawVertexIdQuad();
@@ -74,6 +82,9 @@ private:
     bool bindVertexArray(const Mesh& mesh);
     bool afterDraw(const char* what);
     bool drawAttributeless(uint32_t glMode, uint32_t vertexCount, const char* what);
+    // Where the vertex shader puts probe positions (0,0), (1,0), (0,1), (1,1) in normalised
+    // device coordinates (x, y after the divide by w); nullopt when it cannot be measured.
+    std::optional<std::array<float, 8>> probeScreenMapping();
     std::string where() const;
 
     Effect* m_effect = nullptr;
@@ -91,6 +102,8 @@ private:
     struct SamplerUnit { uint32_t unit; uint32_t sampler; uint32_t texture; TextureKind kind; };
     std::vector<SamplerUnit> m_samplerUnits;
     std::vector<uint32_t> m_blocks;  // ParameterBlockLayout indices this program uses
+    std::unique_ptr<Mesh> m_screenQuad;  // screenQuad() in the vertex shader's space, once measured
+    bool m_screenQuadProbed = false;
     bool m_badTargets = false;  // a declared target is not a render target (reported at create)
 };
 

@@ -60,7 +60,7 @@ bool runPass(Pass& pass, Device& device, const FrameContext& frame, const PassTa
             // A vertex shader that transforms nothing is drawn what a post-processing host
             // draws, whatever the scene (CompiledPass::screenSpace).
             switch (pass.compiled().screenSpace) {
-                case CompiledPass::ScreenSpace::ClipSpace: return pass.draw(device.bufferQuad());
+                case CompiledPass::ScreenSpace::ClipSpace: return pass.draw(pass.screenQuad());
                 case CompiledPass::ScreenSpace::Pixels: {
                     const glm::uvec2 size = frameViewport(frame, device);  // what VIEWPORTPIXELSIZE says
                     return pass.draw(device.pixelQuad(size.x, size.y));
