@@ -127,6 +127,61 @@ TEST_F(Content, ScreenSpacePassesAreShownAsQuadsByReflectAndRender) {
     EXPECT_EQ(nlohmann::json::parse(sphere.out)["techniques"][0]["passes"][0]["screenSpace"], "no");
 }
 
+// DigitalRune names the viewport size by macro, packed into a plain vector (`float4
+// AOParameters1; #define ViewportSize AOParameters1.xy`): the host sets those components, so
+// the pass is drawn in pixels and covers the target, and the other components keep the
+// author's default (here P.zw) or the preview value (Q.zw), which never overwrites the size.
+TEST_F(Content, AViewportSizeNamedByMacroDrawsAPixelSpaceQuadAndLeavesTheOtherComponents) {
+    const std::string effect = (m_dir / "macro_viewport.fx").string();
+    std::ofstream(effect) << "float4 P = float4(0, 0, 0.25, 0.75);\n"
+                             "#define ViewportSize P.xy\n"
+                             "float4 Q;\n"
+                             "#define ScreenSize Q.xy\n"
+                             "float4 VS(float4 position : POSITION) : POSITION {\n"
+                             "  position.xy /= ViewportSize;\n"
+                             "  position.xy = position.xy * float2(2, -2) - float2(1, -1);\n"
+                             "  return position; }\n"
+                             "float4 VSPreviewed(float4 position : POSITION) : POSITION {\n"
+                             "  position.xy /= ScreenSize;\n"
+                             "  position.xy = position.xy * float2(2, -2) - float2(1, -1);\n"
+                             "  return position; }\n"
+                             "float4 PS() : COLOR0 { return float4(P.z, P.w, 0.5, 1); }\n"
+                             "float4 PSPreviewed() : COLOR0 { return float4(Q.zw * 0.5, 0.25, 1); }\n"
+                             "technique Default { pass P0 { VertexShader = compile vs_3_0 VS(); "
+                             "PixelShader = compile ps_3_0 PS(); } }\n"
+                             "technique Previewed { pass P0 { VertexShader = compile vs_3_0 VSPreviewed(); "
+                             "PixelShader = compile ps_3_0 PSPreviewed(); } }\n";
+    ProcessResult text = runFxrt({"reflect", effect});
+    ASSERT_EQ(text.exitCode, 0) << describe(text);
+    EXPECT_NE(text.out.find("float4 P  [host: VIEWPORTSIZE in .xy, by #define ViewportSize]"), std::string::npos)
+        << text.out;
+    EXPECT_NE(text.out.find("(screen-space vertex shader: draws a full-screen quad in pixels)"), std::string::npos)
+        << text.out;
+    ProcessResult json = runFxrt({"reflect", effect, "--json"});
+    const auto binding = nlohmann::json::parse(json.out)["parameters"][0]["hostBinding"];
+    EXPECT_EQ(binding["by"], "macro");
+    EXPECT_EQ(binding["macro"], "ViewportSize");
+    EXPECT_EQ(binding["components"], "xy");
+
+    // 16x8: a size read the wrong way round, or left at 1, would not cover the target.
+    const std::array<std::pair<uint32_t, uint32_t>, 5> probes{{{0, 0}, {15, 0}, {0, 7}, {15, 7}, {8, 4}}};
+    const fxrt::Image byDefault = render({effect, "--technique", "Default", "--size", "16x8"}, "default.png");
+    for (const auto& [x, y] : probes) {
+        const auto c = byDefault.pixel(x, y);
+        EXPECT_NEAR(c[0], 0.25f, 0.01f) << x << "," << y;
+        EXPECT_NEAR(c[1], 0.75f, 0.01f) << x << "," << y;
+        EXPECT_NEAR(c[2], 0.5f, 0.01f) << x << "," << y;
+    }
+    ProcessResult r;
+    const fxrt::Image previewed = render({effect, "--technique", "Previewed", "--size", "16x8"}, "previewed.png", &r);
+    for (const auto& [x, y] : probes) {
+        const auto c = previewed.pixel(x, y);
+        EXPECT_NEAR(c[0], 0.5f, 0.01f) << x << "," << y << "\n" << r.err;  // Q.zw previewed as 1
+        EXPECT_NEAR(c[1], 0.5f, 0.01f) << x << "," << y;
+        EXPECT_NEAR(c[2], 0.25f, 0.01f) << x << "," << y;
+    }
+}
+
 // A pass Script that only clears clears the targets in force (here the host's, after a pass
 // that drew white): the frame is the clear colour.
 TEST_F(Content, APassScriptThatOnlyClearsClearsTheCurrentTargets) {

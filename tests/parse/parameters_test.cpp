@@ -1,6 +1,8 @@
 // Parameters, their types, semantics, annotations, default values, and the limits.
 #include "parse_test_util.h"
 
+#include "fxrt/model/host_semantics.h"
+
 namespace fxrt {
 namespace {
 
@@ -200,6 +202,59 @@ TEST(Textures, ResourcePathsOutsideTheSandboxAreRefused) {
     options = {};
     options.allowPathsOutside = true;
     EXPECT_EQ(test::firstError(test::parseFx("texture T < string ResourceName = \"/abs.png\"; >;", nullptr, options)), "");
+}
+
+// DigitalRune packs host values into plain vectors and names them by macro (`float4
+// AOParameters1; #define ViewportSize AOParameters1.xy`): a macro whose name is a host name
+// and whose body is a parameter or contiguous components of one binds those components only.
+TEST(Parameters, AMacroNamingAParametersComponentsByAHostNameBindsThoseComponents) {
+    EffectDesc e = test::parseOk(
+        "float4 AOParameters1;\n#define ViewportSize AOParameters1.xy\n#define Far AOParameters1.z\n"
+        "float4 Packed = float4(1, 2, 3, 4);\n#define fTime Packed.w\n"
+        "float4 Camera;\n#define g_vEyePt Camera.rgb\n"
+        "float2 Whole;\n#define ScreenSize Whole\n"
+        "float4 Narrow;\n#define VIEWPORTPIXELSIZE Narrow.x\n"
+        "float4 Crossed;\n#define LightDirection Crossed.zyx\n"
+        "float4 Semantic : MYVALUE;\n#define CameraPosition Semantic.xyz\n"
+        "float4 Plain;\n#define Radius Plain.x\n#define TIME(x) Plain.x\n"
+        "float4x4 Transform;\n#define g_mWorld Transform\n");
+    const auto& viewport = param(e, "AOParameters1").hostBinding;
+    ASSERT_TRUE(viewport);
+    EXPECT_EQ(viewport->value, HostValue::ViewportSize);
+    EXPECT_EQ(viewport->source, HostBindingSource::Macro);
+    EXPECT_EQ(viewport->macro, "ViewportSize");
+    EXPECT_EQ(viewport->firstComponent, 0);
+    EXPECT_EQ(viewport->componentCount, 2) << ".zw (Far, MaxAO in SaoFilter) stay the author's";
+    const auto& time = param(e, "Packed").hostBinding;
+    ASSERT_TRUE(time) << "a default does not stop it: the host owns the named components";
+    EXPECT_EQ(time->value, HostValue::Time);
+    EXPECT_EQ(time->firstComponent, 3);
+    EXPECT_EQ(time->componentCount, 1);
+    const auto& eye = param(e, "Camera").hostBinding;
+    ASSERT_TRUE(eye) << "rgba swizzles too";
+    EXPECT_EQ(eye->value, HostValue::CameraPosition);
+    EXPECT_EQ(eye->componentCount, 3);
+    const auto& whole = param(e, "Whole").hostBinding;
+    ASSERT_TRUE(whole);
+    EXPECT_EQ(whole->value, HostValue::ViewportSize);
+    EXPECT_TRUE(whole->wholeParameter());
+    const auto& world = param(e, "Transform").hostBinding;
+    ASSERT_TRUE(world);
+    EXPECT_EQ(world->value, HostValue::World);
+    EXPECT_FALSE(param(e, "Narrow").hostBinding) << "one component cannot hold a width and a height";
+    EXPECT_FALSE(param(e, "Crossed").hostBinding) << "not contiguous and in order";
+    EXPECT_FALSE(param(e, "Semantic").hostBinding) << "its semantic says what it is";
+    EXPECT_FALSE(param(e, "Plain").hostBinding) << "no host name; a function-like macro is no alias";
+}
+
+// A parameter bound in part is previewed whole (the host then sets its bound components every
+// frame); one the host sets whole is not previewed.
+TEST(Parameters, APartlyBoundParameterIsPreviewedAndAWhollyBoundOneIsNot) {
+    EffectDesc e = test::parseOk("float4 P;\n#define ViewportSize P.xy\nfloat2 Q;\n#define ScreenSize Q\n");
+    const auto preview = previewValue(param(e, "P"));
+    ASSERT_TRUE(preview);
+    EXPECT_EQ(preview->size(), 4u);
+    EXPECT_FALSE(previewValue(param(e, "Q")));
 }
 
 }  // namespace

@@ -44,9 +44,12 @@ void printText(const Json& r) {
     for (const Json& p : r["parameters"]) {
         std::string line = fmt::format("  {} {}", p["type"].get<std::string>(), p["name"].get<std::string>());
         if (!p["semantic"].get<std::string>().empty()) line += " : " + p["semantic"].get<std::string>();
-        if (!p["hostBinding"].is_null())
-            line += fmt::format("  [host: {}{}]", p["hostBinding"]["value"].get<std::string>(),
-                                p["hostBinding"]["by"] == "name" ? ", by name" : "");
+        if (const Json& host = p["hostBinding"]; !host.is_null()) {
+            std::string how = host["by"] == "name" ? ", by name" : "";
+            if (host["by"] == "macro") how = ", by #define " + host["macro"].get<std::string>();
+            const std::string components = host.contains("components") ? " in ." + host["components"].get<std::string>() : "";
+            line += fmt::format("  [host: {}{}{}]", host["value"].get<std::string>(), components, how);
+        }
         line += annotationsText(p["annotations"]);
         if (!p["default"].is_null()) line += " = " + compact(p["default"]);
         if (!p["constantBuffer"].get<std::string>().empty()) line += "  [cbuffer " + p["constantBuffer"].get<std::string>() + "]";

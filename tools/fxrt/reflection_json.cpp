@@ -124,11 +124,17 @@ Json parameterToJson(const ParameterDesc& p, const std::vector<std::string>& use
     j["name"] = p.name;
     j["type"] = typeName(p.type);
     j["semantic"] = p.semantic;
-    // What the host binds it to (by semantic, or by the name D3D hosts set it by).
-    if (const auto& b = p.hostBinding)
-        j["hostBinding"] = Json{{"value", hostSemanticName(*b)},
-                                {"by", b->source == HostBindingSource::Semantic ? "semantic" : "name"}};
-    else
+    // What the host binds it to (by semantic, by the name D3D hosts set it by, or by a macro
+    // naming it or some of its components: `#define ViewportSize P.xy`).
+    if (const auto& b = p.hostBinding) {
+        const char* by = b->source == HostBindingSource::Semantic ? "semantic"
+                         : b->source == HostBindingSource::Name   ? "name"
+                                                                  : "macro";
+        j["hostBinding"] = Json{{"value", hostSemanticName(*b)}, {"by", by}};
+        if (b->source == HostBindingSource::Macro) j["hostBinding"]["macro"] = b->macro;
+        if (!b->wholeParameter())
+            j["hostBinding"]["components"] = std::string("xyzw").substr(b->firstComponent, b->componentCount);
+    } else
         j["hostBinding"] = nullptr;
     j["annotations"] = annotationsToJson(p.annotations);
     j["default"] = p.defaultValue ? valueToJson(*p.defaultValue) : Json(nullptr);

@@ -125,7 +125,9 @@ static void fillUnsetParameters(gl::Effect& effect, const gl::Technique& techniq
     for (uint32_t i = 0; i < params.size(); ++i) {
         const ParameterDesc& p = params[i];
         const gl::ParameterHandle h = effect.parameter(p.name);
-        if (!p.type.isNumeric() || p.defaultValue || effect.hostBinding(h)) continue;
+        // A macro's binding of some components (`#define ViewportSize P.xy`) leaves the rest unset.
+        const auto binding = effect.hostBinding(h);
+        if (!p.type.isNumeric() || p.defaultValue || (binding && binding->wholeParameter())) continue;
         if (std::any_of(request.parameters.begin(), request.parameters.end(),
                         [&](const ParameterSetting& s) { return s.name == p.name; }))
             continue;

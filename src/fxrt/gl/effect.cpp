@@ -633,7 +633,8 @@ void Effect::bindSemantics(const FrameContext& frame) {
     const glm::uvec2 viewport = frameViewport(frame, *m_device);
     m_impl->lastViewport = viewport;
     for (const auto& [index, binding] : m_impl->semantics) {
-        const std::vector<float> v = semanticValue(binding, desc().parameters[index].type, frame, viewport);
+        const std::vector<float> v =
+            hostBoundValue(binding, desc().parameters[index].type, m_impl->store.words(index), frame, viewport);
         const std::string error = m_impl->store.set(index, ParameterStore::Source::Float, asWords(v.data(), v.size()));
         if (!error.empty()) reportOnce(m_diagnostics, Severity::Error, desc().parameters[index].location, "semantic binding: " + error);
     }

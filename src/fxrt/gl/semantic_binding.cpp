@@ -1,12 +1,15 @@
 #include "fxrt/gl/semantic_binding.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "fxrt/scene/transforms.h"
 
 namespace fxrt::gl {
 
-std::vector<float> semanticValue(HostBinding b, const ValueType& t, const FrameContext& f, glm::uvec2 viewport) {
+std::vector<float> semanticValue(const HostBinding& b, const ValueType& t, const FrameContext& f, glm::uvec2 viewport) {
     std::vector<float> out(t.componentCount(), 0.0f);
     if (isMatrixValue(b.value)) {
         glm::mat4 m(1.0f);
@@ -66,6 +69,20 @@ std::vector<float> semanticValue(HostBinding b, const ValueType& t, const FrameC
         default: break;
     }
     return out;
+}
+
+std::vector<float> hostBoundValue(const HostBinding& binding, const ValueType& type, std::span<const uint32_t> current,
+                                  const FrameContext& frame, glm::uvec2 viewportSize) {
+    if (binding.wholeParameter()) return semanticValue(binding, type, frame, viewportSize);
+    ValueType components = type;
+    components.columns = binding.componentCount;
+    const std::vector<float> host = semanticValue(binding, components, frame, viewportSize);
+    std::vector<float> value(current.size());
+    std::memcpy(value.data(), current.data(), current.size() * sizeof(float));
+    // The other components are the author's (SaoFilter packs Far and MaxAO beside the size).
+    if (binding.firstComponent + host.size() <= value.size())
+        std::copy(host.begin(), host.end(), value.begin() + binding.firstComponent);
+    return value;
 }
 
 }  // namespace fxrt::gl

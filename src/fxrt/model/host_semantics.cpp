@@ -82,6 +82,13 @@ constexpr std::pair<std::string_view, MatrixVariant> kVariantSuffixes[] = {
     {"INVERSE", MatrixVariant::Inverse}, {"IT", MatrixVariant::InverseTranspose},
     {"I", MatrixVariant::Inverse}, {"T", MatrixVariant::Transpose}};
 
+HostBinding bindingTo(HostValue value, MatrixVariant variant = MatrixVariant::Plain) {
+    HostBinding b;
+    b.value = value;
+    b.variant = variant;
+    return b;
+}
+
 std::optional<HostValue> findSpelling(std::string_view s, bool names) {
     for (const auto& sp : kMatrixSpellings)
         if (sp.text == s) return sp.value;
@@ -95,11 +102,11 @@ std::optional<HostValue> findSpelling(std::string_view s, bool names) {
 
 std::optional<HostBinding> parseUpper(const std::string& s, bool names) {
     if (s.empty()) return std::nullopt;
-    if (auto v = findSpelling(s, names)) return HostBinding{*v, MatrixVariant::Plain};
+    if (auto v = findSpelling(s, names)) return bindingTo(*v);
     for (const auto& [suffix, variant] : kVariantSuffixes)
         if (endsWith(s, suffix))
             for (const auto& sp : kMatrixSpellings)
-                if (s.substr(0, s.size() - suffix.size()) == sp.text) return HostBinding{sp.value, variant};
+                if (s.substr(0, s.size() - suffix.size()) == sp.text) return bindingTo(sp.value, variant);
     return std::nullopt;
 }
 
@@ -227,9 +234,9 @@ std::optional<HostBinding> hostBindingFor(const ParameterDesc& p) {
         // FX Composer's light parameters: `float3 Dir : DIRECTION < string Object = "DirectionalLight0"; >`.
         if (!b && annotatesALight(p)) {
             const std::string s = upper(p.semantic);
-            if (s == "DIRECTION") b = HostBinding{HostValue::LightDirection};
-            else if (s == "POSITION") b = HostBinding{HostValue::LightPosition};
-            else if (s == "DIFFUSE" || s == "COLOR") b = HostBinding{HostValue::LightColor};
+            if (s == "DIRECTION") b = bindingTo(HostValue::LightDirection);
+            else if (s == "POSITION") b = bindingTo(HostValue::LightPosition);
+            else if (s == "DIFFUSE" || s == "COLOR") b = bindingTo(HostValue::LightColor);
         }
     } else if (!p.defaultValue || upper(p.name) == "PARABOLOIDBASIS") {
         // By name only when the file gives no value: an author's default stands.
@@ -244,8 +251,62 @@ std::optional<HostBinding> hostBindingFor(const ParameterDesc& p) {
     return b;
 }
 
-void resolveHostBindings(EffectDesc& effect) {
+namespace {
+
+// The components a swizzle names, when they are contiguous and in order (".yzw", ".rg"):
+// {first, count}; nullopt for ".yx", ".xz", ".xrg" or one past `columns`.
+std::optional<std::pair<uint8_t, uint8_t>> contiguousComponents(std::string_view swizzle, uint8_t columns) {
+    if (swizzle.empty() || swizzle.size() > columns) return std::nullopt;
+    for (std::string_view set : {"xyzw", "rgba"}) {
+        const size_t first = set.find(swizzle[0]);
+        if (first == std::string_view::npos) continue;
+        for (size_t i = 0; i < swizzle.size(); ++i)
+            if (set.find(swizzle[i]) != first + i) return std::nullopt;
+        if (first + swizzle.size() > columns) return std::nullopt;
+        return std::pair{uint8_t(first), uint8_t(swizzle.size())};
+    }
+    return std::nullopt;
+}
+
+// `#define ViewportSize Parameters0.xy`: binds the components of Parameters0 (see
+// resolveHostBindings in the header).
+void bindMacroAlias(EffectDesc& effect, const ObjectMacro& macro) {
+    const auto& body = macro.body;
+    if (body.size() != 1 && !(body.size() == 3 && body[1] == ".")) return;
+    const uint32_t index = effect.findParameter(body[0]);
+    if (index == kNoIndex) return;
+    ParameterDesc& p = effect.parameters[index];
+    if (!p.semantic.empty() || p.hostBinding || (p.type.base != BaseType::Float && p.type.base != BaseType::Half) ||
+        p.type.arraySize != 0)
+        return;
+    std::optional<HostBinding> b = parseName(macro.name);
+    if (!b) return;
+    ValueType aliased = p.type;
+    if (body.size() == 3) {
+        if (p.type.isMatrix()) return;
+        const auto components = contiguousComponents(body[2], p.type.columns);
+        if (!components) return;
+        aliased.columns = components->second;
+        if (aliased.columns != p.type.columns) {
+            b->firstComponent = components->first;
+            b->componentCount = components->second;
+        }
+    }
+    if (!typeHolds(b->value, aliased)) return;
+    // As by name: the host's light is a stand-in for the scene's, an author's own stands.
+    const bool light = b->value == HostValue::LightDirection || b->value == HostValue::LightPosition ||
+                       b->value == HostValue::LightColor;
+    if (light && p.defaultValue) return;
+    b->source = HostBindingSource::Macro;
+    b->macro = macro.name;
+    p.hostBinding = std::move(b);
+}
+
+}  // namespace
+
+void resolveHostBindings(EffectDesc& effect, const std::vector<ObjectMacro>& macros) {
     for (ParameterDesc& p : effect.parameters) p.hostBinding = hostBindingFor(p);
+    for (const ObjectMacro& macro : macros) bindMacroAlias(effect, macro);
 }
 
 std::string hostSemanticName(const HostBinding& b) {
@@ -356,7 +417,8 @@ bool namesAnAdditiveQuantity(std::string_view name) {
 
 std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
     const ValueType& t = p.type;
-    if (p.defaultValue || p.hostBinding || !t.isNumeric() || findAnnotation(p.annotations, kConvertPixelsToTexels))
+    const bool hostSetsAll = p.hostBinding && p.hostBinding->wholeParameter();
+    if (p.defaultValue || hostSetsAll || !t.isNumeric() || findAnnotation(p.annotations, kConvertPixelsToTexels))
         return std::nullopt;
     const uint32_t count = t.componentCount();
     if (t.isMatrix()) {

@@ -31,7 +31,13 @@ std::optional<HostBinding> parseHostSemantic(std::string_view semantic);
 std::optional<HostBinding> hostBindingFor(const ParameterDesc& parameter);
 // Stores hostBindingFor(p) in every parameter's hostBinding: what the loaders do once
 // (parse/finish_effect), so later stages read the typed binding instead of strings.
-void resolveHostBindings(EffectDesc& effect);
+// Then the effect's object-like macros: one whose name is a host name (the rules for
+// parameter names) and whose body is `PARAM` or `PARAM.swizzle` of contiguous components
+// (.xy, .zw, .yzw; rgba too) binds those components of PARAM, a float parameter without a
+// semantic or a binding of its own, when they can hold the value (DigitalRune:
+// `float4 AOParameters1; #define ViewportSize AOParameters1.xy`; `P.x` cannot). The
+// other components keep their default or preview value.
+void resolveHostBindings(EffectDesc& effect, const std::vector<ObjectMacro>& macros = {});
 // A texture the host fills with the frame drawn before the effect (the scene a
 // post-processing effect reads), by semantic (SOURCETEXTURE, SCENETEXTURE, SCREENTEXTURE,
 // SCENECOLOR, CURRENTSCENECOLOR) or by the name such hosts set (SourceTexture, SceneTexture, g_txSceneColor,
@@ -74,7 +80,8 @@ std::string likelyMisspeltHostSemantic(std::string_view semantic);
 // What a previewing host (fxrt render, fxrt test, the browser) draws a parameter with when
 // nothing sets it: no default, no host binding and no value from the user. HLSL makes such
 // a global zero, which turns most materials black and every matrix into a point; the
-// application that owned the effect would have set it. Float matrices get the identity;
+// application that owned the effect would have set it (a parameter the host binds in part,
+// through a macro, is previewed whole: the host then sets its bound components). Float matrices get the identity;
 // other float values get 1 in every component (the neutral factor: a zero size, time span
 // or scale divides by zero or collapses the geometry; a zero colour draws black), except
 // those whose name ends in an additive word (Offset, Bias, Shift, Angle, Rotation, Phase,

@@ -24,8 +24,9 @@ void reportMisspeltSemantics(const EffectDesc& effect, Diagnostics& diagnostics)
 
 }  // namespace
 
-void finishEffect(EffectDesc& effect, const LoadOptions& options, Diagnostics& diagnostics) {
-    resolveHostBindings(effect);
+void finishEffect(EffectDesc& effect, const LoadOptions& options, Diagnostics& diagnostics,
+                  const std::vector<ObjectMacro>& macros) {
+    resolveHostBindings(effect, macros);
     reportMisspeltSemantics(effect, diagnostics);
     uint64_t total = 0;
     for (const auto& t : effect.textures) {

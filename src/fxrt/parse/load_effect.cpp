@@ -24,7 +24,7 @@ LoadResult parseFxEffect(std::string_view text, const std::string& path, const L
     PreprocessedSource source = preprocess(text, path, options, result.diagnostics);
     if (result.diagnostics.hasErrors()) return result;
     parseEffectTokens(source, options, effect, result.diagnostics);
-    finishEffect(effect, options, result.diagnostics);
+    finishEffect(effect, options, result.diagnostics, source.objectMacros);
     effect.hlsl.text = writeHlsl(source);
     effect.hlsl.files = source.files;
     if (!result.diagnostics.hasErrors()) result.effect = std::move(effect);

@@ -582,6 +582,7 @@ private:
     void reportExpansionLimit();
     void warnCaseMismatches(std::string_view input);
     void recordMacroNames(Context& ctx);
+    void collectObjectMacros(Context& ctx);
     SourceLocation locationOf(const std::string& waveFile, size_t line, size_t column) const;
 
     std::string_view m_text;
@@ -615,6 +616,7 @@ PreprocessedSource WaveRun::run() {
         readTokens(ctx);
         warnCaseMismatches(input);
         recordMacroNames(ctx);
+        collectObjectMacros(ctx);
     } catch (wave::cpp_exception const& e) {
         m_diagnostics.error(locationOf(e.file_name(), e.line_no(), e.column_no()), waveMessage(e.description(), -1));
     } catch (std::exception const& e) {
@@ -801,6 +803,24 @@ void WaveRun::recordMacroNames(Context& ctx) {
         m_record->macroNames.insert((*name).c_str());
     // An option's macro the effect #undefs is in neither list: name it from the option.
     for (const auto& define : m_options.defines) m_record->macroNames.insert(define.substr(0, define.find_first_of("=(")));
+}
+
+// Wave keeps every definition to the end; the loader reads the object-like ones written by the
+// effect or its options (not Wave's own __FILE__, __STDC__ ...) for host names they alias.
+void WaveRun::collectObjectMacros(Context& ctx) {
+    for (auto name = ctx.macro_names_begin(); name != ctx.macro_names_end(); ++name) {
+        bool functionLike = false, predefined = false;
+        Context::position_type where;
+        std::vector<Context::token_type> parameters;
+        Context::token_sequence_type definition;
+        if (!ctx.get_macro_definition(*name, functionLike, predefined, where, parameters, definition) || functionLike ||
+            predefined)
+            continue;
+        ObjectMacro macro{(*name).c_str(), {}};
+        for (const auto& token : definition)
+            if (!isSpace(wave::token_id(token))) macro.body.emplace_back(token.get_value().c_str());
+        m_source.objectMacros.push_back(std::move(macro));
+    }
 }
 
 SourceLocation WaveRun::locationOf(const std::string& waveFile, size_t line, size_t column) const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fxrt/core/diagnostic.h"
+#include "fxrt/model/host_binding.h"
 
 namespace fxrt {
 
@@ -33,6 +34,10 @@ struct Token {
 struct PreprocessedSource {
     std::vector<Token> tokens;
     std::vector<std::string> files;  // [0] the effect file, then every include read
+    // The object-like macros defined at the end (the effect's, its includes' and the options'),
+    // for the loader to bind a host name #defined as a parameter's components
+    // (resolveHostBindings, model/host_semantics.h).
+    std::vector<ObjectMacro> objectMacros;
 
     SourceLocation location(const Token& token) const {
         return {files[token.file], token.line, token.column};
