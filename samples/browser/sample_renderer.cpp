@@ -127,7 +127,7 @@ void SampleRenderer::drawMesh(gl::Effect& effect, const std::string& technique, 
         MeshHost(const gl::Mesh& mesh, gl::Device& device, const gl::LoadedTexture* scene, FrameStats& stats)
             : m_mesh(mesh), m_device(device), m_scene(scene), m_stats(stats) {}
         bool drawGeometry(gl::Pass& pass) override {
-            const bool ok = pass.draw(m_mesh);
+            const bool ok = pass.drawHostMesh(m_mesh);
             if (ok) ++m_stats.draws;
             return ok;
         }

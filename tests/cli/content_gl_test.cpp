@@ -477,6 +477,62 @@ TEST_F(Content, AVertexShaderOnlyPassDrawsItsDiffuseColour) {
     EXPECT_NEAR(white.pixel(0, 0)[0], 0.0f, 0.01f) << "the sphere, not a full-screen quad";
 }
 
+// A skybox as D3D content writes it: the vertex shader keeps only the rotation of VIEW, so the
+// eye sits at the centre of the mesh, and CullMode = CCW culls every triangle of the host's
+// outward-wound sphere. The host draws it inward-wound, as the application's mesh is: the whole
+// frame shows the sky, every pixel a front face (VFACE > 0), and a note names the pass.
+const char* const kSkyboxEffect =
+    "float4x4 View : VIEW;\n"
+    "float4x4 Projection : PROJECTION;\n"
+    "struct VOut { float4 pos : POSITION; float3 dir : TEXCOORD0; };\n"
+    "VOut VS(float3 p : POSITION) {\n"
+    "  float4x4 rotation = View; rotation[3] = float4(0, 0, 0, 1);\n"
+    "  VOut o; o.pos = mul(mul(float4(p, 1), rotation), Projection); o.dir = p; return o; }\n"
+    "float4 PS(float3 dir : TEXCOORD0, float face : VFACE) : COLOR0 {\n"
+    "  return face > 0 ? float4(0, 1, abs(normalize(dir).z), 1) : float4(1, 0, 0, 1); }\n";
+
+TEST_F(Content, ASkyboxSeenFromInsideItsMeshIsDrawnInwardWound) {
+    const std::string effect = (m_dir / "skybox.fx").string();
+    std::ofstream(effect) << kSkyboxEffect
+                          << "technique Sky { pass Dome { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS();\n"
+                             "  CullMode = CCW; } }\n";
+    ProcessResult r;
+    const fxrt::Image sky = render({effect, "--size", "32x32"}, "sky.png", &r);
+    for (const auto [x, y] : {std::pair{0u, 0u}, {31u, 0u}, {0u, 31u}, {31u, 31u}, {16u, 16u}}) {
+        const auto p = sky.pixel(x, y);
+        EXPECT_GT(p[1], 0.9f) << "no sky at " << x << "," << y << "\n" << r.err;
+        EXPECT_LT(p[0], 0.1f) << "a back face at " << x << "," << y << " (VFACE must say front)";
+    }
+    EXPECT_NE(r.err.find("note"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("pass 'Dome': every triangle of the mesh faced away from the camera"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("drawn inward-wound"), std::string::npos) << r.err;
+}
+
+// Draws that legitimately pass no samples keep the mesh as it is: an outward draw of an object
+// behind the camera (flipped, it still draws nothing), and a pass with the stencil test on,
+// where both windings matter as they are (z-fail shadow volumes).
+TEST_F(Content, ADrawThatLegitimatelyDrawsNothingIsNotFlipped) {
+    const std::string behind = (m_dir / "behind.fx").string();
+    std::ofstream(behind) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "float4 VS(float4 p : POSITION) : POSITION { return mul(p, WVP); }\n"
+                             "float4 PS() : COLOR0 { return float4(0, 1, 0, 1); }\n"
+                             "technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS();\n"
+                             "  CullMode = CCW; } }\n";
+    ProcessResult r;
+    const fxrt::Image away =
+        render({behind, "--size", "16x16", "--camera", "eye=0,0,3 target=0,0,6"}, "away.png", &r);
+    EXPECT_TRUE(uniform(away)) << "the sphere is behind the camera\n" << r.err;
+    EXPECT_EQ(r.err.find("inward-wound"), std::string::npos) << r.err;
+
+    const std::string stencil = (m_dir / "stencil.fx").string();
+    std::ofstream(stencil) << kSkyboxEffect
+                           << "technique Sky { pass Dome { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS();\n"
+                              "  CullMode = CCW; StencilEnable = true; StencilFunc = Always; StencilPass = Incr; } }\n";
+    const fxrt::Image culled = render({stencil, "--size", "16x16"}, "stencil.png", &r);
+    EXPECT_TRUE(uniform(culled)) << "with the stencil test on the mesh is drawn as it is\n" << r.err;
+    EXPECT_EQ(r.err.find("inward-wound"), std::string::npos) << r.err;
+}
+
 // With no --technique, a depth-only technique first in the file (a shadow pass writing no
 // colour) is passed over for the first one that draws something to look at.
 TEST_F(Content, TheDefaultTechniqueIsTheFirstThatWritesColour) {

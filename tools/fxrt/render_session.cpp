@@ -173,7 +173,7 @@ public:
         : m_mesh(mesh), m_device(device), m_scene(scene) {}
     bool drawGeometry(gl::Pass& pass) override {
         ++m_meshDraws;
-        return pass.draw(m_mesh);
+        return pass.drawHostMesh(m_mesh);
     }
     uint32_t meshDraws() const { return m_meshDraws; }
     bool drawScene(const gl::DrawTarget& target) override {

@@ -271,6 +271,76 @@ bool Pass::draw(const Mesh& mesh) {
     return afterDraw("draw");
 }
 
+namespace {
+
+// The winding that makes the inside faces of an outward-wound mesh GL's (and D3D's) front
+// faces: what they are on the inward-wound mesh, for culling and SV_IsFrontFace/VFACE alike.
+GLenum inwardFrontFace() { return d3dFrontFaceWinding() == GL_CW ? GL_CCW : GL_CW; }
+
+}  // namespace
+
+bool Pass::mayBeSeenFromInside(const Mesh& mesh) const {
+    const PipelineState& p = *m_pipeline;
+    const bool triangles = mesh.topology() == PrimitiveTopology::Triangles || mesh.topology() == PrimitiveTopology::Patches3;
+    // A depth test passing only what lies behind (GREATER: x-ray passes) may legitimately
+    // draw nothing where the front faces are and something where the back faces are.
+    const bool nearerPasses = !p.depthTest || p.depthFunc == GL_LESS || p.depthFunc == GL_LEQUAL ||
+                              p.depthFunc == GL_EQUAL || p.depthFunc == GL_ALWAYS;
+    return triangles && p.cullEnable && !p.stencilTest && nearerPasses;
+}
+
+bool Pass::drawCountingSamples(const Mesh& mesh, const Object& query, bool& anySamples) {
+    const Functions& gl = m_effect->m_device->functions();
+    gl.BeginQuery(GL_ANY_SAMPLES_PASSED, query.name());
+    const bool ok = draw(mesh);
+    gl.EndQuery(GL_ANY_SAMPLES_PASSED);
+    GLuint64 samples = 0;
+    gl.GetQueryObjectui64v(query.name(), GL_QUERY_RESULT, &samples);  // waits for the GPU: once per pass
+    anySamples = samples != 0;
+    return ok;
+}
+
+bool Pass::drawHostMesh(const Mesh& mesh) {
+    StateCache& state = m_effect->m_device->state();
+    switch (m_hostMeshFacing) {
+        case HostMeshFacing::Outward: return draw(mesh);
+        case HostMeshFacing::Inward: {
+            state.setFrontFace(inwardFrontFace());
+            const bool ok = draw(mesh);
+            state.setFrontFace(d3dFrontFaceWinding());
+            return ok;
+        }
+        case HostMeshFacing::Undecided: break;
+    }
+    if (!runnable()) return draw(mesh);  // refused there: nothing to decide
+    if (!mayBeSeenFromInside(mesh)) {
+        m_hostMeshFacing = HostMeshFacing::Outward;
+        return draw(mesh);
+    }
+    const Object query = m_effect->m_device->createQuery();
+    bool outwardSamples = false;
+    if (!drawCountingSamples(mesh, query, outwardSamples)) return false;  // undecided: the draw failed
+    if (outwardSamples) {
+        m_hostMeshFacing = HostMeshFacing::Outward;
+        return true;
+    }
+    // No sample passed the tests, so that draw wrote no colour and no depth (and with the
+    // stencil test off no stencil op ran): drawing again flipped adds only the inward mesh's pixels.
+    bool inwardSamples = false;
+    state.setFrontFace(inwardFrontFace());
+    const bool ok = drawCountingSamples(mesh, query, inwardSamples);
+    state.setFrontFace(d3dFrontFaceWinding());
+    if (!ok) return false;
+    m_hostMeshFacing = inwardSamples ? HostMeshFacing::Inward : HostMeshFacing::Outward;
+    if (inwardSamples)
+        reportOnce(m_effect->m_diagnostics, Severity::Note, m_desc->location,
+                   fmt::format("{}: every triangle of the mesh faced away from the camera (the camera is inside it: a "
+                               "skybox or a room), so it is drawn inward-wound, as an application drawing it from "
+                               "inside supplies it",
+                               where()));
+    return true;
+}
+
 bool Pass::drawVertices(uint32_t vertexCount) { return drawAttributeless(GL_TRIANGLES, vertexCount, "drawVertices"); }
 
 bool Pass::drawVertexIdQuad() { return drawAttributeless(GL_TRIANGLE_STRIP, 4, "drawVertexIdQuad"); }

@@ -52,6 +52,18 @@ public:
     // parameters between apply() and foreign draws).
     void commit();
     bool draw(const Mesh& mesh);
+    // Draws the host's mesh for Draw=Geometry (ScriptHost::drawGeometry) the way the
+    // application would have supplied it. The built-in meshes and --mesh files are wound
+    // outward; content drawn from inside its mesh (a skybox, a room, a cube-map capture)
+    // ships an inward-wound one. So the first draw of a pass that culls faces with the stencil
+    // test off (z-fail shadow volumes rely on both windings as they are) counts its samples:
+    // when none passes and the same draw with the front face flipped passes some, every
+    // triangle faced away from the camera, which is inside the mesh, and the pass draws it
+    // with the front face flipped from then on (a note says so). Decided once per pass; later
+    // frames cost no query.
+    bool drawHostMesh(const Mesh& mesh);
+    // Whether drawHostMesh found the camera inside the mesh (false until it decided).
+    bool drawsHostMeshInward() const { return m_hostMeshFacing == HostMeshFacing::Inward; }
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
     bool drawVertices(uint32_t vertexCount);
     // Four attribute-less vertices as a triangle strip: what a host draws for a vertex shader
@@ -69,6 +81,10 @@ private:
     bool bindVertexArray(const Mesh& mesh);
     bool afterDraw(const char* what);
     bool drawAttributeless(uint32_t glMode, uint32_t vertexCount, const char* what);
+    // Whether a draw of this pass that passes no samples may be one seen from inside its mesh.
+    bool mayBeSeenFromInside(const Mesh& mesh) const;
+    // draw(mesh) inside an occlusion query; anySamples: whether a sample passed.
+    bool drawCountingSamples(const Mesh& mesh, const Object& query, bool& anySamples);
     std::string where() const;
 
     Effect* m_effect = nullptr;
@@ -87,6 +103,8 @@ private:
     std::vector<SamplerUnit> m_samplerUnits;
     std::vector<uint32_t> m_blocks;  // ParameterBlockLayout indices this program uses
     bool m_badTargets = false;  // a declared target is not a render target (reported at create)
+    enum class HostMeshFacing : uint8_t { Undecided, Outward, Inward };
+    HostMeshFacing m_hostMeshFacing = HostMeshFacing::Undecided;  // drawHostMesh's decision
 };
 
 }  // namespace fxrt::gl

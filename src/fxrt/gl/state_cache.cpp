@@ -8,10 +8,14 @@ void StateCache::setCap(std::optional<bool>& cached, GLenum cap, bool on) {
     set(cached, on, [&] { on ? m_gl.Enable(cap) : m_gl.Disable(cap); });
 }
 
+void StateCache::setFrontFace(GLenum winding) {
+    set(m_e.m_frontFace, winding, [&] { m_gl.FrontFace(winding); });
+}
+
 void StateCache::setPipeline(const PipelineState& p) {
     setCap(m_e.m_cullEnable, GL_CULL_FACE, p.cullEnable);
     if (p.cullEnable) set(m_e.m_cullFace, p.cullFace, [&] { m_gl.CullFace(p.cullFace); });
-    set(m_e.m_frontFace, d3dFrontFaceWinding(), [&] { m_gl.FrontFace(d3dFrontFaceWinding()); });
+    setFrontFace(d3dFrontFaceWinding());
     set(m_e.m_polygonMode, p.polygonMode, [&] { m_gl.PolygonMode(GL_FRONT_AND_BACK, p.polygonMode); });
 
     setCap(m_e.m_depthTest, GL_DEPTH_TEST, p.depthTest);

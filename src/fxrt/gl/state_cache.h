@@ -25,6 +25,9 @@ public:
     explicit StateCache(const Functions& gl) : m_gl(gl) {}
 
     void setPipeline(const PipelineState& state);
+    // GL's front-face winding: setPipeline sets D3D's (d3dFrontFaceWinding); a host mesh seen
+    // from inside (Pass::drawHostMesh) is drawn with the other one.
+    void setFrontFace(GLenum winding);
     void useProgram(GLuint program);
     void bindVertexArray(GLuint vao);
     void bindDrawFramebuffer(GLuint fbo);
