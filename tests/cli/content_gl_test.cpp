@@ -372,6 +372,56 @@ TEST_F(Content, AMissingVertexInputIsAWarningThatSaysWhatTheMeshHas) {
     EXPECT_FALSE(uniform(uv)) << "the UVs came from TEXCOORD0";
 }
 
+// An int/uint vertex input reads integers: the mesh's floats rounded (GL leaves a float stream
+// read into an integer input undefined; llvmpipe handed over the float's bits, 1.0f read as
+// 1065353216), and an input the mesh lacks its stand-in (BLENDINDICES 0, the rest pose).
+TEST_F(Content, IntegerVertexInputsReadTheMeshRounded) {
+    const std::string effect = (m_dir / "integer_inputs.fx").string();
+    std::ofstream(effect) << "float4x4 WVP : WORLDVIEWPROJECTION;\n"
+                             "struct VSIn { float4 p : POSITION; int3 n : NORMAL; uint2 uv : TEXCOORD0; int4 c : COLOR0;\n"
+                             "              int4 bone : BLENDINDICES; };\n"
+                             "struct VSOut { float4 p : SV_Position; float4 c : COLOR0; };\n"
+                             "VSOut VS(VSIn v) {\n"
+                             "  VSOut o; o.p = mul(v.p, WVP);\n"
+                             "  const bool rounded = all(abs(v.n) <= 1) && all(v.uv <= 1) && all(v.c == 1) && all(v.bone == 0);\n"
+                             "  o.c = rounded ? float4(0, 1, 0, 1) : float4(1, 0, 0, 1); return o; }\n"
+                             "float4 PS(VSOut i) : SV_Target { return i.c; }\n"
+                             "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(NULL);\n"
+                             "  SetPixelShader(CompileShader(ps_4_0, PS())); } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "16x16"}, "integer_inputs.png", &r);
+    const auto centre = out.pixel(8, 8);
+    EXPECT_NEAR(centre[0], 0.0f, 0.01f) << "red: an integer input read something else than its rounded value\n" << r.err;
+    EXPECT_NEAR(centre[1], 1.0f, 0.01f) << r.err;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) EXPECT_LT(out.pixel(x, y)[0], 0.01f) << "red at " << x << "," << y;
+}
+
+// The host's full-screen quad feeds an integer texture coordinate the texel coordinates of the
+// target (DXSDK GPUSpectrogram: `uint2 tex : TEXTURE0` over 0..width, 0..height, divided by
+// `g_TextureSize`, which the host sets to the target's size): pixel (x, y) reads (x, y).
+TEST_F(Content, AnIntegerTexcoordOnTheFullScreenQuadHoldsTexels) {
+    const std::string effect = (m_dir / "texel_gradient.fx").string();
+    std::ofstream(effect) << "float2 g_TextureSize;\n"
+                             "struct VSIn { float3 pos : POSITION; uint2 texel : TEXCOORD0; };\n"
+                             "struct VSOut { float4 pos : SV_Position; float2 texel : TEXCOORD0; };\n"
+                             "VSOut VS(VSIn i) { VSOut o; o.pos = float4(i.pos.xy, 0.5, 1); o.texel = i.texel; return o; }\n"
+                             "float4 PS(VSOut i) : SV_Target {\n"
+                             "  uint2 t = (uint2)i.texel;\n"
+                             "  return float4(t / g_TextureSize, t.x == 3 && t.y == 5 ? 1 : 0, 1); }\n"
+                             "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(NULL);\n"
+                             "  SetPixelShader(CompileShader(ps_4_0, PS())); } }\n";
+    ProcessResult r;
+    const fxrt::Image out = render({effect, "--size", "16x8"}, "texel_gradient.png", &r);
+    EXPECT_EQ(r.err.find("g_TextureSize = 1"), std::string::npos) << "host-set, not a preview value:\n" << r.err;
+    for (const auto& [x, y] : {std::pair<uint32_t, uint32_t>{0, 0}, {15, 7}, {8, 2}, {3, 5}, {12, 0}, {0, 6}}) {
+        const auto p = out.pixel(x, y);
+        EXPECT_NEAR(p[0], float(x) / 16.0f, 0.01f) << "texel x at " << x << "," << y << "\n" << r.err;
+        EXPECT_NEAR(p[1], float(y) / 8.0f, 0.01f) << "texel y (0 at the top) at " << x << "," << y;
+        EXPECT_NEAR(p[2], x == 3 && y == 5 ? 1.0f : 0.0f, 0.01f) << "exactly one texel is (3, 5): at " << x << "," << y;
+    }
+}
+
 // HLSL matrix swizzles (zero- and one-based) read the elements fxc reads: glslang alone
 // compiles them to wrong values with only a warning.
 TEST_F(Content, MatrixSwizzlesReadTheElementsTheyName) {

@@ -91,6 +91,23 @@ TEST(HostSemantics, NamesD3DHostsSetAreBoundWhenThereIsNoSemantic) {
     EXPECT_FALSE(hostBindingFor(param("World", "", 1, 4))) << "a float4 named World is not a matrix";
 }
 
+// Post-process samples divide texel coordinates by the size of the target they draw
+// (DXSDK GPUSpectrogram's `float2 g_TextureSize;`, set by the application): a previewing
+// host gives the viewport's, as for ScreenSize.
+TEST(HostSemantics, TextureSizeNamesAreTheViewportSize) {
+    for (const char* name : {"g_TextureSize", "TextureSize", "TexSize", "g_TexSize", "ScreenSize"}) {
+        auto b = hostBindingFor(param(name, "", 1, 2));
+        ASSERT_TRUE(b) << name << " was not bound";
+        EXPECT_EQ(b->value, HostValue::ViewportSize) << name;
+        EXPECT_EQ(b->source, HostBindingSource::Name) << name;
+    }
+    ParameterDesc authored = param("g_TextureSize", "", 1, 2);
+    authored.defaultValue = Value{authored.type, {512.0, 256.0}, ""};
+    EXPECT_FALSE(hostBindingFor(authored)) << "the author's default stands";
+    EXPECT_FALSE(hostBindingFor(param("TextureSize", "", 1, 1))) << "a float is no width and height";
+    EXPECT_FALSE(hostBindingFor(param("TextureSize", "TEXTURESIZE", 1, 2))) << "a name only, not a semantic";
+}
+
 TEST(HostSemantics, ASemanticOrADefaultDecidesBeforeTheName) {
     // A semantic the host does not know keeps the parameter the user's, whatever its name.
     EXPECT_FALSE(hostBindingFor(param("World", "ShadowTransform")));

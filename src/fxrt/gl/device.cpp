@@ -133,6 +133,7 @@ Device::Device() : m_state(m_gl) {}
 Device::~Device() {
     if (m_debug) m_gl.DebugMessageCallback(nullptr, nullptr);
     m_bufferQuad.reset();
+    m_texelQuads.clear();
     m_blitReadFramebuffer.reset();
     m_errorTexture2D.reset();
     m_errorTextureCube.reset();
@@ -198,6 +199,26 @@ const Mesh& Device::pixelQuad(uint32_t width, uint32_t height) {
         m_pixelQuadHeight = height;
     }
     return *m_pixelQuad;
+}
+
+const Mesh& Device::texelQuad(glm::uvec2 target, bool inPixels, glm::uvec2 viewport) {
+    if (!inPixels) viewport = {0, 0};
+    for (const TexelQuad& q : m_texelQuads)
+        if (q.target == target && q.inPixels == inPixels && q.viewport == viewport) return *q.mesh;
+    MeshData quad = makeFullscreenQuad();
+    if (inPixels)
+        for (auto& stream : quad.streams) {
+            if (stream.semantic != "POSITION0") continue;
+            for (size_t v = 0; v + 1 < stream.data.size(); v += stream.components) {
+                stream.data[v] = (stream.data[v] + 1.0f) * 0.5f * float(viewport.x);
+                stream.data[v + 1] = (1.0f - stream.data[v + 1]) * 0.5f * float(viewport.y);
+            }
+        }
+    // A post-process chain draws targets of a few sizes (full, half, quarter): keep several.
+    constexpr size_t kKept = 8;
+    if (m_texelQuads.size() >= kKept) m_texelQuads.erase(m_texelQuads.begin());
+    m_texelQuads.push_back({target, viewport, inPixels, std::make_unique<Mesh>(Mesh::create(*this, quad, target))});
+    return *m_texelQuads.back().mesh;
 }
 
 void Device::blitTexture(GLuint texture, uint32_t width, uint32_t height, GLuint framebuffer, uint32_t destWidth,

@@ -13,6 +13,9 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "fxrt/core/diagnostic.h"
 #include "fxrt/gl/gl_functions.h"
@@ -78,6 +81,12 @@ public:
     // top-left corner at 0,0): what post-processing hosts that map positions through the
     // viewport size draw (CompiledPass::ScreenSpace::Pixels). Kept until the size changes.
     const class Mesh& pixelQuad(uint32_t width, uint32_t height);
+    // The quad for a pass with an int/uint texture-coordinate input (Pass::readsIntegerTexcoords):
+    // two triangles inside the viewport (makeFullscreenQuad) whose integer TEXCOORDs are texel
+    // coordinates of a `target`-sized target, floor(uv * size), 0..width and 0..height as the
+    // DXSDK GPUSpectrogram host feeds `uint2 tex : TEXTURE0`. POSITION in clip space, or in
+    // pixels of `viewport` when `inPixels` (as pixelQuad). The last few are kept.
+    const class Mesh& texelQuad(glm::uvec2 target, bool inPixels, glm::uvec2 viewport);
     // Copies a 2D texture's level 0 (`width` x `height`) into `framebuffer`'s colour
     // attachments, scaled to `destination` with linear filtering (the scene a post-process
     // effect reads, from an image).
@@ -130,6 +139,12 @@ private:
     std::unordered_map<std::string, std::weak_ptr<Object>> m_programs;
     void (*m_maxShaderCompilerThreads)(GLuint) = nullptr;
     Object m_blitReadFramebuffer;
+    struct TexelQuad {
+        glm::uvec2 target, viewport;
+        bool inPixels;
+        std::unique_ptr<class Mesh> mesh;
+    };
+    std::vector<TexelQuad> m_texelQuads;
     std::unique_ptr<class Mesh> m_pixelQuad;
     uint32_t m_pixelQuadWidth = 0, m_pixelQuadHeight = 0;
     std::unique_ptr<class Mesh> m_bufferQuad;  // last: its objects go back before the counters

@@ -1,16 +1,21 @@
 #include "fxrt/gl/mesh.h"
 
+#include <algorithm>
 #include <cctype>
+#include <climits>
+#include <cmath>
+#include <cstdint>
 
 #include "fxrt/gl/device.h"
 #include "fxrt/model/semantics.h"
 
 namespace fxrt::gl {
 
-Mesh Mesh::create(Device& device, const MeshData& data) {
+Mesh Mesh::create(Device& device, const MeshData& data, glm::uvec2 texelGrid) {
     const Functions& gl = device.functions();
     Mesh m;
     m.m_device = &device;
+    m.m_texelGrid = texelGrid;
     m.m_topology = data.topology;
     m.m_vertexCount = data.vertexCount();
     for (const auto& s : data.streams) {
@@ -35,6 +40,40 @@ bool Mesh::hasStream(const std::string& semantic) const {
     for (const auto& s : m_streams)
         if (s.semantic == n) return true;
     return false;
+}
+
+const Mesh::Stream* Mesh::integerStream(const std::string& semantic, Scalar scalar) const {
+    const std::string name = streamSemantic(semantic);
+    for (const Stream& s : m_integerStreams)
+        if (s.semantic == name && s.scalar == scalar) return &s;
+    const Stream* source = nullptr;
+    for (const Stream& s : m_streams)
+        if (s.semantic == name) source = &s;
+    if (!source) return nullptr;
+    // Read back once: the mesh keeps no CPU copy, and few passes read integers.
+    const Functions& gl = m_device->functions();
+    const size_t count = size_t(m_vertexCount) * source->components;
+    std::vector<float> values(count);
+    if (count) gl.GetNamedBufferSubData(source->buffer.name(), 0, GLsizeiptr(count * sizeof(float)), values.data());
+    const bool texels = (m_texelGrid.x || m_texelGrid.y) && name.rfind("TEXCOORD", 0) == 0;
+    std::vector<int32_t> converted(count);
+    for (size_t i = 0; i < count; ++i) {
+        const uint32_t component = uint32_t(i % source->components);
+        double v = values[i];
+        if (texels && component < 2) v = std::floor(v * double(m_texelGrid[component]));
+        else v = std::round(v);
+        if (scalar == Scalar::UInt) v = std::max(v, 0.0);
+        v = std::clamp(v, double(INT32_MIN), scalar == Scalar::UInt ? double(UINT32_MAX) : double(INT32_MAX));
+        converted[i] = scalar == Scalar::UInt ? int32_t(uint32_t(v)) : int32_t(v);
+    }
+    Stream stream;
+    stream.semantic = name;
+    stream.components = source->components;
+    stream.scalar = scalar;
+    stream.buffer = m_device->createBuffer();
+    gl.NamedBufferStorage(stream.buffer.name(), GLsizeiptr(count * sizeof(int32_t)), count ? converted.data() : nullptr, 0);
+    m_integerStreams.push_back(std::move(stream));
+    return &m_integerStreams.back();
 }
 
 const Mesh::VertexArray* Mesh::cachedVertexArray(uint32_t layoutId) const {

@@ -5,11 +5,18 @@
 // layout is built on first draw and cached per layout (Device::internLayout), so a mesh
 // drawn by many passes binds in one call. Pass::draw reports a semantic the pass needs and
 // the mesh lacks as a Diagnostic naming it.
+//
+// The streams hold floats. An int/uint vertex input reads an integer copy of its stream
+// (integerStream), made the first time one is bound: GL leaves a float stream read into an
+// integer input undefined (llvmpipe hands over the float's bits: 0.5f reads 1056964608).
 #pragma once
 
 #include <cstdint>
+#include <list>
 #include <string>
 #include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "fxrt/gl/gl_object.h"
 #include "fxrt/scene/mesh_data.h"
@@ -20,7 +27,10 @@ class Device;
 
 class Mesh {
 public:
-    static Mesh create(Device& device, const MeshData& data);
+    // `texelGrid` (non-zero on the host's full-screen quads): the integer copies of TEXCOORD
+    // streams hold floor(uv * texelGrid), the texel coordinates of a target of that size, as
+    // D3D post-processing hosts feed `uint2 tex : TEXTURE0`; elsewhere values are rounded.
+    static Mesh create(Device& device, const MeshData& data, glm::uvec2 texelGrid = {0, 0});
     Mesh(Mesh&&) noexcept = default;
     Mesh& operator=(Mesh&&) noexcept = default;
 
@@ -29,12 +39,17 @@ public:
     PrimitiveTopology topology() const { return m_topology; }
     bool hasStream(const std::string& semantic) const;
 
+    enum class Scalar : uint8_t { Float, Int, UInt };
     struct Stream {
         std::string semantic;
         uint32_t components = 0;
         Object buffer;
+        Scalar scalar = Scalar::Float;  // 32 bits per component either way
     };
     const std::vector<Stream>& streams() const { return m_streams; }
+    // The float stream `semantic` converted to `scalar` (Int or UInt; negative values clamp
+    // to 0 for UInt), built on first use and kept; nullptr when the mesh has no such stream.
+    const Stream* integerStream(const std::string& semantic, Scalar scalar) const;
     uint32_t indexBuffer() const { return m_indices.name(); }
 
     // What a vertex input the mesh has no stream for reads: GL's current attribute value,
@@ -56,6 +71,8 @@ private:
     Mesh() = default;
     Device* m_device = nullptr;
     std::vector<Stream> m_streams;
+    mutable std::list<Stream> m_integerStreams;  // a list: integerStream's pointers stay valid
+    glm::uvec2 m_texelGrid{0, 0};
     Object m_indices;
     uint32_t m_vertexCount = 0, m_indexCount = 0;
     PrimitiveTopology m_topology = PrimitiveTopology::Triangles;

@@ -55,6 +55,7 @@ bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
     glm::uvec2 size{0, 0};
     const PassTargets* drawInto = own ? own : inherited;
     if (!impl.bindTargets(device, frame, drawInto, effect.m_diagnostics, where(), fbo, size)) return false;
+    m_targetSize = size;
     if (clears)
         impl.clear(device, fbo, drawInto ? drawInto->colorTargets.size() : 0, clears->clearColor, clears->clearDepth,
                    clears->clearStencil);
@@ -169,7 +170,26 @@ std::vector<Mesh::ConstantAttribute> constantsFor(const ValueType& type, const s
     return out;
 }
 
+// What an input's scalars are read as (bool inputs reach GLSL as uint).
+Mesh::Scalar integerScalar(const ValueType& type) {
+    switch (type.base) {
+        case BaseType::Int: return Mesh::Scalar::Int;
+        case BaseType::UInt:
+        case BaseType::Bool: return Mesh::Scalar::UInt;
+        default: return Mesh::Scalar::Float;
+    }
+}
+
 }  // namespace
+
+bool Pass::readsIntegerTexcoords() const {
+    for (const Input& in : m_inputs) {
+        const std::string base = splitSemantic(in.semantic).base;
+        const bool texcoord = base == "TEXCOORD" || base == "TEXTURE" || base == "TEX";
+        if (texcoord && !in.type.isMatrix() && integerScalar(in.type) != Mesh::Scalar::Float) return true;
+    }
+    return false;
+}
 
 bool Pass::bindVertexArray(const Mesh& mesh) {
     Device& device = *m_effect->m_device;
@@ -207,15 +227,25 @@ bool Pass::bindVertexArray(const Mesh& mesh) {
                                        where(), in.semantic, has.empty() ? "no vertex streams" : has, reads));
             }
             if (semantic.empty()) continue;
-            for (const auto& s : mesh.streams()) {
-                if (s.semantic != semantic) continue;
-                gl.VertexArrayVertexBuffer(obj.name(), binding, s.buffer.name(), 0, GLsizei(s.components * sizeof(float)));
-                gl.VertexArrayAttribFormat(obj.name(), in.location, GLint(s.components), GL_FLOAT, GL_FALSE, 0);
-                gl.VertexArrayAttribBinding(obj.name(), in.location, binding);
-                gl.EnableVertexArrayAttrib(obj.name(), in.location);
-                ++binding;
-                break;
+            const Mesh::Scalar scalar = integerScalar(in.type);
+            const Mesh::Stream* stream = nullptr;
+            if (scalar != Mesh::Scalar::Float) {
+                // An integer input reads integers: GL leaves a float stream read into it undefined.
+                stream = mesh.integerStream(semantic, scalar);
+            } else {
+                for (const auto& s : mesh.streams())
+                    if (s.semantic == semantic && !stream) stream = &s;
             }
+            if (!stream) continue;
+            gl.VertexArrayVertexBuffer(obj.name(), binding, stream->buffer.name(), 0, GLsizei(stream->components * 4));
+            if (scalar == Mesh::Scalar::Float)
+                gl.VertexArrayAttribFormat(obj.name(), in.location, GLint(stream->components), GL_FLOAT, GL_FALSE, 0);
+            else
+                gl.VertexArrayAttribIFormat(obj.name(), in.location, GLint(stream->components),
+                                            scalar == Mesh::Scalar::Int ? GL_INT : GL_UNSIGNED_INT, 0);
+            gl.VertexArrayAttribBinding(obj.name(), in.location, binding);
+            gl.EnableVertexArrayAttrib(obj.name(), in.location);
+            ++binding;
         }
         if (mesh.indexBuffer()) gl.VertexArrayElementBuffer(obj.name(), mesh.indexBuffer());
         bound = &mesh.cacheVertexArray(m_layoutId, std::move(obj), std::move(constants));

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "fxrt/compile/compiled_effect.h"
 #include "fxrt/gl/frame_context.h"
 #include "fxrt/gl/gl_object.h"
@@ -52,6 +54,11 @@ public:
     // parameters between apply() and foreign draws).
     void commit();
     bool draw(const Mesh& mesh);
+    // Whether an int/uint vertex input reads a texture coordinate (D3D10's `uint2 tex :
+    // TEXTURE0`): a full-screen quad then feeds it texel coordinates (Device::texelQuad).
+    bool readsIntegerTexcoords() const;
+    // The size of what the last apply() bound to draw into (its targets, else the host's).
+    glm::uvec2 targetSize() const { return m_targetSize; }
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
     bool drawVertices(uint32_t vertexCount);
     // Four attribute-less vertices as a triangle strip: what a host draws for a vertex shader
@@ -86,6 +93,7 @@ private:
     struct SamplerUnit { uint32_t unit; uint32_t sampler; uint32_t texture; TextureKind kind; };
     std::vector<SamplerUnit> m_samplerUnits;
     std::vector<uint32_t> m_blocks;  // ParameterBlockLayout indices this program uses
+    glm::uvec2 m_targetSize{0, 0};
     bool m_badTargets = false;  // a declared target is not a render target (reported at create)
 };
 

@@ -28,21 +28,26 @@ namespace {
 // Applies `pass` into the current targets and draws what its Script says.
 bool runPass(Pass& pass, Device& device, const FrameContext& frame, const PassTargets* current, ScriptHost& host) {
     if (!pass.apply(frame, current)) return false;
+    // An integer texture coordinate on the host's quad is a texel of the target drawn.
+    const bool texels = pass.readsIntegerTexcoords();
+    const glm::uvec2 viewport = frameViewport(frame, device);  // what VIEWPORTPIXELSIZE says
+    auto clipQuad = [&]() -> const Mesh& {
+        return texels ? device.texelQuad(pass.targetSize(), false, viewport) : device.bufferQuad();
+    };
     switch (pass.desc().draw) {
         case PassDraw::Geometry:
             // A vertex shader that transforms nothing is drawn what a post-processing host
             // draws, whatever the scene (CompiledPass::screenSpace).
             switch (pass.compiled().screenSpace) {
-                case CompiledPass::ScreenSpace::ClipSpace: return pass.draw(device.bufferQuad());
-                case CompiledPass::ScreenSpace::Pixels: {
-                    const glm::uvec2 size = frameViewport(frame, device);  // what VIEWPORTPIXELSIZE says
-                    return pass.draw(device.pixelQuad(size.x, size.y));
-                }
+                case CompiledPass::ScreenSpace::ClipSpace: return pass.draw(clipQuad());
+                case CompiledPass::ScreenSpace::Pixels:
+                    return pass.draw(texels ? device.texelQuad(pass.targetSize(), true, viewport)
+                                            : device.pixelQuad(viewport.x, viewport.y));
                 case CompiledPass::ScreenSpace::FromVertexId: return pass.drawVertexIdQuad();
                 case CompiledPass::ScreenSpace::No: break;
             }
             return host.drawGeometry(pass);
-        case PassDraw::Buffer: return pass.draw(device.bufferQuad());
+        case PassDraw::Buffer: return pass.draw(clipQuad());
         case PassDraw::Nothing: return true;
     }
     return true;

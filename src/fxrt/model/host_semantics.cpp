@@ -65,6 +65,8 @@ constexpr Spelling kNameOnlySpellings[] = {
     {"VIEWPOS", HostValue::CameraPosition},  {"LIGHTDIR", HostValue::LightDirection},
     {"LIGHTPOS", HostValue::LightPosition},  {"SCREENSIZE", HostValue::ViewportSize},
     {"TOTALTIME", HostValue::Time},
+    // The size of the target a post-process pass draws (DXSDK GPUSpectrogram's g_TextureSize).
+    {"TEXTURESIZE", HostValue::ViewportSize}, {"TEXSIZE", HostValue::ViewportSize},
 };
 // Semantics with a meaning for SAS hosts that fxrt leaves to the effect's default or --set:
 // never reported as misspellings of the ones above.

@@ -168,6 +168,17 @@ MeshData makeFullscreenTriangle() {
     return b.take();
 }
 
+MeshData makeFullscreenQuad() {
+    MeshBuilder b;
+    const uint32_t bottomLeft = b.add({-1, -1, 0}, {0, 0, 1}, {0, 1}, glm::vec4(1.0f));
+    const uint32_t bottomRight = b.add({1, -1, 0}, {0, 0, 1}, {1, 1}, glm::vec4(1.0f));
+    const uint32_t topLeft = b.add({-1, 1, 0}, {0, 0, 1}, {0, 0}, glm::vec4(1.0f));
+    const uint32_t topRight = b.add({1, 1, 0}, {0, 0, 1}, {1, 0}, glm::vec4(1.0f));
+    b.triangle(bottomLeft, bottomRight, topLeft);  // wound as makeFullscreenTriangle's
+    b.triangle(bottomRight, topRight, topLeft);
+    return b.take();
+}
+
 uint32_t triangleCount(const MeshData& mesh) {
     return mesh.indices.empty() ? mesh.vertexCount() / 3 : static_cast<uint32_t>(mesh.indices.size() / 3);
 }

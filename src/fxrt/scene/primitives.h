@@ -61,6 +61,11 @@ MeshData makeMarkerSphere(float radius, uint32_t slices, uint32_t stacks);
 // is the D3D texture coordinate of the pixel (v = 0 at the top row).
 MeshData makeFullscreenTriangle();
 
+// Two triangles covering exactly the viewport, TEXCOORD0 0..1 (v = 0 at the top row): the
+// quad for integer texture coordinates, which the oversized triangle's negative and
+// beyond-the-edge corners would wrap or clamp (a uint cannot hold -1).
+MeshData makeFullscreenQuad();
+
 // Number of triangles (indices / 3, or vertices / 3 when unindexed).
 uint32_t triangleCount(const MeshData& mesh);
 
