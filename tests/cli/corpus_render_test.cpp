@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured 80.7% (71 of 88 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
+// Measured 81.8% (72 of 88 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
 constexpr double kMinimumShare = 80.0;
 
 bool uniform(const fxrt::Image& image) { return fxrt::test::isUniform(image); }
