@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "fxrt/compile/compiled_effect.h"
 #include "fxrt/gl/frame_context.h"
 #include "fxrt/gl/gl_object.h"
@@ -71,6 +73,11 @@ public:
     bool drawHostMesh(const Mesh& mesh);
     // Whether drawHostMesh found the camera inside the mesh (false until it decided).
     bool drawsHostMeshInward() const { return m_hostMeshFacing == HostMeshFacing::Inward; }
+    // Whether an int/uint vertex input reads a texture coordinate (D3D10's `uint2 tex :
+    // TEXTURE0`): a full-screen quad then feeds it texel coordinates (Device::texelQuad).
+    bool readsIntegerTexcoords() const;
+    // The size of what the last apply() bound to draw into (its targets, else the host's).
+    glm::uvec2 targetSize() const { return m_targetSize; }
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
     bool drawVertices(uint32_t vertexCount);
     // The full-screen quad of a pass whose vertex shader transforms nothing
@@ -120,6 +127,7 @@ private:
     std::vector<uint32_t> m_blocks;  // ParameterBlockLayout indices this program uses
     std::unique_ptr<Mesh> m_screenQuad;  // screenQuad() in the vertex shader's space, once measured
     bool m_screenQuadProbed = false;
+    glm::uvec2 m_targetSize{0, 0};
     bool m_badTargets = false;  // a declared target is not a render target (reported at create)
     enum class HostMeshFacing : uint8_t { Undecided, Outward, Inward };
     HostMeshFacing m_hostMeshFacing = HostMeshFacing::Undecided;  // drawHostMesh's decision

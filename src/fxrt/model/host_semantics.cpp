@@ -69,6 +69,8 @@ constexpr Spelling kNameOnlySpellings[] = {
     {"PIXELSIZE", HostValue::TexelSize},     {"TEXELSIZE", HostValue::TexelSize},
     {"INVVIEWPORTSIZE", HostValue::TexelSize}, {"INVSCREENSIZE", HostValue::TexelSize},
     {"TOTALTIME", HostValue::Time},
+    // The size of the target a post-process pass draws (DXSDK GPUSpectrogram's g_TextureSize).
+    {"TEXTURESIZE", HostValue::ViewportSize}, {"TEXSIZE", HostValue::ViewportSize},
 };
 // Semantics with a meaning for SAS hosts that fxrt leaves to the effect's default or --set:
 // never reported as misspellings of the ones above.
