@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured 80.7% (71 of 88 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
-constexpr double kMinimumShare = 87.0;
+// Measured 93.2% (82 of 88 at 64x64, `ctest -R CliCorpusRender -V`); the target is 90%.
+constexpr double kMinimumShare = 93.0;
 
 bool uniform(const fxrt::Image& image) { return fxrt::test::isUniform(image); }
 
