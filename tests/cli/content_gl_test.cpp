@@ -17,6 +17,7 @@
 #include "../support/dds_writer.h"
 #include "../support/image_checks.h"
 #include "fxrt/image/image_io.h"
+#include "render_fixture.h"
 #include "run_process.h"
 
 namespace fs = std::filesystem;
@@ -26,35 +27,12 @@ namespace {
 const fs::path kSas = fs::path(FXRT_SOURCE_DIR) / "tests" / "fixtures" / "sas";
 const fs::path kMesh = fs::path(FXRT_SOURCE_DIR) / "tests" / "fixtures" / "mesh";
 
-std::string describe(const ProcessResult& r) {
-    return "exit " + std::to_string(r.exitCode) + " signal " + std::to_string(r.signal) + "\nstdout:\n" + r.out +
-           "\nstderr:\n" + r.err;
-}
-
-class Content : public ::testing::Test {
+class Content : public RenderFixture {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_dir = fs::path(FXRT_BINARY_DIR) / "test-output" / "content" / info->name();
-        fs::remove_all(m_dir);
-        fs::create_directories(m_dir);
-    }
-    // Renders and returns the image (failing the test when there is none).
+    const char* outputFolder() const override { return "content"; }
     fxrt::Image render(std::vector<std::string> args, const std::string& name, ProcessResult* result = nullptr) {
-        const std::string out = (m_dir / name).string();
-        args.insert(args.begin(), "render");
-        args.insert(args.end(), {"--timed-frames", "0", "-o", out});
-        ProcessResult r = runFxrt(args);
-        if (result) *result = r;
-        EXPECT_EQ(r.exitCode, 0) << describe(r);
-        fxrt::ImageReadResult image = fxrt::readImageFile(out);
-        if (!image.image) {
-            ADD_FAILURE() << "no image at " << out << "\n" << describe(r);
-            return fxrt::Image(1, 1);
-        }
-        return *image.image;
+        return renderImage(std::move(args), name, result);
     }
-    fs::path m_dir;
 };
 
 float luminance(const fxrt::Image& image, uint32_t x, uint32_t y) {

@@ -9,45 +9,20 @@
 #include <string>
 #include <vector>
 
-#include "fxrt/image/image_io.h"
-#include "run_process.h"
+#include "render_fixture.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string describe(const ProcessResult& r) {
-    return "exit " + std::to_string(r.exitCode) + "\nstdout:\n" + r.out + "\nstderr:\n" + r.err;
-}
-
-class PreviewHost : public ::testing::Test {
+class PreviewHost : public RenderFixture {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_dir = fs::path(FXRT_BINARY_DIR) / "test-output" / "preview-host" / info->name();
-        fs::remove_all(m_dir);
-        fs::create_directories(m_dir);
-    }
-    // Writes `text` as effect `name` in the test's folder; returns its path.
-    std::string writeEffect(const std::string& name, const std::string& text) {
-        const fs::path path = m_dir / name;
-        std::ofstream(path) << text;
-        return path.string();
-    }
-    // `fxrt render EFFECT ARGS...` at 16x16; the image (a failure when there is none).
+    const char* outputFolder() const override { return "preview-host"; }
+    // `fxrt render EFFECT ARGS...` at 16x16 into <effect's stem>.png.
     fxrt::Image render(const std::string& effect, std::vector<std::string> args, ProcessResult& r) {
-        const std::string out = (m_dir / (fs::path(effect).stem().string() + ".png")).string();
-        args.insert(args.begin(), {"render", effect, "--size", "16x16", "--timed-frames", "0", "-o", out});
-        r = runFxrt(args);
-        EXPECT_EQ(r.exitCode, 0) << describe(r);
-        fxrt::ImageReadResult image = fxrt::readImageFile(out);
-        if (!image.image) {
-            ADD_FAILURE() << "no image at " << out << "\n" << describe(r);
-            return fxrt::Image(1, 1);
-        }
-        return *image.image;
+        args.insert(args.begin(), {effect, "--size", "16x16"});
+        return renderImage(std::move(args), fs::path(effect).stem().string() + ".png", &r);
     }
-    fs::path m_dir;
 };
 
 void expectColour(const fxrt::Image& image, uint32_t x, uint32_t y, std::array<float, 3> rgb, const std::string& what) {
