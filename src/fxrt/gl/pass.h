@@ -65,14 +65,13 @@ public:
     // application would have supplied it. The built-in meshes and --mesh files are wound
     // outward; content drawn from inside its mesh (a skybox, a room, a cube-map capture)
     // ships an inward-wound one. So the first draw of a pass that culls faces with the stencil
-    // test off (z-fail shadow volumes rely on both windings as they are) counts its samples:
+    // test off (z-fail shadow volumes rely on both windings as they are) and a depth test that
+    // passes nearer fragments (not an x-ray pass's GREATER) counts its samples:
     // when none passes and the same draw with the front face flipped passes some, every
     // triangle faced away from the camera, which is inside the mesh, and the pass draws it
     // with the front face flipped from then on (a note says so). Decided once per pass; later
     // frames cost no query.
     bool drawHostMesh(const Mesh& mesh);
-    // Whether drawHostMesh found the camera inside the mesh (false until it decided).
-    bool drawsHostMeshInward() const { return m_hostMeshFacing == HostMeshFacing::Inward; }
     // Whether an int/uint vertex input reads a texture coordinate (D3D10's `uint2 tex :
     // TEXTURE0`): a full-screen quad then feeds it texel coordinates (Device::texelQuad).
     bool readsIntegerTexcoords() const;
