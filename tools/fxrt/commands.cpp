@@ -81,15 +81,15 @@ const std::vector<Command>& allCommands() {
          "fxrt render EFFECT -o out.png [--technique T] [--scene sphere|cube|plane|fullscreen] [--size WxH]\n"
          "                  [--set Param=value ...] [--texture Name=path ...] [--context osmesa|egl] [options]",
          "Draws the technique (default: the SAS STANDARDSGLOBAL one, else the first runnable one that\n"
-         "writes colour) as an FX\n"
-         "Composer host does: its Script's targets, clears, Pass= and loops, each pass drawing the\n"
-         "scene's mesh (or --mesh), a full-screen quad (Draw=Buffer) or the scene image (ScriptExternal:\n"
+         "writes colour, draws on screen and has the mesh's vertex data; a note names those passed\n"
+         "over) as an FX Composer host does: its Script's targets, clears, Pass= and loops, each\n"
+         "pass drawing the scene's mesh (or --mesh), a full-screen quad (Draw=Buffer) or the scene image (ScriptExternal:\n"
          "--input, else the test card), with a camera looking at the origin; reads the image back and\n"
          "writes it as PNG. Prints the GL renderer and the frame time (median of --timed-frames after the first,\n"
          "which includes llvmpipe's shader JIT). --set values are numbers in HLSL order:\n"
          "--set Tint=1,0,0,1  --set SpecularPower=16.\n",
          with({{"output", 'o', true, "out.png", "the PNG to write"},
-               {"technique", 't', true, "T", "technique to draw (default: first runnable that writes colour)"},
+               {"technique", 't', true, "T", "technique to draw (default: the SAS one, else the first runnable that previews best)"},
                {"scene", 0, true, "NAME", "sphere (default), cube, plane or fullscreen"},
                {"size", 0, true, "WxH", "image size (default 256x256)"},
                {"set", 0, true, "NAME=VALUE", "set a parameter (repeatable)"},
