@@ -405,6 +405,7 @@ private:
                                      in.type.rows, in.type.columns, in.name);
         }
         pass.m_layoutId = m_device.internLayout(signature);
+        pass.m_readsIntegerTexcoords = pass.findIntegerTexcoords();
         for (const auto& sb : cp.samplers) {
             uint32_t tex = sb.texture;
             if (tex == kNoIndex && sb.sampler < m_desc.samplers.size()) tex = m_desc.samplers[sb.sampler].texture;

@@ -205,7 +205,7 @@ std::vector<std::string> Pass::inputsWithoutData(const Mesh& mesh) const {
     return out;
 }
 
-bool Pass::readsIntegerTexcoords() const {
+bool Pass::findIntegerTexcoords() const {
     for (const Input& in : m_inputs) {
         const std::string base = splitSemantic(in.semantic).base;
         const bool texcoord = base == "TEXCOORD" || base == "TEXTURE" || base == "TEX";

@@ -74,7 +74,7 @@ public:
     bool drawHostMesh(const Mesh& mesh);
     // Whether an int/uint vertex input reads a texture coordinate (D3D10's `uint2 tex :
     // TEXTURE0`): a full-screen quad then feeds it texel coordinates (Device::texelQuad).
-    bool readsIntegerTexcoords() const;
+    bool readsIntegerTexcoords() const { return m_readsIntegerTexcoords; }
     // The size of what the last apply() bound to draw into (its targets, else the host's).
     glm::uvec2 targetSize() const { return m_targetSize; }
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).
@@ -99,6 +99,7 @@ private:
     Pass();
     bool bindVertexArray(const Mesh& mesh);
     bool afterDraw(const char* what);
+    bool findIntegerTexcoords() const;  // from the inputs, once at load (readsIntegerTexcoords)
     bool drawAttributeless(uint32_t glMode, uint32_t vertexCount, const char* what);
     // Where the vertex shader puts probe positions (0,0), (1,0), (0,1), (1,1) in normalised
     // device coordinates (x, y after the divide by w); nullopt when it cannot be measured.
@@ -127,6 +128,7 @@ private:
     std::unique_ptr<Mesh> m_screenQuad;  // screenQuad() in the vertex shader's space, once measured
     bool m_screenQuadProbed = false;
     glm::uvec2 m_targetSize{0, 0};
+    bool m_readsIntegerTexcoords = false;
     bool m_badTargets = false;  // a declared target is not a render target (reported at create)
     enum class HostMeshFacing : uint8_t { Undecided, Outward, Inward };
     HostMeshFacing m_hostMeshFacing = HostMeshFacing::Undecided;  // drawHostMesh's decision
