@@ -229,6 +229,7 @@ void BrowserApp::shutdown() {
     m_device.reset();
     m_context.reset();
     m_window = nullptr;
+    terminateGlfwAtExit();  // the browser is GLFW's only user in its process
 }
 
 bool BrowserApp::openSample(const SampleDefinition& sample) {

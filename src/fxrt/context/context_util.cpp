@@ -1,6 +1,8 @@
 #include "fxrt/context/context_util.h"
 
 #include <GL/glcorearb.h>
+#include <dlfcn.h>
+#include <link.h>
 
 namespace fxrt::detail {
 
@@ -21,6 +23,16 @@ int currentGlVersion(const GraphicsContext& context) {
     getIntegerv(GL_MAJOR_VERSION, &major);
     getIntegerv(GL_MINOR_VERSION, &minor);
     return major * 10 + minor;
+}
+
+void pinLoadedLibraries() {
+    // RTLD_NOLOAD | RTLD_NODELETE loads nothing: it only marks an already loaded library.
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void*) {
+            if (info->dlpi_name && *info->dlpi_name) dlopen(info->dlpi_name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
 }
 
 }  // namespace fxrt::detail

@@ -3,8 +3,6 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
-#include <dlfcn.h>
-#include <link.h>
 
 #include <cstdio>
 #include <cstring>
@@ -73,20 +71,6 @@ private:
     bool m_ownsDisplay;
 };
 
-// Mesa's EGL loads its driver (dri/*_dri.so) at eglInitialize and unloads it at the last
-// eglTerminate. Pinned instead: a later context does not load it again, and what the driver
-// keeps for the process stays attributable to it (LeakSanitizer reports an unloaded module's
-// allocations as "<unknown module>", which no suppression can name).
-void pinLoadedGlDrivers() {
-    dl_iterate_phdr(
-        [](dl_phdr_info* info, size_t, void*) {
-            if (info->dlpi_name && std::strstr(info->dlpi_name, "/dri/") && std::strstr(info->dlpi_name, "_dri.so"))
-                dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
-            return 0;
-        },
-        nullptr);
-}
-
 bool hasExtension(const char* list, const char* name) {
     if (!list) return false;
     size_t n = std::strlen(name);
@@ -130,7 +114,9 @@ ContextResult createEglContext(uint32_t width, uint32_t height) {
         result.diagnostics.error({}, "EGL: eglInitialize failed on the " + platform + " platform");
         return result;
     }
-    pinLoadedGlDrivers();
+    // Mesa's EGL unloads its driver at the last eglTerminate; pinned, a later context does not
+    // load it again (context_util.h says why leak checks need it too).
+    detail::pinLoadedLibraries();
     const char* displayExtensions = eglQueryString(display, EGL_EXTENSIONS);
     if (!hasExtension(displayExtensions, "EGL_KHR_surfaceless_context")) {
         eglTerminate(display);

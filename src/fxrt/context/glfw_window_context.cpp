@@ -11,7 +11,7 @@ namespace fxrt {
 
 GlfwWindowContext::~GlfwWindowContext() {
     if (m_window) glfwDestroyWindow(m_window);
-    // glfwTerminate is left to the process: other windows may still exist.
+    // glfwTerminate is left to the process (terminateGlfwAtExit): other windows may still exist.
 }
 
 bool GlfwWindowContext::makeCurrent() {
@@ -100,6 +100,11 @@ ContextResult createGlfwWindowContext(const std::string& title, uint32_t width, 
     context->makeCurrent();
     result.context = std::move(context);
     return result;
+}
+
+void terminateGlfwAtExit() {
+    detail::pinLoadedLibraries();
+    glfwTerminate();
 }
 
 }  // namespace fxrt

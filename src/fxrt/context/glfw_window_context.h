@@ -46,4 +46,11 @@ private:
 // Needs a display (use `xvfb-run -a` when there is none); the diagnostic says so on failure.
 ContextResult createGlfwWindowContext(const std::string& title, uint32_t width, uint32_t height, bool visible = true);
 
+// Ends GLFW for a process that is about to exit, after its last window is destroyed. Closing
+// the display makes Mesa destroy its screens, which joins their rasterizer and shader-cache
+// threads, so the process exits with one thread (LeakSanitizer's exit-time check stops every
+// thread, and has crashed on threads that were still running). Mesa's driver stays loaded
+// (detail::pinLoadedLibraries), so what it keeps for the process is not reported as leaks.
+void terminateGlfwAtExit();
+
 }  // namespace fxrt
