@@ -150,3 +150,21 @@ TEST_F(PreviewHost, AFixedPixelSpaceVertexShaderGetsItsQuadInThosePixels) {
 }
 
 }  // namespace
+
+// A D3D9 pass with only a pixel shader is drawn the fixed-function way, with the host's
+// pretransformed quad: its UV comes in every one of D3D9's eight texture coordinate sets,
+// as the application's quad would carry the ones its pixel shader reads (the DXSDK's
+// DepthOfField reads jittered UVs in TEXCOORD1..5). Before, reading TEXCOORD1 failed the pass.
+TEST_F(PreviewHost, APixelShaderAloneReadsTheQuadsUvInEveryTexcoordSet) {
+    const std::string effect = writeEffect("texcoord_sets.fx",
+        "float4 PS(float2 uv : TEXCOORD0, float2 more[3] : TEXCOORD1, float2 last : TEXCOORD7) : COLOR0 {\n"
+        "  float same = all(more[0] == uv) && all(more[2] == uv) && all(last == uv) ? 1 : 0;\n"
+        "  return float4(more[1], same, 1);\n"
+        "}\n"
+        "technique Blur { pass P0 { PixelShader = compile ps_2_0 PS(); } }\n");
+    ProcessResult r;
+    const fxrt::Image out = render(effect, {}, r);
+    // The quad's UV is 0..1 from the top left: texel (x, y) is at ((x + 0.5) / 16, (y + 0.5) / 16).
+    for (uint32_t xy : {1u, 8u, 14u})
+        expectColour(out, xy, 15 - xy, {(xy + 0.5f) / 16, (15 - xy + 0.5f) / 16, 1}, "TEXCOORD2 is the UV, as are 1, 3 and 7");
+}

@@ -696,6 +696,18 @@ TEST(Compile, UnreachableFunctionsAreBlankedWithLinesAndDirectivesKept) {
     EXPECT_NE(fromDead.find("float4 Deeper(float4 v) { return v; }"), std::string::npos) << fromDead;
 }
 
+TEST(Compile, ARegisterBindingBeforeABraceIsNoFunction) {
+    // `cbuffer G : register(b0) { ... }` reads like `Name(...) {`; it was taken for a function
+    // called register, and its unreachable "body" (the buffer's members) was blanked.
+    const std::string text =
+        "cbuffer Globals : register(b0) { float4 Tint; };\n"
+        "float4 Entry() : COLOR { return Tint; }\n";
+    const detail::HlslScan scan = detail::scanHlsl(text);
+    ASSERT_EQ(scan.functions.size(), 1u);
+    EXPECT_EQ(scan.functions[0].name, "Entry");
+    EXPECT_EQ(detail::keepReachable(text, scan, "Entry"), text);
+}
+
 TEST(Compile, OnlyTheRequestedTechniquesCompile) {
     EffectDesc e = twoTechniques();
     TechniqueDesc second = e.techniques[0];

@@ -33,6 +33,9 @@ TEST(HostSemantics, SemanticSpellingsParse) {
         {"WorldIT", HostValue::World, MatrixVariant::InverseTranspose},
         {"ViewI", HostValue::View, MatrixVariant::Inverse},
         {"VIEWINVERSE", HostValue::View, MatrixVariant::Inverse},
+        {"VIEWINV", HostValue::View, MatrixVariant::Inverse},  // the DXSDK's StateManager
+        {"WorldInvTranspose", HostValue::World, MatrixVariant::InverseTranspose},
+        {"WORLDINVTRANS", HostValue::World, MatrixVariant::InverseTranspose},
         {"ProjectionTranspose", HostValue::Projection, MatrixVariant::Transpose},
         {"WorldViewProjection", HostValue::WorldViewProjection, MatrixVariant::Plain},
         {"WORLDVIEWPROJ", HostValue::WorldViewProjection, MatrixVariant::Plain},
@@ -56,7 +59,7 @@ TEST(HostSemantics, SemanticSpellingsParse) {
         EXPECT_EQ(int(b->variant), int(r.variant)) << r.text;
         EXPECT_EQ(b->source, HostBindingSource::Semantic);
     }
-    for (const char* bad : {"", "COLOR0", "WORLDX", "Worl", "TIMEI", "IT", "EYEPT", "DIFFUSE"})
+    for (const char* bad : {"", "COLOR0", "WORLDX", "Worl", "TIMEI", "IT", "EYEPT", "DIFFUSE", "INV", "TIMEINV"})
         EXPECT_FALSE(parseHostSemantic(bad)) << bad;
 }
 

@@ -146,19 +146,27 @@ private:
 
 // D3D9 draws a pass without a vertex shader with fixed-function vertex processing: SpriteBatch
 // (XNA/MonoGame custom sprite effects are pixel shaders only) and the DXSDK's post-processing
-// quads send pretransformed positions, a vertex colour and one texture coordinate. Such a pass
+// quads send pretransformed positions, a vertex colour and texture coordinates. Such a pass
 // gets this stand-in, which passes the host's quad through (clip-space position, white, its
 // UV), so the host draws it a full-screen quad (CompiledPass::ScreenSpace::ClipSpace) over the
-// scene input, as a sprite over the whole target.
+// scene input, as a sprite over the whole target. The application's quad can carry more
+// texture coordinate sets than the one (the DXSDK DepthOfField's pixel shader reads jittered
+// UVs in TEXCOORD1..5): the host's quad has its UV in all of D3D9's eight sets.
 constexpr const char* kStandInVertexEntry = "fxrtFixedFunctionVS";
+constexpr int kFixedFunctionTexcoordSets = 8;
 
 const ShaderDesc* EffectCompiler::standInVertexShader(const PassDesc& pass, const ShaderDesc& pixel) {
     if (!m_standInWritten) {
-        m_wrappers += "struct FxrtFixedFunctionVertex { float4 position : POSITION; float4 color : COLOR0; "
-                      "float2 uv : TEXCOORD0; };\n"
+        std::string members, copies;
+        for (int set = 0; set < kFixedFunctionTexcoordSets; ++set) {
+            members += " float2 uv" + std::to_string(set) + " : TEXCOORD" + std::to_string(set) + ";";
+            copies += " o.uv" + std::to_string(set) + " = uv;";
+        }
+        m_wrappers += "struct FxrtFixedFunctionVertex { float4 position : POSITION; float4 color : COLOR0;" + members +
+                      " };\n"
                       "FxrtFixedFunctionVertex fxrtFixedFunctionVS(float4 position : POSITION, float2 uv : TEXCOORD0) {\n"
-                      "  FxrtFixedFunctionVertex o; o.position = position; o.color = float4(1, 1, 1, 1); o.uv = uv;\n"
-                      "  return o; }\n";
+                      "  FxrtFixedFunctionVertex o; o.position = position; o.color = float4(1, 1, 1, 1);" +
+                      copies + "\n  return o; }\n";
         m_standInWritten = true;
     }
     ShaderDesc& vs = m_standInShaders.emplace_back();
@@ -470,9 +478,18 @@ std::string EffectCompiler::buildUnit() {
             unit += "SamplerState " + s.name + ";\n";
             continue;
         }
-        TextureKind kind = s.kind;
-        if (kind == TextureKind::Unspecified && s.texture < m_desc.textures.size()) kind = m_desc.textures[s.texture].kind;
-        if (kind == TextureKind::Unspecified) kind = m_scan.usedKind(s.name);
+        // A `sampler` of no type is what the intrinsic sampling it makes it (tex2D, texCUBE), as
+        // fxc compiles it; the texture's type annotation only tells the loader what to load.
+        const TextureKind used = m_scan.usedKind(s.name);
+        const TextureDesc* texture = s.texture < m_desc.textures.size() ? &m_desc.textures[s.texture] : nullptr;
+        TextureKind kind = s.kindFromTexture ? TextureKind::Unspecified : s.kind;
+        if (kind == TextureKind::Unspecified) kind = used;
+        if (kind == TextureKind::Unspecified && texture) kind = texture->kind;
+        if (s.kindFromTexture && texture && kind != texture->kind)
+            diags().warning(s.location, "sampler '" + s.name + "' samples texture '" + texture->name + "' as " +
+                                            std::string(toString(kind)) + ", but the texture is declared " +
+                                            std::string(toString(texture->kind)) +
+                                            ": a texture of that type reads as black through it");
         unit += std::string(declaration(kind)) + " " + s.name + ";\n";
     }
     unit += "#line 1 \"" + m_mainFile + "\"\n";

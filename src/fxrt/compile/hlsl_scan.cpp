@@ -197,8 +197,10 @@ HlslScan scanHlsl(std::string_view text) {
                 if (!seen) scan.samplePairs.push_back(std::move(pair));
             }
         }
-        // A function definition at top level: Name ( ... ) [: SEM] {
-        if (depth == 0 && t.kind == TokKind::Ident && i > declStart && i + 1 < toks.size() && isPunct(toks[i + 1], '(')) {
+        // A function definition at top level: Name ( ... ) [: SEM] {. A name after ':' is a
+        // binding (`cbuffer B : register(b0) {`), not a function.
+        if (depth == 0 && t.kind == TokKind::Ident && i > declStart && i + 1 < toks.size() && isPunct(toks[i + 1], '(') &&
+            !isPunct(toks[i - 1], ':')) {
             size_t close = matchClose(toks, i + 1, '(', ')');
             if (close >= toks.size()) continue;
             size_t after = close + 1;

@@ -99,6 +99,9 @@ struct TextureDesc {
 struct SamplerDesc {
     std::string name;
     TextureKind kind = TextureKind::Unspecified;  // sampler2D, samplerCUBE, ... or from use
+    // An untyped D3D9 `sampler` that took its kind from its texture's declaration (a type
+    // annotation): the intrinsic sampling it (tex2D, texCUBE) decides what fxc compiles.
+    bool kindFromTexture = false;
     bool d3d10SamplerState = false;               // `SamplerState S {...}`: texture set in code
     uint32_t texture = kNoIndex;                  // index into EffectDesc::textures
     std::optional<Filter> minFilter, magFilter, mipFilter;

@@ -85,7 +85,8 @@ constexpr std::string_view kKnownUnbound[] = {
 constexpr std::pair<std::string_view, MatrixVariant> kVariantSuffixes[] = {
     // Longest first: INVERSETRANSPOSE before TRANSPOSE before T, IT before I and T.
     {"INVERSETRANSPOSE", MatrixVariant::InverseTranspose}, {"TRANSPOSE", MatrixVariant::Transpose},
-    {"INVERSE", MatrixVariant::Inverse}, {"IT", MatrixVariant::InverseTranspose},
+    {"INVTRANSPOSE", MatrixVariant::InverseTranspose}, {"INVERSE", MatrixVariant::Inverse},
+    {"INVTRANS", MatrixVariant::InverseTranspose}, {"INV", MatrixVariant::Inverse}, {"IT", MatrixVariant::InverseTranspose},
     {"I", MatrixVariant::Inverse}, {"T", MatrixVariant::Transpose}};
 
 HostBinding bindingTo(HostValue value, MatrixVariant variant = MatrixVariant::Plain) {

@@ -2277,8 +2277,10 @@ private:
             }
             s.texture = index;
             TextureDesc& t = m_effect.textures[index];
-            if (s.kind == TextureKind::Unspecified) s.kind = t.kind;
-            else if (t.kind == TextureKind::Unspecified) t.kind = s.kind;
+            if (s.kind == TextureKind::Unspecified) {
+                s.kind = t.kind;
+                s.kindFromTexture = t.kind != TextureKind::Unspecified;
+            } else if (t.kind == TextureKind::Unspecified) t.kind = s.kind;
         }
     }
 
