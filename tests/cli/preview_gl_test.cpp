@@ -149,8 +149,6 @@ TEST_F(PreviewHost, AFixedPixelSpaceVertexShaderGetsItsQuadInThosePixels) {
         << r.err;
 }
 
-}  // namespace
-
 // A D3D9 pass with only a pixel shader is drawn the fixed-function way, with the host's
 // pretransformed quad: its UV comes in every one of D3D9's eight texture coordinate sets,
 // as the application's quad would carry the ones its pixel shader reads (the DXSDK's
@@ -168,3 +166,35 @@ TEST_F(PreviewHost, APixelShaderAloneReadsTheQuadsUvInEveryTexcoordSet) {
     for (uint32_t xy : {1u, 8u, 14u})
         expectColour(out, xy, 15 - xy, {(xy + 0.5f) / 16, (15 - xy + 0.5f) / 16, 1}, "TEXCOORD2 is the UV, as are 1, 3 and 7");
 }
+
+// A pass that transforms nothing and reads nothing that varies over a quad (no texture
+// coordinate, no texture, no use of its pixel position) draws the application's own clip-space
+// geometry, the D3D10 tutorials' first triangle: a full-screen quad would be one flat colour.
+// The host draws its mesh through it instead (the unit sphere, as clip space: a disc). A pixel
+// shader that uses its position (directly or through a struct) is full-screen work: the quad.
+TEST_F(PreviewHost, APassThroughOfNothingThatVariesDrawsTheMeshAsClipSpace) {
+    const std::string vs = "float4 VS(float4 Pos : POSITION) : SV_POSITION { return Pos; }\n";
+    const std::string technique =
+        "technique10 Render { pass P0 { SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(NULL);\n"
+        "  SetPixelShader(CompileShader(ps_4_0, PS())); } }\n";
+    ProcessResult r;
+    const fxrt::Image triangle = render(writeEffect("first_triangle.fx", vs +
+        "float4 PS(float4 Pos : SV_POSITION) : SV_Target { return float4(1, 1, 0, 1); }\n" + technique), {}, r);
+    expectColour(triangle, 8, 8, {1, 1, 0}, "the mesh through the pass");
+    expectColour(triangle, 0, 0, {0, 0, 0}, "outside the unit disc: the clear colour");
+
+    const fxrt::Image byPosition = render(writeEffect("by_position.fx", vs +
+        "float4 PS(float4 Pos : SV_POSITION) : SV_Target { return float4(1, Pos.y > 8 ? 1 : 0, 0, 1); }\n" + technique), {}, r);
+    expectColour(byPosition, 0, 0, {1, 0, 0}, "a full-screen quad");
+    expectColour(byPosition, 15, 15, {1, 1, 0}, "a full-screen quad");
+
+    const fxrt::Image byMember = render(writeEffect("by_member.fx",
+        "struct PSIn { float4 Pos : SV_POSITION; float4 Colour : COLOR0; };\n"
+        "PSIn VS(float4 Pos : POSITION) { PSIn o; o.Pos = Pos; o.Colour = float4(0, 0, 1, 1); return o; }\n"
+        "float4 PS(PSIn input) : SV_Target { return input.Colour + float4(input.Pos.x > 8 ? 1 : 0, 0, 0, 0); }\n" +
+        technique), {}, r);
+    expectColour(byMember, 0, 0, {0, 0, 1}, "a full-screen quad");
+    expectColour(byMember, 15, 0, {1, 0, 1}, "a full-screen quad");
+}
+
+}  // namespace

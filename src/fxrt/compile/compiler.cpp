@@ -3,6 +3,7 @@
 #include "fxrt/compile/compiler.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <deque>
@@ -105,6 +106,7 @@ private:
                                          std::string& identity, const ShaderArtifact*& artifact);
     void assemble(CompiledPass& out, const PassDesc& pass, const std::vector<uint32_t>& artifacts);
     CompiledPass::ScreenSpace screenSpaceOf(const CompiledPass& pass) const;
+    bool readsPixelPosition(const std::string& entry) const;
     uint32_t inputPatchSize(const std::string& hullEntry) const;
     std::vector<bool> wantedTechniques();  // per technique: compile it (CompileOptions::techniques)
     const detail::FrontendResult& frontend(const StageJob& job);
@@ -745,7 +747,85 @@ CompiledPass::ScreenSpace EffectCompiler::screenSpaceOf(const CompiledPass& pass
             if (binding && binding->value == HostValue::ViewportSize) readsViewportSize = true;
         }
     }
-    return readsViewportSize ? CompiledPass::ScreenSpace::Pixels : CompiledPass::ScreenSpace::ClipSpace;
+    if (readsViewportSize) return CompiledPass::ScreenSpace::Pixels;
+    // Nothing that varies over a quad (no texture coordinate in or out, no texture, no use of
+    // the pixel position):
+    // the application's own clip-space geometry (the D3D10 tutorials' and MiniTri's first
+    // triangle) is what shows, and a full-screen quad would be one flat colour. The host draws
+    // its mesh through the pass instead, its positions taken as clip space.
+    bool variesOverAQuad = !pass.samplers.empty();
+    for (const auto& in : pass.vertexInputs) variesOverAQuad = variesOverAQuad || in.semantic.rfind("TEXCOORD", 0) == 0;
+    for (uint32_t index : pass.shaders) {
+        const ShaderArtifact& a = m_artifacts[index];
+        if (a.shader.stage == ShaderStage::Pixel) {
+            variesOverAQuad = variesOverAQuad || readsPixelPosition(a.shader.entryPoint);
+            continue;
+        }
+        for (const auto& out : a.outputs) variesOverAQuad = variesOverAQuad || out.semantic.rfind("TEXCOORD", 0) == 0;
+    }
+    return variesOverAQuad ? CompiledPass::ScreenSpace::ClipSpace : CompiledPass::ScreenSpace::No;
+}
+
+// Whether pixel shader `entry` uses its SV_Position/VPOS input: a parameter of that semantic,
+// or a member of a struct parameter, named in its body. HLSL declares it to match the vertex
+// shader's outputs, so a declaration alone says nothing. True when the function is not found.
+bool EffectCompiler::readsPixelPosition(const std::string& entry) const {
+    const detail::HlslFunction* fn = m_scan.findFunction(entry);
+    if (!fn || fn->end > m_desc.hlsl.text.size()) return true;
+    const std::string_view text = m_desc.hlsl.text;
+    const std::string_view definition = text.substr(fn->begin, fn->end - fn->begin);
+    const size_t open = definition.find('{', definition.find(fn->name));
+    if (open == std::string_view::npos) return true;
+    const std::string_view body = definition.substr(open);
+    auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    auto mentions = [&](std::string_view where, std::string_view word, bool afterDot) {
+        for (size_t at = where.find(word); at != std::string_view::npos; at = where.find(word, at + 1)) {
+            const bool before = at > 0 && (afterDot ? where[at - 1] == '.' : !isWordChar(where[at - 1]));
+            const bool after = at + word.size() >= where.size() || !isWordChar(where[at + word.size()]);
+            if ((afterDot ? before : (at == 0 || before)) && after) return true;
+        }
+        return false;
+    };
+    auto positionSemantic = [](std::string_view declaration) {
+        std::string upperText;
+        for (char c : declaration) upperText += char(std::toupper(static_cast<unsigned char>(c)));
+        const size_t colon = upperText.rfind(':');
+        if (colon == std::string::npos) return false;
+        std::string semantic = upperText.substr(colon + 1);
+        semantic.erase(0, semantic.find_first_not_of(" \t\r\n"));
+        return semantic.rfind("SV_POSITION", 0) == 0 || semantic.rfind("VPOS", 0) == 0;
+    };
+    for (const auto& param : fn->parameters) {
+        if (positionSemantic(param.text)) {
+            if (mentions(body, param.name, false)) return true;
+            continue;
+        }
+        // A struct parameter: its type is the word before the name.
+        const size_t nameAt = param.text.rfind(param.name);
+        if (nameAt == std::string::npos) continue;
+        std::string_view typeText = std::string_view(param.text).substr(0, nameAt);
+        while (!typeText.empty() && !isWordChar(typeText.back())) typeText.remove_suffix(1);
+        size_t typeBegin = typeText.size();
+        while (typeBegin > 0 && isWordChar(typeText[typeBegin - 1])) --typeBegin;
+        const std::string type(typeText.substr(typeBegin));
+        const size_t structAt = text.find("struct " + type);
+        if (type.empty() || structAt == std::string_view::npos) continue;
+        const size_t membersBegin = text.find('{', structAt), membersEnd = text.find('}', structAt);
+        if (membersBegin == std::string_view::npos || membersEnd == std::string_view::npos) continue;
+        const std::string_view members = text.substr(membersBegin + 1, membersEnd - membersBegin - 1);
+        size_t from = 0;
+        for (size_t semi = members.find(';'); semi != std::string_view::npos; from = semi + 1, semi = members.find(';', from)) {
+            const std::string_view member = members.substr(from, semi - from);
+            if (!positionSemantic(member)) continue;
+            const size_t colon = member.rfind(':');
+            std::string_view name = member.substr(0, colon);
+            while (!name.empty() && !isWordChar(name.back())) name.remove_suffix(1);
+            size_t nameBegin = name.size();
+            while (nameBegin > 0 && isWordChar(name[nameBegin - 1])) --nameBegin;
+            if (mentions(body, name.substr(nameBegin), true)) return true;
+        }
+    }
+    return false;
 }
 
 // Members of struct parameters (the backend reflects them as "lights[1].Color") become
