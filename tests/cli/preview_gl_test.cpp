@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "fxrt/image/image_io.h"
 #include "render_fixture.h"
 
 namespace fs = std::filesystem;
@@ -195,6 +197,34 @@ TEST_F(PreviewHost, APassThroughOfNothingThatVariesDrawsTheMeshAsClipSpace) {
         technique), {}, r);
     expectColour(byMember, 0, 0, {0, 0, 1}, "a full-screen quad");
     expectColour(byMember, 15, 0, {1, 0, 1}, "a full-screen quad");
+}
+
+// A texture with no file named for the frame drawn before is the scene (--input, else the test
+// card) as well as those the README lists: the DXSDK DepthOfField's RenderTargetTexture, and a
+// trailing slot index (Engine-Nine's SourceTexture0). A name that says nothing (g_txSource, a
+// GPGPU effect's data) stays the missing-texture texture.
+TEST_F(PreviewHost, ATextureNamedForTheFrameBeforeIsTheScene) {
+    fxrt::Image input(16, 16);
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) input.setPixel(x, y, {0.25f, 0.5f, 0.75f, 1});
+    fxrt::Diagnostics written;
+    const std::string picture = (m_dir / "input.png").string();
+    ASSERT_TRUE(fxrt::writePngFile(input, picture, written));
+    auto effectReading = [](const std::string& texture) {
+        return "texture " + texture + ";\n"
+               "sampler S = sampler_state { Texture = <" + texture + ">; MinFilter = POINT; MagFilter = POINT; };\n"
+               "float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return tex2D(S, uv); }\n"
+               "technique Blur { pass P0 { PixelShader = compile ps_2_0 PS(); } }\n";
+    };
+    ProcessResult r;
+    for (const char* name : {"RenderTargetTexture", "SourceTexture0", "g_txRenderTarget"}) {
+        const fxrt::Image out = render(writeEffect(std::string(name) + ".fx", effectReading(name)), {"--input", picture}, r);
+        expectColour(out, 3, 12, {0.25f, 0.5f, 0.75f}, std::string("the --input image in ") + name);
+    }
+    const fxrt::Image data = render(writeEffect("data.fx", effectReading("g_txSource")), {"--input", picture}, r);
+    const auto p = data.pixel(3, 12);
+    EXPECT_FALSE(std::abs(p[0] - 0.25f) < 0.02f && std::abs(p[2] - 0.75f) < 0.02f) << "g_txSource is not the scene";
+    EXPECT_NE(r.err.find("--input"), std::string::npos) << "the unused --input is a warning\n" << r.err;
 }
 
 }  // namespace

@@ -228,9 +228,12 @@ bool isSceneInputTexture(const TextureDesc& texture) {
             name = name.substr(type.size());
             break;
         }
-    const std::string stem = upper(name);
+    // A trailing index is the slot a post-processor binds (Engine-Nine's SourceTexture0).
+    std::string stem = upper(name);
+    while (stem.size() > 1 && std::isdigit(static_cast<unsigned char>(stem.back()))) stem.pop_back();
     for (std::string_view n : {"SOURCETEXTURE", "SCENETEXTURE", "SCREENTEXTURE", "SCENECOLOR", "SRCCOLOR", "SCENE",
-                               "INPUTTEXTURE", "BACKBUFFER", "SCENEMAP", "SCREENMAP", "FRAMEBUFFER"})
+                               "INPUTTEXTURE", "BACKBUFFER", "SCENEMAP", "SCREENMAP", "FRAMEBUFFER", "RENDERTARGETTEXTURE",
+                               "RENDERTARGET", "RENDERTEXTURE"})
         if (stem == n) return true;
     return false;
 }
