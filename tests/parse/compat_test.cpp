@@ -121,6 +121,23 @@ TEST(HlslRewrites, StaticConstArraySizeIsFoldedInPlace) {
     EXPECT_NE(e.hlsl.text.find("static const float W[5         ] ="), std::string::npos) << e.hlsl.text;
 }
 
+TEST(HlslRewrites, AConstGlobalTheApplicationSetsIsAParameter) {
+    // XNA 3's `uniform const`, and a `const` without a value: uniforms for fxc, compile-time
+    // zeros for glslang unless the keyword goes. A `const` with a value stays a constant.
+    EffectDesc e = test::parseOk("uniform const float4x4 World : register(vs, c20);\n"
+                                 "const float4 Tint;\n"
+                                 "const float Half = 0.5;\n"
+                                 "uniform const float Alpha : register(c6) = 1;\n");
+    ASSERT_EQ(e.parameters.size(), 3u);
+    EXPECT_EQ(e.parameters[0].name, "World");
+    EXPECT_EQ(e.parameters[1].name, "Tint");
+    EXPECT_EQ(e.parameters[2].name, "Alpha");
+    ASSERT_TRUE(e.parameters[2].defaultValue);
+    EXPECT_EQ(e.hlsl.text.find("const float4x4 World"), std::string::npos) << e.hlsl.text;
+    EXPECT_EQ(e.hlsl.text.find("const float4 Tint"), std::string::npos) << e.hlsl.text;
+    EXPECT_NE(e.hlsl.text.find("const float Half = 0.5;"), std::string::npos) << e.hlsl.text;
+}
+
 TEST(HlslRewrites, LoopVariableUsedAfterItsLoopIsHoisted) {
     EffectDesc e = test::parseOk("float F(float4 s[4]) {\n"
                                  "  float m = 0;\n"

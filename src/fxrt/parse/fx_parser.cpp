@@ -866,6 +866,7 @@ private:
     struct Modifiers {
         bool isStatic = false, isConst = false, isShared = false, isUniform = false, isExtern = false;
         bool isGroupShared = false;
+        size_t constToken = SIZE_MAX;  // the `const` keyword's token
     };
 
     void parseDeclaration(const std::string& cbuffer) {
@@ -888,7 +889,10 @@ private:
             if (!matched) break;
             const std::string& w = peek().text;
             if (w == "static") mods.isStatic = true;
-            if (w == "const") mods.isConst = true;
+            if (w == "const") {
+                mods.isConst = true;
+                mods.constToken = m_pos;
+            }
             if (w == "uniform") mods.isUniform = true;
             if (w == "extern") mods.isExtern = true;
             if (w == "groupshared") mods.isGroupShared = true;
@@ -1100,7 +1104,13 @@ private:
             next();
             initEnd = scanTo({",", ";"});
         }
-        bool isParameter = !mods.isStatic && !(mods.isConst && cbuffer.empty()) && !mods.isGroupShared;
+        // fxc makes a global `const` that the application sets a uniform like any other: XNA's
+        // `uniform const float4x4 World : register(vs, c20);`, or one without a value. glslang
+        // would make it a compile-time zero, so the keyword goes from the HLSL it sees.
+        const bool setByTheApplication = mods.isConst && !mods.isStatic && cbuffer.empty() && (mods.isUniform || !hasInit);
+        if (setByTheApplication && mods.constToken < m_tokens.size()) m_tokens[mods.constToken].removed = true;
+        bool isParameter =
+            !mods.isStatic && !(mods.isConst && cbuffer.empty() && !setByTheApplication) && !mods.isGroupShared;
 
         switch (type.kind) {
             case DeclKind::Numeric:
