@@ -25,14 +25,14 @@ function(fxrt_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS;EXCLUDE" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
-  # The test code itself at -O1 without debug info: half the compile time of -O2 -g (measured
-  # 14.1 s -> 6.5 s for tests/compile/compile_test.cpp), and the suite is half the build. The
-  # libraries under test keep the build type's flags. The sanitizer build compiles test code
-  # at -O0 and keeps its line tables (for its reports): the checks are in the libraries.
+  # The test code itself at -O0 without debug info: less than half the compile time of -O2 -g
+  # (measured 14.1 s -> 6.5 s at -O1 for tests/compile/compile_test.cpp, 15% less again at -O0),
+  # and the suite is half the build; its bodies drive the libraries, which keep the build
+  # type's flags. The sanitizer build keeps line tables in test code (for its reports).
   if(FXRT_SANITIZE)
     target_compile_options(${name} PRIVATE -O0)
   elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${name} PRIVATE -O1 -g0)
+    target_compile_options(${name} PRIVATE -O0 -g0)
   endif()
   target_compile_definitions(${name} PRIVATE
     FXRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
