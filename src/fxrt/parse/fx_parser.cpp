@@ -144,6 +144,7 @@ public:
           m_limits(options.limits),
           m_effect(effect),
           m_diagnostics(diagnostics) {
+        spellUnsignedIntAsUint(m_tokens);
         if (!m_tokens.empty()) {
             m_end = m_tokens.back();
             m_end.column += uint32_t(m_end.text.size());

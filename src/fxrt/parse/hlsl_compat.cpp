@@ -342,4 +342,21 @@ void expandMatrixSwizzles(std::vector<Token>& t, size_t body, size_t end) {
     }
 }
 
+void spellUnsignedIntAsUint(std::vector<Token>& tokens) {
+    size_t out = 0;
+    for (size_t k = 0; k < tokens.size(); ++k) {
+        if (tokens[k].kind == TokenKind::Identifier && tokens[k].text == "unsigned" && k + 1 < tokens.size() &&
+            tokens[k + 1].kind == TokenKind::Identifier && tokens[k + 1].text == "int") {
+            tokens[k].text = "uint";
+            if (out != k) tokens[out] = std::move(tokens[k]);
+            ++out;
+            ++k;  // the `int`
+            continue;
+        }
+        if (out != k) tokens[out] = std::move(tokens[k]);
+        ++out;
+    }
+    tokens.resize(out);
+}
+
 }  // namespace fxrt

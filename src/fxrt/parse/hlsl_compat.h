@@ -50,4 +50,9 @@ void findAssignedGlobals(const std::vector<Token>& tokens, size_t body, size_t e
 
 // Such a global's uniform is renamed with HlslSource::kUniformCopySuffix (model/effect_desc.h).
 
+// HLSL's `unsigned int` (the DXSDK's NBodyGravity: `for (unsigned int i = 0; ...)`) is a
+// reserved word to glslang: every `unsigned int` in `tokens` becomes one `uint` token, at the
+// position of `unsigned`.
+void spellUnsignedIntAsUint(std::vector<Token>& tokens);
+
 }  // namespace fxrt
