@@ -227,4 +227,30 @@ TEST_F(PreviewHost, ATextureNamedForTheFrameBeforeIsTheScene) {
     EXPECT_NE(r.err.find("--input"), std::string::npos) << "the unused --input is a warning\n" << r.err;
 }
 
+// A geometry shader that takes `triangleadj` input (the DXSDK's silhouette fins and shadow
+// volumes) gets the mesh's triangles with their neighbours (GL_TRIANGLES_ADJACENCY); drawn as
+// plain triangles GL refused the draw and nothing showed. Here a triangle is green where the
+// vertex across its first edge is a neighbour's (not its own third vertex), as it is inside
+// the sphere, red where it had to fall back.
+TEST_F(PreviewHost, ATriangleAdjacencyGeometryShaderGetsTheMeshsNeighbours) {
+    const std::string effect = writeEffect("adjacency.fx",
+        "matrix WorldViewProj : WORLDVIEWPROJECTION;\n"
+        "struct V { float4 Pos : POS; };\n"
+        "struct P { float4 Pos : SV_Position; float4 Colour : COLOR0; };\n"
+        "V VS(float3 Pos : POSITION) { V o; o.Pos = float4(Pos, 1); return o; }\n"
+        "[maxvertexcount(3)]\n"
+        "void GS(triangleadj V input[6], inout TriangleStream<P> stream) {\n"
+        "  P o; o.Colour = all(input[1].Pos == input[4].Pos) ? float4(1, 0, 0, 1) : float4(0, 1, 0, 1);\n"
+        "  for (uint i = 0; i < 6; i += 2) { o.Pos = mul(input[i].Pos, WorldViewProj); stream.Append(o); }\n"
+        "  stream.RestartStrip();\n"
+        "}\n"
+        "float4 PS(P input) : SV_Target { return input.Colour; }\n"
+        "technique10 Fins { pass P0 { SetVertexShader(CompileShader(vs_4_0, VS()));\n"
+        "  SetGeometryShader(CompileShader(gs_4_0, GS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }\n");
+    ProcessResult r;
+    const fxrt::Image out = render(effect, {}, r);
+    expectColour(out, 8, 8, {0, 1, 0}, "the sphere, each triangle with its neighbours");
+    expectColour(out, 0, 0, {0, 0, 0}, "the clear colour around it");
+}
+
 }  // namespace

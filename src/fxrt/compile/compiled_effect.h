@@ -108,6 +108,9 @@ struct CompiledPass {
     // SV_ViewportArrayIndex): the pass renders into a cube map or texture array in one draw
     // (the DXSDK's CubeMapGS), an off-screen capture, not a picture of its own.
     bool layered = false;
+    // Its geometry shader takes `triangleadj` input (D3D10 silhouette fins, shadow volumes): the
+    // host draws its triangles with their neighbours (GL_TRIANGLES_ADJACENCY, Mesh::adjacency).
+    bool triangleAdjacency = false;
     bool runnable = true;
     std::vector<Unsupported> notRunnable;  // why not, when !runnable
 };

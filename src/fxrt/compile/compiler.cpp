@@ -698,6 +698,8 @@ void EffectCompiler::assemble(CompiledPass& out, const PassDesc& pass, const std
     for (uint32_t index : shaders) {
         const CompiledShader& shader = m_artifacts[index].shader;
         if (shader.stage == ShaderStage::Hull) out.patchControlPoints = inputPatchSize(shader.entryPoint);
+        if (shader.stage == ShaderStage::Geometry && shader.glsl.find("layout(triangles_adjacency) in;") != std::string::npos)
+            out.triangleAdjacency = true;
         if (shader.stage != ShaderStage::Pixel && shader.stage != ShaderStage::Compute &&
             (declaresBuiltIn(shader.spirv, kBuiltInLayer) || declaresBuiltIn(shader.spirv, kBuiltInViewportIndex)))
             out.layered = true;

@@ -1,5 +1,7 @@
 #include "fxrt/gl/mesh.h"
 
+#include <unordered_map>
+
 #include <algorithm>
 #include <cctype>
 #include <climits>
@@ -74,6 +76,43 @@ const Mesh::Stream* Mesh::integerStream(const std::string& semantic, Scalar scal
     gl.NamedBufferStorage(stream.buffer.name(), GLsizeiptr(count * sizeof(int32_t)), count ? converted.data() : nullptr, 0);
     m_integerStreams.push_back(std::move(stream));
     return &m_integerStreams.back();
+}
+
+const Mesh::Adjacency* Mesh::adjacency() const {
+    if (m_adjacency) return &*m_adjacency;
+    if (m_topology != PrimitiveTopology::Triangles) return nullptr;
+    const Functions& gl = m_device->functions();
+    std::vector<uint32_t> indices(m_indexCount ? m_indexCount : m_vertexCount);
+    if (m_indexCount) gl.GetNamedBufferSubData(m_indices.name(), 0, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data());
+    else
+        for (uint32_t i = 0; i < m_vertexCount; ++i) indices[i] = i;
+    const size_t triangles = indices.size() / 3;
+    // Each directed edge (a, b) to the vertex opposite it in its triangle; a neighbour across
+    // the edge holds it the other way round, (b, a).
+    std::unordered_map<uint64_t, uint32_t> opposite;
+    opposite.reserve(triangles * 3);
+    auto key = [](uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; };
+    for (size_t t = 0; t < triangles; ++t) {
+        const uint32_t* v = &indices[t * 3];
+        for (int e = 0; e < 3; ++e) opposite.emplace(key(v[e], v[(e + 1) % 3]), v[(e + 2) % 3]);
+    }
+    std::vector<uint32_t> out;
+    out.reserve(triangles * 6);
+    for (size_t t = 0; t < triangles; ++t) {
+        const uint32_t* v = &indices[t * 3];
+        for (int e = 0; e < 3; ++e) {
+            const uint32_t a = v[e], b = v[(e + 1) % 3];
+            const auto across = opposite.find(key(b, a));
+            out.push_back(a);
+            out.push_back(across != opposite.end() ? across->second : v[(e + 2) % 3]);
+        }
+    }
+    Adjacency adjacency;
+    adjacency.buffer = m_device->createBuffer();
+    adjacency.indexCount = uint32_t(out.size());
+    gl.NamedBufferStorage(adjacency.buffer.name(), GLsizeiptr(out.size() * sizeof(uint32_t)), out.empty() ? nullptr : out.data(), 0);
+    m_adjacency = std::move(adjacency);
+    return &*m_adjacency;
 }
 
 const Mesh::VertexArray* Mesh::cachedVertexArray(uint32_t layoutId) const {

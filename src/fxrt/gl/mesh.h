@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,16 @@ public:
     // to 0 for UInt), built on first use and kept; nullptr when the mesh has no such stream.
     const Stream* integerStream(const std::string& semantic, Scalar scalar) const;
     uint32_t indexBuffer() const { return m_indices.name(); }
+    // The triangles with their neighbours, six indices each (GL_TRIANGLES_ADJACENCY: v0, the
+    // vertex across edge v0v1, v1, across v1v2, v2, across v2v0), for a geometry shader that
+    // takes `triangleadj` input. A neighbour shares the edge's two vertices; an edge without
+    // one gets the triangle's own third vertex, as D3DX's adjacency does. Built from the index
+    // buffer on first use and kept; nullptr for a mesh that is not a triangle list.
+    struct Adjacency {
+        Object buffer;
+        uint32_t indexCount = 0;
+    };
+    const Adjacency* adjacency() const;
 
     // What a vertex input the mesh has no stream for reads: GL's current attribute value,
     // which is context state (not vertex array state), so it is set before each draw.
@@ -72,6 +83,7 @@ private:
     Device* m_device = nullptr;
     std::vector<Stream> m_streams;
     mutable std::list<Stream> m_integerStreams;  // a list: integerStream's pointers stay valid
+    mutable std::optional<Adjacency> m_adjacency;
     glm::uvec2 m_texelGrid{0, 0};
     Object m_indices;
     uint32_t m_vertexCount = 0, m_indexCount = 0;

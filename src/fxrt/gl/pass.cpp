@@ -315,12 +315,31 @@ bool Pass::draw(const Mesh& mesh) {
                    fmt::format("{}: the mesh is a patch list and the pass has no hull and domain shader", where()));
         return false;
     }
+    const Mesh::Adjacency* adjacency = nullptr;
+    if (m_compiled && m_compiled->triangleAdjacency) {
+        adjacency = mesh.adjacency();
+        if (!adjacency) {
+            reportOnce(m_effect->m_diagnostics, Severity::Error, m_desc->location,
+                       fmt::format("{}: its geometry shader takes triangles with adjacency; the mesh has no triangles", where()));
+            return false;
+        }
+    }
     commit();
     if (!bindVertexArray(mesh)) return false;
     const Functions& gl = m_effect->m_device->functions();
     if (mode == GL_PATCHES) gl.PatchParameteri(GL_PATCH_VERTICES, 3);
-    if (mesh.indexCount()) gl.DrawElements(mode, GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
-    else gl.DrawArrays(mode, 0, GLsizei(mesh.vertexCount()));
+    if (adjacency) {
+        // The pass's vertex array takes the adjacency indices for this draw only.
+        GLint vao = 0;
+        gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+        gl.VertexArrayElementBuffer(GLuint(vao), adjacency->buffer.name());
+        gl.DrawElements(GL_TRIANGLES_ADJACENCY, GLsizei(adjacency->indexCount), GL_UNSIGNED_INT, nullptr);
+        gl.VertexArrayElementBuffer(GLuint(vao), mesh.indexBuffer());
+    } else if (mesh.indexCount()) {
+        gl.DrawElements(mode, GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
+    } else {
+        gl.DrawArrays(mode, 0, GLsizei(mesh.vertexCount()));
+    }
     return afterDraw("draw");
 }
 
