@@ -150,12 +150,14 @@ void SampleRenderer::drawMesh(gl::Effect& effect, const std::string& technique, 
 const gl::LoadedTexture* SampleRenderer::sceneInput(gl::Effect& effect, const gl::Technique& technique,
                                                     const gl::FrameContext& frame) {
     const SceneInputs inputs = sceneInputsOf(effect.desc(), technique.desc());
-    if (!inputs.any()) return nullptr;
+    const bool texturelessSamplers = technique.readsSceneThroughTexturelessSamplers();
+    if (!inputs.any() && !texturelessSamplers) return nullptr;
     const uint32_t width = frame.target ? frame.target->width() : 1, height = frame.target ? frame.target->height() : 1;
     if (!m_sceneCard.texture || m_sceneCard.width != width || m_sceneCard.height != height)
         m_sceneCard = gl::uploadImage(m_device, makeTestCard(width, height));
     // Every frame: a reload swaps in a new effect whose textures start unbound.
     for (uint32_t i : inputs.textures) effect.setTexture(effect.texture(i), m_sceneCard.texture.name());
+    if (texturelessSamplers) effect.setTexturelessSamplerImage(m_sceneCard.texture.name());
     return &m_sceneCard;
 }
 

@@ -253,4 +253,32 @@ TEST_F(PreviewHost, ATriangleAdjacencyGeometryShaderGetsTheMeshsNeighbours) {
     expectColour(out, 0, 0, {0, 0, 0}, "the clear colour around it");
 }
 
+// XNA/MonoGame SpriteBatch post-process effects sample a sampler with no texture at all
+// (`sampler TextureSampler : register(s0);`): SpriteBatch binds the sprite there, which for a
+// post-processor is the frame drawn before. A full-screen-quad pass's such sampler reads the
+// scene image (--input, else the test card); a mesh pass's stays the missing-texture texture.
+TEST_F(PreviewHost, ASpriteBatchSamplerWithoutATextureReadsTheScene) {
+    fxrt::Image input(16, 16);
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) input.setPixel(x, y, {0.25f, 0.5f, 0.75f, 1});
+    fxrt::Diagnostics written;
+    const std::string picture = (m_dir / "input.png").string();
+    ASSERT_TRUE(fxrt::writePngFile(input, picture, written));
+    ProcessResult r;
+    const fxrt::Image quad = render(writeEffect("sprite_sampler.fx",
+        "sampler TextureSampler : register(s0);\n"
+        "float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return tex2D(TextureSampler, uv); }\n"
+        "technique Grey { pass P0 { PixelShader = compile ps_2_0 PS(); } }\n"), {"--input", picture}, r);
+    expectColour(quad, 5, 9, {0.25f, 0.5f, 0.75f}, "the --input image through SpriteBatch's sampler");
+    const fxrt::Image mesh = render(writeEffect("mesh_sampler.fx",
+        "sampler TextureSampler : register(s0);\n"
+        "float4x4 WorldViewProj : WORLDVIEWPROJECTION;\n"
+        "float4 VS(float4 p : POSITION, inout float2 uv : TEXCOORD0) : POSITION { return mul(p, WorldViewProj); }\n"
+        "float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return tex2D(TextureSampler, uv); }\n"
+        "technique Lit { pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n"),
+        {"--input", picture}, r);
+    const auto p = mesh.pixel(8, 8);
+    EXPECT_FALSE(std::abs(p[0] - 0.25f) < 0.02f && std::abs(p[2] - 0.75f) < 0.02f) << "a mesh pass's sampler is not the scene";
+}
+
 }  // namespace

@@ -377,7 +377,8 @@ bool bindSceneImage(gl::Device& device, gl::Effect& effect, const gl::Technique&
     const SourceLocation& origin = request.origin;
     const SceneInputs sceneInputs = sceneInputsOf(effect.desc(), technique.desc());
     const std::vector<std::string> sceneTextures = sceneTexturesToFill(effect, sceneInputs, request);
-    const bool readsScene = sceneInputs.scriptDrawsScene || !sceneTextures.empty();
+    const bool texturelessSamplers = technique.readsSceneThroughTexturelessSamplers();
+    const bool readsScene = sceneInputs.scriptDrawsScene || !sceneTextures.empty() || texturelessSamplers;
     if (!request.inputImage.empty()) {
         sceneImage = gl::loadTextureFile(device, request.inputImage, TextureKind::Texture2D);
         if (!sceneImage.texture) {
@@ -392,6 +393,7 @@ bool bindSceneImage(gl::Device& device, gl::Effect& effect, const gl::Technique&
     } else if (readsScene) {
         sceneImage = gl::uploadImage(device, makeTestCard(request.width, request.height));
     }
+    if (texturelessSamplers) effect.setTexturelessSamplerImage(sceneImage.texture.name());
     for (const std::string& name : sceneTextures)
         if (!effect.setTexture(name, sceneImage.texture.name()))
             d.error(origin, fmt::format("could not bind the scene image to texture '{}'", name));

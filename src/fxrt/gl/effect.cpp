@@ -383,8 +383,7 @@ private:
         pass.m_compiled = &cp;
         pass.m_techniqueName = tech.m_desc->name;
         *pass.m_pipeline = resolvePipelineState(pd.renderState);
-        if (pd.draw == PassDraw::Buffer || cp.screenSpace != CompiledPass::ScreenSpace::No)
-            useHostQuadStates(*pass.m_pipeline, pd.renderState);
+        if (pass.drawsHostQuad()) useHostQuadStates(*pass.m_pipeline, pd.renderState);
         pass.m_pipeline->clipDistances = clipDistancesOf(m_ce, cp);
         if (pd.targets && (!pd.targets->colorTargets.empty() || pd.targets->depthTarget)) {
             bool valid = true;
@@ -768,6 +767,8 @@ bool Effect::setTexture(TextureHandle handle, uint32_t glTexture) {
     if (slot.renderTarget) m_impl->framebuffers.clear();  // the host replaces a target
     return true;
 }
+
+void Effect::setTexturelessSamplerImage(uint32_t glTexture) { m_impl->texturelessSamplerImage = glTexture; }
 
 uint32_t Effect::textureObject(std::string_view name) const {
     const uint32_t t = textureIndexFor(desc(), name);

@@ -138,6 +138,11 @@ public:
     // A host-owned GL texture (not deleted by the effect); 0 restores the effect's own.
     bool setTexture(TextureHandle texture, uint32_t glTexture);
     bool setTexture(std::string_view name, uint32_t glTexture);
+    // What a full-screen-quad pass's sampler with no texture reads (XNA/MonoGame SpriteBatch
+    // effects' `sampler TextureSampler : register(s0);`: SpriteBatch binds the sprite there, a
+    // post-processor the frame drawn before). A host-owned 2D texture; 0, the default: the
+    // error texture, as for every other sampler without one.
+    void setTexturelessSamplerImage(uint32_t glTexture);
     // The GL texture a texture slot currently samples (file, render target, host, error).
     uint32_t textureObject(std::string_view name) const;
     // True when the slot fell back to the error texture.

@@ -49,6 +49,7 @@ struct Effect::Impl {
     ParameterStore store;
     std::vector<Object> samplers;      // per EffectDesc::samplers
     std::vector<TextureSlot> textures;  // per EffectDesc::textures
+    GLuint texturelessSamplerImage = 0;  // Effect::setTexturelessSamplerImage
     std::vector<std::pair<uint32_t, HostBinding>> semantics;
     std::vector<PixelToTexelConversion> pixelToTexel;  // set with the semantics, every frame
     // FBOs by their attachments (colour textures and layers, then depth), for passes and Script steps.

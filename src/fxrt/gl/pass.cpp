@@ -68,8 +68,11 @@ bool Pass::apply(const FrameContext& frame, const PassTargets* inherited) {
     state.useProgram(program());
     for (const SamplerUnit& su : m_samplerUnits) {
         if (su.unit >= StateCache::kTextureUnits) continue;
-        const GLuint tex = su.texture < impl.textures.size() ? impl.textures[su.texture].name(device, su.kind)
-                           : device.errorTexture(su.kind);
+        GLuint tex = su.texture < impl.textures.size() ? impl.textures[su.texture].name(device, su.kind)
+                                                       : device.errorTexture(su.kind);
+        if (su.texture >= impl.textures.size() && su.kind == TextureKind::Texture2D && impl.texturelessSamplerImage &&
+            drawsHostQuad())
+            tex = impl.texturelessSamplerImage;
         state.bindTexture(su.unit, tex);
         state.bindSampler(su.unit, su.sampler < impl.samplers.size() ? impl.samplers[su.sampler].name() : 0);
     }
@@ -203,6 +206,16 @@ std::vector<std::string> Pass::inputsWithoutData(const Mesh& mesh) const {
         out.push_back(in.semantic);
     }
     return out;
+}
+
+bool Pass::drawsHostQuad() const {
+    return m_desc->draw == PassDraw::Buffer || m_compiled->screenSpace != CompiledPass::ScreenSpace::No;
+}
+
+bool Pass::samplesWithoutTexture() const {
+    const size_t textures = m_effect->desc().textures.size();
+    return std::any_of(m_samplerUnits.begin(), m_samplerUnits.end(),
+                       [&](const SamplerUnit& su) { return su.texture >= textures && su.kind == TextureKind::Texture2D; });
 }
 
 bool Pass::findIntegerTexcoords() const {

@@ -75,6 +75,11 @@ public:
     // Whether an int/uint vertex input reads a texture coordinate (D3D10's `uint2 tex :
     // TEXTURE0`): a full-screen quad then feeds it texel coordinates (Device::texelQuad).
     bool readsIntegerTexcoords() const { return m_readsIntegerTexcoords; }
+    // Whether the host draws this pass a full-screen quad (Draw=Buffer, or a vertex shader
+    // that transforms nothing: CompiledPass::screenSpace) rather than its mesh.
+    bool drawsHostQuad() const;
+    // Whether it samples a 2D sampler that names no texture (Effect::setTexturelessSamplerImage).
+    bool samplesWithoutTexture() const;
     // The size of what the last apply() bound to draw into (its targets, else the host's).
     glm::uvec2 targetSize() const { return m_targetSize; }
     // Draws vertexCount vertices with no vertex inputs (shaders using SV_VertexID).

@@ -27,6 +27,11 @@ std::string PreviewFit::reasons() const {
     return fmt::format("{}", fmt::join(parts, "; "));
 }
 
+bool Technique::readsSceneThroughTexturelessSamplers() const {
+    return std::any_of(m_passes.begin(), m_passes.end(),
+                       [](const Pass& p) { return p.runnable() && p.drawsHostQuad() && p.samplesWithoutTexture(); });
+}
+
 PreviewFit Technique::previewFit(const Mesh& mesh) const {
     PreviewFit fit;
     fit.writesColour = std::any_of(m_passes.begin(), m_passes.end(), [](const Pass& p) {

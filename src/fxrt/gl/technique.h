@@ -57,6 +57,9 @@ public:
     const TechniqueDesc& desc() const { return *m_desc; }
     // Every pass linked and the compiler marked it runnable.
     bool runnable() const;
+    // A full-screen-quad pass samples a sampler with no texture: a SpriteBatch post-process
+    // effect, whose host binds the frame drawn before there (Effect::setTexturelessSamplerImage).
+    bool readsSceneThroughTexturelessSamplers() const;
     // False when the effect was compiled without this technique (CompileOptions::techniques):
     // not an error in the file; compile again with it requested to draw it.
     bool compiled() const { return m_compiled; }
