@@ -216,7 +216,10 @@ TEST(HostSemantics, PreviewValuesFillWhatTheApplicationWouldHaveSet) {
     for (const char* additive : {"Offset", "layer1Offset", "g_fDepthBias", "SCREEN_SHIFT", "LightShaftZ", "lights[0].Angle",
                                  "TexelOffsets", "WaveDisplacement2"})
         EXPECT_EQ(previewValue(param(additive, "", 1, 1)), std::vector<double>{0.0}) << additive;
-    for (const char* factor : {"Zoom", "BiasScale", "OffsetScale", "Size", "XScale", "DEPTHBIAS"})
+    // A threshold at 1 lets nothing through (NeonShooter's bloom extract divides by 1 - it).
+    for (const char* threshold : {"BloomThreshold", "Threshold", "g_fDepthThreshold", "LUMINANCE_THRESHOLD"})
+        EXPECT_EQ(previewValue(param(threshold, "", 1, 1)), std::vector<double>{0.5}) << threshold;
+    for (const char* factor : {"Zoom", "BiasScale", "OffsetScale", "Size", "XScale", "DEPTHBIAS", "ThresholdScale"})
         EXPECT_EQ(previewValue(param(factor, "", 1, 1)), std::vector<double>{1.0}) << factor;
     // A direction is a unit vector, from where unset positions preview (1,1,1) to the origin
     // (a spot cone test against (1,1,1) failed everywhere); a float4 one has w = 0.

@@ -430,6 +430,10 @@ bool namesAnAdditiveQuantity(std::string_view name) {
     return false;
 }
 
+// A threshold is a level in 0..1 that values are compared against: at 1 nothing passes (a
+// bloom extract divides by 1 - threshold), at 0 everything does; the preview takes the middle.
+bool namesAThreshold(std::string_view name) { return lastWordOf(name) == "THRESHOLD"; }
+
 // A direction is a unit vector: (1,1,1) is not one, and a spot light's cone test against it
 // fails everywhere. Unset positions preview at (1,1,1), so an unset direction previews as the
 // one from there to the origin, where the host's mesh is.
@@ -461,7 +465,7 @@ std::optional<std::vector<double>> previewValue(const ParameterDesc& p) {
             for (size_t w = 3; w < v.size(); w += 4) v[w] = 0.0;
         return v;
     }
-    double value = namesAnAdditiveQuantity(p.name) ? 0.0 : 1.0;
+    double value = namesAnAdditiveQuantity(p.name) ? 0.0 : namesAThreshold(p.name) ? 0.5 : 1.0;
     const auto bound = [&](std::string_view name) -> std::optional<double> {
         const Annotation* a = findAnnotation(p.annotations, name);
         if (!a || a->value.numbers.empty()) return std::nullopt;
