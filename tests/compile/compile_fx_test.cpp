@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -105,6 +106,18 @@ TEST(CompileFixtures, ScreenSpaceVertexShadersAreRecognised) {
     // processing, which passes the host's clip-space quad through.
     EXPECT_EQ(screenSpaceOf("tests/fixtures/sas/sprite_ps_only.fx"), CompiledPass::ScreenSpace::ClipSpace);
     EXPECT_EQ(screenSpaceOf("effects/basic_lit.fx"), CompiledPass::ScreenSpace::No);
+}
+
+TEST(CompileFixtures, ASamplerPassedToATypedParameterHasThatType) {
+    LoadResult loaded = loadEffectFile(std::string(FXRT_SOURCE_DIR) + "/tests/fixtures/compile/compat_sampler_passed_to_function.fx");
+    ASSERT_TRUE(loaded.effect) << formatGcc(loaded.diagnostics);
+    CompileResult r = compileEffect(*loaded.effect);
+    ASSERT_TRUE(r.effect && !r.diagnostics.hasErrors()) << formatGcc(r.diagnostics);
+    std::map<std::string, TextureKind> kinds;
+    for (const SamplerBinding& b : r.effect->techniques.at(0).passes.at(0).samplers)
+        kinds[loaded.effect->samplers.at(b.sampler).name] = b.kind;
+    EXPECT_EQ(kinds["ShadowMapSampler"], TextureKind::TextureCube) << "GL rejected a sampler2D passed as samplerCUBE";
+    EXPECT_EQ(kinds["JitterMapSampler"], TextureKind::Texture2D);
 }
 
 // Every shipped effect compiles without errors, and what the runtime needs is there.

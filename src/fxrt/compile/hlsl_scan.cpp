@@ -112,6 +112,57 @@ HlslParameter makeParameter(std::string_view text, const std::vector<Token>& tok
     return p;
 }
 
+// The sampler type a parameter is declared with (`uniform samplerCUBE s`), Unspecified for none.
+TextureKind parameterSamplerKind(std::string_view declaration) {
+    const std::vector<Token> toks = tokenize(declaration);
+    for (const Token& t : toks) {
+        if (t.kind != TokKind::Ident) continue;
+        if (t.text == "sampler1D") return TextureKind::Texture1D;
+        if (t.text == "sampler2D") return TextureKind::Texture2D;
+        if (t.text == "sampler3D") return TextureKind::Texture3D;
+        if (t.text == "samplerCUBE") return TextureKind::TextureCube;
+    }
+    return TextureKind::Unspecified;
+}
+
+// A sampler no intrinsic samples by its own name may be passed to a user function whose
+// parameter is typed (DigitalRune's `GetShadowCube(depth, dir, ShadowMapSampler)` takes a
+// samplerCUBE): the parameter's type is the sampler's, as fxc would require it to match.
+// Overloads are told apart by their number of parameters.
+void addSamplersPassedToTypedParameters(HlslScan& scan, const std::vector<Token>& toks) {
+    for (size_t i = 0; i + 1 < toks.size(); ++i) {
+        if (toks[i].kind != TokKind::Ident || !isPunct(toks[i + 1], '(')) continue;
+        bool userFunction = false;
+        for (const auto& f : scan.functions) userFunction = userFunction || f.name == toks[i].text;
+        if (!userFunction) continue;
+        const size_t close = matchClose(toks, i + 1, '(', ')');
+        if (close >= toks.size()) continue;
+        // Arguments at top-level commas; those that are a lone identifier.
+        std::vector<std::string_view> lone;
+        size_t begin = i + 2, count = 0;
+        int nest = 0;
+        for (size_t k = i + 2; k <= close; ++k) {
+            if (isPunct(toks[k], '(') || isPunct(toks[k], '[') || isPunct(toks[k], '{')) ++nest;
+            else if ((isPunct(toks[k], ')') || isPunct(toks[k], ']') || isPunct(toks[k], '}')) && k != close) --nest;
+            if (k == close || (nest == 0 && isPunct(toks[k], ','))) {
+                if (k > begin) {
+                    lone.push_back(k == begin + 1 && toks[begin].kind == TokKind::Ident ? toks[begin].text : std::string_view());
+                    ++count;
+                }
+                begin = k + 1;
+            }
+        }
+        for (const auto& f : scan.functions) {
+            if (f.name != toks[i].text || f.parameters.size() != count) continue;
+            for (size_t a = 0; a < count; ++a) {
+                if (lone[a].empty() || scan.usedKind(lone[a]) != TextureKind::Unspecified) continue;
+                const TextureKind k = parameterSamplerKind(f.parameters[a].text);
+                if (k != TextureKind::Unspecified) scan.samplerUses.emplace_back(std::string(lone[a]), k);
+            }
+        }
+    }
+}
+
 TextureKind intrinsicKind(std::string_view name) {
     // tex2Dlod, tex2Dproj, tex2Dbias, tex2Dgrad, texCUBElod, ...: the prefix decides.
     auto starts = [&](std::string_view p) { return name.substr(0, p.size()) == p; };
@@ -249,6 +300,7 @@ HlslScan scanHlsl(std::string_view text) {
             i = after - 1;  // the body is scanned for sampling calls like any other code
         }
     }
+    addSamplersPassedToTypedParameters(scan, toks);
     return scan;
 }
 
