@@ -25,6 +25,17 @@ protected:
         args.insert(args.begin(), {effect, "--size", "16x16"});
         return renderImage(std::move(args), fs::path(effect).stem().string() + ".png", &r);
     }
+    // A 16x16 --input image of kSceneColour; its path.
+    std::string writeSceneImage() const {
+        fxrt::Image input(16, 16);
+        for (uint32_t y = 0; y < 16; ++y)
+            for (uint32_t x = 0; x < 16; ++x) input.setPixel(x, y, {kSceneColour[0], kSceneColour[1], kSceneColour[2], 1});
+        fxrt::Diagnostics written;
+        const std::string picture = (m_dir / "input.png").string();
+        EXPECT_TRUE(fxrt::writePngFile(input, picture, written));
+        return picture;
+    }
+    static constexpr std::array<float, 3> kSceneColour = {0.25f, 0.5f, 0.75f};
 };
 
 void expectColour(const fxrt::Image& image, uint32_t x, uint32_t y, std::array<float, 3> rgb, const std::string& what) {
@@ -204,12 +215,7 @@ TEST_F(PreviewHost, APassThroughOfNothingThatVariesDrawsTheMeshAsClipSpace) {
 // trailing slot index (Engine-Nine's SourceTexture0). A name that says nothing (g_txSource, a
 // GPGPU effect's data) stays the missing-texture texture.
 TEST_F(PreviewHost, ATextureNamedForTheFrameBeforeIsTheScene) {
-    fxrt::Image input(16, 16);
-    for (uint32_t y = 0; y < 16; ++y)
-        for (uint32_t x = 0; x < 16; ++x) input.setPixel(x, y, {0.25f, 0.5f, 0.75f, 1});
-    fxrt::Diagnostics written;
-    const std::string picture = (m_dir / "input.png").string();
-    ASSERT_TRUE(fxrt::writePngFile(input, picture, written));
+    const std::string picture = writeSceneImage();
     auto effectReading = [](const std::string& texture) {
         return "texture " + texture + ";\n"
                "sampler S = sampler_state { Texture = <" + texture + ">; MinFilter = POINT; MagFilter = POINT; };\n"
@@ -219,7 +225,7 @@ TEST_F(PreviewHost, ATextureNamedForTheFrameBeforeIsTheScene) {
     ProcessResult r;
     for (const char* name : {"RenderTargetTexture", "SourceTexture0", "g_txRenderTarget"}) {
         const fxrt::Image out = render(writeEffect(std::string(name) + ".fx", effectReading(name)), {"--input", picture}, r);
-        expectColour(out, 3, 12, {0.25f, 0.5f, 0.75f}, std::string("the --input image in ") + name);
+        expectColour(out, 3, 12, kSceneColour, std::string("the --input image in ") + name);
     }
     const fxrt::Image data = render(writeEffect("data.fx", effectReading("g_txSource")), {"--input", picture}, r);
     const auto p = data.pixel(3, 12);
@@ -258,18 +264,13 @@ TEST_F(PreviewHost, ATriangleAdjacencyGeometryShaderGetsTheMeshsNeighbours) {
 // post-processor is the frame drawn before. A full-screen-quad pass's such sampler reads the
 // scene image (--input, else the test card); a mesh pass's stays the missing-texture texture.
 TEST_F(PreviewHost, ASpriteBatchSamplerWithoutATextureReadsTheScene) {
-    fxrt::Image input(16, 16);
-    for (uint32_t y = 0; y < 16; ++y)
-        for (uint32_t x = 0; x < 16; ++x) input.setPixel(x, y, {0.25f, 0.5f, 0.75f, 1});
-    fxrt::Diagnostics written;
-    const std::string picture = (m_dir / "input.png").string();
-    ASSERT_TRUE(fxrt::writePngFile(input, picture, written));
+    const std::string picture = writeSceneImage();
     ProcessResult r;
     const fxrt::Image quad = render(writeEffect("sprite_sampler.fx",
         "sampler TextureSampler : register(s0);\n"
         "float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return tex2D(TextureSampler, uv); }\n"
         "technique Grey { pass P0 { PixelShader = compile ps_2_0 PS(); } }\n"), {"--input", picture}, r);
-    expectColour(quad, 5, 9, {0.25f, 0.5f, 0.75f}, "the --input image through SpriteBatch's sampler");
+    expectColour(quad, 5, 9, kSceneColour, "the --input image through SpriteBatch's sampler");
     const fxrt::Image mesh = render(writeEffect("mesh_sampler.fx",
         "sampler TextureSampler : register(s0);\n"
         "float4x4 WorldViewProj : WORLDVIEWPROJECTION;\n"
