@@ -116,12 +116,13 @@ TEST_F(PreviewHost, TheDefaultTechniqueHasTheMeshDataAndDrawsOnScreen) {
 TEST_F(PreviewHost, PixelSizeIsOneOverTheTargetSize) {
     const std::string effect = writeEffect("pixel_size.fx",
         "float2 PixelSize;\n"
-        "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
-        "float4 PS() : COLOR { return float4(PixelSize.x * 8, PixelSize.y * 4, 0, 1); }\n"
+        "float2 halfPixel;\n"
+        "float4 VS(float4 p : POSITION, inout float2 uv : TEXCOORD0) : POSITION { return p; }\n"
+        "float4 PS() : COLOR { return float4(PixelSize.x * 8, PixelSize.y * 4, halfPixel.x * 8, 1); }\n"
         "technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n");
     ProcessResult r;
     const fxrt::Image out = render(effect, {}, r);
-    expectColour(out, 3, 3, {0.5f, 0.25f, 0}, "PixelSize = (1/16, 1/16) times (8, 4)");
+    expectColour(out, 3, 3, {0.5f, 0.25f, 0.25f}, "PixelSize = (1/16, 1/16) times (8, 4); halfPixel.x = 0.5/16 times 8");
 }
 
 // A light direction nothing sets previews as the unit vector from (1,1,1), where unset positions

@@ -118,6 +118,11 @@ TEST(HostSemantics, TextureSizeNamesAreTheViewportSize) {
     EXPECT_FALSE(hostBindingFor(authored)) << "the author's default stands";
     EXPECT_FALSE(hostBindingFor(param("TextureSize", "", 1, 1))) << "a float is no width and height";
     EXPECT_FALSE(hostBindingFor(param("TextureSize", "TEXTURESIZE", 1, 2))) << "a name only, not a semantic";
+    for (const char* name : {"halfPixel", "HalfPixel", "HalfTexel", "g_vHalfPixel"}) {
+        auto b = hostBindingFor(param(name, "", 1, 2));
+        ASSERT_TRUE(b) << name << " was not bound";
+        EXPECT_EQ(b->value, HostValue::HalfTexelSize) << name;
+    }
 }
 
 TEST(HostSemantics, ASemanticOrADefaultDecidesBeforeTheName) {

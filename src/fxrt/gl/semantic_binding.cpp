@@ -64,9 +64,12 @@ std::vector<float> semanticValue(const HostBinding& b, const ValueType& t, const
             }
             break;
         case HostValue::TexelSize:
-            out[0] = viewport.x ? 1.0f / float(viewport.x) : 0.0f;
-            out[1] = viewport.y ? 1.0f / float(viewport.y) : 0.0f;
+        case HostValue::HalfTexelSize: {
+            const float share = b.value == HostValue::HalfTexelSize ? 0.5f : 1.0f;
+            out[0] = viewport.x ? share / float(viewport.x) : 0.0f;
+            out[1] = viewport.y ? share / float(viewport.y) : 0.0f;
             break;
+        }
         case HostValue::LightDirection: vector(glm::normalize(f.lightDirection), 0.0f); break;
         case HostValue::LightPosition: vector(f.lightPosition(), 1.0f); break;
         case HostValue::LightColor: vector(f.lightColor, 1.0f); break;

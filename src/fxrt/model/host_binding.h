@@ -15,6 +15,7 @@ enum class HostValue : uint8_t {
     CameraPosition, CameraDirection, CameraNear, CameraFar,
     Time, ElapsedTime, ViewportSize,
     TexelSize,  // 1/width, 1/height of the target: one pixel in texture coordinates
+    HalfTexelSize,  // 0.5/width, 0.5/height: D3D9's half-pixel offset to texel centres
     LightDirection, LightPosition, LightColor,
 };
 enum class MatrixVariant : uint8_t { Plain, Inverse, Transpose, InverseTranspose };

@@ -68,6 +68,8 @@ constexpr Spelling kNameOnlySpellings[] = {
     // One pixel in texture coordinates (SMAA's SMAA_PIXEL_SIZE, blur offsets): 1/width, 1/height.
     {"PIXELSIZE", HostValue::TexelSize},     {"TEXELSIZE", HostValue::TexelSize},
     {"INVVIEWPORTSIZE", HostValue::TexelSize}, {"INVSCREENSIZE", HostValue::TexelSize},
+    // Half of it, D3D9's pixel-to-texel offset (XNA deferred renderers' halfPixel, Engine-Nine's).
+    {"HALFPIXEL", HostValue::HalfTexelSize}, {"HALFTEXEL", HostValue::HalfTexelSize},
     {"TOTALTIME", HostValue::Time},
     // The size of the target a post-process pass draws (DXSDK GPUSpectrogram's g_TextureSize).
     {"TEXTURESIZE", HostValue::ViewportSize}, {"TEXSIZE", HostValue::ViewportSize},
@@ -189,7 +191,8 @@ bool typeHolds(HostValue value, const ValueType& t) {
         case HostValue::LightPosition:
         case HostValue::LightColor: return t.columns >= 3;
         case HostValue::ViewportSize:
-        case HostValue::TexelSize: return t.columns >= 2;
+        case HostValue::TexelSize:
+        case HostValue::HalfTexelSize: return t.columns >= 2;
         case HostValue::CameraNear:
         case HostValue::CameraFar:
         case HostValue::Time:
