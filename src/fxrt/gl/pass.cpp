@@ -342,12 +342,11 @@ bool Pass::draw(const Mesh& mesh) {
     const Functions& gl = m_effect->m_device->functions();
     if (mode == GL_PATCHES) gl.PatchParameteri(GL_PATCH_VERTICES, 3);
     if (adjacency) {
-        // The pass's vertex array takes the adjacency indices for this draw only.
-        GLint vao = 0;
-        gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
-        gl.VertexArrayElementBuffer(GLuint(vao), adjacency->buffer.name());
+        // The pass's vertex array (bound above) takes the adjacency indices for this draw only.
+        const GLuint vao = mesh.cachedVertexArray(m_layoutId)->vao;
+        gl.VertexArrayElementBuffer(vao, adjacency->buffer.name());
         gl.DrawElements(GL_TRIANGLES_ADJACENCY, GLsizei(adjacency->indexCount), GL_UNSIGNED_INT, nullptr);
-        gl.VertexArrayElementBuffer(GLuint(vao), mesh.indexBuffer());
+        gl.VertexArrayElementBuffer(vao, mesh.indexBuffer());
     } else if (mesh.indexCount()) {
         gl.DrawElements(mode, GLsizei(mesh.indexCount()), GL_UNSIGNED_INT, nullptr);
     } else {
