@@ -1,5 +1,7 @@
 #include "fxrt/compile/hlsl_scan.h"
 
+#include <unordered_map>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -130,11 +132,13 @@ TextureKind parameterSamplerKind(std::string_view declaration) {
 // samplerCUBE): the parameter's type is the sampler's, as fxc would require it to match.
 // Overloads are told apart by their number of parameters.
 void addSamplersPassedToTypedParameters(HlslScan& scan, const std::vector<Token>& toks) {
+    // Overloads by name, once: a hostile file's many calls must not each walk every function.
+    std::unordered_map<std::string_view, std::vector<const HlslFunction*>> overloads;
+    for (const auto& f : scan.functions) overloads[f.name].push_back(&f);
     for (size_t i = 0; i + 1 < toks.size(); ++i) {
         if (toks[i].kind != TokKind::Ident || !isPunct(toks[i + 1], '(')) continue;
-        bool userFunction = false;
-        for (const auto& f : scan.functions) userFunction = userFunction || f.name == toks[i].text;
-        if (!userFunction) continue;
+        const auto named = overloads.find(toks[i].text);
+        if (named == overloads.end()) continue;
         const size_t close = matchClose(toks, i + 1, '(', ')');
         if (close >= toks.size()) continue;
         // Arguments at top-level commas; those that are a lone identifier.
@@ -152,11 +156,11 @@ void addSamplersPassedToTypedParameters(HlslScan& scan, const std::vector<Token>
                 begin = k + 1;
             }
         }
-        for (const auto& f : scan.functions) {
-            if (f.name != toks[i].text || f.parameters.size() != count) continue;
+        for (const HlslFunction* f : named->second) {
+            if (f->parameters.size() != count) continue;
             for (size_t a = 0; a < count; ++a) {
                 if (lone[a].empty() || scan.usedKind(lone[a]) != TextureKind::Unspecified) continue;
-                const TextureKind k = parameterSamplerKind(f.parameters[a].text);
+                const TextureKind k = parameterSamplerKind(f->parameters[a].text);
                 if (k != TextureKind::Unspecified) scan.samplerUses.emplace_back(std::string(lone[a]), k);
             }
         }
